@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.20)
+project(stylevo VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+option(STYLEVO_WERROR "Treat warnings as errors" OFF)
+option(STYLEVO_BUILD_GUI "Build the OpenGL desktop app and render library" ON)
+option(STYLEVO_BUILD_TESTS "Build the tests" ON)
+option(STYLEVO_BUILD_BENCH "Build the benchmarks" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+add_library(stylevo_warnings INTERFACE)
+target_compile_options(stylevo_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local -Wno-deprecated-copy
+  # GCC 12 reports false positives inside Eigen and libstdc++ at -O2:
+  -Wno-maybe-uninitialized -Wno-array-bounds -Wno-stringop-overflow)
+if(STYLEVO_WERROR)
+  target_compile_options(stylevo_warnings INTERFACE -Werror)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMesh REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+
+set(STYLEVO_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
+set(STYLEVO_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
+
+add_subdirectory(core)
+if(STYLEVO_BUILD_GUI)
+  pkg_check_modules(GLFW3 REQUIRED IMPORTED_TARGET glfw3)
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+  find_package(OpenGL REQUIRED)
+  find_package(glm REQUIRED)
+  add_subdirectory(render)
+endif()
+add_subdirectory(app)
+
+if(STYLEVO_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(STYLEVO_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

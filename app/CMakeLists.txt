@@ -1,0 +1,11 @@
+file(GLOB STYLEVO_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(stylevo-cli ${STYLEVO_CLI_SOURCES})
+target_link_libraries(stylevo-cli PRIVATE stylevo_core stylevo_warnings)
+
+if(STYLEVO_BUILD_GUI)
+  file(GLOB STYLEVO_GUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp)
+  if(STYLEVO_GUI_SOURCES)
+    add_executable(stylevo ${STYLEVO_GUI_SOURCES})
+    target_link_libraries(stylevo PRIVATE stylevo_render stylevo_core stylevo_warnings)
+  endif()
+endif()

@@ -1,0 +1,174 @@
+#include "core/mesh/body.h"
+
+#include "core/util/error.h"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <vector>
+
+namespace stylevo {
+namespace {
+
+std::uint64_t fnv1a(std::uint64_t h, std::uint64_t v) {
+  for (int b = 0; b < 8; ++b) {
+    h ^= (v >> (8 * b)) & 0xffu;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+} // namespace
+
+std::string BodyFingerprint::hex() const {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(connectivityHash));
+  return buf;
+}
+
+Body::Body(Eigen::MatrixX3d positions, Eigen::MatrixX3i faces, std::string name)
+    : name_(std::move(name)), positions_(std::move(positions)), faces_(std::move(faces)) {
+  if (positions_.rows() == 0) throw InputError(name_, "mesh has no vertices");
+  if (faces_.rows() == 0) throw InputError(name_, "mesh has no faces");
+  if (!positions_.allFinite()) throw InputError(name_, "vertex coordinates contain NaN or infinity");
+  const int nv = numVertices();
+  for (int f = 0; f < numFaces(); ++f) {
+    for (int k = 0; k < 3; ++k) {
+      if (faces_(f, k) < 0 || faces_(f, k) >= nv)
+        throw InputError(name_, "face " + std::to_string(f) + " has vertex index " + std::to_string(faces_(f, k)) +
+                                    " out of range [0, " + std::to_string(nv) + ")");
+    }
+    if (faces_(f, 0) == faces_(f, 1) || faces_(f, 1) == faces_(f, 2) || faces_(f, 0) == faces_(f, 2))
+      throw InputError(name_, "face " + std::to_string(f) + " repeats a vertex");
+  }
+  build();
+}
+
+void Body::build() {
+  const int nv = numVertices();
+  const int nf = numFaces();
+
+  mesh_.clear();
+  for (int i = 0; i < nv; ++i) mesh_.add_vertex(TriMesh::Point(positions_(i, 0), positions_(i, 1), positions_(i, 2)));
+  for (int f = 0; f < nf; ++f) {
+    auto fh = mesh_.add_face(TriMesh::VertexHandle(faces_(f, 0)), TriMesh::VertexHandle(faces_(f, 1)),
+                             TriMesh::VertexHandle(faces_(f, 2)));
+    if (!fh.is_valid() || fh.idx() != f)
+      throw InputError(name_, "face " + std::to_string(f) + " makes the mesh non-manifold (or flips its orientation)");
+  }
+  for (int i = 0; i < nv; ++i) {
+    if (mesh_.is_isolated(TriMesh::VertexHandle(i)))
+      throw InputError(name_, "vertex " + std::to_string(i) + " belongs to no face");
+  }
+
+  // Fingerprint.
+  fingerprint_.vertices = nv;
+  fingerprint_.faces = nf;
+  std::uint64_t hc = 1469598103934665603ull, hg = 1469598103934665603ull;
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) hc = fnv1a(hc, static_cast<std::uint64_t>(faces_(f, k)));
+  for (int i = 0; i < nv; ++i)
+    for (int k = 0; k < 3; ++k)
+      hg = fnv1a(hg, static_cast<std::uint64_t>(static_cast<std::int64_t>(std::llround(positions_(i, k) * 100.0))));
+  fingerprint_.connectivityHash = hc;
+  fingerprint_.geometryHash = hg;
+
+  // Per-face geometry.
+  faceNormals_.resize(nf, 3);
+  faceAreas_.resize(nf);
+  vertexAreas_ = Eigen::VectorXd::Zero(nv);
+  vertexFace_ = Eigen::VectorXi::Constant(nv, -1);
+  for (int f = 0; f < nf; ++f) {
+    const Eigen::Vector3d a = corner(f, 0), b = corner(f, 1), c = corner(f, 2);
+    Eigen::Vector3d n = (b - a).cross(c - a);
+    const double len = n.norm();
+    faceAreas_(f) = 0.5 * len;
+    faceNormals_.row(f) = (len > 0 ? Eigen::Vector3d(n / len) : Eigen::Vector3d(0, 0, 0)).transpose();
+    for (int k = 0; k < 3; ++k) {
+      vertexAreas_(faces_(f, k)) += faceAreas_(f) / 3.0;
+      if (vertexFace_(faces_(f, k)) < 0) vertexFace_(faces_(f, k)) = f;
+    }
+  }
+
+  // Face adjacency across edges, and boundary flags.
+  faceAdjacency_ = Eigen::MatrixX3i::Constant(nf, 3, -1);
+  faceAdjacencyEdge_ = Eigen::MatrixX3i::Constant(nf, 3, -1);
+  boundaryVertex_.assign(nv, false);
+  hasBoundary_ = false;
+  double edgeSum = 0.0;
+  int edgeCount = 0;
+  for (const auto& eh : mesh_.edges()) {
+    const auto h0 = mesh_.halfedge_handle(eh, 0);
+    const auto h1 = mesh_.halfedge_handle(eh, 1);
+    edgeSum += mesh_.calc_edge_length(eh);
+    ++edgeCount;
+    const auto f0 = mesh_.face_handle(h0);
+    const auto f1 = mesh_.face_handle(h1);
+    auto edgeIndex = [&](TriMesh::FaceHandle fh, TriMesh::HalfedgeHandle h) {
+      const int from = mesh_.from_vertex_handle(h).idx();
+      for (int k = 0; k < 3; ++k)
+        if (faces_(fh.idx(), k) == from) return k;
+      return -1;
+    };
+    if (f0.is_valid() && f1.is_valid()) {
+      const int k0 = edgeIndex(f0, h0), k1 = edgeIndex(f1, h1);
+      faceAdjacency_(f0.idx(), k0) = f1.idx();
+      faceAdjacencyEdge_(f0.idx(), k0) = k1;
+      faceAdjacency_(f1.idx(), k1) = f0.idx();
+      faceAdjacencyEdge_(f1.idx(), k1) = k0;
+    } else {
+      hasBoundary_ = true;
+      boundaryVertex_[mesh_.from_vertex_handle(h0).idx()] = true;
+      boundaryVertex_[mesh_.to_vertex_handle(h0).idx()] = true;
+    }
+  }
+  meanEdgeLength_ = edgeCount > 0 ? edgeSum / edgeCount : 0.0;
+
+  // Cotan Laplacian, lumped mass, gradient, divergence.
+  std::vector<Eigen::Triplet<double>> lt, gt, dt;
+  lt.reserve(static_cast<size_t>(nf) * 12);
+  gt.reserve(static_cast<size_t>(nf) * 9);
+  for (int f = 0; f < nf; ++f) {
+    const double area = faceAreas_(f);
+    if (area <= 0) continue;
+    const Eigen::Vector3d n = faceNormals_.row(f).transpose();
+    Eigen::Vector3d grads[3];
+    for (int k = 0; k < 3; ++k) {
+      // Gradient of the hat function of corner k: perpendicular to the opposite edge, pointing at corner k.
+      const Eigen::Vector3d e = corner(f, (k + 2) % 3) - corner(f, (k + 1) % 3);
+      grads[k] = n.cross(e) / (2.0 * area);
+    }
+    for (int k = 0; k < 3; ++k) {
+      for (int c = 0; c < 3; ++c) {
+        gt.emplace_back(3 * f + c, faces_(f, k), grads[k](c));
+        dt.emplace_back(faces_(f, k), 3 * f + c, -area * grads[k](c));
+      }
+      for (int j = 0; j < 3; ++j) lt.emplace_back(faces_(f, k), faces_(f, j), area * grads[k].dot(grads[j]));
+    }
+  }
+  laplacian_.resize(nv, nv);
+  laplacian_.setFromTriplets(lt.begin(), lt.end());
+  gradient_.resize(3 * nf, nv);
+  gradient_.setFromTriplets(gt.begin(), gt.end());
+  divergence_.resize(nv, 3 * nf);
+  divergence_.setFromTriplets(dt.begin(), dt.end());
+  mass_.resize(nv, nv);
+  std::vector<Eigen::Triplet<double>> mt;
+  mt.reserve(nv);
+  for (int i = 0; i < nv; ++i) mt.emplace_back(i, i, vertexAreas_(i));
+  mass_.setFromTriplets(mt.begin(), mt.end());
+}
+
+Eigen::Vector3d Body::position(const SurfacePoint& p) const {
+  return p.bary(0) * corner(p.face, 0) + p.bary(1) * corner(p.face, 1) + p.bary(2) * corner(p.face, 2);
+}
+
+SurfacePoint Body::vertexPoint(int vertex) const {
+  const int f = vertexFace_(vertex);
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  for (int k = 0; k < 3; ++k)
+    if (faces_(f, k) == vertex) b(k) = 1.0;
+  return SurfacePoint(f, b);
+}
+
+} // namespace stylevo
