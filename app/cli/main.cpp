@@ -3,6 +3,7 @@
 
 #include "core/util/error.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <functional>
@@ -10,6 +11,11 @@
 #include <map>
 
 namespace stylevo::cli {
+
+std::map<std::string, Command>& commandRegistry() {
+  static std::map<std::string, Command> registry;
+  return registry;
+}
 
 bool hasFlag(const Args& args, const std::string& flag) {
   for (const auto& a : args)
@@ -37,6 +43,12 @@ double optionDouble(const Args& args, const std::string& name, double fallback) 
   return d;
 }
 
+int optionInt(const Args& args, const std::string& name, int fallback) {
+  const double d = optionDouble(args, name, fallback);
+  if (d != static_cast<int>(d)) throw Error("option " + name + " expects an integer");
+  return static_cast<int>(d);
+}
+
 std::vector<std::string> positionals(const Args& args, const std::vector<std::string>& valueFlags) {
   std::vector<std::string> out;
   for (size_t i = 0; i < args.size(); ++i) {
@@ -57,32 +69,36 @@ std::vector<std::string> positionals(const Args& args, const std::vector<std::st
 namespace {
 
 void usage(std::ostream& os) {
-  os << "usage: stylevo-cli <command> [args]\n"
-        "commands:\n"
-        "  body info [FILE|--default] [--json] [--group NAME] [--remesh CM]   what a body file holds\n";
+  os << "usage: stylevo-cli <command> [args]   (stylevo-cli <command> --help for its options)\n"
+        "commands:\n";
+  for (const auto& [name, cmd] : stylevo::cli::commandRegistry()) os << "  " << name << "\n      " << cmd.summary << "\n";
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
   using namespace stylevo::cli;
-  const std::map<std::string, std::function<int(const Args&)>> commands = {
-      {"body", cmdBody},
-  };
+  const auto& commands = commandRegistry();
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
     usage(argc < 2 ? std::cerr : std::cout);
     return argc < 2 ? 2 : 0;
   }
-  const auto it = commands.find(argv[1]);
+  int consumed = 1;
+  auto it = commands.end();
+  if (argc >= 3) {
+    it = commands.find(std::string(argv[1]) + " " + argv[2]);
+    if (it != commands.end()) consumed = 2;
+  }
+  if (it == commands.end()) it = commands.find(argv[1]);
   if (it == commands.end()) {
-    std::cerr << "stylevo-cli: unknown command '" << argv[1] << "'\n";
+    std::cerr << "stylevo-cli: unknown command '" << argv[1] << (argc >= 3 ? std::string(" ") + argv[2] : "") << "'\n";
     usage(std::cerr);
     return 2;
   }
   try {
-    return it->second(Args(argv + 2, argv + argc));
+    return it->second.run(Args(argv + 1 + consumed, argv + argc));
   } catch (const std::exception& e) {
-    std::cerr << "stylevo-cli " << argv[1] << ": error: " << e.what() << "\n";
+    std::cerr << "stylevo-cli " << it->first << ": error: " << e.what() << "\n";
     return 1;
   }
 }

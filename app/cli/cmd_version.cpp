@@ -1,0 +1,15 @@
+// stylevo-cli version: prints the program version.
+#include "app/cli/commands.h"
+
+#include <iostream>
+
+namespace {
+
+int cmdVersion(const stylevo::cli::Args&) {
+  std::cout << "stylevo 0.1\n";
+  return 0;
+}
+
+} // namespace
+
+STYLEVO_CLI_COMMAND("version", "print the version", cmdVersion);
