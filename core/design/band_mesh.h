@@ -1,0 +1,61 @@
+#pragma once
+// The band mesh and its chordal axis: the first steps of field -> curves (paper §3.3, Fig. 6; ALGORITHMS.md
+// "Field -> curves" steps 1-4).
+// 1. buildBandMesh: every body face where the design field changes sign is split at the zero crossings (one
+//    point per crossed edge, shared by the two faces of that edge); the negative parts (a triangle, or a quad
+//    split along its shorter diagonal) form an OpenMesh TriMesh whose boundary is the exact zero contour (plus
+//    any stretch of the domain boundary the band touches).
+// 2. decimateBand: OpenMesh DecimaterT (ModQuadricT + ModNormalFlippingT), boundary vertices locked, until only
+//    boundary vertices remain (interior vertices that cannot go are left); then Delaunay edge flips, which make
+//    the chordal axis follow the band's middle.
+// 3. chordalAxis: triangles classified by their boundary EDGES: T (two), S (one), J (none). Chains of S
+//    triangles run between T and J triangles; the axis joins internal edge midpoints and T / J centroids.
+//    Branches from a T through fewer than minSleeve S triangles to a J are pruned; two J centroids joined by a
+//    chain shorter than xJunctionDistance are merged into one X junction.
+#include "core/design/design_field.h"
+#include "core/mesh/body.h"
+#include "core/mesh/trimesh.h"
+
+#include <vector>
+
+namespace stylevo {
+
+struct BandMesh {
+  TriMesh mesh;                     // vertex i <-> points[i]
+  std::vector<SurfacePoint> points; // where each band vertex lies on the body
+  int skippedFaces = 0;             // negative face parts OpenMesh refused (non-manifold); 0 on sane input
+};
+
+BandMesh buildBandMesh(const Body& body, const DesignField& field);
+
+struct DecimationStats {
+  int interiorBefore = 0;
+  int interiorAfter = 0; // interior vertices the decimater could not remove
+  int flips = 0;         // Delaunay flips after decimation
+};
+
+// In place: decimate to the boundary vertices, then flip to Delaunay. Runs garbage collection (so
+// BandMesh::points no longer matches vertex indices; positions stay in the mesh).
+DecimationStats decimateBand(TriMesh& mesh, double maxNormalDeviationDeg = 60.0);
+
+struct ChordalAxisOptions {
+  int minSleeve = 3;              // prune T-to-J branches through fewer S triangles (§3.3)
+  double xJunctionDistance = 1.0; // cm: two J centroids this close along the axis become one X junction
+};
+
+// The axis as polylines between nodes. A node is a T or J triangle (or a merged group of J triangles).
+struct ChordalAxis {
+  struct Chain {
+    int startNode = -1, endNode = -1;    // -1 for closed loops
+    std::vector<Eigen::Vector3d> points; // including the node positions at both ends (closed: first == last)
+  };
+  std::vector<Eigen::Vector3d> nodePositions;
+  std::vector<int> nodeDegree;
+  std::vector<Chain> chains;
+  int terminalTriangles = 0, sleeveTriangles = 0, junctionTriangles = 0, isolatedTriangles = 0;
+  int prunedBranches = 0, mergedJunctions = 0;
+};
+
+ChordalAxis chordalAxis(const TriMesh& decimatedBand, const ChordalAxisOptions& options = {});
+
+} // namespace stylevo

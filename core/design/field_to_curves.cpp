@@ -1,0 +1,269 @@
+#include "core/design/field_to_curves.h"
+
+#include "core/mesh/bvh.h"
+#include "core/mesh/surface_path.h"
+#include "core/util/error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
+
+namespace stylevo {
+namespace {
+
+struct AxisCurve {
+  std::vector<Eigen::Vector3d> points;
+  std::vector<std::optional<SurfacePoint>> exact; // points already on the surface (boundary snaps)
+  int startNode = -1, endNode = -1;               // -1: closed
+  bool closed() const { return startNode < 0; }
+};
+
+// Joins the axis chains through nodes of degree 2 into curves between nodes of degree != 2.
+std::vector<AxisCurve> joinChains(const ChordalAxis& axis) {
+  const int nc = static_cast<int>(axis.chains.size());
+  std::vector<std::vector<int>> incid(axis.nodePositions.size()); // 2 * chain + end
+  for (int i = 0; i < nc; ++i) {
+    const auto& c = axis.chains[i];
+    if (c.startNode < 0) continue;
+    incid[c.startNode].push_back(2 * i);
+    incid[c.endNode].push_back(2 * i + 1);
+  }
+  std::vector<bool> used(nc, false);
+  std::vector<AxisCurve> out;
+  auto nodeAt = [&](int e) { return e % 2 == 0 ? axis.chains[e / 2].startNode : axis.chains[e / 2].endNode; };
+  auto walk = [&](int e, bool stopAtStart) {
+    AxisCurve curve;
+    const int startNode = nodeAt(e);
+    int cur = e;
+    while (true) {
+      const int i = cur / 2;
+      used[i] = true;
+      auto pts = axis.chains[i].points;
+      if (cur % 2 == 1) std::reverse(pts.begin(), pts.end());
+      if (!curve.points.empty()) pts.erase(pts.begin()); // shared node point
+      curve.points.insert(curve.points.end(), pts.begin(), pts.end());
+      const int other = cur ^ 1;
+      const int node = nodeAt(other);
+      if (incid[node].size() != 2 || (stopAtStart && node == startNode)) {
+        curve.endNode = incid[node].size() != 2 ? node : -1;
+        break;
+      }
+      const int next = incid[node][0] == other ? incid[node][1] : incid[node][0];
+      if (used[next / 2]) break;
+      cur = next;
+    }
+    return curve;
+  };
+  for (size_t node = 0; node < incid.size(); ++node) {
+    if (incid[node].size() == 2) continue;
+    for (int e : incid[node]) {
+      if (used[e / 2]) continue;
+      AxisCurve c = walk(e, false);
+      c.startNode = static_cast<int>(node);
+      out.push_back(std::move(c));
+    }
+  }
+  for (int i = 0; i < nc; ++i) {
+    if (used[i]) continue;
+    AxisCurve c;
+    if (axis.chains[i].startNode < 0) {
+      used[i] = true;
+      c.points = axis.chains[i].points;
+    } else {
+      c = walk(2 * i, true);
+      c.startNode = c.endNode = -1; // a cycle through degree-2 nodes
+    }
+    out.push_back(std::move(c));
+  }
+  for (auto& c : out) c.exact.assign(c.points.size(), std::nullopt);
+  return out;
+}
+
+void smooth(AxisCurve& c, int iterations, double w) {
+  auto& p = c.points;
+  const bool closed = c.closed() && p.size() > 3 && (p.front() - p.back()).norm() < 1e-9;
+  const int n = static_cast<int>(p.size());
+  if (n < 3) return;
+  for (int it = 0; it < iterations; ++it) {
+    std::vector<Eigen::Vector3d> q = p;
+    if (closed) {
+      const int m = n - 1; // last == first
+      for (int i = 0; i < m; ++i) {
+        const Eigen::Vector3d avg = 0.5 * (p[(i + m - 1) % m] + p[(i + 1) % m]);
+        q[i] = p[i] + w * (avg - p[i]);
+      }
+      q[n - 1] = q[0];
+    } else {
+      for (int i = 1; i + 1 < n; ++i) {
+        if (c.exact[i]) continue;
+        q[i] = p[i] + w * (0.5 * (p[i - 1] + p[i + 1]) - p[i]);
+      }
+    }
+    p = std::move(q);
+  }
+}
+
+void resample(AxisCurve& c, double spacing) {
+  const auto& p = c.points;
+  const int n = static_cast<int>(p.size());
+  if (n < 2 || spacing <= 0.0) return;
+  std::vector<double> s(n, 0.0);
+  for (int i = 1; i < n; ++i) s[i] = s[i - 1] + (p[i] - p[i - 1]).norm();
+  const double total = s.back();
+  const int k = std::max(1, static_cast<int>(std::round(total / spacing)));
+  std::vector<Eigen::Vector3d> q;
+  std::vector<std::optional<SurfacePoint>> ex;
+  q.push_back(p.front());
+  ex.push_back(c.exact.front());
+  int j = 1;
+  for (int i = 1; i < k; ++i) {
+    const double t = total * i / k;
+    while (j < n - 1 && s[j] < t) ++j;
+    const double segLen = s[j] - s[j - 1];
+    const double u = segLen > 0.0 ? (t - s[j - 1]) / segLen : 0.0;
+    q.push_back(p[j - 1] + u * (p[j] - p[j - 1]));
+    ex.push_back(std::nullopt);
+  }
+  q.push_back(p.back());
+  ex.push_back(c.exact.back());
+  c.points = std::move(q);
+  c.exact = std::move(ex);
+}
+
+} // namespace
+
+FieldToCurves::FieldToCurves(const Body& body, FieldToCurvesOptions options)
+    : body_(body), options_(std::move(options)), bvh_(std::make_unique<FaceBvh>(body)),
+      tracer_(std::make_unique<SurfacePathTracer>(body)) {
+  const auto& adj = body.faceAdjacency();
+  for (int f = 0; f < body.numFaces(); ++f)
+    for (int k = 0; k < 3; ++k)
+      if (adj(f, k) < 0) boundaryEdges_.push_back({f, k});
+}
+
+FieldToCurves::~FieldToCurves() = default;
+
+FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
+  if (field.size() != body_.numVertices())
+    throw Error("field to curves: " + std::to_string(field.size()) + " values for a body with " +
+                std::to_string(body_.numVertices()) + " vertices");
+  if (!field.allFinite()) throw Error("field to curves: the design field contains NaN or infinity");
+  FieldToCurvesResult result;
+  auto& st = result.stats;
+
+  BandMesh band = buildBandMesh(body_, field);
+  st.bandVertices = static_cast<int>(band.mesh.n_vertices());
+  st.bandFaces = static_cast<int>(band.mesh.n_faces());
+  if (st.bandFaces == 0) return result;
+  st.decimation = decimateBand(band.mesh, options_.maxNormalDeviationDeg);
+  const ChordalAxis axis = chordalAxis(band.mesh, options_.axis);
+  st.terminalTriangles = axis.terminalTriangles;
+  st.sleeveTriangles = axis.sleeveTriangles;
+  st.junctionTriangles = axis.junctionTriangles;
+  st.prunedBranches = axis.prunedBranches;
+  st.mergedJunctions = axis.mergedJunctions;
+
+  std::vector<AxisCurve> curves = joinChains(axis);
+  std::vector<int> degree(axis.nodePositions.size(), 0);
+  for (const auto& c : curves)
+    if (!c.closed()) {
+      ++degree[c.startNode];
+      ++degree[c.endNode];
+    }
+
+  // Terminals near the domain boundary run onto it.
+  auto closestBoundary = [&](const Eigen::Vector3d& q, double& dist) {
+    SurfacePoint best;
+    dist = std::numeric_limits<double>::infinity();
+    for (const auto& [f, k] : boundaryEdges_) {
+      const Eigen::Vector3d a = body_.corner(f, k), b = body_.corner(f, (k + 1) % 3);
+      const Eigen::Vector3d ab = b - a;
+      const double t = std::clamp(ab.squaredNorm() > 0 ? (q - a).dot(ab) / ab.squaredNorm() : 0.0, 0.0, 1.0);
+      const double d = (a + t * ab - q).norm();
+      if (d < dist) {
+        dist = d;
+        Eigen::Vector3d bary = Eigen::Vector3d::Zero();
+        bary[k] = 1.0 - t;
+        bary[(k + 1) % 3] = t;
+        best = SurfacePoint(f, bary);
+      }
+    }
+    return best;
+  };
+  for (auto& c : curves) {
+    if (c.closed()) continue;
+    for (int end = 0; end < 2; ++end) {
+      const int node = end == 0 ? c.startNode : c.endNode;
+      if (degree[node] != 1 || boundaryEdges_.empty()) continue;
+      const Eigen::Vector3d q = end == 0 ? c.points.front() : c.points.back();
+      double dist = 0.0;
+      const SurfacePoint bp = closestBoundary(q, dist);
+      if (dist > options_.boundarySnapDistance) continue;
+      ++st.boundarySnaps;
+      const Eigen::Vector3d pos = body_.position(bp);
+      if (end == 0) {
+        c.points.insert(c.points.begin(), pos);
+        c.exact.insert(c.exact.begin(), bp);
+      } else {
+        c.points.push_back(pos);
+        c.exact.push_back(bp);
+      }
+    }
+  }
+
+  std::vector<SurfacePolyline> polylines;
+  for (auto& c : curves) {
+    smooth(c, options_.smoothingIterations, options_.smoothingWeight);
+    resample(c, options_.resampleSpacing);
+    std::vector<SurfacePoint> sp(c.points.size());
+    for (size_t i = 0; i < c.points.size(); ++i) {
+      if (c.exact[i]) {
+        sp[i] = *c.exact[i];
+      } else {
+        sp[i] = bvh_->closestPoint(c.points[i]).point;
+      }
+    }
+    if (c.closed() && sp.size() > 1) sp.back() = sp.front();
+    SurfacePolyline line;
+    for (size_t i = 1; i < sp.size(); ++i) {
+      const SurfacePoint& a = sp[i - 1];
+      const SurfacePoint& b = sp[i];
+      if (!a.valid() || !b.valid()) continue;
+      if ((body_.position(a) - body_.position(b)).norm() < 1e-9) continue;
+      if (a.face == b.face) {
+        line.push_back(FaceSegment{a.face, a.bary, b.bary});
+        continue;
+      }
+      try {
+        const SurfacePolyline piece = tracer_->path(a, b);
+        line.insert(line.end(), piece.begin(), piece.end());
+      } catch (const Error&) {
+        ++st.failedPaths; // split the curve here rather than leave the surface
+        if (!line.empty()) polylines.push_back(std::move(line));
+        line.clear();
+      }
+    }
+    if (!line.empty()) polylines.push_back(std::move(line));
+  }
+
+  CurveNetwork net = CurveNetwork::fromPolylines(body_, polylines, options_.graph);
+  // Drop free fragments (no junction at either end) shorter than minFragmentLength.
+  std::vector<SurfacePolyline> kept;
+  bool dropped = false;
+  for (const auto& c : net.curves) {
+    const bool attached = (!c.closed() && (net.nodes[c.startNode].kind == CurveNodeKind::Junction ||
+                                           net.nodes[c.endNode].kind == CurveNodeKind::Junction));
+    if (!attached && polylineLength(body_, c.segments) < options_.minFragmentLength) {
+      ++st.droppedFragments;
+      dropped = true;
+      continue;
+    }
+    kept.push_back(c.segments);
+  }
+  result.curves = dropped ? CurveNetwork::fromPolylines(body_, kept, options_.graph) : std::move(net);
+  return result;
+}
+
+} // namespace stylevo

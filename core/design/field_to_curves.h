@@ -1,0 +1,67 @@
+#pragma once
+// Field -> curves (paper §3.3, Fig. 6; ALGORITHMS.md "Field -> curves"): band mesh cut at the exact zero
+// contour, decimated to its boundary vertices, chordal axis with pruning and X-junction merging (band_mesh.h),
+// then: terminals close to the domain boundary are extended onto it (a seam running into a cuff), the axis is
+// smoothed (junctions, terminals and boundary ends fixed), every point is projected to the closest body face
+// (FaceBvh), consecutive points are joined by surface paths, the junction graph is rebuilt, and free fragments
+// (no junction, shorter than minFragmentLength) are dropped as noise.
+#include "core/design/band_mesh.h"
+#include "core/design/curve_network.h"
+#include "core/design/design_field.h"
+
+#include <array>
+#include <memory>
+
+namespace stylevo {
+
+class FaceBvh;
+class SurfacePathTracer;
+
+struct FieldToCurvesOptions {
+  ChordalAxisOptions axis;             // pruning (minSleeve = 3) and X merging (1 cm ~ deltaD)
+  double maxNormalDeviationDeg = 60.0; // decimater's normal-flip guard
+  double boundarySnapDistance = 2.0;   // cm: a terminal this close to the domain boundary is extended onto it
+  double minFragmentLength = 3.0;      // cm: free curves and closed loops shorter than this are noise
+  int smoothingIterations = 3;         // Laplacian passes over the axis points before projection
+  double smoothingWeight = 0.5;        // step of each pass, in (0, 1]
+  double resampleSpacing = 0.5;        // cm: resample the smoothed axis at this spacing (0 keeps its points)
+  JunctionGraphOptions graph;
+};
+
+struct FieldToCurvesStats {
+  int bandVertices = 0, bandFaces = 0;
+  DecimationStats decimation;
+  int terminalTriangles = 0, sleeveTriangles = 0, junctionTriangles = 0;
+  int prunedBranches = 0, mergedJunctions = 0, droppedFragments = 0, boundarySnaps = 0, failedPaths = 0;
+};
+
+struct FieldToCurvesResult {
+  CurveNetwork curves;
+  FieldToCurvesStats stats;
+};
+
+// Holds the body's BVH and path tracer, so repeated conversions on one body share them. Const and thread-safe.
+class FieldToCurves {
+public:
+  explicit FieldToCurves(const Body& body, FieldToCurvesOptions options = {});
+  ~FieldToCurves();
+  FieldToCurves(const FieldToCurves&) = delete;
+  FieldToCurves& operator=(const FieldToCurves&) = delete;
+
+  // Throws Error when field.size() != #V or the field has NaN. A field with no negative vertex gives an empty
+  // network.
+  FieldToCurvesResult convert(const DesignField& field) const;
+  CurveNetwork operator()(const DesignField& field) const { return convert(field).curves; }
+
+  const Body& body() const { return body_; }
+  const FieldToCurvesOptions& options() const { return options_; }
+
+private:
+  const Body& body_;
+  FieldToCurvesOptions options_;
+  std::unique_ptr<FaceBvh> bvh_;
+  std::unique_ptr<SurfacePathTracer> tracer_;
+  std::vector<std::array<int, 2>> boundaryEdges_; // (face, k) of every domain boundary edge
+};
+
+} // namespace stylevo

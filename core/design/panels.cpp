@@ -1,0 +1,108 @@
+#include "core/design/panels.h"
+
+#include "core/util/error.h"
+
+#include <numeric>
+#include <string>
+
+namespace stylevo {
+namespace {
+
+int findRoot(std::vector<int>& parent, int x) {
+  while (parent[x] != x) x = parent[x] = parent[parent[x]];
+  return x;
+}
+
+} // namespace
+
+int positiveComponents(const Body& body, const DesignField& field, Eigen::VectorXi& labels) {
+  const int nv = body.numVertices();
+  std::vector<int> parent(nv);
+  std::iota(parent.begin(), parent.end(), 0);
+  const auto& F = body.faces();
+  for (int f = 0; f < body.numFaces(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = F(f, k), b = F(f, (k + 1) % 3);
+      if (field[a] > 0.0 && field[b] > 0.0) parent[findRoot(parent, a)] = findRoot(parent, b);
+    }
+  labels = Eigen::VectorXi::Constant(nv, -1);
+  std::vector<int> rootLabel(nv, -1);
+  int count = 0;
+  for (int v = 0; v < nv; ++v) {
+    if (!(field[v] > 0.0)) continue;
+    const int r = findRoot(parent, v);
+    if (rootLabel[r] < 0) rootLabel[r] = count++;
+    labels[v] = rootLabel[r];
+  }
+  return count;
+}
+
+PanelSet computePanels(const Body& body, const DesignField& field, const PanelOptions& options) {
+  if (field.size() != body.numVertices())
+    throw Error("design field: " + std::to_string(field.size()) + " values for a body with " +
+                std::to_string(body.numVertices()) + " vertices");
+  if (!field.allFinite()) throw Error("design field: contains NaN or infinity");
+  Eigen::VectorXi comp;
+  const int n = positiveComponents(body, field, comp);
+  std::vector<double> area(n, 0.0), length(n, 0.0);
+  const auto& F = body.faces();
+  const auto& adj = body.faceAdjacency();
+  for (int f = 0; f < body.numFaces(); ++f) {
+    int c = -1;
+    Eigen::Vector3d p[3];
+    double d[3];
+    for (int k = 0; k < 3; ++k) {
+      p[k] = body.corner(f, k);
+      d[k] = field[F(f, k)];
+      if (d[k] > 0.0) c = comp[F(f, k)];
+    }
+    if (c < 0) continue;
+    // Clip the triangle to d > 0 (Sutherland-Hodgman against one linear function).
+    Eigen::Vector3d poly[4];
+    int m = 0;
+    Eigen::Vector3d cross[2];
+    int nc = 0;
+    for (int k = 0; k < 3; ++k) {
+      const int j = (k + 1) % 3;
+      const bool pk = d[k] > 0.0, pj = d[j] > 0.0;
+      if (pk) poly[m++] = p[k];
+      Eigen::Vector3d x = Eigen::Vector3d::Zero();
+      if (pk != pj) {
+        const double t = d[k] / (d[k] - d[j]);
+        x = p[k] + t * (p[j] - p[k]);
+        poly[m++] = x;
+        if (nc < 2) cross[nc++] = x;
+      }
+      if (adj(f, k) < 0) { // domain boundary edge: its positive part bounds the panel
+        if (pk && pj)
+          length[c] += (p[j] - p[k]).norm();
+        else if (pk)
+          length[c] += (x - p[k]).norm();
+        else if (pj)
+          length[c] += (p[j] - x).norm();
+      }
+    }
+    for (int k = 1; k + 1 < m; ++k) area[c] += 0.5 * (poly[k] - poly[0]).cross(poly[k + 1] - poly[0]).norm();
+    if (nc == 2) length[c] += (cross[1] - cross[0]).norm();
+  }
+  PanelSet set;
+  set.vertexPanel = Eigen::VectorXi::Constant(body.numVertices(), -1);
+  std::vector<int> newIndex(n, -1);
+  for (int c = 0; c < n; ++c) {
+    if (area[c] < options.minArea) continue;
+    newIndex[c] = set.count();
+    Panel p;
+    p.area = area[c];
+    p.boundaryLength = length[c];
+    p.compactness = length[c] * length[c] / area[c];
+    set.panels.push_back(std::move(p));
+  }
+  for (int v = 0; v < body.numVertices(); ++v) {
+    if (comp[v] < 0 || newIndex[comp[v]] < 0) continue;
+    set.vertexPanel[v] = newIndex[comp[v]];
+    set.panels[newIndex[comp[v]]].vertices.push_back(v);
+  }
+  return set;
+}
+
+} // namespace stylevo

@@ -1,0 +1,43 @@
+#pragma once
+// Panels (patches): the connected regions a design's curves cut the domain into, measured on the design field.
+//
+// A panel is a connected component of positive vertices (vertices joined by an edge with both ends positive,
+// the patch definition of §3.3 / ALGORITHMS.md). Its region is the positive part of the surface: every face is
+// clipped at the zero contour (linear interpolation along the edges), so the area of a cut face is split at
+// d = 0. Its boundary is the zero contour inside its faces plus the positive part of the domain boundary
+// (neckline, cuffs) it touches. Compactness C = L^2 / A (§4.2); a disc has 4 pi.
+// Because curves are closed off by the band, a closed network of curves gives exactly one component per region
+// it encloses; components smaller than minArea (noise between two nearly touching bands) are not panels.
+#include "core/design/design_field.h"
+#include "core/mesh/body.h"
+
+#include <vector>
+
+namespace stylevo {
+
+struct PanelOptions {
+  double minArea = 0.5; // cm^2: smaller positive components are noise, not panels
+};
+
+struct Panel {
+  double area = 0.0;           // cm^2 of the positive region
+  double boundaryLength = 0.0; // cm: zero contour + domain boundary
+  double compactness = 0.0;    // boundaryLength^2 / area
+  std::vector<int> vertices;   // positive vertices of the component
+};
+
+struct PanelSet {
+  std::vector<Panel> panels;
+  // #V: panel index of each vertex, -1 on the band (d <= 0) and for dropped noise components.
+  Eigen::VectorXi vertexPanel;
+  int count() const { return static_cast<int>(panels.size()); }
+};
+
+// Throws Error when field.size() != body.numVertices() or the field has NaN.
+PanelSet computePanels(const Body& body, const DesignField& field, const PanelOptions& options = {});
+
+// Connected components of positive vertices (edges with both ends > 0): #V labels, -1 for d <= 0. Returns the
+// number of components.
+int positiveComponents(const Body& body, const DesignField& field, Eigen::VectorXi& labels);
+
+} // namespace stylevo
