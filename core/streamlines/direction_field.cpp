@@ -1,0 +1,217 @@
+#include "core/streamlines/direction_field.h"
+
+#include "core/util/error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace stylevo {
+
+struct DirectionFieldSolver::Factors {
+  int n = 4;
+  ComplexSparse a; // E + εM
+  Eigen::SimplicialLDLT<ComplexSparse> ldlt;
+};
+
+DirectionFieldSolver::DirectionFieldSolver(const Body& body, FieldOptions options) : body_(body), options_(options) {
+  if (!(options_.smoothnessLength > 0.0)) throw Error("DirectionFieldSolver: smoothnessLength must be positive");
+  if (!(options_.strokeWeight > 0.0)) throw Error("DirectionFieldSolver: strokeWeight must be positive");
+  const int nf = body.numFaces();
+  e1_.resize(nf, 3);
+  e2_.resize(nf, 3);
+  for (int f = 0; f < nf; ++f) {
+    Eigen::Vector3d e = body.corner(f, 1) - body.corner(f, 0);
+    Eigen::Vector3d n = body.faceNormals().row(f).transpose();
+    e = (e - e.dot(n) * n).normalized();
+    e1_.row(f) = e.transpose();
+    e2_.row(f) = n.cross(e).normalized().transpose();
+  }
+  const Eigen::MatrixX3i& adj = body.faceAdjacency();
+  const Eigen::VectorXd& area = body.faceAreas();
+  for (int f = 0; f < nf; ++f) {
+    for (int k = 0; k < 3; ++k) {
+      const int g = adj(f, k);
+      if (g <= f) continue;
+      const Eigen::Vector3d v = body.corner(f, (k + 1) % 3) - body.corner(f, k);
+      edgeF_.push_back(f);
+      edgeG_.push_back(g);
+      edgeW_.push_back(v.squaredNorm() / std::max(area(f) + area(g), 1e-300));
+      edgeDelta_.push_back(angleInFace(g, v) - angleInFace(f, v));
+    }
+  }
+  factors_ = makeFactors(symmetryOrder(options_.symmetry));
+}
+
+DirectionFieldSolver::~DirectionFieldSolver() = default;
+
+double DirectionFieldSolver::angleInFace(int f, const Eigen::Vector3d& v) const {
+  return std::atan2(v.dot(e2_.row(f).transpose()), v.dot(e1_.row(f).transpose()));
+}
+
+ComplexSparse DirectionFieldSolver::smoothnessMatrix(int n) const {
+  const int nf = body_.numFaces();
+  std::vector<Eigen::Triplet<Complex>> trip;
+  trip.reserve(4 * edgeF_.size() + nf);
+  for (size_t e = 0; e < edgeF_.size(); ++e) {
+    const int f = edgeF_[e], g = edgeG_[e];
+    const double w = edgeW_[e];
+    const Complex r = std::polar(1.0, n * edgeDelta_[e]);
+    trip.emplace_back(f, f, w);
+    trip.emplace_back(g, g, w);
+    trip.emplace_back(g, f, -w * r);
+    trip.emplace_back(f, g, -w * std::conj(r));
+  }
+  for (int f = 0; f < nf; ++f) trip.emplace_back(f, f, 0.0); // keep the full diagonal in the pattern
+  ComplexSparse e(nf, nf);
+  e.setFromTriplets(trip.begin(), trip.end());
+  return e;
+}
+
+std::unique_ptr<DirectionFieldSolver::Factors> DirectionFieldSolver::makeFactors(int n) const {
+  auto fac = std::make_unique<Factors>();
+  fac->n = n;
+  const double eps = 1.0 / (options_.smoothnessLength * options_.smoothnessLength);
+  fac->a = smoothnessMatrix(n);
+  for (int f = 0; f < body_.numFaces(); ++f) fac->a.coeffRef(f, f) += eps * body_.faceAreas()(f);
+  fac->a.makeCompressed();
+  fac->ldlt.compute(fac->a);
+  if (fac->ldlt.info() != Eigen::Success)
+    throw Error(body_.name() + ": direction field operator could not be factored");
+  return fac;
+}
+
+StrokeTargets DirectionFieldSolver::targets(const StrokeSet& strokes, int n) const {
+  const int nf = body_.numFaces();
+  StrokeTargets t;
+  t.q = Eigen::VectorXcd::Zero(nf);
+  t.weight = Eigen::VectorXd::Zero(nf);
+  const double h = body_.meanEdgeLength();
+  for (size_t s = 0; s < strokes.strokes.size(); ++s) {
+    const AnchorStroke& stroke = strokes.strokes[s];
+    if (!(stroke.weight > 0.0) || !std::isfinite(stroke.weight))
+      throw Error("stroke " + std::to_string(s) + ": weight must be positive and finite");
+    for (const FaceSegment& seg : stroke.segments) {
+      if (seg.face < 0 || seg.face >= nf)
+        throw Error("stroke " + std::to_string(s) + ": face " + std::to_string(seg.face) + " out of range");
+      const Eigen::Vector3d d = body_.position(seg.end()) - body_.position(seg.start());
+      const double len = d.norm();
+      if (!(len > 1e-12 * h)) continue;
+      const double w = stroke.weight * len / h;
+      t.q(seg.face) += std::polar(w, n * angleInFace(seg.face, d));
+      t.weight(seg.face) += w;
+    }
+  }
+  return t;
+}
+
+DirectionField DirectionFieldSolver::solve(const StrokeSet& strokes) const {
+  return solve(strokes, options_.formulation);
+}
+
+DirectionField DirectionFieldSolver::solve(const StrokeSet& strokes, FieldFormulation formulation) const {
+  const int n = symmetryOrder(strokes.symmetry);
+  if (n == factors_->n) return solveWith(*factors_, strokes, formulation);
+  return solveWith(*makeFactors(n), strokes, formulation);
+}
+
+namespace {
+
+// Stroke faces whose targets agree (the segments in the face do not cancel out in the power representation).
+bool consistentTarget(const StrokeTargets& t, int f) {
+  return t.weight(f) > 0.0 && std::abs(t.q(f)) >= 0.5 * t.weight(f);
+}
+
+} // namespace
+
+DirectionField DirectionFieldSolver::solveWith(const Factors& fac, const StrokeSet& strokes,
+                                               FieldFormulation formulation) const {
+  const int nf = body_.numFaces();
+  const int n = fac.n;
+  StrokeTargets t = targets(strokes, n);
+  std::vector<int> strokeFaces;
+  for (int f = 0; f < nf; ++f)
+    if (consistentTarget(t, f)) strokeFaces.push_back(f);
+  if (t.weight.maxCoeff() <= 0.0) return toField(Eigen::VectorXcd::Zero(nf), t, n);
+
+  Eigen::VectorXcd z;
+  int iterations = 0;
+  if (formulation == FieldFormulation::Constrained) {
+    ComplexSparse b = fac.a;
+    const double lambda = options_.strokeWeight;
+    for (int f = 0; f < nf; ++f)
+      if (t.weight(f) > 0.0) b.coeffRef(f, f) += lambda * t.weight(f);
+    // Same pattern as A: reuse A's fill-reducing ordering, so only the numeric factorisation is redone.
+    const auto& perm = fac.ldlt.permutationP();
+    ComplexSparse bp(nf, nf);
+    bp.selfadjointView<Eigen::Lower>() = b.selfadjointView<Eigen::Lower>().twistedBy(perm);
+    Eigen::SimplicialLDLT<ComplexSparse, Eigen::Lower, Eigen::NaturalOrdering<int>> ldlt(bp);
+    if (ldlt.info() != Eigen::Success) throw Error(body_.name() + ": constrained field system could not be factored");
+    const Eigen::VectorXcd rhs = perm * Eigen::VectorXcd(lambda * t.q);
+    z = perm.inverse() * Eigen::VectorXcd(ldlt.solve(rhs));
+    iterations = 1;
+  } else {
+    Eigen::VectorXcd u = t.q;
+    z = fac.ldlt.solve(u);
+    iterations = 1;
+    const double tol = options_.guidanceToleranceDegrees * M_PI / 180.0 * n;
+    for (int it = 0; it < options_.maxGuidanceIterations; ++it) {
+      double worst = 0.0;
+      for (int f : strokeFaces) {
+        if (std::abs(z(f)) < 1e-300) continue;
+        const Complex e = t.q(f) * std::conj(z(f));
+        worst = std::max(worst, std::abs(std::arg(e)));
+      }
+      if (worst <= tol) break;
+      // Rotate each stroke face's source by its phase error; where the field is weak (other strokes cancel it),
+      // also let the source grow towards the typical stroke-face magnitude so it can win locally.
+      std::vector<double> mags;
+      mags.reserve(strokeFaces.size());
+      for (int f : strokeFaces) mags.push_back(std::abs(z(f)));
+      std::nth_element(mags.begin(), mags.begin() + mags.size() / 2, mags.end());
+      const double typical = mags[mags.size() / 2];
+      for (int f : strokeFaces) {
+        const double mag = std::abs(z(f));
+        if (mag < 1e-300) continue;
+        const Complex e = t.q(f) * std::conj(z(f));
+        const double grow = std::sqrt(std::clamp(typical / mag, 1.0, 4.0));
+        u(f) *= grow * e / std::abs(e);
+      }
+      z = fac.ldlt.solve(u);
+      ++iterations;
+    }
+  }
+  DirectionField field = toField(z, t, n);
+  field.iterations = iterations;
+  return field;
+}
+
+DirectionField DirectionFieldSolver::toField(const Eigen::VectorXcd& z, const StrokeTargets& t, int n) const {
+  const int nf = body_.numFaces();
+  DirectionField field;
+  field.symmetry = n;
+  field.directions.resize(nf, 3);
+  field.magnitudes.resize(nf);
+  std::vector<double> strokeMagnitudes;
+  for (int f = 0; f < nf; ++f)
+    if (consistentTarget(t, f)) strokeMagnitudes.push_back(std::abs(z(f)));
+  double scale = 0.0;
+  if (!strokeMagnitudes.empty()) {
+    auto mid = strokeMagnitudes.begin() + strokeMagnitudes.size() / 2;
+    std::nth_element(strokeMagnitudes.begin(), mid, strokeMagnitudes.end());
+    scale = *mid;
+  }
+  double worst = 0.0;
+  for (int f = 0; f < nf; ++f) {
+    const double phi = std::abs(z(f)) > 0.0 ? std::arg(z(f)) / n : 0.0;
+    field.directions.row(f) = (std::cos(phi) * e1_.row(f) + std::sin(phi) * e2_.row(f)).normalized();
+    field.magnitudes(f) = scale > 0.0 ? std::min(1.0, std::abs(z(f)) / scale) : 0.0;
+    if (consistentTarget(t, f) && std::abs(z(f)) > 0.0)
+      worst = std::max(worst, std::abs(std::arg(t.q(f) * std::conj(z(f)))) / n);
+  }
+  field.maxStrokeErrorDegrees = worst * 180.0 / M_PI;
+  return field;
+}
+
+} // namespace stylevo

@@ -1,0 +1,103 @@
+#pragma once
+// Per-face N-direction field s~(f) interpolated from anchor strokes (paper §3.2; ALGORITHMS.md
+// "4-direction field from strokes"; Knöppel et al. 2013 power representation).
+//
+// Per face f a frame (e1 = first edge normalised, e2 = n × e1); a direction at angle φ is stored as
+// z_f = e^{iNφ}. Across an interior edge the transport is r_fg = e^{iN(α_g − α_f)} (α = the edge's angle in each
+// frame); smoothness E(z) = Σ_e w_e |z_g − r_fg z_f|², w_e = |e|² / (A_f + A_g). The screened operator
+// A = E + εM (M = face areas, ε = 1 / smoothnessLength²) is Hermitian positive definite.
+//
+// Stroke targets q_f = Σ w ℓ e^{iNφ_segment} / h over the segments crossing f (ℓ their length in f, h the mean
+// edge length). Two formulations (see FieldFormulation):
+//  - Constrained:  (A + λC) z = λ C q̂ with C = diag(Σ w ℓ / h): exact on stroke faces; the matrix changes with the
+//    stroke faces, so every solve is a numeric refactorisation (the symbolic analysis is cached).
+//  - Guidance:     A z = u with u supported on the stroke faces. u starts at the targets (Knöppel's one solve),
+//    then the phase of u_f is corrected by the phase error of z_f until every stroke face is within
+//    guidanceToleranceDegrees of its stroke (each iteration one back-substitution with the factorisation of A,
+//    which is computed once per body). Off the stroke faces both formulations satisfy A z = 0.
+#include "core/mesh/body.h"
+#include "core/streamlines/anchor_stroke.h"
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCholesky>
+#include <complex>
+#include <memory>
+
+namespace stylevo {
+
+using Complex = std::complex<double>;
+using ComplexSparse = Eigen::SparseMatrix<Complex>;
+
+enum class FieldFormulation { Guidance, Constrained };
+
+struct FieldOptions {
+  FieldSymmetry symmetry = FieldSymmetry::Four; // the symmetry factored in the constructor (others: slow path)
+  FieldFormulation formulation = FieldFormulation::Guidance;
+  double smoothnessLength = 30.0;        // cm; screening ε = 1 / length²; larger = smoother, farther-reaching strokes
+  double strokeWeight = 1.0e3;           // λ of the constrained formulation (dimensionless, relative to E)
+  int maxGuidanceIterations = 40;        // phase-correction iterations of the guidance formulation (0 = one solve)
+  double guidanceToleranceDegrees = 1.0; // stop when every stroke face is this close to its stroke
+};
+
+// #F by 3 unit tangent directions (one representative of the N), #F confidences |z_f| (scaled so the median over
+// stroke faces is 1, clamped to [0, 1]; small near singularities and far from strokes).
+struct DirectionField {
+  Eigen::MatrixX3d directions;
+  Eigen::VectorXd magnitudes;
+  int symmetry = 4; // N
+  // Solve statistics.
+  int iterations = 0;                 // back-substitutions (guidance) or 1 (constrained)
+  double maxStrokeErrorDegrees = 0.0; // largest angle (modulo 2π/N) between the field and a stroke face target
+
+  Eigen::Vector3d direction(int f) const { return directions.row(f).transpose(); }
+  int numFaces() const { return static_cast<int>(directions.rows()); }
+};
+
+// Per-face target of a stroke set: q_f = Σ weight · length-in-face / h · e^{iNφ}, and its weight C_f = Σ weight ·
+// length / h. Faces without segments have C_f = 0.
+struct StrokeTargets {
+  Eigen::VectorXcd q;
+  Eigen::VectorXd weight;
+};
+
+class DirectionFieldSolver {
+public:
+  // Builds the frames and connection and factors A for options.symmetry (and analyses A + λC's pattern).
+  DirectionFieldSolver(const Body& body, FieldOptions options = {});
+  ~DirectionFieldSolver();
+  DirectionFieldSolver(const DirectionFieldSolver&) = delete;
+  DirectionFieldSolver& operator=(const DirectionFieldSolver&) = delete;
+
+  // The field interpolating the strokes. Strokes whose segments name faces out of range throw Error. A stroke
+  // set with a symmetry other than options().symmetry is solved with a temporary factorisation (slower).
+  // An empty stroke set gives magnitudes 0 and e1 directions.
+  DirectionField solve(const StrokeSet& strokes) const;
+  DirectionField solve(const StrokeSet& strokes, FieldFormulation formulation) const;
+
+  StrokeTargets targets(const StrokeSet& strokes, int n) const;
+  // Angle of a 3D tangent in face f's frame, and the frame vectors.
+  double angleInFace(int f, const Eigen::Vector3d& v) const;
+  Eigen::Vector3d frameE1(int f) const { return e1_.row(f).transpose(); }
+  Eigen::Vector3d frameE2(int f) const { return e2_.row(f).transpose(); }
+  // The smoothness matrix E for symmetry order n (#F by #F, Hermitian PSD).
+  ComplexSparse smoothnessMatrix(int n) const;
+
+  const Body& body() const { return body_; }
+  const FieldOptions& options() const { return options_; }
+
+private:
+  struct Factors;
+  std::unique_ptr<Factors> makeFactors(int n) const;
+  DirectionField solveWith(const Factors& factors, const StrokeSet& strokes, FieldFormulation formulation) const;
+  DirectionField toField(const Eigen::VectorXcd& z, const StrokeTargets& t, int n) const;
+
+  const Body& body_;
+  FieldOptions options_;
+  Eigen::MatrixX3d e1_, e2_;
+  // Per interior edge: faces f < g, weight, α_g − α_f.
+  std::vector<int> edgeF_, edgeG_;
+  std::vector<double> edgeW_, edgeDelta_;
+  std::unique_ptr<Factors> factors_;
+};
+
+} // namespace stylevo

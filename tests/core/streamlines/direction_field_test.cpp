@@ -1,0 +1,173 @@
+#include "core/streamlines/direction_field.h"
+
+#include "core/mesh/primitives.h"
+#include "core/util/error.h"
+#include "stroke_helpers.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+namespace stylevo {
+namespace {
+
+using test::fieldAngleDegrees;
+using test::strokeAlong;
+
+Eigen::Vector3d east(const Eigen::Vector3d& p) {
+  return Eigen::Vector3d::UnitY().cross(p).normalized();
+}
+Eigen::Vector3d north(const Eigen::Vector3d& p) {
+  return p.cross(east(p)).normalized();
+}
+Eigen::Vector3d onSphere(double r, double latDeg, double lonDeg) {
+  const double la = latDeg * M_PI / 180.0, lo = lonDeg * M_PI / 180.0;
+  return r * Eigen::Vector3d(std::cos(la) * std::sin(lo), std::sin(la), std::cos(la) * std::cos(lo));
+}
+
+// Largest angle between the field and any stroke segment, over the faces the strokes cross.
+double maxStrokeDeviation(const Body& body, const DirectionField& field, const StrokeSet& strokes) {
+  double worst = 0.0;
+  for (const AnchorStroke& s : strokes.strokes)
+    for (const FaceSegment& seg : s.segments) {
+      const Eigen::Vector3d t = body.position(seg.end()) - body.position(seg.start());
+      if (t.norm() < 1e-9) continue;
+      worst = std::max(worst, fieldAngleDegrees(field, seg.face, t));
+    }
+  return worst;
+}
+
+// Three strokes on a body-sized sphere (R = 50 cm) that do not cross: a latitude arc (geodesically curved), a
+// meridian arc and a 45° rhumb-line arc.
+StrokeSet sphereStrokes(const Body& sphere, FieldSymmetry symmetry) {
+  StrokeSet set;
+  set.symmetry = symmetry;
+  set.strokes.push_back(strokeAlong(sphere, onSphere(50, 40, 0), east, 60.0));
+  set.strokes.push_back(strokeAlong(sphere, onSphere(50, -50, 180), north, 60.0));
+  set.strokes.push_back(strokeAlong(
+      sphere, onSphere(50, -30, 60), [](const Eigen::Vector3d& p) { return (east(p) + north(p)).normalized(); }, 50.0));
+  return set;
+}
+
+TEST(DirectionField, MatchesStrokesWithinTwoDegreesBothFormulations) {
+  const Body sphere = makeSphere(50.0, 2.0);
+  for (FieldSymmetry sym : {FieldSymmetry::Four, FieldSymmetry::Two}) {
+    FieldOptions opt;
+    opt.symmetry = sym;
+    DirectionFieldSolver solver(sphere, opt);
+    const StrokeSet strokes = sphereStrokes(sphere, sym);
+    ASSERT_GT(strokes.strokes[0].segments.size(), 10u);
+    for (FieldFormulation form : {FieldFormulation::Guidance, FieldFormulation::Constrained}) {
+      const DirectionField field = solver.solve(strokes, form);
+      const double dev = maxStrokeDeviation(sphere, field, strokes);
+      std::printf("N=%d %s: max stroke deviation %.4f deg (%d back-substitutions)\n", field.symmetry,
+                  form == FieldFormulation::Guidance ? "guidance" : "constrained", dev, field.iterations);
+      EXPECT_LT(dev, 2.0);
+      EXPECT_NEAR(field.maxStrokeErrorDegrees, dev, 2.0);
+    }
+  }
+}
+
+TEST(DirectionField, SingleGuidanceSolveIsLessFaithful) {
+  // The plain Knöppel right-hand-side solve (no phase correction) is the baseline the iteration improves on.
+  const Body sphere = makeSphere(50.0, 2.0);
+  FieldOptions opt;
+  opt.maxGuidanceIterations = 0;
+  DirectionFieldSolver plain(sphere, opt);
+  DirectionFieldSolver iterated(sphere);
+  const StrokeSet strokes = sphereStrokes(sphere, FieldSymmetry::Four);
+  const double devPlain = maxStrokeDeviation(sphere, plain.solve(strokes), strokes);
+  const double devIter = maxStrokeDeviation(sphere, iterated.solve(strokes), strokes);
+  std::printf("single guidance solve: %.3f deg, iterated: %.3f deg\n", devPlain, devIter);
+  EXPECT_LE(devIter, devPlain + 1e-9);
+}
+
+TEST(DirectionField, CylinderLengthwiseStrokeGivesLengthwiseField) {
+  const Body cyl = makeCylinder(8.0, 40.0, 1.0);
+  for (FieldSymmetry sym : {FieldSymmetry::Four, FieldSymmetry::Two}) {
+    FieldOptions opt;
+    opt.symmetry = sym;
+    DirectionFieldSolver solver(cyl, opt);
+    StrokeSet set;
+    set.symmetry = sym;
+    set.strokes.push_back(strokeAlong(
+        cyl, Eigen::Vector3d(8, 5, 0), [](const Eigen::Vector3d&) { return Eigen::Vector3d::UnitY(); }, 30.0));
+    ASSERT_GT(set.strokes[0].segments.size(), 20u);
+    for (FieldFormulation form : {FieldFormulation::Guidance, FieldFormulation::Constrained}) {
+      const DirectionField field = solver.solve(set, form);
+      double worst = 0.0;
+      for (int f = 0; f < cyl.numFaces(); ++f)
+        worst = std::max(worst, fieldAngleDegrees(field, f, Eigen::Vector3d::UnitY()));
+      EXPECT_LT(worst, 2.0) << "N=" << field.symmetry;
+    }
+  }
+}
+
+TEST(DirectionField, VerticalAndHorizontalStrokesDoNotBlendDiagonally) {
+  // Grid in the XZ plane: a stroke along Z at x = 15 and one along X at x = 35..45. In 4-direction mode both are
+  // the same power-field value, so the field stays axis-aligned everywhere, also between them.
+  const Body grid = makeGrid(60, 30, 1.0);
+  DirectionFieldSolver solver(grid);
+  StrokeSet set;
+  set.strokes.push_back(strokeAlong(
+      grid, Eigen::Vector3d(15, 0, 3), [](const Eigen::Vector3d&) { return Eigen::Vector3d::UnitZ(); }, 24.0));
+  set.strokes.push_back(strokeAlong(
+      grid, Eigen::Vector3d(35, 0, 15), [](const Eigen::Vector3d&) { return Eigen::Vector3d::UnitX(); }, 10.0));
+  for (FieldFormulation form : {FieldFormulation::Guidance, FieldFormulation::Constrained}) {
+    const DirectionField field = solver.solve(set, form);
+    double worst = 0.0;
+    for (int f = 0; f < grid.numFaces(); ++f)
+      worst = std::max(worst, fieldAngleDegrees(field, f, Eigen::Vector3d::UnitX()));
+    EXPECT_LT(worst, 2.0);
+    // Between the strokes the field is confident (no cancellation into a singularity).
+    const Eigen::Vector3d mid(25.5, 0, 15.5);
+    const int f = grid.vertexPoint(test::nearestVertex(grid, mid)).face;
+    EXPECT_GT(field.magnitudes(f), 0.2);
+  }
+  // In 2-direction mode the same strokes disagree (a line field cannot hold both), so the field between them must
+  // pass through a low-confidence zone.
+  FieldOptions two;
+  two.symmetry = FieldSymmetry::Two;
+  DirectionFieldSolver lineSolver(grid, two);
+  set.symmetry = FieldSymmetry::Two;
+  const DirectionField lines = lineSolver.solve(set, FieldFormulation::Constrained);
+  double minMag = 1.0;
+  for (int f = 0; f < grid.numFaces(); ++f) {
+    const Eigen::Vector3d c = test::faceCentroid(grid, f);
+    if (c.x() > 17 && c.x() < 33 && std::abs(c.z() - 15) < 3) minMag = std::min(minMag, lines.magnitudes(f));
+  }
+  EXPECT_LT(minMag, 0.2);
+}
+
+TEST(DirectionField, EmptyStrokesAndBadInput) {
+  const Body sphere = makeIcosphere(5.0, 2);
+  DirectionFieldSolver solver(sphere);
+  const DirectionField field = solver.solve(StrokeSet{});
+  EXPECT_EQ(field.numFaces(), sphere.numFaces());
+  EXPECT_DOUBLE_EQ(field.magnitudes.maxCoeff(), 0.0);
+  for (int f = 0; f < sphere.numFaces(); ++f) EXPECT_NEAR(field.direction(f).norm(), 1.0, 1e-12);
+  StrokeSet bad;
+  bad.strokes.push_back(AnchorStroke{{FaceSegment{sphere.numFaces(), {1, 0, 0}, {0, 1, 0}}}, 1.0});
+  EXPECT_THROW(solver.solve(bad), Error);
+  bad.strokes[0].segments[0].face = 0;
+  bad.strokes[0].weight = -1.0;
+  EXPECT_THROW(solver.solve(bad), Error);
+  FieldOptions o;
+  o.smoothnessLength = 0.0;
+  EXPECT_THROW(DirectionFieldSolver(sphere, o), Error);
+}
+
+TEST(DirectionField, DirectionsAreUnitTangents) {
+  const Body sphere = makeSphere(50.0, 3.0);
+  DirectionFieldSolver solver(sphere);
+  const DirectionField field = solver.solve(sphereStrokes(sphere, FieldSymmetry::Four));
+  for (int f = 0; f < sphere.numFaces(); ++f) {
+    EXPECT_NEAR(field.direction(f).norm(), 1.0, 1e-9);
+    EXPECT_NEAR(field.direction(f).dot(sphere.faceNormals().row(f).transpose()), 0.0, 1e-9);
+    EXPECT_GE(field.magnitudes(f), 0.0);
+    EXPECT_LE(field.magnitudes(f), 1.0);
+  }
+}
+
+} // namespace
+} // namespace stylevo
