@@ -1,0 +1,220 @@
+#include "core/mesh/mesh_loader.h"
+
+#include "core/mesh/mesh_readers.h"
+#include "core/mesh/remesh.h"
+#include "core/util/error.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace stylevo {
+namespace {
+
+std::string extensionOf(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  if (!ext.empty() && ext[0] == '.') ext.erase(0, 1);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+std::string readWholeFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, std::string("cannot open: ") + std::strerror(errno));
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw InputError(path, "read error");
+  return ss.str();
+}
+
+nlohmann::json vec(const Eigen::Vector3d& v) {
+  return nlohmann::json::array({v[0], v[1], v[2]});
+}
+
+} // namespace
+
+PolygonMesh readPolygonMesh(const std::string& path, const LoadOptions& options, LoadReport* report) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec || !fs::exists(st)) throw InputError(path, "cannot open: no such file");
+  if (fs::is_directory(st)) throw InputError(path, "cannot open: is a directory");
+  if (!fs::is_regular_file(st)) throw InputError(path, "cannot open: not a regular file");
+  {
+    std::ifstream probe(path, std::ios::binary);
+    if (!probe) throw InputError(path, std::string("cannot open: ") + std::strerror(errno));
+  }
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) throw InputError(path, "cannot read the file size");
+  if (size == 0) throw InputError(path, "empty file");
+  const std::string ext = extensionOf(path);
+
+  detail::RawRead raw;
+  if (ext == "obj") {
+    raw = detail::readObj(path, readWholeFile(path), options);
+  } else if (ext == "ply" || ext == "stl" || ext == "off") {
+    raw = detail::readWithOpenMesh(path, ext, options);
+  } else if (ext == "gltf" || ext == "glb") {
+    raw = detail::readGltf(path, ext == "glb", options);
+  } else {
+    throw InputError(path, "unknown mesh format '" + (ext.empty() ? std::string("(no extension)") : "." + ext) +
+                               "' (expected .obj, .ply, .stl, .off, .gltf or .glb)");
+  }
+  if (report) {
+    report->path = path;
+    report->format = ext;
+    report->groups = raw.groups;
+    report->groupFaces = raw.groupFaces;
+    report->chosenGroups = raw.chosenGroups;
+    report->fileVertices = raw.fileVertices;
+    report->fileFaces = raw.fileFaces;
+    report->importerDuplicatedVertices = raw.importerDuplicatedVertices;
+    for (auto& w : raw.warnings) report->warnings.push_back(w);
+  }
+  return std::move(raw.mesh);
+}
+
+int countBoundaryLoops(const Body& body) {
+  const TriMesh& m = body.mesh();
+  std::vector<bool> seen(m.n_halfedges(), false);
+  int loops = 0;
+  for (const auto& h : m.halfedges()) {
+    if (!m.is_boundary(h) || seen[h.idx()]) continue;
+    ++loops;
+    auto c = h;
+    size_t guard = 0;
+    do {
+      seen[c.idx()] = true;
+      c = m.next_halfedge_handle(c);
+    } while (c != h && ++guard <= m.n_halfedges());
+  }
+  return loops;
+}
+
+LoadedBody loadBody(const std::string& path, const LoadOptions& options) {
+  LoadReport report;
+  PolygonMesh raw = readPolygonMesh(path, options, &report);
+  CleanMesh clean = cleanMesh(raw, path, options.cleanup);
+  raw = PolygonMesh();
+  report.cleanup = clean.report;
+  const CleanupReport& c = clean.report;
+  if (report.importerDuplicatedVertices > 0)
+    report.warnings.push_back("OpenMesh's importer duplicated " + std::to_string(report.importerDuplicatedVertices) +
+                              " vertices of non-manifold faces (welded back and resolved)");
+  if (c.components > 1)
+    report.warnings.push_back("kept the largest of " + std::to_string(c.components) + " components, dropped " +
+                              std::to_string(c.componentFacesDropped) + " faces");
+  if (c.nonManifoldEdgeFaces + c.nonOrientableFaces > 0)
+    report.warnings.push_back("dropped " + std::to_string(c.nonManifoldEdgeFaces + c.nonOrientableFaces) +
+                              " non-manifold or non-orientable faces");
+
+  if (options.normalize) {
+    NormalizeOptions no;
+    no.units = options.units;
+    report.normalization = normalizeBody(clean.positions, clean.faces, no);
+  } else {
+    NormalizeOptions no;
+    no.units = options.units == Units::Auto ? Units::None : options.units;
+    no.detectUp = false;
+    report.normalization = normalizeBody(clean.positions, clean.faces, no);
+  }
+  for (const auto& w : report.normalization.warnings) report.warnings.push_back(w);
+
+  const std::string name = std::filesystem::path(path).filename().string();
+  Body body(std::move(clean.positions), std::move(clean.faces), name);
+  if (options.remeshEdge > 0) {
+    RemeshOptions ro;
+    ro.targetEdge = options.remeshEdge;
+    body = remesh(body, ro);
+    report.remeshed = true;
+    report.remeshEdge = options.remeshEdge;
+  }
+  report.vertices = body.numVertices();
+  report.faces = body.numFaces();
+  report.boundaryLoops = countBoundaryLoops(body);
+  report.bboxMin = body.bboxMin();
+  report.bboxMax = body.bboxMax();
+  report.heightCm = report.bboxMax.y() - report.bboxMin.y();
+  report.surfaceAreaCm2 = body.totalArea();
+  report.meanEdgeCm = body.meanEdgeLength();
+  return LoadedBody{std::move(body), std::move(report)};
+}
+
+nlohmann::json LoadReport::toJson() const {
+  using nlohmann::json;
+  json j;
+  j["path"] = path;
+  j["format"] = format;
+  json g = json::array();
+  for (size_t i = 0; i < groups.size(); ++i)
+    g.push_back({{"name", groups[i]}, {"faces", i < groupFaces.size() ? groupFaces[i] : 0}});
+  j["groups"] = g;
+  j["chosen_groups"] = chosenGroups;
+  j["file"] = {{"vertices", fileVertices}, {"faces", fileFaces}};
+  j["vertices"] = vertices;
+  j["faces"] = faces;
+  j["components"] = cleanup.components;
+  j["boundary_loops"] = boundaryLoops;
+  j["fixed"] = {{"polygons_triangulated", cleanup.polygonsTriangulated},
+                {"vertices_welded", cleanup.verticesWelded},
+                {"repeated_vertex_faces", cleanup.repeatedVertexFaces},
+                {"degenerate_faces", cleanup.degenerateFaces},
+                {"duplicate_faces", cleanup.duplicateFaces},
+                {"non_manifold_edge_faces", cleanup.nonManifoldEdgeFaces},
+                {"non_manifold_vertices_split", cleanup.nonManifoldVertices},
+                {"non_orientable_faces", cleanup.nonOrientableFaces},
+                {"faces_reoriented", cleanup.facesReoriented},
+                {"unreferenced_vertices", cleanup.unreferencedVertices},
+                {"component_faces_dropped", cleanup.componentFacesDropped},
+                {"component_vertices_dropped", cleanup.componentVerticesDropped},
+                {"importer_duplicated_vertices", importerDuplicatedVertices}};
+  j["unit"] = unitsName(normalization.unit);
+  j["unit_detected"] = normalization.unitDetected;
+  j["scale_to_cm"] = normalization.scale;
+  j["up_axis"] = normalization.upAxis;
+  j["up_confident"] = normalization.upConfident;
+  j["front_axis"] = normalization.frontAxis;
+  j["height_cm"] = heightCm;
+  j["bbox_min_cm"] = vec(bboxMin);
+  j["bbox_max_cm"] = vec(bboxMax);
+  j["surface_area_cm2"] = surfaceAreaCm2;
+  j["mean_edge_cm"] = meanEdgeCm;
+  j["remeshed"] = remeshed;
+  if (remeshed) j["remesh_edge_cm"] = remeshEdge;
+  j["warnings"] = warnings;
+  return j;
+}
+
+void saveObj(const Body& body, const std::string& path) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::FILE* f = std::fopen(tmp.c_str(), "wb");
+    if (!f) throw Error(path + ": cannot write: " + std::strerror(errno));
+    bool ok = std::fprintf(f, "# stylevo body %s: %d vertices, %d faces, centimetres, Y up\n", body.name().c_str(),
+                           body.numVertices(), body.numFaces()) > 0;
+    const auto& P = body.positions();
+    const auto& F = body.faces();
+    for (int i = 0; ok && i < body.numVertices(); ++i)
+      ok = std::fprintf(f, "v %.17g %.17g %.17g\n", P(i, 0), P(i, 1), P(i, 2)) > 0;
+    for (int i = 0; ok && i < body.numFaces(); ++i)
+      ok = std::fprintf(f, "f %d %d %d\n", F(i, 0) + 1, F(i, 1) + 1, F(i, 2) + 1) > 0;
+    ok = (std::fclose(f) == 0) && ok;
+    if (!ok) {
+      std::remove(tmp.c_str());
+      throw Error(path + ": write failed");
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    std::remove(tmp.c_str());
+    throw Error(path + ": cannot rename the temporary file: " + why);
+  }
+}
+
+} // namespace stylevo

@@ -1,0 +1,223 @@
+#include "core/mesh/normalize.h"
+
+#include "core/util/error.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+
+namespace stylevo {
+namespace {
+
+std::string axisName(const Eigen::Vector3d& v) {
+  for (int k = 0; k < 3; ++k)
+    if (std::abs(v[k]) > 0.5) return std::string(v[k] > 0 ? "+" : "-") + "XYZ"[k];
+  return "";
+}
+
+std::string format(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+// Horizontal bounding-box area of the vertices whose height along `up` lies in [lo, hi].
+double slabSpread(const Eigen::MatrixX3d& p, int up, double lo, double hi) {
+  const int a = (up + 1) % 3, b = (up + 2) % 3;
+  double minA = INFINITY, maxA = -INFINITY, minB = INFINITY, maxB = -INFINITY;
+  bool any = false;
+  for (Eigen::Index i = 0; i < p.rows(); ++i) {
+    const double h = p(i, up);
+    if (h < lo || h > hi) continue;
+    any = true;
+    minA = std::min(minA, p(i, a));
+    maxA = std::max(maxA, p(i, a));
+    minB = std::min(minB, p(i, b));
+    maxB = std::max(maxB, p(i, b));
+  }
+  return any ? (maxA - minA) * (maxB - minB) : 0.0;
+}
+
+// Mean of coordinate `axis` over vertices whose height along `up` lies in [lo, hi]; NaN when none.
+double slabMean(const Eigen::MatrixX3d& p, int up, int axis, double lo, double hi) {
+  double sum = 0;
+  int n = 0;
+  for (Eigen::Index i = 0; i < p.rows(); ++i) {
+    const double h = p(i, up);
+    if (h < lo || h > hi) continue;
+    sum += p(i, axis);
+    ++n;
+  }
+  return n ? sum / n : NAN;
+}
+
+struct UnitRange {
+  Units unit;
+  double lo, hi; // adult height in this unit
+};
+
+} // namespace
+
+Units parseUnits(const std::string& name) {
+  std::string s;
+  for (char c : name) s += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (s == "auto") return Units::Auto;
+  if (s == "none") return Units::None;
+  if (s == "m" || s == "metre" || s == "meter" || s == "metres" || s == "meters") return Units::Metre;
+  if (s == "dm" || s == "decimetre" || s == "decimeter") return Units::Decimetre;
+  if (s == "cm" || s == "centimetre" || s == "centimeter" || s == "centimetres" || s == "centimeters")
+    return Units::Centimetre;
+  if (s == "mm" || s == "millimetre" || s == "millimeter" || s == "millimetres" || s == "millimeters")
+    return Units::Millimetre;
+  if (s == "in" || s == "inch" || s == "inches") return Units::Inch;
+  throw Error("unknown unit '" + name + "' (expected auto, none, m, dm, cm, mm or in)");
+}
+
+std::string unitsName(Units units) {
+  switch (units) {
+  case Units::Auto:
+    return "auto";
+  case Units::None:
+    return "none";
+  case Units::Metre:
+    return "m";
+  case Units::Decimetre:
+    return "dm";
+  case Units::Centimetre:
+    return "cm";
+  case Units::Millimetre:
+    return "mm";
+  case Units::Inch:
+    return "in";
+  }
+  return "none";
+}
+
+double centimetresPer(Units units) {
+  switch (units) {
+  case Units::Metre:
+    return 100.0;
+  case Units::Decimetre:
+    return 10.0;
+  case Units::Centimetre:
+    return 1.0;
+  case Units::Millimetre:
+    return 0.1;
+  case Units::Inch:
+    return 2.54;
+  case Units::Auto:
+  case Units::None:
+    return 1.0;
+  }
+  return 1.0;
+}
+
+NormalizeResult normalizeBody(Eigen::MatrixX3d& positions, const Eigen::MatrixX3i& faces,
+                              const NormalizeOptions& options) {
+  NormalizeResult res;
+  if (positions.rows() == 0) return res;
+  const Eigen::Vector3d lo = positions.colwise().minCoeff();
+  const Eigen::Vector3d hi = positions.colwise().maxCoeff();
+  const Eigen::Vector3d ext = hi - lo;
+
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  if (options.detectUp) {
+    int up = 1;
+    ext.maxCoeff(&up);
+    const double H = ext[up];
+    // Sign: feet spread wider than the head.
+    double sign = 0;
+    const double bottom = slabSpread(positions, up, lo[up], lo[up] + 0.08 * H);
+    const double top = slabSpread(positions, up, hi[up] - 0.08 * H, hi[up]);
+    if (bottom > 1.25 * top) sign = 1;
+    if (top > 1.25 * bottom) sign = -1;
+    if (sign == 0 && faces.rows() > 0) {
+      // Area centroid above mid-height.
+      double area = 0, moment = 0;
+      for (Eigen::Index f = 0; f < faces.rows(); ++f) {
+        const Eigen::Vector3d a = positions.row(faces(f, 0)), b = positions.row(faces(f, 1)),
+                              c = positions.row(faces(f, 2));
+        const double A = 0.5 * (b - a).cross(c - a).norm();
+        area += A;
+        moment += A * (a[up] + b[up] + c[up]) / 3.0;
+      }
+      if (area > 0) {
+        const double t = (moment / area - lo[up]) / H;
+        if (t > 0.52) sign = 1;
+        if (t < 0.48) sign = -1;
+      }
+    }
+    res.upConfident = sign != 0;
+    if (sign == 0) sign = 1;
+    Eigen::Vector3d u = Eigen::Vector3d::Zero();
+    u[up] = sign;
+
+    // Front: the toes point ahead of the shins, along the shorter horizontal extent.
+    const int a = (up + 1) % 3, b = (up + 2) % 3;
+    const int frontAxis = ext[a] < ext[b] ? a : b;
+    const double footLo = sign > 0 ? lo[up] : hi[up] - 0.03 * H;
+    const double footHi = sign > 0 ? lo[up] + 0.03 * H : hi[up];
+    const double shinLo = sign > 0 ? lo[up] + 0.10 * H : hi[up] - 0.20 * H;
+    const double shinHi = sign > 0 ? lo[up] + 0.20 * H : hi[up] - 0.10 * H;
+    const double offset =
+        slabMean(positions, up, frontAxis, footLo, footHi) - slabMean(positions, up, frontAxis, shinLo, shinHi);
+    Eigen::Vector3d f = Eigen::Vector3d::Zero();
+    if (res.upConfident && std::isfinite(offset) && std::abs(offset) > 0.01 * H) {
+      f[frontAxis] = offset > 0 ? 1 : -1;
+      res.frontAxis = axisName(f);
+    } else {
+      // Unknown: the candidate giving the smallest rotation (largest trace).
+      double bestTrace = -INFINITY;
+      for (int k : {a, b})
+        for (double s : {1.0, -1.0}) {
+          Eigen::Vector3d cand = Eigen::Vector3d::Zero();
+          cand[k] = s;
+          const double trace = u.cross(cand)[0] + u[1] + cand[2];
+          if (trace > bestTrace + 1e-9) {
+            bestTrace = trace;
+            f = cand;
+          }
+        }
+    }
+    R.row(0) = u.cross(f).transpose();
+    R.row(1) = u.transpose();
+    R.row(2) = f.transpose();
+    res.upAxis = axisName(u);
+  }
+  res.rotation = R;
+
+  // Height along the new up axis, in file units.
+  const Eigen::Vector3d newExt = (R * ext).cwiseAbs();
+  const double H = newExt[1];
+  if (options.units == Units::Auto) {
+    static constexpr UnitRange ranges[] = {{Units::Metre, 1.4, 2.1},
+                                           {Units::Decimetre, 14.0, 21.0},
+                                           {Units::Centimetre, 140.0, 210.0},
+                                           {Units::Millimetre, 1400.0, 2100.0},
+                                           {Units::Inch, 140.0 / 2.54, 210.0 / 2.54}};
+    res.unit = Units::None;
+    for (const auto& r : ranges)
+      if (H >= r.lo && H <= r.hi) {
+        res.unit = r.unit;
+        res.unitDetected = true;
+      }
+    if (!res.unitDetected)
+      res.warnings.push_back("height " + format(H) +
+                             " (file units) fits no unit for an adult of 1.4-2.1 m; coordinates kept as centimetres");
+  } else {
+    res.unit = options.units;
+  }
+  res.scale = centimetresPer(res.unit);
+  res.heightCm = H * res.scale;
+  if (options.units != Units::Auto && options.units != Units::None && (res.heightCm < 140 || res.heightCm > 210))
+    res.warnings.push_back("height " + format(res.heightCm) + " cm in the given unit is not an adult's (140-210 cm)");
+  if (options.detectUp && !res.upConfident)
+    res.warnings.push_back("up direction along " + res.upAxis.substr(1) + " could not be told; kept the file's sign");
+
+  const Eigen::Matrix3d T = res.scale * R;
+  positions = (positions * T.transpose()).eval();
+  return res;
+}
+
+} // namespace stylevo

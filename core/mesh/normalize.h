@@ -1,0 +1,51 @@
+#pragma once
+// Normalising a loaded body: units to centimetres from its height, up axis to +Y and, when the feet tell it,
+// front to +Z. The transform is a uniform scale times a proper rotation (an axis permutation with signs), so face
+// orientation is preserved. Nothing is translated.
+//
+// Units: an adult is 1.4 to 2.1 m tall whatever the file's unit, and the ranges of m, dm, cm, mm and inches do not
+// overlap, so the extent along the up axis picks the unit. A mesh whose height fits no unit (a test sphere, a
+// hand) is kept as it is (taken as centimetres) with a warning.
+//
+// Up axis: the longest bounding-box extent. Its sign: the bottom slab (feet, two of them, pointing forward)
+// spreads wider than the top slab (the head); when the slabs do not tell (ratio within 25 %), the area centroid,
+// which sits above mid-height on a human, decides; when neither does, the file's sign is kept.
+// Front: the toes. The lowest slab's centroid lies ahead of the shins' centroid along the shorter horizontal
+// axis; when the offset is under 1 % of the height the front is left as it is (for anatomy to decide).
+#include <Eigen/Dense>
+
+#include <string>
+#include <vector>
+
+namespace stylevo {
+
+enum class Units { Auto, None, Metre, Decimetre, Centimetre, Millimetre, Inch };
+
+// "auto", "none", "m", "dm", "cm", "mm", "in" (also "inch", "inches", "metre", "meter", ...). Throws Error.
+Units parseUnits(const std::string& name);
+std::string unitsName(Units units);
+// Centimetres per file unit (1 for None and Auto).
+double centimetresPer(Units units);
+
+struct NormalizeOptions {
+  Units units = Units::Auto; // Auto: detect from the height; None: no scaling
+  bool detectUp = true;      // false: keep the axes as they are
+};
+
+struct NormalizeResult {
+  Units unit = Units::None;  // the unit applied (None when no scale was applied)
+  bool unitDetected = false; // the unit came from the height, not from the options
+  double scale = 1.0;        // centimetres per file unit, as applied
+  std::string upAxis = "+Y"; // file axis that became +Y, e.g. "+Z", "-X"
+  std::string frontAxis;     // file axis that became +Z, or "" when the front could not be told
+  bool upConfident = false;  // the up sign came from the slab or centroid test, not the default
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity(); // new = scale * rotation * old
+  double heightCm = 0.0;                                  // extent along the new Y
+  std::vector<std::string> warnings;
+};
+
+// Transforms positions (#V by 3) in place. Faces only enter the area centroid.
+NormalizeResult normalizeBody(Eigen::MatrixX3d& positions, const Eigen::MatrixX3i& faces,
+                              const NormalizeOptions& options = {});
+
+} // namespace stylevo
