@@ -1,8 +1,9 @@
 #pragma once
-// Heat-method geodesic distance (Crane, Weischedel, Wardetzky 2013) from sources that are surface points and
-// curve segments inside faces. The factorisations of M + tL and of L are computed once per body; each query is
-// then a pair of back-substitutions. On a surface with boundary the heat step averages the Neumann and
-// Dirichlet solutions (Crane et al. section 3.4) unless options say otherwise.
+// Heat-method geodesic distance (Crane, Weischedel, Wardetzky 2013, "Geodesics in Heat") from sources that are
+// surface points and curve segments inside faces (ALGORITHMS.md "Heat-method distance from curves").
+// The factorisations of M + tL (and, on open surfaces, of its interior block) and of L are computed once per
+// body; each query is then a few back-substitutions. On a surface with boundary the heat step averages the
+// Neumann and Dirichlet solutions (Crane et al. section 3.4) unless options say otherwise.
 #include "core/mesh/body.h"
 #include "core/mesh/face_segment.h"
 
@@ -12,29 +13,55 @@
 namespace stylevo {
 
 struct HeatGeodesicOptions {
-  double timeScale = 1.0;          // t = timeScale * (mean edge length)^2
+  double timeScale = 1.0;                // t = timeScale * (mean edge length)^2
   bool averageBoundaryConditions = true; // on open surfaces: mean of Neumann and Dirichlet heat solutions
 };
 
 class HeatGeodesicSolver {
 public:
+  // Factors the heat and Poisson operators of the body (which must outlive the solver). Throws Error when the
+  // body has no edges of positive length or a factorisation fails.
   explicit HeatGeodesicSolver(const Body& body, HeatGeodesicOptions options = {});
   ~HeatGeodesicSolver();
   HeatGeodesicSolver(const HeatGeodesicSolver&) = delete;
   HeatGeodesicSolver& operator=(const HeatGeodesicSolver&) = delete;
 
-  // #V distances in cm, >= 0, ~0 on the sources. Heat is deposited length-weighted along segments
-  // (integral of the hat functions) and unit-weighted at points. Throws Error when there is no source.
-  // Const and thread-safe.
+  // #V distances in cm, >= 0; +infinity on connected components that hold no source.
+  // Near the sources: in a face holding sources X is the exact direction away from them (the heat gradient cannot
+  // resolve the kink inside one face), and the additive constant is fitted so that the vertices of the source faces
+  // and of the faces around them get their exact (straight, that close) distances to those sources on average. So a
+  // source at a vertex gets ~0 there, and interpolated at a source inside a face the result is the linear interpolant
+  // of the true distances of its corners (< half an edge), not 0. Negative values are clamped to 0. Heat deposited
+  // (integrals of the hat functions against the source measure):
+  // - a segment p->q of length l in face f adds l (b_p[v] + b_q[v]) / 2 to its three corners: a curve carries one
+  //   unit of heat per cm;
+  // - a point adds w * b[v], with w = pointWeight() = sqrt(40 pi t) cm: the heat of a point of that mass and of a
+  //   unit-density line then match at distance 20 sqrt(t) (see the .cpp), so mixing points and curves gives the
+  //   distance to their union rather than favouring either kind.
+  // A segment shorter than 1e-9 mean edge lengths counts as a point at its start.
+  // Throws Error when there is no source or a source is not a valid point of this body. Const and thread-safe.
   Eigen::VectorXd distance(const std::vector<SurfacePoint>& points, const SurfacePolyline& segments = {}) const;
   Eigen::VectorXd distance(const SurfacePolyline& segments) const { return distance({}, segments); }
 
+  // Building blocks, exposed for benchmarks and for callers needing heat diffusion itself.
+  // Neumann heat step: solves (M + tL) u = rhs (#V).
+  Eigen::VectorXd solveHeat(const Eigen::VectorXd& rhs) const;
+  // Dirichlet heat step (u = 0 on boundary vertices): solves the interior block; equals solveHeat on a closed body.
+  Eigen::VectorXd solveHeatDirichlet(const Eigen::VectorXd& rhs) const;
+  // Poisson step: a solution of L phi = rhs (#V; rhs is projected to zero sum per connected component).
+  Eigen::VectorXd solvePoisson(const Eigen::VectorXd& rhs) const;
+
+  double time() const { return time_; }                                  // t, cm^2
+  double pointWeight() const;                                            // sqrt(40 pi t), cm
+  bool averagesBoundaryConditions() const { return averageBoundaries_; } // true on open bodies when asked
   const Body& body() const { return body_; }
 
 private:
   struct Factors;
   const Body& body_;
   HeatGeodesicOptions options_;
+  double time_ = 0.0;
+  bool averageBoundaries_ = false;
   std::unique_ptr<Factors> factors_;
 };
 
