@@ -1,0 +1,83 @@
+#include "app/gui/app_options.h"
+
+#include "core/util/error.h"
+
+#include <cstdio>
+
+namespace stylevo::gui {
+
+render::ViewPreset parseView(const std::string& text) {
+  if (text == "front") return render::ViewPreset::Front;
+  if (text == "back") return render::ViewPreset::Back;
+  if (text == "side") return render::ViewPreset::Side;
+  if (text == "top") return render::ViewPreset::Top;
+  throw Error("--view: unknown view '" + text + "' (front, back, side, top)");
+}
+
+std::string appUsage() {
+  return "usage: stylevo [--body FILE | --sphere] [--preset male|female] [--garment full_suit|shorty|rash_guard|"
+         "leggings]\n"
+         "               [--streamlines FILE] [--design FILE] [--no-default-streamlines] [--no-default-design]\n"
+         "               [--screenshot OUT.png [--view front|back|side|top] [--size WxH] [--with-ui] [--wireframe]\n"
+         "                [--color domain|panels|field]]\n";
+}
+
+AppOptions parseAppOptions(const std::vector<std::string>& args) {
+  AppOptions o;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size()) throw Error(a + ": missing value");
+      return args[++i];
+    };
+    if (a == "--body")
+      o.bodyPath = value();
+    else if (a == "--sphere")
+      o.sphere = true;
+    else if (a == "--preset")
+      o.preset = value();
+    else if (a == "--garment")
+      o.garment = value();
+    else if (a == "--streamlines")
+      o.streamlinesPath = value();
+    else if (a == "--design")
+      o.designPath = value();
+    else if (a == "--no-default-streamlines")
+      o.defaultStreamlines = false;
+    else if (a == "--no-default-design")
+      o.defaultDesign = false;
+    else if (a == "--screenshot")
+      o.screenshotPath = value();
+    else if (a == "--view")
+      o.view = parseView(value());
+    else if (a == "--with-ui")
+      o.withUi = true;
+    else if (a == "--wireframe")
+      o.wireframe = true;
+    else if (a == "--color") {
+      const std::string& c = value();
+      if (c == "domain")
+        o.coloring = SurfaceColoring::Domain;
+      else if (c == "panels")
+        o.coloring = SurfaceColoring::Panels;
+      else if (c == "field")
+        o.coloring = SurfaceColoring::DesignField;
+      else
+        throw Error("--color: unknown colouring '" + c + "' (domain, panels, field)");
+    } else if (a == "--size") {
+      const std::string& s = value();
+      int w = 0, h = 0;
+      char tail = 0;
+      if (std::sscanf(s.c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < 64 || h < 64 || w > 8192 || h > 8192)
+        throw Error("--size: '" + s + "' is not WIDTHxHEIGHT with sides in 64..8192");
+      o.width = w;
+      o.height = h;
+    } else if (a == "--help" || a == "-h")
+      o.help = true;
+    else
+      throw Error("unknown argument '" + a + "'");
+  }
+  return o;
+}
+
+} // namespace stylevo::gui

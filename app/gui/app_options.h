@@ -1,0 +1,40 @@
+#pragma once
+// Command line of the desktop app.
+//   stylevo [--body FILE | --sphere] [--preset male|female] [--garment full_suit|shorty|rash_guard|leggings]
+//           [--streamlines FILE] [--design FILE] [--no-default-streamlines] [--no-default-design]
+//           [--screenshot OUT.png [--view front|back|side|top] [--size WxH] [--with-ui] [--wireframe]
+//            [--color domain|panels|field]]
+#include "render/camera.h"
+
+#include <string>
+#include <vector>
+
+namespace stylevo::gui {
+
+enum class SurfaceColoring { Domain, Panels, DesignField };
+
+struct AppOptions {
+  std::string bodyPath;        // "" = the default generated body
+  bool sphere = false;         // a test sphere instead of a body
+  std::string preset = "male"; // generated body preset
+  std::string garment = "full_suit";
+  std::string streamlinesPath; // "" = the default streamlines when they exist
+  std::string designPath;      // "" = the first exemplar design when it exists
+  bool defaultStreamlines = true;
+  bool defaultDesign = true;
+  std::string screenshotPath; // non-empty: draw, write the PNG, exit
+  render::ViewPreset view = render::ViewPreset::Front;
+  int width = 1600, height = 1000;
+  bool withUi = false; // screenshot includes the side panel
+  bool wireframe = false;
+  SurfaceColoring coloring = SurfaceColoring::Panels;
+  bool help = false;
+};
+
+// Throws stylevo::Error naming the argument for unknown options, missing values and malformed sizes.
+AppOptions parseAppOptions(const std::vector<std::string>& args);
+std::string appUsage();
+
+render::ViewPreset parseView(const std::string& text); // throws Error for unknown names
+
+} // namespace stylevo::gui

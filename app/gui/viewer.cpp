@@ -1,0 +1,628 @@
+#include "app/gui/viewer.h"
+
+#include "core/design/curves_to_field.h"
+#include "core/design/design_io.h"
+#include "core/geodesic/heat_geodesics.h"
+#include "core/streamlines/streamline_tracer.h"
+#include "core/util/error.h"
+#include "render/body_geometry.h"
+#include "render/gl.h"
+#include "render/offscreen_target.h"
+
+#include <GLFW/glfw3.h>
+#include <algorithm>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <cmath>
+#include <filesystem>
+#include <imgui.h>
+#include <iostream>
+#include <stb/stb_image_write.h>
+
+namespace stylevo::gui {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr glm::vec4 kStrokeColor{1.00f, 0.48f, 0.05f, 1.0f};
+constexpr glm::vec4 kSelectedStrokeColor{1.00f, 0.90f, 0.15f, 1.0f};
+constexpr glm::vec4 kSketchColor{1.00f, 0.75f, 0.30f, 0.9f};
+constexpr glm::vec4 kStreamlineColor{0.10f, 0.14f, 0.22f, 0.70f};
+constexpr glm::vec4 kCurveColor{0.80f, 0.05f, 0.16f, 1.0f};
+constexpr glm::vec4 kBoundaryColor{0.96f, 0.97f, 1.00f, 0.95f};
+constexpr glm::vec4 kCrossColor{0.12f, 0.16f, 0.26f, 0.55f};
+constexpr glm::vec4 kBandColor{0.30f, 0.31f, 0.34f, 1.0f};
+
+template <class T>
+bool ready(const std::future<T>& f) {
+  return f.valid() && f.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+}
+
+glm::vec3 toGlm(const Eigen::Vector3d& v) {
+  return glm::vec3(float(v.x()), float(v.y()), float(v.z()));
+}
+
+// Boundary loops of a surface as lifted 3D polylines (one polyline per boundary edge chain).
+std::vector<render::Polyline> boundaryLines(const Body& s, float lift, const glm::vec4& color, float width) {
+  std::vector<render::Polyline> out;
+  const auto& adj = s.faceAdjacency();
+  for (int f = 0; f < s.numFaces(); ++f) {
+    for (int k = 0; k < 3; ++k) {
+      if (adj(f, k) >= 0) continue;
+      const Eigen::Vector3d n = s.faceNormals().row(f).transpose() * lift;
+      render::Polyline p{{toGlm(s.corner(f, k) + n), toGlm(s.corner(f, (k + 1) % 3) + n)}, color, width};
+      out.push_back(std::move(p));
+    }
+  }
+  return out;
+}
+
+DesignView prepareDesign(std::shared_ptr<const Workspace> ws, const std::string& path) {
+  DesignView view;
+  view.path = path;
+  const Body& surface = ws->surface();
+  view.design = readDesign(path, surface);
+  if (view.design.field && view.design.field->size() == surface.numVertices()) {
+    view.field = *view.design.field;
+  } else {
+    if (view.design.curves.empty()) throw InputError(path, "the design has no curves and no field");
+    HeatGeodesicSolver heat(surface);
+    view.field = curvesToField(heat, view.design.curves);
+  }
+  view.panels = computePanels(surface, view.field);
+  return view;
+}
+
+FieldResult solveField(std::shared_ptr<const Workspace> ws, StrokeSet strokes, std::uint64_t revision,
+                       TraceOptions trace) {
+  const auto t0 = std::chrono::steady_clock::now();
+  FieldResult r;
+  r.revision = revision;
+  r.field = ws->fieldSolver().solve(strokes);
+  if (!strokes.strokes.empty()) r.streamlines = traceStreamlines(ws->surface(), r.field, trace);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+void applyStyle() {
+  ImGui::StyleColorsDark();
+  ImGuiStyle& s = ImGui::GetStyle();
+  s.WindowRounding = 0.0f;
+  s.FrameRounding = 4.0f;
+  s.GrabRounding = 4.0f;
+  s.FramePadding = ImVec2(8, 4);
+  s.ItemSpacing = ImVec2(8, 6);
+  s.WindowPadding = ImVec2(12, 10);
+  s.WindowBorderSize = 0.0f;
+  ImVec4* c = s.Colors;
+  c[ImGuiCol_WindowBg] = ImVec4(0.105f, 0.11f, 0.125f, 1.0f);
+  c[ImGuiCol_Header] = ImVec4(0.20f, 0.24f, 0.30f, 1.0f);
+  c[ImGuiCol_HeaderHovered] = ImVec4(0.26f, 0.32f, 0.40f, 1.0f);
+  c[ImGuiCol_HeaderActive] = ImVec4(0.30f, 0.38f, 0.48f, 1.0f);
+  c[ImGuiCol_FrameBg] = ImVec4(0.17f, 0.18f, 0.21f, 1.0f);
+  c[ImGuiCol_FrameBgHovered] = ImVec4(0.22f, 0.24f, 0.28f, 1.0f);
+  c[ImGuiCol_Button] = ImVec4(0.20f, 0.25f, 0.32f, 1.0f);
+  c[ImGuiCol_ButtonHovered] = ImVec4(0.27f, 0.34f, 0.44f, 1.0f);
+  c[ImGuiCol_ButtonActive] = ImVec4(0.32f, 0.41f, 0.53f, 1.0f);
+  c[ImGuiCol_CheckMark] = ImVec4(1.00f, 0.58f, 0.15f, 1.0f);
+  c[ImGuiCol_SliderGrab] = ImVec4(1.00f, 0.58f, 0.15f, 0.85f);
+  c[ImGuiCol_SliderGrabActive] = ImVec4(1.00f, 0.66f, 0.25f, 1.0f);
+  c[ImGuiCol_PlotHistogram] = ImVec4(0.95f, 0.52f, 0.14f, 1.0f);
+  c[ImGuiCol_Separator] = ImVec4(0.25f, 0.27f, 0.31f, 1.0f);
+}
+
+const GarmentKind kGarmentKinds[] = {GarmentKind::FullSuit, GarmentKind::Shorty, GarmentKind::RashGuard,
+                                     GarmentKind::Leggings};
+
+std::string firstExemplarDesign() {
+  const fs::path dir = fs::path(STYLEVO_ASSET_DIR) / "designs";
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return "";
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.path().extension() == ".json") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  return files.empty() ? "" : files.front();
+}
+
+} // namespace
+
+Viewer::Viewer(AppOptions options) : options_(std::move(options)) {
+  coloring_ = options_.coloring;
+  renderOptions_.wireframe = options_.wireframe;
+  camera_.setView(options_.view);
+  for (int i = 0; i < 4; ++i)
+    if (garmentKindName(kGarmentKinds[i]) == options_.garment) garmentIndex_ = i;
+  presetIndex_ = options_.preset == "female" ? 0 : 1;
+  std::snprintf(bodyPathBuf_, sizeof(bodyPathBuf_), "%s", options_.bodyPath.c_str());
+  std::snprintf(strokesPathBuf_, sizeof(strokesPathBuf_), "%s",
+                options_.streamlinesPath.empty() ? "strokes.json" : options_.streamlinesPath.c_str());
+  std::snprintf(designPathBuf_, sizeof(designPathBuf_), "%s", options_.designPath.c_str());
+}
+
+Viewer::~Viewer() {
+  // Jobs hold only shared workspaces and copies, so letting them finish is safe; wait so nothing outlives us.
+  if (workspaceJob_.valid()) workspaceJob_.wait();
+  if (fieldJob_.valid()) fieldJob_.wait();
+  if (designJob_.valid()) designJob_.wait();
+  renderer_.reset();
+  if (imguiReady_) {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+  }
+  if (window_) glfwDestroyWindow(window_);
+  glfwTerminate();
+}
+
+void Viewer::createWindow(bool visible) {
+  glfwSetErrorCallback([](int code, const char* text) { std::cerr << "glfw error " << code << ": " << text << "\n"; });
+  if (!glfwInit()) throw Error("glfw: cannot initialise (no display? run under xvfb-run for headless use)");
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GL_TRUE);
+  glfwWindowHint(GLFW_SAMPLES, 4);
+  glfwWindowHint(GLFW_VISIBLE, visible ? GLFW_TRUE : GLFW_FALSE);
+  window_ = glfwCreateWindow(options_.width, options_.height, "stylevo", nullptr, nullptr);
+  if (!window_) throw Error("glfw: cannot create an OpenGL 3.3 core window");
+  glfwMakeContextCurrent(window_);
+  glfwSwapInterval(1);
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;
+  applyStyle();
+  ImGui_ImplGlfw_InitForOpenGL(window_, true);
+  ImGui_ImplOpenGL3_Init("#version 330");
+  imguiReady_ = true;
+  renderer_ = std::make_unique<render::SceneRenderer>();
+}
+
+void Viewer::message(const std::string& text, bool error) {
+  message_ = text;
+  messageIsError_ = error;
+  messageTime_ = std::chrono::steady_clock::now();
+  (error ? std::cerr : std::cout) << (error ? "error: " : "") << text << "\n";
+}
+
+void Viewer::startWorkspace(const BodySource& source) {
+  if (workspaceJob_.valid()) {
+    message("a body is still being built; wait for it first", true);
+    return;
+  }
+  bodySource_ = source;
+  workspaceStatus_ = source.kind == BodySource::Kind::File ? "Loading " + source.path + " ..." : "Generating body ...";
+  workspaceJob_ = std::async(std::launch::async, [source] { return Workspace::build(source); });
+}
+
+void Viewer::onWorkspaceReady(std::shared_ptr<const Workspace> ws) {
+  // Strokes and designs carry over only to a surface with the same connectivity.
+  const bool sameSurface =
+      workspace_ && workspace_->surface().fingerprint().sameConnectivity(ws->surface().fingerprint());
+  workspace_ = std::move(ws);
+  displayMesh_ = buildDisplayMesh(*workspace_);
+  if (!sameSurface) {
+    strokes_.reset();
+    field_.reset();
+    design_.reset();
+    fitness_.reset();
+  } else {
+    field_.reset();
+    if (design_) openDesign(design_->path);
+  }
+  surfaceDirty_ = colorsDirty_ = overlaysDirty_ = true;
+  requestField();
+  if (!workspace_->domainError().empty())
+    message("no garment domain: " + workspace_->domainError(), true);
+  else
+    message("body ready: " + workspace_->description(), false);
+}
+
+void Viewer::requestField() {
+  fieldWanted_ = true;
+}
+
+void Viewer::pollJobs(bool wait) {
+  if (workspaceJob_.valid() && (wait || ready(workspaceJob_))) {
+    try {
+      auto ws = workspaceJob_.get();
+      onWorkspaceReady(std::move(ws));
+    } catch (const std::exception& e) {
+      message(e.what(), true);
+    }
+    workspaceStatus_.clear();
+  }
+  if (fieldJob_.valid() && (wait || ready(fieldJob_))) {
+    try {
+      field_ = fieldJob_.get();
+      overlaysDirty_ = true;
+      evaluateDesignFitness();
+    } catch (const std::exception& e) {
+      message(std::string("field: ") + e.what(), true);
+    }
+  }
+  if (workspace_ && !workspaceJob_.valid() && !fieldJob_.valid() && fieldWanted_) {
+    fieldWanted_ = false;
+    fieldJobRevision_ = strokes_.revision();
+    fieldJob_ =
+        std::async(std::launch::async, solveField, workspace_, strokes_.strokes(), strokes_.revision(), traceOptions_);
+    if (wait) pollJobs(true);
+  }
+  if (designJob_.valid() && (wait || ready(designJob_))) {
+    try {
+      design_ = designJob_.get();
+      colorsDirty_ = overlaysDirty_ = true;
+      evaluateDesignFitness();
+      message("design " + design_->path + ": " + std::to_string(design_->panels.count()) + " panels", false);
+    } catch (const std::exception& e) {
+      message(e.what(), true);
+    }
+  }
+}
+
+void Viewer::evaluateDesignFitness() {
+  fitness_.reset();
+  if (!design_ || !field_ || !workspace_) return;
+  try {
+    fitness_ = evaluateFitness(workspace_->surface(), field_->field, design_->design.curves.polylines());
+  } catch (const std::exception& e) {
+    message(std::string("fitness: ") + e.what(), true);
+  }
+}
+
+void Viewer::openDesign(const std::string& path) {
+  if (!workspace_) return;
+  if (designJob_.valid()) designJob_.wait();
+  designJob_ = std::async(std::launch::async, prepareDesign, workspace_, path);
+}
+
+render::Viewport Viewer::viewportRect() const {
+  int fbw = 1, fbh = 1, ww = 1, wh = 1;
+  glfwGetFramebufferSize(window_, &fbw, &fbh);
+  glfwGetWindowSize(window_, &ww, &wh);
+  const bool screenshotWithoutUi = !options_.screenshotPath.empty() && !options_.withUi;
+  const float scale = ww > 0 ? float(fbw) / float(ww) : 1.0f;
+  const int panel = screenshotWithoutUi ? 0 : int(panelWidth_ * scale);
+  const int status = screenshotWithoutUi ? 0 : int(26 * scale);
+  return render::Viewport{panel, status, std::max(1, fbw - panel), std::max(1, fbh - status)};
+}
+
+void Viewer::fitView() {
+  if (!renderer_->hasSurface()) return;
+  camera_.fit(renderer_->boundsMin(), renderer_->boundsMax(), viewportRect().aspect());
+}
+
+void Viewer::syncScene() {
+  if (!workspace_) return;
+  const Body& surface = workspace_->surface();
+  const float lift = float(0.08 * surface.meanEdgeLength());
+  if (surfaceDirty_) {
+    renderer_->setSurface(displayMesh_.geometry);
+    renderer_->setSurfaceOcclusion(displayMesh_.occlusion);
+    fitView();
+    surfaceDirty_ = false;
+    colorsDirty_ = true;
+  }
+  if (colorsDirty_) {
+    std::vector<glm::vec4> colors;
+    Eigen::VectorXd scalars;
+    if (design_ && coloring_ == SurfaceColoring::Panels) {
+      colors.resize(static_cast<size_t>(surface.numVertices()), kBandColor);
+      for (int v = 0; v < surface.numVertices() && v < design_->panels.vertexPanel.size(); ++v) {
+        const int p = design_->panels.vertexPanel(v);
+        if (p >= 0) colors[v] = render::panelColor(p);
+      }
+    } else if (design_ && coloring_ == SurfaceColoring::DesignField) {
+      colors.resize(static_cast<size_t>(surface.numVertices()));
+      const double dMax = std::max(1e-9, design_->field.maxCoeff());
+      const double dMin = std::max(1e-9, -design_->field.minCoeff());
+      for (int v = 0; v < surface.numVertices(); ++v) {
+        const double d = design_->field(v);
+        colors[v] = render::divergingColor(float(d > 0 ? d / dMax : d / dMin));
+      }
+      scalars = design_->field;
+    }
+    renderer_->setSurfaceColors(displayCornerColors(displayMesh_, colors));
+    renderOptions_.contour = scalars.size() > 0;
+    renderer_->setSurfaceScalars(scalars.size() > 0 ? displayScalars(displayMesh_, scalars, 1.0f)
+                                                    : std::vector<float>{});
+    colorsDirty_ = false;
+  }
+  if (overlaysDirty_) {
+    renderer_->clearLineLayers();
+    if (showBoundary_ && workspace_->domain())
+      renderer_->setLineLayer("10_boundary", boundaryLines(surface, lift, kBoundaryColor, 2.5f));
+    if (showStreamlines_ && field_) {
+      std::vector<render::Polyline> lines;
+      for (const SurfacePolyline& s : field_->streamlines)
+        for (auto& p : render::polylinesOnSurface(surface, s, kStreamlineColor, 1.6f, lift)) lines.push_back(p);
+      renderer_->setLineLayer("20_streamlines", lines);
+    }
+    if (showCrosses_ && field_ && !strokes_.strokes().strokes.empty()) {
+      std::vector<render::Polyline> crosses;
+      const double h = 0.35 * surface.meanEdgeLength();
+      const int step = std::max(1, surface.numFaces() / 6000);
+      for (int f = 0; f < surface.numFaces(); f += step) {
+        if (field_->field.magnitudes(f) < 0.05) continue;
+        const Eigen::Vector3d c = (surface.corner(f, 0) + surface.corner(f, 1) + surface.corner(f, 2)) / 3.0 +
+                                  surface.faceNormals().row(f).transpose() * lift;
+        const Eigen::Vector3d d = field_->field.direction(f) * h;
+        const Eigen::Vector3d e = surface.faceNormals().row(f).transpose().cross(d);
+        crosses.push_back({{toGlm(c - d), toGlm(c + d)}, kCrossColor, 1.2f});
+        if (field_->field.symmetry == 4) crosses.push_back({{toGlm(c - e), toGlm(c + e)}, kCrossColor, 1.2f});
+      }
+      renderer_->setLineLayer("15_crosses", crosses);
+    }
+    if (showCurves_ && design_) {
+      std::vector<render::Polyline> lines;
+      for (const Curve& c : design_->design.curves.curves)
+        for (auto& p : render::polylinesOnSurface(surface, c.segments, kCurveColor, 4.5f, lift)) lines.push_back(p);
+      renderer_->setLineLayer("30_curves", lines);
+    }
+    if (showStrokes_) {
+      std::vector<render::Polyline> lines;
+      const auto& set = strokes_.strokes().strokes;
+      for (int i = 0; i < static_cast<int>(set.size()); ++i) {
+        const bool sel = i == strokes_.selected();
+        for (auto& p : render::polylinesOnSurface(surface, set[i].segments, sel ? kSelectedStrokeColor : kStrokeColor,
+                                                  sel ? 7.0f : 5.5f, lift * 1.5f))
+          lines.push_back(p);
+      }
+      renderer_->setLineLayer("40_strokes", lines);
+    }
+    if (!sketchPositions_.empty()) {
+      render::Polyline p{{}, kSketchColor, 5.0f};
+      for (const Eigen::Vector3d& x : sketchPositions_) p.points.push_back(toGlm(x));
+      renderer_->setLineLayer("50_sketch", {p});
+    }
+    overlaysDirty_ = false;
+  }
+}
+
+int Viewer::pickStroke(const Eigen::Vector3d& position) const {
+  if (!workspace_) return -1;
+  const Body& s = workspace_->surface();
+  int best = -1;
+  double bestDistance = 3.0; // cm
+  const auto& set = strokes_.strokes().strokes;
+  for (int i = 0; i < static_cast<int>(set.size()); ++i)
+    for (const FaceSegment& seg : set[i].segments) {
+      const Eigen::Vector3d a = s.position(seg.start()), b = s.position(seg.end());
+      const Eigen::Vector3d ab = b - a;
+      const double t = ab.squaredNorm() > 0 ? std::clamp((position - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+      const double d = (a + t * ab - position).norm();
+      if (d < bestDistance) bestDistance = d, best = i;
+    }
+  return best;
+}
+
+void Viewer::finishSketch() {
+  std::vector<SurfacePoint> points;
+  points.swap(sketchPoints_);
+  sketchPositions_.clear();
+  overlaysDirty_ = true;
+  if (!workspace_ || points.size() < 2) return;
+  try {
+    AnchorStroke stroke = strokeFromPoints(workspace_->tracer(), points);
+    if (stroke.segments.empty()) return;
+    strokes_.add(std::move(stroke));
+    requestField();
+  } catch (const std::exception& e) {
+    message(std::string("stroke: ") + e.what(), true);
+  }
+}
+
+void Viewer::handleInput() {
+  ImGuiIO& io = ImGui::GetIO();
+  const render::Viewport vp = viewportRect();
+  int ww = 1, wh = 1, fbw = 1, fbh = 1;
+  glfwGetWindowSize(window_, &ww, &wh);
+  glfwGetFramebufferSize(window_, &fbw, &fbh);
+  const float sx = float(fbw) / float(std::max(1, ww)), sy = float(fbh) / float(std::max(1, wh));
+  // Mouse in viewport pixels, origin top-left.
+  const float mx = io.MousePos.x * sx - float(vp.x);
+  const float my = io.MousePos.y * sy - float(fbh - vp.y - vp.height);
+  const bool inside = mx >= 0 && my >= 0 && mx < vp.width && my < vp.height;
+
+  if (!io.WantCaptureKeyboard) {
+    if (ImGui::IsKeyPressed(GLFW_KEY_F)) fitView();
+    if (ImGui::IsKeyPressed(GLFW_KEY_1)) camera_.setView(render::ViewPreset::Front), fitView();
+    if (ImGui::IsKeyPressed(GLFW_KEY_2)) camera_.setView(render::ViewPreset::Back), fitView();
+    if (ImGui::IsKeyPressed(GLFW_KEY_3)) camera_.setView(render::ViewPreset::Side), fitView();
+    if (ImGui::IsKeyPressed(GLFW_KEY_4)) camera_.setView(render::ViewPreset::Top), fitView();
+    if (ImGui::IsKeyPressed(GLFW_KEY_W)) renderOptions_.wireframe = !renderOptions_.wireframe;
+    if (ImGui::IsKeyPressed(GLFW_KEY_D)) sketchMode_ = !sketchMode_;
+    if (ImGui::IsKeyPressed(GLFW_KEY_DELETE) || ImGui::IsKeyPressed(GLFW_KEY_BACKSPACE)) {
+      if (strokes_.selected() >= 0) strokes_.remove(strokes_.selected()), requestField(), overlaysDirty_ = true;
+    }
+    if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Z)) {
+      if (io.KeyShift ? strokes_.redo() : strokes_.undo()) requestField(), overlaysDirty_ = true;
+    }
+    if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Y)) {
+      if (strokes_.redo()) requestField(), overlaysDirty_ = true;
+    }
+  }
+
+  auto pick = [&](float px, float py) -> std::optional<RayHit> {
+    if (!workspace_) return std::nullopt;
+    const render::Ray r = camera_.ray(px, py, vp);
+    return workspace_->surfaceBvh().intersect(Eigen::Vector3d(r.origin.x, r.origin.y, r.origin.z),
+                                              Eigen::Vector3d(r.direction.x, r.direction.y, r.direction.z));
+  };
+
+  if (drag_ == Drag::None && inside && !io.WantCaptureMouse) {
+    if (io.MouseWheel != 0.0f) camera_.zoom(io.MouseWheel);
+    const bool left = ImGui::IsMouseClicked(ImGuiMouseButton_Left);
+    const bool right = ImGui::IsMouseClicked(ImGuiMouseButton_Right);
+    const bool middle = ImGui::IsMouseClicked(ImGuiMouseButton_Middle);
+    if (left || right || middle) {
+      pressX_ = lastX_ = mx;
+      pressY_ = lastY_ = my;
+      if (middle || (left && io.KeyShift))
+        drag_ = Drag::Pan;
+      else if (right)
+        drag_ = Drag::Orbit;
+      else if (sketchMode_ && workspace_ && pick(mx, my))
+        drag_ = Drag::Sketch;
+      else
+        drag_ = Drag::Orbit;
+    }
+  }
+  const float dx = mx - lastX_, dy = my - lastY_;
+  switch (drag_) {
+  case Drag::Orbit:
+    camera_.orbit(dx, dy);
+    break;
+  case Drag::Pan:
+    camera_.pan(dx, dy, float(vp.height));
+    break;
+  case Drag::Sketch:
+    if (sketchPoints_.empty() || std::hypot(dx, dy) >= 3.0f) {
+      if (auto hit = pick(mx, my)) {
+        const Body& s = workspace_->surface();
+        if (sketchPositions_.empty() || (hit->position - sketchPositions_.back()).norm() > 0.25 * s.meanEdgeLength()) {
+          sketchPoints_.push_back(hit->point);
+          sketchPositions_.push_back(hit->position +
+                                     s.faceNormals().row(hit->point.face).transpose() * (0.15 * s.meanEdgeLength()));
+          overlaysDirty_ = true;
+        }
+      }
+    } else {
+      return; // keep lastX_/lastY_ at the last sample so slow drags still add points
+    }
+    break;
+  case Drag::None:
+    break;
+  }
+  lastX_ = mx;
+  lastY_ = my;
+  const bool anyDown = io.MouseDown[0] || io.MouseDown[1] || io.MouseDown[2];
+  if (drag_ != Drag::None && !anyDown) {
+    const bool click = std::hypot(mx - pressX_, my - pressY_) < 3.0f;
+    if (drag_ == Drag::Sketch && sketchPoints_.size() >= 2 && !click) {
+      finishSketch();
+    } else {
+      sketchPoints_.clear();
+      if (!sketchPositions_.empty()) overlaysDirty_ = true;
+      sketchPositions_.clear();
+      if (click && inside) {
+        if (auto hit = pick(mx, my)) {
+          strokes_.select(pickStroke(hit->position));
+        } else {
+          strokes_.select(-1);
+        }
+        overlaysDirty_ = true;
+      }
+    }
+    drag_ = Drag::None;
+  }
+}
+
+void Viewer::frame(bool withUi) {
+  syncScene();
+  int fbw = 1, fbh = 1;
+  glfwGetFramebufferSize(window_, &fbw, &fbh);
+  glViewport(0, 0, fbw, fbh);
+  glDisable(GL_SCISSOR_TEST);
+  glClearColor(0.105f, 0.11f, 0.125f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  renderer_->draw(camera_, viewportRect(), renderOptions_);
+  if (withUi) {
+    ImGui::Render();
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  }
+}
+
+int Viewer::run() {
+  const bool screenshot = !options_.screenshotPath.empty();
+  createWindow(!screenshot);
+  BodySource source;
+  if (options_.sphere) {
+    source.kind = BodySource::Kind::Sphere;
+  } else if (!options_.bodyPath.empty()) {
+    source.kind = BodySource::Kind::File;
+    source.path = options_.bodyPath;
+  } else {
+    source.kind = BodySource::Kind::Generated;
+    source.measurements = presetMeasurements(parsePreset(options_.preset));
+  }
+  source.garment = parseGarmentKind(options_.garment);
+  startWorkspace(source);
+  if (screenshot) return runScreenshot();
+
+  bool defaultsApplied = false;
+  while (!glfwWindowShouldClose(window_)) {
+    glfwPollEvents();
+    pollJobs(false);
+    if (!defaultsApplied && workspace_) {
+      defaultsApplied = true;
+      if (!options_.streamlinesPath.empty())
+        openStrokes(options_.streamlinesPath);
+      else if (options_.defaultStreamlines)
+        loadDefaultStrokes();
+      std::string design =
+          options_.designPath.empty() && options_.defaultDesign ? firstExemplarDesign() : options_.designPath;
+      if (!design.empty()) openDesign(design);
+    }
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    handleInput();
+    drawUi();
+    frame(true);
+    glfwSwapBuffers(window_);
+  }
+  return 0;
+}
+
+int Viewer::runScreenshot() {
+  pollJobs(true);
+  if (!workspace_) return 1; // message already printed
+  if (!options_.streamlinesPath.empty())
+    openStrokes(options_.streamlinesPath);
+  else if (options_.defaultStreamlines)
+    loadDefaultStrokes();
+  pollJobs(true);
+  const std::string design =
+      options_.designPath.empty() && options_.defaultDesign ? firstExemplarDesign() : options_.designPath;
+  if (!design.empty()) {
+    openDesign(design);
+    pollJobs(true);
+    if (!design_ && !options_.designPath.empty()) return 1;
+  }
+  if (!options_.designPath.empty() && !design_) return 1;
+  camera_.setView(options_.view);
+  render::OffscreenTarget target(options_.width, options_.height, 4);
+  for (int i = 0; i < 3; ++i) {
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    if (options_.withUi) drawUi();
+    syncScene();
+    fitView();
+    target.bind();
+    glViewport(0, 0, options_.width, options_.height);
+    glClearColor(0.105f, 0.11f, 0.125f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    renderer_->draw(camera_, viewportRect(), renderOptions_);
+    ImGui::Render();
+    if (options_.withUi) ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    glFinish();
+  }
+  const std::vector<std::uint8_t> rgba = target.readRgba();
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  std::vector<std::uint8_t> rgb(rgba.size() / 4 * 3); // opaque image: drop the blended alpha
+  for (size_t i = 0, n = rgba.size() / 4; i < n; ++i)
+    for (int c = 0; c < 3; ++c) rgb[3 * i + c] = rgba[4 * i + c];
+  if (!stbi_write_png(options_.screenshotPath.c_str(), options_.width, options_.height, 3, rgb.data(),
+                      options_.width * 3)) {
+    std::cerr << "error: " << options_.screenshotPath << ": cannot write the PNG\n";
+    return 1;
+  }
+  std::cout << "wrote " << options_.screenshotPath << " (" << options_.width << "x" << options_.height << ")\n";
+  return 0;
+}
+
+} // namespace stylevo::gui

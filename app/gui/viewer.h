@@ -1,0 +1,137 @@
+#pragma once
+// The desktop viewer: a GLFW window with a fixed ImGui side panel and the 3D viewport. Owns the GL renderer, the
+// camera, the workspace (body, domain, solvers), the stroke history, the traced field and the open design.
+// Slow work (building a body, solving the field, preparing a design) runs on std::async jobs over immutable
+// inputs; the UI thread picks up finished results each frame and never waits (except in screenshot mode).
+#include "app/gui/app_options.h"
+#include "app/gui/display_mesh.h"
+#include "app/gui/stroke_history.h"
+#include "app/gui/workspace.h"
+#include "core/design/design.h"
+#include "core/design/fitness.h"
+#include "core/design/panels.h"
+#include "core/streamlines/direction_field.h"
+#include "core/streamlines/streamline_tracer.h"
+#include "render/camera.h"
+#include "render/scene_renderer.h"
+
+#include <chrono>
+#include <future>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+struct GLFWwindow;
+
+namespace stylevo::gui {
+
+// The traced field for one revision of the strokes.
+struct FieldResult {
+  std::uint64_t revision = 0;
+  DirectionField field;
+  std::vector<SurfacePolyline> streamlines;
+  double seconds = 0.0;
+};
+
+// An open design prepared for display: its field (from the file or computed from the curves) and panels.
+struct DesignView {
+  std::string path;
+  Design design;
+  DesignField field;
+  PanelSet panels;
+};
+
+class Viewer {
+public:
+  explicit Viewer(AppOptions options);
+  ~Viewer();
+  Viewer(const Viewer&) = delete;
+  Viewer& operator=(const Viewer&) = delete;
+
+  // Interactive loop until the window closes, or the screenshot. Returns the process exit code.
+  int run();
+
+private:
+  // setup and jobs
+  void createWindow(bool visible);
+  void startWorkspace(const BodySource& source);
+  void pollJobs(bool wait);
+  void onWorkspaceReady(std::shared_ptr<const Workspace> ws);
+  void requestField();
+  void openDesign(const std::string& path);
+  void openStrokes(const std::string& path);
+  void saveStrokes(const std::string& path);
+  void loadDefaultStrokes();
+  void evaluateDesignFitness();
+
+  // scene
+  void syncScene();
+  void fitView();
+  render::Viewport viewportRect() const;
+
+  // input and UI
+  void handleInput();
+  void finishSketch();
+  int pickStroke(const Eigen::Vector3d& position) const;
+  void drawUi();
+  void drawBodyPanel();
+  void drawViewPanel();
+  void drawStrokesPanel();
+  void drawDesignPanel();
+  void drawStatusBar();
+  void frame(bool withUi);
+  void message(const std::string& text, bool error);
+
+  int runScreenshot();
+
+  AppOptions options_;
+  GLFWwindow* window_ = nullptr;
+  std::unique_ptr<render::SceneRenderer> renderer_;
+  render::OrbitCamera camera_;
+  render::RenderOptions renderOptions_;
+  bool imguiReady_ = false;
+  float panelWidth_ = 390.0f;
+
+  BodySource bodySource_;
+  std::shared_ptr<const Workspace> workspace_;
+  std::future<std::shared_ptr<const Workspace>> workspaceJob_;
+  std::string workspaceStatus_;
+  DisplayMesh displayMesh_;
+
+  StrokeHistory strokes_;
+  std::optional<FieldResult> field_;
+  std::future<FieldResult> fieldJob_;
+  std::uint64_t fieldJobRevision_ = 0;
+  bool fieldWanted_ = false;
+  TraceOptions traceOptions_;
+
+  std::optional<DesignView> design_;
+  std::future<DesignView> designJob_;
+  std::optional<FitnessReport> fitness_;
+  std::uint64_t fitnessRevision_ = 0;
+
+  // what is shown
+  SurfaceColoring coloring_ = SurfaceColoring::Panels;
+  bool showStrokes_ = true, showStreamlines_ = true, showCurves_ = true, showBoundary_ = true, showCrosses_ = false;
+  bool sketchMode_ = true;
+  bool surfaceDirty_ = true, colorsDirty_ = true, overlaysDirty_ = true;
+
+  // sketching and camera gestures
+  enum class Drag { None, Orbit, Pan, Sketch } drag_ = Drag::None;
+  float pressX_ = 0, pressY_ = 0, lastX_ = 0, lastY_ = 0;
+  std::vector<SurfacePoint> sketchPoints_;
+  std::vector<Eigen::Vector3d> sketchPositions_;
+
+  // UI text fields and messages
+  char bodyPathBuf_[512] = "";
+  char strokesPathBuf_[512] = "";
+  char designPathBuf_[512] = "";
+  int garmentIndex_ = 0;
+  int presetIndex_ = 1;
+  std::string message_;
+  bool messageIsError_ = false;
+  std::chrono::steady_clock::time_point messageTime_;
+};
+
+} // namespace stylevo::gui

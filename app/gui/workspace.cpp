@@ -1,0 +1,115 @@
+#include "app/gui/workspace.h"
+
+#include "core/anatomy/body_generator.h"
+#include "core/mesh/mesh_loader.h"
+#include "core/mesh/primitives.h"
+#include "core/util/error.h"
+
+#include <cmath>
+#include <random>
+#include <sstream>
+#include <thread>
+
+namespace stylevo::gui {
+
+std::shared_ptr<const Workspace> Workspace::build(const BodySource& source) {
+  std::shared_ptr<Workspace> ws(new Workspace());
+  ws->source_ = source;
+  switch (source.kind) {
+  case BodySource::Kind::Generated: {
+    DefaultBody generated = makeBody(source.measurements, source.garment);
+    ws->body_ = std::make_unique<Body>(std::move(generated.body));
+    ws->anatomy_.emplace(std::move(generated.anatomy));
+    ws->domain_.emplace(std::move(generated.domain));
+    break;
+  }
+  case BodySource::Kind::File: {
+    LoadedBody loaded = loadBody(source.path);
+    ws->body_ = std::make_unique<Body>(std::move(loaded.body));
+    for (const std::string& w : loaded.report.warnings) ws->notes_.push_back(w);
+    try {
+      ws->anatomy_.emplace(detectAnatomy(*ws->body_));
+      ws->domain_.emplace(makeGarmentDomain(*ws->body_, *ws->anatomy_, source.garment));
+    } catch (const std::exception& e) {
+      ws->domain_.reset();
+      ws->domainError_ = e.what();
+    }
+    break;
+  }
+  case BodySource::Kind::Sphere:
+    ws->body_ = std::make_unique<Body>(makeSphere(30.0, 2.0));
+    ws->domainError_ = "a sphere has no garment domain";
+    break;
+  }
+  const Body& surface = ws->surface();
+  ws->surfaceBvh_ = std::make_unique<FaceBvh>(surface);
+  ws->tracer_ = std::make_unique<SurfacePathTracer>(surface);
+  ws->solver_ = std::make_unique<DirectionFieldSolver>(surface);
+  if (source.computeOcclusion) {
+    if (ws->domain_) {
+      FaceBvh bodyBvh(*ws->body_);
+      ws->occlusion_ = vertexOcclusion(*ws->body_, bodyBvh);
+    } else {
+      ws->occlusion_ = vertexOcclusion(*ws->body_, *ws->surfaceBvh_);
+    }
+  }
+  return ws;
+}
+
+std::string Workspace::description() const {
+  std::ostringstream s;
+  switch (source_.kind) {
+  case BodySource::Kind::Generated:
+    s << "generated " << presetName(source_.measurements.preset) << ", " << source_.measurements.height << " cm";
+    break;
+  case BodySource::Kind::File:
+    s << source_.path;
+    break;
+  case BodySource::Kind::Sphere:
+    s << "sphere";
+    break;
+  }
+  s << " | " << body_->numVertices() << " vertices, " << body_->numFaces() << " faces";
+  return s.str();
+}
+
+std::vector<float> vertexOcclusion(const Body& body, const FaceBvh& bvh, int rays, double radius) {
+  const int n = body.numVertices();
+  std::vector<Eigen::Vector3d> normals(static_cast<size_t>(n), Eigen::Vector3d::Zero());
+  const auto& F = body.faces();
+  for (int f = 0; f < body.numFaces(); ++f)
+    for (int k = 0; k < 3; ++k) normals[F(f, k)] += body.faceNormals().row(f).transpose() * body.faceAreas()(f);
+  std::vector<float> out(static_cast<size_t>(n), 1.0f);
+  const double lift = 0.05 * body.meanEdgeLength();
+  auto work = [&](int begin, int end) {
+    for (int v = begin; v < end; ++v) {
+      Eigen::Vector3d nrm = normals[v].normalized();
+      if (!nrm.allFinite()) continue;
+      Eigen::Vector3d t =
+          std::abs(nrm.x()) < 0.9 ? nrm.cross(Eigen::Vector3d::UnitX()) : nrm.cross(Eigen::Vector3d::UnitY());
+      t.normalize();
+      const Eigen::Vector3d b = nrm.cross(t);
+      std::mt19937 rng(static_cast<unsigned>(v) * 2654435761u + 17u);
+      std::uniform_real_distribution<double> uni(0.0, 1.0);
+      const Eigen::Vector3d origin = body.positions().row(v).transpose() + nrm * lift;
+      double open = 0.0;
+      for (int r = 0; r < rays; ++r) {
+        // Cosine-weighted hemisphere sample; a hit at distance t occludes by (1 - t / radius).
+        const double u1 = uni(rng), u2 = uni(rng);
+        const double rr = std::sqrt(u1), phi = 2.0 * M_PI * u2;
+        const Eigen::Vector3d dir = t * (rr * std::cos(phi)) + b * (rr * std::sin(phi)) + nrm * std::sqrt(1.0 - u1);
+        auto hit = bvh.intersect(origin, dir, radius);
+        open += hit ? std::min(1.0, hit->t / radius) : 1.0;
+      }
+      out[v] = static_cast<float>(open / rays);
+    }
+  };
+  const int threads = std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  const int chunk = (n + threads - 1) / threads;
+  for (int i = 0; i < threads; ++i) pool.emplace_back(work, i * chunk, std::min(n, (i + 1) * chunk));
+  for (auto& th : pool) th.join();
+  return out;
+}
+
+} // namespace stylevo::gui

@@ -1,0 +1,116 @@
+#include "render/body_geometry.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace stylevo::render {
+
+SurfaceGeometry surfaceGeometry(const Body& body) {
+  SurfaceGeometry g;
+  const auto& P = body.positions();
+  const auto& F = body.faces();
+  g.positions.resize(static_cast<size_t>(P.rows()));
+  std::vector<Eigen::Vector3d> normals(static_cast<size_t>(P.rows()), Eigen::Vector3d::Zero());
+  for (int i = 0; i < P.rows(); ++i) g.positions[i] = glm::vec3(P(i, 0), P(i, 1), P(i, 2));
+  g.triangles.resize(static_cast<size_t>(F.rows()));
+  for (int f = 0; f < F.rows(); ++f) {
+    g.triangles[f] = glm::uvec3(F(f, 0), F(f, 1), F(f, 2));
+    // Area-weighted: the unnormalised cross product has length twice the area.
+    const Eigen::Vector3d n = (body.corner(f, 1) - body.corner(f, 0)).cross(body.corner(f, 2) - body.corner(f, 0));
+    for (int k = 0; k < 3; ++k) normals[F(f, k)] += n;
+  }
+  g.normals.resize(normals.size());
+  for (size_t i = 0; i < normals.size(); ++i) {
+    const double len = normals[i].norm();
+    const Eigen::Vector3d n = len > 0 ? Eigen::Vector3d(normals[i] / len) : Eigen::Vector3d::UnitY();
+    g.normals[i] = glm::vec3(n.x(), n.y(), n.z());
+  }
+  return g;
+}
+
+std::vector<Polyline> polylinesOnSurface(const Body& body, const SurfacePolyline& segments, const glm::vec4& color,
+                                         float width, float lift) {
+  std::vector<Polyline> out;
+  const double joinTolerance = 1e-3 * std::max(body.meanEdgeLength(), 1e-9);
+  Eigen::Vector3d lastEnd(0, 0, 0);
+  for (const FaceSegment& s : segments) {
+    if (s.face < 0 || s.face >= body.numFaces()) continue;
+    const Eigen::Vector3d n = body.faceNormals().row(s.face).transpose() * lift;
+    const Eigen::Vector3d a = body.position(s.start());
+    const Eigen::Vector3d b = body.position(s.end());
+    if (out.empty() || (a - lastEnd).norm() > joinTolerance) {
+      out.push_back(Polyline{{}, color, width});
+      out.back().points.push_back(
+          glm::vec3((a + n).cast<float>().x(), (a + n).cast<float>().y(), (a + n).cast<float>().z()));
+    } else {
+      // Shared point between two faces: average the two lifts so the line does not break at the crease.
+      glm::vec3& p = out.back().points.back();
+      const Eigen::Vector3d mid = a + n;
+      p = 0.5f * (p + glm::vec3(float(mid.x()), float(mid.y()), float(mid.z())));
+    }
+    const Eigen::Vector3d e = b + n;
+    out.back().points.push_back(glm::vec3(float(e.x()), float(e.y()), float(e.z())));
+    lastEnd = b;
+  }
+  return out;
+}
+
+namespace {
+
+glm::vec3 hsv(float h, float s, float v) {
+  h = h - std::floor(h);
+  const float i = std::floor(h * 6.0f);
+  const float f = h * 6.0f - i;
+  const float p = v * (1 - s), q = v * (1 - f * s), t = v * (1 - (1 - f) * s);
+  switch (static_cast<int>(i) % 6) {
+  case 0:
+    return {v, t, p};
+  case 1:
+    return {q, v, p};
+  case 2:
+    return {p, v, t};
+  case 3:
+    return {p, q, v};
+  case 4:
+    return {t, p, v};
+  default:
+    return {v, p, q};
+  }
+}
+
+} // namespace
+
+glm::vec4 panelColor(int index) {
+  const float golden = 0.61803398875f;
+  const float h = 0.57f + golden * static_cast<float>(index);
+  const float s = (index % 3 == 0) ? 0.50f : (index % 3 == 1 ? 0.62f : 0.42f);
+  const float v = (index % 2 == 0) ? 0.86f : 0.74f;
+  return glm::vec4(hsv(h, s, v), 1.0f);
+}
+
+glm::vec4 divergingColor(float t) {
+  t = std::clamp(t, -1.0f, 1.0f);
+  const glm::vec3 neg(0.19f, 0.42f, 0.72f), mid(0.94f, 0.93f, 0.91f), pos(0.84f, 0.35f, 0.16f);
+  const glm::vec3 c = t < 0 ? glm::mix(mid, neg, -t) : glm::mix(mid, pos, t);
+  return glm::vec4(c, 1.0f);
+}
+
+std::vector<glm::vec4> cornerColorsFromFaces(const Body& body, const std::vector<glm::vec4>& faceColors) {
+  std::vector<glm::vec4> out;
+  if (static_cast<int>(faceColors.size()) != body.numFaces()) return out;
+  out.reserve(faceColors.size() * 3);
+  for (const glm::vec4& c : faceColors) out.insert(out.end(), {c, c, c});
+  return out;
+}
+
+std::vector<glm::vec4> cornerColorsFromVertices(const Body& body, const std::vector<glm::vec4>& vertexColors) {
+  std::vector<glm::vec4> out;
+  if (static_cast<int>(vertexColors.size()) != body.numVertices()) return out;
+  out.reserve(static_cast<size_t>(body.numFaces()) * 3);
+  const auto& F = body.faces();
+  for (int f = 0; f < body.numFaces(); ++f)
+    for (int k = 0; k < 3; ++k) out.push_back(vertexColors[F(f, k)]);
+  return out;
+}
+
+} // namespace stylevo::render

@@ -1,0 +1,33 @@
+#pragma once
+// A multisampled offscreen framebuffer (colour + depth) that resolves into a single-sampled one for reading
+// pixels back. Used for headless screenshots and tests; needs a current GL context.
+#include "render/camera.h"
+#include "render/gl.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace stylevo::render {
+
+class OffscreenTarget {
+public:
+  // samples <= 1 means no multisampling. Throws stylevo::Error when the framebuffer is incomplete.
+  OffscreenTarget(int width, int height, int samples = 4);
+  ~OffscreenTarget();
+  OffscreenTarget(const OffscreenTarget&) = delete;
+  OffscreenTarget& operator=(const OffscreenTarget&) = delete;
+
+  void bind() const; // binds for drawing
+  Viewport viewport() const { return Viewport{0, 0, width_, height_}; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  // Resolves the samples and returns width*height RGBA bytes, rows top to bottom (image order).
+  std::vector<std::uint8_t> readRgba() const;
+
+private:
+  int width_, height_, samples_;
+  GLuint msFbo_ = 0, msColor_ = 0, msDepth_ = 0;
+  GLuint fbo_ = 0, color_ = 0, depth_ = 0;
+};
+
+} // namespace stylevo::render
