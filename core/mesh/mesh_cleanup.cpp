@@ -317,11 +317,13 @@ CleanMesh cleanMesh(const PolygonMesh& input, const std::string& source, const C
         uf.unite(3 * f + k, 3 * g + ka);           // corners of a
         uf.unite(3 * f + (k + 1) % 3, 3 * g + kb); // corners of b
       }
-    // Assign a vertex to each corner class; the first class of an old vertex keeps its (new) slot.
+    // Assign a vertex to each corner class: the first class of an old vertex keeps its index, further classes
+    // (fans of a non-manifold vertex) get copies appended after the input's vertices.
     std::unordered_map<int, int> classVertex;
     std::vector<int> firstClass(P0.size(), -1);
     classVertex.reserve(3 * n);
     std::vector<bool> counted(P0.size(), false);
+    P = P0;
     for (int f = 0; f < n; ++f)
       for (int k = 0; k < 3; ++k) {
         const int root = uf.find(3 * f + k);
@@ -330,15 +332,18 @@ CleanMesh cleanMesh(const PolygonMesh& input, const std::string& source, const C
         int nvtx;
         if (it != classVertex.end()) {
           nvtx = it->second;
+        } else if (firstClass[old] < 0) {
+          firstClass[old] = root;
+          nvtx = old;
+          classVertex.emplace(root, nvtx);
         } else {
-          if (firstClass[old] >= 0 && !counted[old]) {
+          if (!counted[old]) {
             ++r.nonManifoldVertices;
             counted[old] = true;
           }
           nvtx = static_cast<int>(P.size());
           P.push_back(P0[old]);
           classVertex.emplace(root, nvtx);
-          if (firstClass[old] < 0) firstClass[old] = root;
         }
         tris[f][k] = nvtx;
       }
@@ -415,12 +420,13 @@ CleanMesh cleanMesh(const PolygonMesh& input, const std::string& source, const C
 
   // Compact the vertex array.
   std::vector<int> newIndex(P.size(), -1);
+  for (const Tri& t : tris)
+    for (int v : t) newIndex[v] = 0;
   int nv = 0;
+  for (int& i : newIndex)
+    if (i == 0) i = nv++;
   for (Tri& t : tris)
-    for (int& v : t) {
-      if (newIndex[v] < 0) newIndex[v] = nv++;
-      v = newIndex[v];
-    }
+    for (int& v : t) v = newIndex[v];
   // Input vertices no face ever used (not welded away, not dropped with a component).
   {
     std::vector<bool> referenced(P0.size(), false);

@@ -157,8 +157,6 @@ RawRead readWithOpenMesh(const std::string& path, const std::string& ext, const 
   PolyMesh mesh;
   OpenMesh::IO::Options opt;
   if (!OpenMesh::IO::read_mesh(mesh, path, opt)) throw InputError(path, "OpenMesh could not read the " + ext + " file");
-  if (mesh.n_vertices() == 0) throw InputError(path, "no vertices");
-  if (mesh.n_faces() == 0) throw InputError(path, "no faces");
 
   int duplicated = 0;
   for (const auto& vh : mesh.vertices())
@@ -172,6 +170,8 @@ RawRead readWithOpenMesh(const std::string& path, const std::string& ext, const 
   if (h.faces >= 0 && static_cast<long long>(mesh.n_faces()) < h.faces)
     throw InputError(path, "read " + std::to_string(mesh.n_faces()) + " of " + std::to_string(h.faces) +
                                " faces (truncated, malformed, a vertex index out of range or a repeated vertex)");
+  if (mesh.n_vertices() == 0) throw InputError(path, "no vertices");
+  if (mesh.n_faces() == 0) throw InputError(path, "no faces");
   out.fileVertices = static_cast<int>(h.vertices >= 0 ? h.vertices : originalVertices);
   out.fileFaces = static_cast<int>(mesh.n_faces());
 
