@@ -1,0 +1,206 @@
+#include "core/streamlines/default_streamlines.h"
+
+#include "core/mesh/bvh.h"
+#include "core/mesh/surface_path.h"
+#include "core/streamlines/strokes_io.h"
+#include "core/util/error.h"
+
+#include <cmath>
+#include <filesystem>
+#include <functional>
+
+namespace stylevo {
+namespace {
+
+// A guide ray: from an inside point, in a direction; its first hit on the domain is a stroke point.
+struct GuideRay {
+  Eigen::Vector3d origin;
+  Eigen::Vector3d dir;
+};
+
+struct LineSpec {
+  std::string name;
+  std::vector<GuideRay> rays;
+};
+
+Eigen::Vector3d slerpDir(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double t) {
+  const Eigen::Vector3d na = a.normalized(), nb = b.normalized();
+  const double ang = std::acos(std::clamp(na.dot(nb), -1.0, 1.0));
+  if (ang < 1e-9) return na;
+  return (std::sin((1 - t) * ang) * na + std::sin(t * ang) * nb) / std::sin(ang);
+}
+
+// Local frame of a bone a -> b: axis, `front` made perpendicular to it, and `lateral` (outwards) perpendicular
+// to both.
+struct BoneFrame {
+  Eigen::Vector3d a, b, axis, front, lateral;
+  BoneFrame(const Eigen::Vector3d& a0, const Eigen::Vector3d& b0, const Eigen::Vector3d& bodyFront,
+            const Eigen::Vector3d& outward)
+      : a(a0), b(b0) {
+    axis = (b - a).normalized();
+    front = (bodyFront - bodyFront.dot(axis) * axis).normalized();
+    lateral = outward - outward.dot(axis) * axis - outward.dot(front) * front;
+    lateral.normalize();
+  }
+  Eigen::Vector3d at(double t) const { return a + t * (b - a); }
+  // Direction around the bone: 0 = front, 90 = lateral (outer), 180 = back, 270 = inner.
+  Eigen::Vector3d around(double degrees) const {
+    const double r = degrees * M_PI / 180.0;
+    return std::cos(r) * front + std::sin(r) * lateral;
+  }
+};
+
+std::vector<GuideRay> alongBone(const BoneFrame& bone, double degrees, double t0, double t1, int samples) {
+  std::vector<GuideRay> rays;
+  for (int i = 0; i < samples; ++i) {
+    const double t = t0 + (t1 - t0) * i / (samples - 1);
+    rays.push_back({bone.at(t), bone.around(degrees)});
+  }
+  return rays;
+}
+
+// Rays from one origin sweeping from direction a to direction b.
+std::vector<GuideRay> fan(const Eigen::Vector3d& origin, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                          int samples) {
+  std::vector<GuideRay> rays;
+  for (int i = 0; i < samples; ++i) rays.push_back({origin, slerpDir(a, b, double(i) / (samples - 1))});
+  return rays;
+}
+
+// Rays from origins moving from o0 to o1, directions from d0 to d1.
+std::vector<GuideRay> sweep(const Eigen::Vector3d& o0, const Eigen::Vector3d& o1, const Eigen::Vector3d& d0,
+                            const Eigen::Vector3d& d1, int samples) {
+  std::vector<GuideRay> rays;
+  for (int i = 0; i < samples; ++i) {
+    const double t = double(i) / (samples - 1);
+    rays.push_back({o0 + t * (o1 - o0), slerpDir(d0, d1, t)});
+  }
+  return rays;
+}
+
+std::vector<LineSpec> lineSpecs(const Anatomy& an) {
+  const Eigen::Vector3d U = an.up.normalized(), F = an.front.normalized(), L = an.left.normalized();
+  const Skeleton& sk = an.skeleton;
+  std::vector<LineSpec> specs;
+  for (int side = 0; side < 2; ++side) {
+    const double s = side == 0 ? 1.0 : -1.0; // +1 = left (towards +left), -1 = right
+    const std::string p = side == 0 ? "left_" : "right_";
+    const Eigen::Vector3d& shoulder = side == 0 ? sk.leftShoulder : sk.rightShoulder;
+    const Eigen::Vector3d& elbow = side == 0 ? sk.leftElbow : sk.rightElbow;
+    const Eigen::Vector3d& wrist = side == 0 ? sk.leftWrist : sk.rightWrist;
+    const Eigen::Vector3d& hip = side == 0 ? sk.leftHip : sk.rightHip;
+    const Eigen::Vector3d& knee = side == 0 ? sk.leftKnee : sk.rightKnee;
+    const Eigen::Vector3d& ankle = side == 0 ? sk.leftAnkle : sk.rightAnkle;
+    const Eigen::Vector3d out = s * L;
+
+    // Limbs lengthwise: front, outer, back, inner of upper arm + forearm and of thigh + lower leg.
+    const BoneFrame upperArm(shoulder, elbow, F, out), forearm(elbow, wrist, F, out);
+    const BoneFrame thigh(hip, knee, F, out), shin(knee, ankle, F, out);
+    const struct {
+      const char* name;
+      double deg;
+      double armStart, legStart;
+    } sides[] = {
+        {"front", 0, 0.3, 0.3}, {"outer", 90, 0.45, 0.25}, {"back", 180, 0.3, 0.45}, {"inner", 270, 0.35, 0.4}};
+    for (const auto& a : sides) {
+      LineSpec arm{p + "arm_" + a.name, alongBone(upperArm, a.deg, a.armStart, 0.95, 4)};
+      const auto fore = alongBone(forearm, a.deg, 0.1, 0.9, 5);
+      arm.rays.insert(arm.rays.end(), fore.begin(), fore.end());
+      specs.push_back(arm);
+      LineSpec leg{p + "leg_" + a.name, alongBone(thigh, a.deg, a.legStart, 0.95, 6)};
+      const auto lower = alongBone(shin, a.deg, 0.1, 0.88, 6);
+      leg.rays.insert(leg.rays.end(), lower.begin(), lower.end());
+      specs.push_back(leg);
+    }
+    // Hamstrings: the back of the thigh either side of the back line (biceps femoris outside, semitendinosus in).
+    specs.push_back({p + "hamstring_outer", alongBone(thigh, 180 - 40, 0.35, 0.9, 6)});
+    specs.push_back({p + "hamstring_inner", alongBone(thigh, 180 + 40, 0.4, 0.9, 6)});
+
+    // Deltoid fan: from the acromion region over the shoulder cap to the insertion on the outer upper arm.
+    const Eigen::Vector3d insertion = upperArm.at(0.45) + 30.0 * upperArm.lateral;
+    for (const auto& [name, tilt] :
+         {std::pair<const char*, double>{"deltoid_front", 0.7}, {"deltoid_middle", 0.0}, {"deltoid_back", -0.7}}) {
+      const Eigen::Vector3d start = (U * 1.0 + out * 0.25 + F * tilt).normalized();
+      specs.push_back({p + name, fan(shoulder, start, insertion - shoulder, 6)});
+    }
+
+    // Pectoral lines: from the sternum out to the front of the armpit (upper and lower fibres).
+    const Eigen::Vector3d chest = sk.chest;
+    specs.push_back({p + "pectoral_upper",
+                     fan(chest, (F + 0.15 * out + 0.35 * U).normalized(), (F * 0.55 + out * 1.0 + U * 0.35), 6)});
+    specs.push_back({p + "pectoral_lower",
+                     fan(chest, (F + 0.15 * out - 0.2 * U).normalized(), (F * 0.65 + out * 1.0 + U * 0.05), 6)});
+
+    // Abdominal V: from above the hip bone (front-side) down and in to just above the pubis.
+    const Eigen::Vector3d pelvis = sk.pelvis, waist = sk.pelvis + 0.45 * (sk.chest - sk.pelvis);
+    specs.push_back({p + "abdominal_v", sweep(waist, pelvis, (F * 0.7 + out * 1.0 - U * 0.1).normalized(),
+                                              (F * 1.0 + out * 0.12 - U * 0.45).normalized(), 6)});
+    // Obliques: from the side of the lower ribs down and forwards to the front of the abdomen.
+    const Eigen::Vector3d ribs = sk.pelvis + 0.8 * (sk.chest - sk.pelvis);
+    specs.push_back({p + "oblique", sweep(ribs, waist, (out * 1.0 + F * 0.15).normalized(),
+                                          (F * 1.0 + out * 0.45 - U * 0.15).normalized(), 6)});
+
+    // Spine: erector lines beside the back midline, pelvis to the upper back.
+    specs.push_back(
+        {p + "erector", sweep(sk.pelvis + 0.15 * (sk.chest - sk.pelvis), sk.chest + 0.6 * (sk.neck - sk.chest),
+                              (-F + 0.25 * out).normalized(), (-F + 0.25 * out).normalized(), 7)});
+
+    // Gluteal lines: from the sacrum down and out to the side of the hip (upper and lower fibres).
+    specs.push_back({p + "gluteal_upper", fan(pelvis + 0.25 * (sk.chest - sk.pelvis), (-F + 0.15 * out).normalized(),
+                                              (-F * 0.3 + out * 1.0 - U * 0.2).normalized(), 6)});
+    specs.push_back({p + "gluteal_lower", fan(pelvis, (-F + 0.15 * out - 0.25 * U).normalized(),
+                                              (-F * 0.35 + out * 1.0 - U * 0.6).normalized(), 6)});
+  }
+  return specs;
+}
+
+} // namespace
+
+std::vector<std::string> defaultStreamlineNames() {
+  std::vector<std::string> names = {"front_midline", "back_midline"};
+  for (const LineSpec& s : lineSpecs(Anatomy{})) names.push_back(s.name);
+  return names;
+}
+
+StrokeSet defaultStreamlines(const GarmentDomain& domain) {
+  const Body& surface = domain.surface;
+  const Anatomy& an = domain.anatomy;
+  const FaceBvh bvh(surface);
+  const SurfacePathTracer tracer(surface);
+  StrokeSet set;
+  set.symmetry = FieldSymmetry::Four;
+  // The trunk midlines come with the anatomy (sagittal section of the torso).
+  for (const SurfacePolyline* mid : {&an.frontMidline, &an.backMidline})
+    if (!mid->empty()) set.strokes.push_back(AnchorStroke{*mid, 1.0});
+  const double reach = 4.0 * (surface.bboxMax() - surface.bboxMin()).norm();
+  for (const LineSpec& spec : lineSpecs(an)) {
+    std::vector<SurfacePoint> points;
+    for (const GuideRay& ray : spec.rays) {
+      std::optional<RayHit> hit = bvh.intersect(ray.origin, ray.dir.normalized(), reach);
+      if (hit) points.push_back(hit->point);
+    }
+    if (points.size() < 2)
+      throw Error(surface.name() + ": default streamline " + spec.name + ": fewer than two guide rays hit the surface");
+    set.strokes.push_back(strokeFromPoints(tracer, points));
+  }
+  return set;
+}
+
+std::string defaultStreamlinesPath() {
+  return std::string(STYLEVO_ASSET_DIR) + "/streamlines/default.json";
+}
+
+StrokeSet loadDefaultStreamlines(const GarmentDomain& domain) {
+  const std::string path = defaultStreamlinesPath();
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(path, ec)) {
+    try {
+      return readStrokes(path, domain.surface);
+    } catch (const InputError&) {
+      // Another body (or an outdated file): rebuild from this body's anatomy.
+    }
+  }
+  return defaultStreamlines(domain);
+}
+
+} // namespace stylevo
