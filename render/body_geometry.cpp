@@ -83,8 +83,8 @@ glm::vec3 hsv(float h, float s, float v) {
 glm::vec4 panelColor(int index) {
   const float golden = 0.61803398875f;
   const float h = 0.57f + golden * static_cast<float>(index);
-  const float s = (index % 3 == 0) ? 0.50f : (index % 3 == 1 ? 0.62f : 0.42f);
-  const float v = (index % 2 == 0) ? 0.86f : 0.74f;
+  const float s = (index % 3 == 0) ? 0.38f : (index % 3 == 1 ? 0.50f : 0.30f);
+  const float v = (index % 2 == 0) ? 0.88f : 0.78f;
   return glm::vec4(hsv(h, s, v), 1.0f);
 }
 

@@ -13,6 +13,8 @@ void main() {
   vec2 ab = fB - fA;
   float t = clamp(dot(fPixel - fA, ab) / max(dot(ab, ab), 1e-6), 0.0, 1.0);
   float dist = length(fPixel - (fA + t * ab));
+  // Thin lines (streamlines) get no outline.
+  if (uOutline == 1 && fHalfWidth < 1.5) discard;
   float radius = fHalfWidth + (uOutline == 1 ? uOutlineWidth : 0.0);
   float coverage = clamp(radius - dist + 0.5, 0.0, 1.0);
   if (coverage <= 0.02) discard;

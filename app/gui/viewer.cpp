@@ -28,7 +28,7 @@ namespace {
 constexpr glm::vec4 kStrokeColor{1.00f, 0.48f, 0.05f, 1.0f};
 constexpr glm::vec4 kSelectedStrokeColor{1.00f, 0.90f, 0.15f, 1.0f};
 constexpr glm::vec4 kSketchColor{1.00f, 0.75f, 0.30f, 0.9f};
-constexpr glm::vec4 kStreamlineColor{0.10f, 0.14f, 0.22f, 0.70f};
+constexpr glm::vec4 kStreamlineColor{0.16f, 0.20f, 0.30f, 1.0f};
 constexpr glm::vec4 kCurveColor{0.80f, 0.05f, 0.16f, 1.0f};
 constexpr glm::vec4 kBoundaryColor{0.96f, 0.97f, 1.00f, 0.95f};
 constexpr glm::vec4 kCrossColor{0.12f, 0.16f, 0.26f, 0.55f};
@@ -55,6 +55,25 @@ std::vector<render::Polyline> boundaryLines(const Body& s, float lift, const glm
       out.push_back(std::move(p));
     }
   }
+  return out;
+}
+
+// Panel label per vertex with the band (label -1) filled from the nearest labelled vertex (breadth-first over
+// edges), so panel colours meet under the curve instead of fading through a grey band.
+std::vector<int> spreadPanelLabels(const Body& s, const Eigen::VectorXi& labels) {
+  const int n = s.numVertices();
+  std::vector<int> out(static_cast<size_t>(n), -1);
+  std::vector<std::vector<int>> nbr(static_cast<size_t>(n));
+  for (int f = 0; f < s.numFaces(); ++f)
+    for (int k = 0; k < 3; ++k)
+      nbr[s.faces()(f, k)].push_back(s.faces()(f, (k + 1) % 3)),
+          nbr[s.faces()(f, (k + 1) % 3)].push_back(s.faces()(f, k));
+  std::vector<int> queue;
+  for (int v = 0; v < n && v < labels.size(); ++v)
+    if (labels(v) >= 0) out[v] = labels(v), queue.push_back(v);
+  for (size_t head = 0; head < queue.size(); ++head)
+    for (int w : nbr[queue[head]])
+      if (out[w] < 0) out[w] = out[queue[head]], queue.push_back(w);
   return out;
 }
 
@@ -310,10 +329,9 @@ void Viewer::syncScene() {
     Eigen::VectorXd scalars;
     if (design_ && coloring_ == SurfaceColoring::Panels) {
       colors.resize(static_cast<size_t>(surface.numVertices()), kBandColor);
-      for (int v = 0; v < surface.numVertices() && v < design_->panels.vertexPanel.size(); ++v) {
-        const int p = design_->panels.vertexPanel(v);
-        if (p >= 0) colors[v] = render::panelColor(p);
-      }
+      const std::vector<int> labels = spreadPanelLabels(surface, design_->panels.vertexPanel);
+      for (int v = 0; v < surface.numVertices(); ++v)
+        if (labels[v] >= 0) colors[v] = render::panelColor(labels[v]);
     } else if (design_ && coloring_ == SurfaceColoring::DesignField) {
       colors.resize(static_cast<size_t>(surface.numVertices()));
       const double dMax = std::max(1e-9, design_->field.maxCoeff());

@@ -37,7 +37,7 @@ std::shared_ptr<const Workspace> Workspace::build(const BodySource& source) {
     break;
   }
   case BodySource::Kind::Sphere:
-    ws->body_ = std::make_unique<Body>(makeSphere(30.0, 2.0));
+    ws->body_ = std::make_unique<Body>(makeSphere(30.0, 1.2));
     ws->domainError_ = "a sphere has no garment domain";
     break;
   }
