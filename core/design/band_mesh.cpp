@@ -95,6 +95,45 @@ BandMesh buildBandMesh(const Body& body, const DesignField& field) {
   return band;
 }
 
+namespace {
+
+// Delaunay flips: an interior edge whose opposite angles sum to more than pi is flipped when the flip keeps
+// both triangles facing the same way as before. Returns the number of flips.
+int delaunayFlips(TriMesh& mesh) {
+  int total = 0;
+  for (int pass = 0; pass < 20; ++pass) {
+    int flips = 0;
+    for (auto eh : mesh.edges()) {
+      if (mesh.is_boundary(eh)) continue;
+      const auto h0 = mesh.halfedge_handle(eh, 0), h1 = mesh.halfedge_handle(eh, 1);
+      const Eigen::Vector3d a = toEigen(mesh.point(mesh.from_vertex_handle(h0)));
+      const Eigen::Vector3d b = toEigen(mesh.point(mesh.to_vertex_handle(h0)));
+      const Eigen::Vector3d c = toEigen(mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h0))));
+      const Eigen::Vector3d d = toEigen(mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h1))));
+      if (angleAt(c, a, b) + angleAt(d, b, a) <= M_PI + 1e-9) continue;
+      if (!mesh.is_flip_ok(eh)) continue;
+      // Before: (a, b, c) and (b, a, d); after: (a, d, c) and (b, c, d).
+      const Eigen::Vector3d nOld = (b - a).cross(c - a) + (a - b).cross(d - b);
+      const Eigen::Vector3d n1 = (d - a).cross(c - a), n2 = (c - b).cross(d - b);
+      if (n1.dot(nOld) <= 0.0 || n2.dot(nOld) <= 0.0) continue;
+      mesh.flip(eh);
+      ++flips;
+    }
+    total += flips;
+    if (flips == 0) break;
+  }
+  return total;
+}
+
+int countInterior(const TriMesh& mesh) {
+  int n = 0;
+  for (auto vh : mesh.vertices())
+    if (!mesh.is_boundary(vh)) ++n;
+  return n;
+}
+
+} // namespace
+
 DecimationStats decimateBand(TriMesh& mesh, double maxNormalDeviationDeg) {
   DecimationStats stats;
   size_t nBoundary = 0;
@@ -111,45 +150,27 @@ DecimationStats decimateBand(TriMesh& mesh, double maxNormalDeviationDeg) {
       ++stats.interiorBefore;
   }
   mesh.garbage_collection();
-  mesh.update_face_normals();
-  if (stats.interiorBefore > 0) {
-    using Decimater = OpenMesh::Decimater::DecimaterT<TriMesh>;
-    Decimater decimater(mesh);
-    OpenMesh::Decimater::ModQuadricT<TriMesh>::Handle quadric;
-    OpenMesh::Decimater::ModNormalFlippingT<TriMesh>::Handle flipping;
-    decimater.add(quadric);
-    decimater.add(flipping);
-    decimater.module(quadric).unset_max_err();
-    decimater.module(flipping).set_max_normal_deviation(maxNormalDeviationDeg);
-    decimater.initialize();
-    decimater.decimate_to(nBoundary);
-    mesh.garbage_collection();
-  }
-  for (auto vh : mesh.vertices())
-    if (!mesh.is_boundary(vh)) ++stats.interiorAfter;
-
-  // Delaunay flips: an interior edge whose opposite angles sum to more than pi is flipped when the flip keeps
-  // both triangles facing the same way as before.
-  for (int pass = 0; pass < 20; ++pass) {
-    int flips = 0;
-    for (auto eh : mesh.edges()) {
-      if (mesh.is_boundary(eh)) continue;
-      const auto h0 = mesh.halfedge_handle(eh, 0), h1 = mesh.halfedge_handle(eh, 1);
-      const Eigen::Vector3d a = toEigen(mesh.point(mesh.from_vertex_handle(h0)));
-      const Eigen::Vector3d b = toEigen(mesh.point(mesh.to_vertex_handle(h0)));
-      const Eigen::Vector3d c = toEigen(mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h0))));
-      const Eigen::Vector3d d = toEigen(mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h1))));
-      if (angleAt(c, a, b) + angleAt(d, b, a) <= M_PI + 1e-9) continue;
-      if (!mesh.is_flip_ok(eh)) continue;
-      // Before: (a, b, c) and (b, a, d). After: (c, d, b)?  The flipped triangles are (a, d, c) and (b, c, d).
-      const Eigen::Vector3d nOld = (b - a).cross(c - a) + (a - b).cross(d - b);
-      const Eigen::Vector3d n1 = (d - a).cross(c - a), n2 = (c - b).cross(d - b);
-      if (n1.dot(nOld) <= 0.0 || n2.dot(nOld) <= 0.0) continue;
-      mesh.flip(eh);
-      ++flips;
+  stats.interiorAfter = stats.interiorBefore;
+  // Rounds of decimation and Delaunay flips: a flip often makes a blocked collapse legal again.
+  for (int round = 0; round < 6; ++round) {
+    if (stats.interiorAfter > 0) {
+      mesh.update_face_normals();
+      using Decimater = OpenMesh::Decimater::DecimaterT<TriMesh>;
+      Decimater decimater(mesh);
+      OpenMesh::Decimater::ModQuadricT<TriMesh>::Handle quadric;
+      OpenMesh::Decimater::ModNormalFlippingT<TriMesh>::Handle flipping;
+      decimater.add(quadric);
+      decimater.add(flipping);
+      decimater.module(quadric).unset_max_err();
+      decimater.module(flipping).set_max_normal_deviation(maxNormalDeviationDeg);
+      decimater.initialize();
+      decimater.decimate_to(nBoundary);
+      mesh.garbage_collection();
+      stats.interiorAfter = countInterior(mesh);
     }
+    const int flips = delaunayFlips(mesh);
     stats.flips += flips;
-    if (flips == 0) break;
+    if (stats.interiorAfter == 0 || flips == 0) break;
   }
   return stats;
 }
@@ -162,13 +183,17 @@ struct AxisMesh {
   std::vector<std::array<int, 3>> oppFace; // face across edge k (v_k -> v_k+1), -1 on the boundary
   std::vector<std::array<int, 3>> oppEdge; // which edge of that face
   std::vector<int> type;                   // number of boundary edges
+  std::vector<bool> boundary;              // per vertex
   Eigen::Vector3d mid(int f, int k) const { return 0.5 * (P[tri[f][k]] + P[tri[f][(k + 1) % 3]]); }
   Eigen::Vector3d centroid(int f) const { return (P[tri[f][0]] + P[tri[f][1]] + P[tri[f][2]]) / 3.0; }
 };
 
 AxisMesh axisMesh(const TriMesh& mesh) {
   AxisMesh m;
-  for (auto vh : mesh.vertices()) m.P.push_back(toEigen(mesh.point(vh)));
+  for (auto vh : mesh.vertices()) {
+    m.P.push_back(toEigen(mesh.point(vh)));
+    m.boundary.push_back(mesh.is_boundary(vh));
+  }
   std::vector<int> faceIndex(mesh.n_faces(), -1);
   for (auto fh : mesh.faces()) {
     if (mesh.status(fh).deleted()) continue;
@@ -295,32 +320,94 @@ ChordalAxis chordalAxis(const TriMesh& decimatedBand, const ChordalAxisOptions& 
     chains.push_back(std::move(c));
   }
 
-  // Prune short T-to-J branches.
-  for (auto& c : chains) {
-    if (c.a < 0) continue;
-    const bool tj = (m.type[c.a] == 2 && m.type[c.b] == 0) || (m.type[c.a] == 0 && m.type[c.b] == 2);
-    if (tj && c.sleeves < options.minSleeve) {
-      c.alive = false;
-      ++axis.prunedBranches;
-    }
-  }
-  // Merge J triangles joined by a short chain into one X junction.
-  std::vector<int> parent(nf);
-  std::iota(parent.begin(), parent.end(), 0);
   auto chainLength = [&](const RawChain& c) {
     double len = (m.centroid(c.a) - c.mids.front()).norm() + (m.centroid(c.b) - c.mids.back()).norm();
     for (size_t i = 1; i < c.mids.size(); ++i) len += (c.mids[i] - c.mids[i - 1]).norm();
     return len;
   };
+  // Prune short T-to-J branches.
+  for (auto& c : chains) {
+    if (c.a < 0) continue;
+    const bool tj = (m.type[c.a] == 2 && m.type[c.b] == 0) || (m.type[c.a] == 0 && m.type[c.b] == 2);
+    if (tj && (c.sleeves < options.minSleeve || chainLength(c) < options.minBranchLength)) {
+      c.alive = false;
+      ++axis.prunedBranches;
+    }
+  }
+  // Repeatedly prune leaf branches (a node with one live chain, through pass-through nodes, to a node with three
+  // or more) shorter than minBranchLength: spurs whose S triangles were themselves cut off by the first pass.
+  for (size_t pass = 0; pass <= chains.size(); ++pass) {
+    std::vector<std::vector<int>> live(nf);
+    for (int i = 0; i < static_cast<int>(chains.size()); ++i)
+      if (chains[i].alive && chains[i].a >= 0 && chains[i].a != chains[i].b) {
+        live[chains[i].a].push_back(i);
+        live[chains[i].b].push_back(i);
+      }
+    int removed = 0;
+    for (int f = 0; f < nf; ++f) {
+      if (live[f].size() != 1) continue;
+      std::vector<int> branch;
+      double len = 0.0;
+      int node = f, ci = live[f][0];
+      bool reachesJunction = false;
+      for (int guard = 0; guard < nf && len < options.minBranchLength; ++guard) {
+        if (!chains[ci].alive) break;
+        branch.push_back(ci);
+        len += chainLength(chains[ci]);
+        node = chains[ci].a == node ? chains[ci].b : chains[ci].a;
+        if (live[node].size() >= 3) {
+          reachesJunction = true;
+          break;
+        }
+        if (live[node].size() != 2) break;
+        ci = live[node][0] == ci ? live[node][1] : live[node][0];
+      }
+      if (!reachesJunction || len >= options.minBranchLength) continue;
+      for (int b : branch) chains[b].alive = false;
+      ++axis.prunedBranches;
+      ++removed;
+      break; // degrees changed: recompute them before the next removal
+    }
+    if (removed == 0) break;
+  }
+  // Merge J triangles joined by a short chain into one X junction.
+  std::vector<int> parent(nf);
+  std::iota(parent.begin(), parent.end(), 0);
+  // Only true junctions (three live branches after pruning) merge; a J whose spur was pruned is a pass-through.
+  std::vector<int> liveDegree(nf, 0);
+  for (const auto& c : chains)
+    if (c.alive && c.a >= 0) {
+      ++liveDegree[c.a];
+      ++liveDegree[c.b];
+    }
   for (auto& c : chains) {
     if (!c.alive || c.a < 0 || c.a == c.b) continue;
-    if (m.type[c.a] != 0 || m.type[c.b] != 0) continue;
+    if (liveDegree[c.a] < 3 || liveDegree[c.b] < 3) continue;
     if (chainLength(c) >= options.xJunctionDistance) continue;
     const int ra = findRoot(parent, c.a), rb = findRoot(parent, c.b);
     if (ra == rb) continue;
     parent[ra] = rb;
     c.alive = false;
     ++axis.mergedJunctions;
+  }
+  // Interior vertices the decimater could not remove: the key triangles of their fan are one junction, and the
+  // short chains that circle the vertex inside that fan are dropped.
+  {
+    std::vector<std::vector<int>> vertexKeys(m.P.size());
+    for (int f = 0; f < nf; ++f)
+      if (isKey(f))
+        for (int k = 0; k < 3; ++k) vertexKeys[m.tri[f][k]].push_back(f);
+    for (size_t v = 0; v < m.P.size(); ++v) {
+      if (m.boundary[v] || vertexKeys[v].size() < 2) continue;
+      for (size_t i = 1; i < vertexKeys[v].size(); ++i) {
+        const int ra = findRoot(parent, vertexKeys[v][0]), rb = findRoot(parent, vertexKeys[v][i]);
+        if (ra != rb) parent[ra] = rb;
+      }
+    }
+    for (auto& c : chains) {
+      if (!c.alive || c.a < 0 || findRoot(parent, c.a) != findRoot(parent, c.b)) continue;
+      if (chainLength(c) < 4.0 * options.xJunctionDistance) c.alive = false;
+    }
   }
   // Nodes: roots of key triangles that still have live chains.
   std::vector<int> nodeOf(nf, -1);
@@ -334,8 +421,28 @@ ChordalAxis chordalAxis(const TriMesh& decimatedBand, const ChordalAxisOptions& 
       sum.push_back(Eigen::Vector3d::Zero());
       members.push_back(0);
     }
-    sum[nodeOf[r]] += m.centroid(f);
-    ++members[nodeOf[r]];
+  }
+  // A node's position: the mean centroid of its junction triangles (three live branches), else of all members.
+  std::vector<int> finalDegree(nf, 0);
+  for (const auto& c : chains)
+    if (c.alive && c.a >= 0) {
+      ++finalDegree[c.a];
+      ++finalDegree[c.b];
+    }
+  std::vector<bool> hasJunction(sum.size(), false);
+  for (int f = 0; f < nf; ++f) {
+    if (!isKey(f) || finalDegree[f] < 3) continue;
+    const int node = nodeOf[findRoot(parent, f)];
+    sum[node] += m.centroid(f);
+    ++members[node];
+    hasJunction[node] = true;
+  }
+  for (int f = 0; f < nf; ++f) {
+    if (!isKey(f)) continue;
+    const int node = nodeOf[findRoot(parent, f)];
+    if (hasJunction[node]) continue;
+    sum[node] += m.centroid(f);
+    ++members[node];
   }
   axis.nodePositions.resize(sum.size());
   for (size_t i = 0; i < sum.size(); ++i) axis.nodePositions[i] = sum[i] / members[i];

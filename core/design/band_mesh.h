@@ -10,8 +10,9 @@
 //    the chordal axis follow the band's middle.
 // 3. chordalAxis: triangles classified by their boundary EDGES: T (two), S (one), J (none). Chains of S
 //    triangles run between T and J triangles; the axis joins internal edge midpoints and T / J centroids.
-//    Branches from a T through fewer than minSleeve S triangles to a J are pruned; two J centroids joined by a
-//    chain shorter than xJunctionDistance are merged into one X junction.
+//    Branches from a T through fewer than minSleeve S triangles (or shorter than minBranchLength: the S count
+//    depends on how densely the zero contour is sampled) to a J are pruned; two junctions joined by a chain
+//    shorter than xJunctionDistance are merged into one X junction.
 #include "core/design/design_field.h"
 #include "core/mesh/body.h"
 #include "core/mesh/trimesh.h"
@@ -36,11 +37,13 @@ struct DecimationStats {
 
 // In place: decimate to the boundary vertices, then flip to Delaunay. Runs garbage collection (so
 // BandMesh::points no longer matches vertex indices; positions stay in the mesh).
-DecimationStats decimateBand(TriMesh& mesh, double maxNormalDeviationDeg = 60.0);
+DecimationStats decimateBand(TriMesh& mesh, double maxNormalDeviationDeg = 90.0);
 
 struct ChordalAxisOptions {
   int minSleeve = 3;              // prune T-to-J branches through fewer S triangles (§3.3)
-  double xJunctionDistance = 1.0; // cm: two J centroids this close along the axis become one X junction
+  double minBranchLength = 2.0;   // cm: also prune T-to-J branches shorter than this (spurs where the band bulges)
+  double xJunctionDistance = 2.0; // cm: two junctions (3 live branches each) this close along the axis become one
+                                  // X junction; the band is 2 deltaD wide, so its J triangles can be that far apart
 };
 
 // The axis as polylines between nodes. A node is a T or J triangle (or a merged group of J triangles).

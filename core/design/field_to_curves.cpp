@@ -4,6 +4,8 @@
 #include "core/mesh/surface_path.h"
 #include "core/util/error.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -42,7 +44,14 @@ std::vector<AxisCurve> joinChains(const ChordalAxis& axis) {
       used[i] = true;
       auto pts = axis.chains[i].points;
       if (cur % 2 == 1) std::reverse(pts.begin(), pts.end());
-      if (!curve.points.empty()) pts.erase(pts.begin()); // shared node point
+      // Passing through a node of degree 2 (a J whose spur was pruned): its centroid sits off the axis, next
+      // to the pruned ear, so both copies of it are dropped and the edge midpoints on either side are joined.
+      if (!curve.points.empty() && pts.size() > 2 && curve.points.size() > 2) {
+        curve.points.pop_back();
+        pts.erase(pts.begin());
+      } else if (!curve.points.empty()) {
+        pts.erase(pts.begin());
+      }
       curve.points.insert(curve.points.end(), pts.begin(), pts.end());
       const int other = cur ^ 1;
       const int node = nodeAt(other);
@@ -79,6 +88,82 @@ std::vector<AxisCurve> joinChains(const ChordalAxis& axis) {
   }
   for (auto& c : out) c.exact.assign(c.points.size(), std::nullopt);
   return out;
+}
+
+// Moves every junction (degree >= 3) to the least-squares intersection of the lines fitted to its branches
+// between trim and reach cm from it, and drops the branch points within trim of it: the J-triangle centroids
+// sit where the band's corners happen to put them, the branches' continuation is the better estimate.
+void relocateJunctions(std::vector<AxisCurve>& curves, const std::vector<int>& degree, double trim, double reach) {
+  struct End {
+    AxisCurve* curve;
+    bool atStart;
+  };
+  std::vector<std::vector<End>> ends(degree.size());
+  for (auto& c : curves) {
+    if (c.closed()) continue;
+    if (degree[c.startNode] >= 3) ends[c.startNode].push_back({&c, true});
+    if (degree[c.endNode] >= 3) ends[c.endNode].push_back({&c, false});
+  }
+  for (size_t node = 0; node < ends.size(); ++node) {
+    if (ends[node].size() < 3) continue;
+    const Eigen::Vector3d x0 =
+        ends[node][0].atStart ? ends[node][0].curve->points.front() : ends[node][0].curve->points.back();
+    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+    int lines = 0;
+    for (const End& e : ends[node]) {
+      std::vector<Eigen::Vector3d> pts = e.curve->points;
+      if (!e.atStart) std::reverse(pts.begin(), pts.end());
+      std::vector<Eigen::Vector3d> sel;
+      double s = 0.0;
+      for (size_t i = 1; i < pts.size() && s < reach; ++i) {
+        s += (pts[i] - pts[i - 1]).norm();
+        if (s >= trim && s <= reach) sel.push_back(pts[i]);
+      }
+      if (sel.size() < 2) continue;
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      for (const auto& p : sel) mean += p;
+      mean /= static_cast<double>(sel.size());
+      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+      for (const auto& p : sel) cov += (p - mean) * (p - mean).transpose();
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+      const Eigen::Vector3d d = eig.eigenvectors().col(2);
+      const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - d * d.transpose();
+      A += P;
+      rhs += P * mean;
+      ++lines;
+    }
+    if (lines < 2) continue;
+    const double lambda = 0.05;
+    A += lambda * Eigen::Matrix3d::Identity();
+    rhs += lambda * x0;
+    const Eigen::Vector3d x = A.ldlt().solve(rhs);
+    if (!x.allFinite() || (x - x0).norm() > reach) continue;
+    for (const End& e : ends[node]) {
+      auto& pts = e.curve->points;
+      auto& ex = e.curve->exact;
+      if (!e.atStart) {
+        std::reverse(pts.begin(), pts.end());
+        std::reverse(ex.begin(), ex.end());
+      }
+      // Drop points within trim of the old junction (keep at least the far end).
+      double s = 0.0;
+      size_t cut = 1;
+      while (cut + 1 < pts.size()) {
+        s += (pts[cut] - pts[cut - 1]).norm();
+        if (s >= trim) break;
+        ++cut;
+      }
+      pts.erase(pts.begin() + 1, pts.begin() + static_cast<long>(cut));
+      ex.erase(ex.begin() + 1, ex.begin() + static_cast<long>(cut));
+      pts.front() = x;
+      ex.front() = std::nullopt;
+      if (!e.atStart) {
+        std::reverse(pts.begin(), pts.end());
+        std::reverse(ex.begin(), ex.end());
+      }
+    }
+  }
 }
 
 void smooth(AxisCurve& c, int iterations, double w) {
@@ -212,6 +297,9 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
       }
     }
   }
+
+  if (options_.junctionReach > options_.junctionTrim)
+    relocateJunctions(curves, degree, options_.junctionTrim, options_.junctionReach);
 
   std::vector<SurfacePolyline> polylines;
   for (auto& c : curves) {

@@ -19,9 +19,11 @@ class SurfacePathTracer;
 
 struct FieldToCurvesOptions {
   ChordalAxisOptions axis;             // pruning (minSleeve = 3) and X merging (1 cm ~ deltaD)
-  double maxNormalDeviationDeg = 60.0; // decimater's normal-flip guard
+  double maxNormalDeviationDeg = 90.0; // decimater's normal-flip guard
   double boundarySnapDistance = 2.0;   // cm: a terminal this close to the domain boundary is extended onto it
   double minFragmentLength = 3.0;      // cm: free curves and closed loops shorter than this are noise
+  double junctionTrim = 1.0;           // cm: junctions move to the intersection of lines fitted to their branches
+  double junctionReach = 4.0;          //     between trim and reach from them (reach <= trim: keep centroids)
   int smoothingIterations = 3;         // Laplacian passes over the axis points before projection
   double smoothingWeight = 0.5;        // step of each pass, in (0, 1]
   double resampleSpacing = 0.5;        // cm: resample the smoothed axis at this spacing (0 keeps its points)

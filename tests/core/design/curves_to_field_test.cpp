@@ -1,0 +1,70 @@
+#include "core/design/curves_to_field.h"
+
+#include "core/design/panels.h"
+#include "core/util/error.h"
+#include "design_fixtures.h"
+
+#include <gtest/gtest.h>
+
+namespace stylevo {
+namespace {
+
+TEST(CurvesToField, NegativeExactlyOnTheBandAndWithinRange) {
+  const Body s = makeSphere(10.0, 0.6);
+  const HeatGeodesicSolver solver(s);
+  const DesignFieldOptions opt;
+  const auto net = CurveNetwork::fromPolylines(s, test::sphereT(s));
+  Eigen::VectorXd g;
+  const DesignField d = curvesToField(solver, net, opt, &g);
+  ASSERT_EQ(d.size(), s.numVertices());
+  EXPECT_GE(d.minCoeff(), -opt.dMin - 1e-12);
+  EXPECT_LE(d.maxCoeff(), opt.dMax + 1e-12);
+  for (int v = 0; v < s.numVertices(); ++v) EXPECT_EQ(d[v] < 0.0, g[v] < opt.deltaD) << "vertex " << v;
+  // Each patch peaks at dMax; the band's negative values are g scaled linearly into [-dMin, 0).
+  PanelSet panels = computePanels(s, d);
+  ASSERT_EQ(panels.count(), 3);
+  for (const Panel& p : panels.panels) {
+    double peak = 0.0;
+    for (int v : p.vertices) peak = std::max(peak, d[v]);
+    EXPECT_NEAR(peak, opt.dMax, 1e-12);
+  }
+  for (int v = 0; v < s.numVertices(); ++v)
+    if (d[v] < 0.0) {
+      EXPECT_NEAR(d[v], (std::max(g[v], 0.0) - opt.deltaD) * opt.dMin / opt.deltaD, 1e-9);
+    }
+  // The curves run along the trough: interpolated at curve points the field is below -dMin / 2 (heat distance < 0.5
+  // cm).
+  for (const auto& seg : net.allSegments()) {
+    EXPECT_LT(interpolate(s, d, seg.start()), -0.5 * opt.dMin);
+  }
+}
+
+TEST(CurvesToField, KDisjointLoopsOnASphereGiveKPlusOnePanels) {
+  const Body s = makeSphere(10.0, 0.6);
+  const HeatGeodesicSolver solver(s);
+  for (int k = 1; k <= 5; ++k) {
+    std::vector<SurfacePolyline> loops;
+    for (int i = 0; i < k; ++i)
+      loops = test::concat(loops, test::section(s, Eigen::Vector3d::UnitY(), -8.0 + 16.0 * (i + 0.5) / k));
+    const auto net = CurveNetwork::fromPolylines(s, loops);
+    ASSERT_EQ(net.numCurves(), k);
+    const DesignField d = curvesToField(solver, net);
+    EXPECT_EQ(computePanels(s, d).count(), k + 1) << k << " loops";
+  }
+}
+
+TEST(CurvesToField, OpenSurfaceSideSeamsMakeTwoPanels) {
+  const Body c = makeCylinder(5.0, 20.0, 0.5);
+  const HeatGeodesicSolver solver(c);
+  const auto net = CurveNetwork::fromPolylines(c, test::section(c, Eigen::Vector3d::UnitX(), 0.0));
+  EXPECT_EQ(computePanels(c, curvesToField(solver, net)).count(), 2);
+}
+
+TEST(CurvesToField, EmptyNetworkThrows) {
+  const Body s = makeSphere(5.0, 1.0);
+  const HeatGeodesicSolver solver(s);
+  EXPECT_THROW(curvesToField(solver, CurveNetwork{}), Error);
+}
+
+} // namespace
+} // namespace stylevo
