@@ -152,34 +152,53 @@ DirectionField DirectionFieldSolver::solveWith(const Factors& fac, const StrokeS
     z = perm.inverse() * Eigen::VectorXcd(ldlt.solve(rhs));
     iterations = 1;
   } else {
-    Eigen::VectorXcd u = t.q;
-    z = fac.ldlt.solve(u);
-    iterations = 1;
+    // Hard constraints z_K = q̂_K on the stroke faces K with the fixed factorisation of A: z = A⁻¹ Pᵀ μ where
+    // S μ = q̂_K, S = P A⁻¹ Pᵀ (Hermitian positive definite). Conjugate gradients on S: every product is one
+    // back-substitution, and z is accumulated alongside, so we stop as soon as every stroke face is within the
+    // angle tolerance (the phase is all the field keeps).
+    const int k = static_cast<int>(strokeFaces.size());
+    Eigen::VectorXcd target(k);
+    for (int i = 0; i < k; ++i) target(i) = t.q(strokeFaces[i]) / std::abs(t.q(strokeFaces[i]));
+    auto applyS = [&](const Eigen::VectorXcd& p, Eigen::VectorXcd& full) {
+      Eigen::VectorXcd scattered = Eigen::VectorXcd::Zero(nf);
+      for (int i = 0; i < k; ++i) scattered(strokeFaces[i]) = p(i);
+      full = fac.ldlt.solve(scattered);
+      Eigen::VectorXcd out(k);
+      for (int i = 0; i < k; ++i) out(i) = full(strokeFaces[i]);
+      return out;
+    };
     const double tol = options_.guidanceToleranceDegrees * M_PI / 180.0 * n;
-    for (int it = 0; it < options_.maxGuidanceIterations; ++it) {
+    auto worstPhase = [&](const Eigen::VectorXcd& zz) {
       double worst = 0.0;
-      for (int f : strokeFaces) {
-        if (std::abs(z(f)) < 1e-300) continue;
-        const Complex e = t.q(f) * std::conj(z(f));
-        worst = std::max(worst, std::abs(std::arg(e)));
+      for (int i = 0; i < k; ++i) {
+        const Complex e = target(i) * std::conj(zz(strokeFaces[i]));
+        worst = std::max(worst, std::abs(e) > 0.0 ? std::abs(std::arg(e)) : M_PI);
       }
-      if (worst <= tol) break;
-      // Rotate each stroke face's source by its phase error; where the field is weak (other strokes cancel it),
-      // also let the source grow towards the typical stroke-face magnitude so it can win locally.
-      std::vector<double> mags;
-      mags.reserve(strokeFaces.size());
-      for (int f : strokeFaces) mags.push_back(std::abs(z(f)));
-      std::nth_element(mags.begin(), mags.begin() + mags.size() / 2, mags.end());
-      const double typical = mags[mags.size() / 2];
-      for (int f : strokeFaces) {
-        const double mag = std::abs(z(f));
-        if (mag < 1e-300) continue;
-        const Complex e = t.q(f) * std::conj(z(f));
-        const double grow = std::sqrt(std::clamp(typical / mag, 1.0, 4.0));
-        u(f) *= grow * e / std::abs(e);
-      }
-      z = fac.ldlt.solve(u);
+      return worst;
+    };
+    // Start from Knöppel's right-hand-side guidance (μ = weighted targets), rescaled to best fit the targets.
+    Eigen::VectorXcd x(k);
+    for (int i = 0; i < k; ++i) x(i) = t.q(strokeFaces[i]);
+    Eigen::VectorXcd zx;
+    Eigen::VectorXcd sx = applyS(x, zx);
+    iterations = 1;
+    const double scale = std::real(sx.dot(target)) / std::max(sx.squaredNorm(), 1e-300);
+    x *= scale;
+    sx *= scale;
+    z = zx * scale;
+    Eigen::VectorXcd r = target - sx, p = r;
+    double rr = r.squaredNorm();
+    for (int it = 0; it < options_.maxGuidanceIterations && worstPhase(z) > tol; ++it) {
+      Eigen::VectorXcd zp;
+      const Eigen::VectorXcd sp = applyS(p, zp);
       ++iterations;
+      const Complex alpha = rr / p.dot(sp);
+      x += alpha * p;
+      z += alpha * zp;
+      r -= alpha * sp;
+      const double rrNew = r.squaredNorm();
+      p = r + (rrNew / rr) * p;
+      rr = rrNew;
     }
   }
   DirectionField field = toField(z, t, n);

@@ -11,10 +11,13 @@
 // edge length). Two formulations (see FieldFormulation):
 //  - Constrained:  (A + λC) z = λ C q̂ with C = diag(Σ w ℓ / h): exact on stroke faces; the matrix changes with the
 //    stroke faces, so every solve is a numeric refactorisation (the symbolic analysis is cached).
-//  - Guidance:     A z = u with u supported on the stroke faces. u starts at the targets (Knöppel's one solve),
-//    then the phase of u_f is corrected by the phase error of z_f until every stroke face is within
-//    guidanceToleranceDegrees of its stroke (each iteration one back-substitution with the factorisation of A,
-//    which is computed once per body). Off the stroke faces both formulations satisfy A z = 0.
+//  - Guidance:     hard constraints z_K = q̂_K on the stroke faces K, through the fixed factorisation of A (computed
+//    once per body): z = A⁻¹ Pᵀ μ with S μ = q̂_K, S = P A⁻¹ Pᵀ, solved by conjugate gradients started from
+//    Knöppel's right-hand-side guidance (μ = weighted targets). Each iteration is one back-substitution; it stops
+//    when every stroke face is within guidanceToleranceDegrees. Off the stroke faces both formulations satisfy
+//    A z = 0 (screened smoothest interpolation).
+// A face crossed by segments at different angles (a kink, or two strokes) gets their length-weighted mean q̂_f;
+// faces whose segments cancel out (|q_f| < weight / 2) are left unconstrained in the guidance formulation.
 #include "core/mesh/body.h"
 #include "core/streamlines/anchor_stroke.h"
 
@@ -35,7 +38,7 @@ struct FieldOptions {
   FieldFormulation formulation = FieldFormulation::Guidance;
   double smoothnessLength = 30.0;        // cm; screening ε = 1 / length²; larger = smoother, farther-reaching strokes
   double strokeWeight = 1.0e3;           // λ of the constrained formulation (dimensionless, relative to E)
-  int maxGuidanceIterations = 40;        // phase-correction iterations of the guidance formulation (0 = one solve)
+  int maxGuidanceIterations = 40;        // CG iterations of the guidance formulation (0 = Knöppel's single solve)
   double guidanceToleranceDegrees = 1.0; // stop when every stroke face is this close to its stroke
 };
 
