@@ -11,8 +11,10 @@
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <numeric>
 #include <string>
+#include <thread>
 #include <unordered_map>
 
 namespace stylevo {
@@ -140,23 +142,48 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Body& body, HeatGeodesicOptions opt
   }
 
   const SparseMatrix heatMatrix = SparseMatrix(body.lumpedMass() + time_ * body.cotanLaplacian());
-  fac.heat.compute(heatMatrix);
-  if (fac.heat.info() != Eigen::Success)
-    throw Error(body.name() + ": factorisation of the heat operator M + tL failed (degenerate faces?)");
-
   for (int i = 0; i < nv; ++i)
     if (!body.boundaryVertices()[i]) fac.interior.push_back(i);
   averageBoundaries_ = options.averageBoundaryConditions && body.hasBoundary() && !fac.interior.empty();
-  if (averageBoundaries_) {
-    fac.heatDirichlet.compute(restrict(heatMatrix, fac.interior));
-    if (fac.heatDirichlet.info() != Eigen::Success)
-      throw Error(body.name() + ": factorisation of the Dirichlet heat operator failed");
-  }
 
-  if (!fac.free.empty()) {
-    fac.poisson.compute(restrict(body.cotanLaplacian(), fac.free));
-    if (fac.poisson.info() != Eigen::Success)
-      throw Error(body.name() + ": factorisation of the cotan Laplacian failed (degenerate faces?)");
+  // The factorisations are independent: the heat one on a second thread when allowed.
+  auto factorHeat = [&] {
+    fac.heat.compute(heatMatrix);
+    if (fac.heat.info() != Eigen::Success)
+      throw Error(body.name() + ": factorisation of the heat operator M + tL failed (degenerate faces?)");
+  };
+  auto factorRest = [&] {
+    if (!fac.free.empty()) {
+      fac.poisson.compute(restrict(body.cotanLaplacian(), fac.free));
+      if (fac.poisson.info() != Eigen::Success)
+        throw Error(body.name() + ": factorisation of the cotan Laplacian failed (degenerate faces?)");
+    }
+    if (averageBoundaries_) {
+      fac.heatDirichlet.compute(restrict(heatMatrix, fac.interior));
+      if (fac.heatDirichlet.info() != Eigen::Success)
+        throw Error(body.name() + ": factorisation of the Dirichlet heat operator failed");
+    }
+  };
+  if (options.parallelFactorisation) {
+    std::exception_ptr heatError, restError;
+    std::thread worker([&] {
+      try {
+        factorHeat();
+      } catch (...) {
+        heatError = std::current_exception();
+      }
+    });
+    try {
+      factorRest();
+    } catch (...) {
+      restError = std::current_exception();
+    }
+    worker.join();
+    if (heatError) std::rethrow_exception(heatError);
+    if (restError) std::rethrow_exception(restError);
+  } else {
+    factorHeat();
+    factorRest();
   }
 }
 

@@ -15,6 +15,7 @@ namespace stylevo {
 struct HeatGeodesicOptions {
   double timeScale = 1.0;                // t = timeScale * (mean edge length)^2
   bool averageBoundaryConditions = true; // on open surfaces: mean of Neumann and Dirichlet heat solutions
+  bool parallelFactorisation = true;     // factor the heat operator on a second thread while L is factored
 };
 
 class HeatGeodesicSolver {

@@ -397,6 +397,11 @@ TEST(HeatGeodesics, QueriesAreThreadSafe) {
   for (int k = 0; k < 8; ++k) threads.emplace_back([&, k] { parallel[k] = solver.distance({s.vertexPoint(97 * k)}); });
   for (auto& t : threads) t.join();
   for (int k = 0; k < 8; ++k) EXPECT_EQ((serial[k] - parallel[k]).cwiseAbs().maxCoeff(), 0.0);
+  // Factoring on one thread gives the same solver.
+  HeatGeodesicOptions opt;
+  opt.parallelFactorisation = false;
+  const HeatGeodesicSolver sequential(s, opt);
+  EXPECT_EQ((sequential.distance({s.vertexPoint(0)}) - serial[0]).cwiseAbs().maxCoeff(), 0.0);
 }
 
 TEST(HeatGeodesics, BuildingBlocksSolveTheirSystems) {

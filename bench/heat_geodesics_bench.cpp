@@ -1,0 +1,165 @@
+// Heat-method geodesic distance: precompute (factorisations) and query cost on icospheres of 10k / 40k / 160k
+// vertices and on the default generated body (closed) and its full-suit garment domain (open: the heat step is
+// solved twice, Neumann and Dirichlet), alongside one back-substitution pair (heat + Poisson) of the same factors:
+// the floor a query can approach. Run in Release: build/<dir>/bench/heat_geodesics_bench
+#include "core/anatomy/body_generator.h"
+#include "core/geodesic/heat_geodesics.h"
+#include "core/mesh/primitives.h"
+
+#include <benchmark/benchmark.h>
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <random>
+#include <string>
+
+using namespace stylevo;
+
+namespace {
+
+// Test bodies built once per process (benchmark fixtures would rebuild them per run).
+struct Subject {
+  std::unique_ptr<Body> owned;
+  const Body* body = nullptr;
+  std::unique_ptr<HeatGeodesicSolver> solver;
+  SurfacePolyline curve; // a closed loop across the middle of the body
+};
+
+// The zero set of s over the faces (segments between edge crossings).
+SurfacePolyline levelSet(const Body& body, const std::function<double(const Eigen::Vector3d&)>& s) {
+  SurfacePolyline out;
+  for (int f = 0; f < body.numFaces(); ++f) {
+    double v[3];
+    for (int k = 0; k < 3; ++k) v[k] = s(body.corner(f, k));
+    FaceSegment seg;
+    seg.face = f;
+    int m = 0;
+    for (int k = 0; k < 3; ++k) {
+      const int j = (k + 1) % 3;
+      if ((v[k] < 0) == (v[j] < 0)) continue;
+      const double t = v[k] / (v[k] - v[j]);
+      Eigen::Vector3d b = Eigen::Vector3d::Zero();
+      b(k) = 1.0 - t;
+      b(j) = t;
+      (m++ == 0 ? seg.a : seg.b) = b;
+    }
+    if (m == 2) out.push_back(seg);
+  }
+  return out;
+}
+
+// The default generated body, or nullptr (with the reason) when the generator fails.
+const DefaultBody* defaultBody(std::string* why) {
+  static std::string error;
+  static const std::unique_ptr<DefaultBody> body = []() -> std::unique_ptr<DefaultBody> {
+    try {
+      return std::make_unique<DefaultBody>(makeDefaultBody());
+    } catch (const std::exception& e) {
+      error = e.what();
+      return nullptr;
+    }
+  }();
+  if (why) *why = error;
+  return body.get();
+}
+
+// 0..2: icosphere subdivisions 5..7; 3: default body; 4: its garment domain. nullptr (with the reason) when the
+// default body cannot be made.
+Subject* subject(int which, std::string* why = nullptr) {
+  static std::map<int, std::unique_ptr<Subject>> cache;
+  auto& s = cache[which];
+  if (s) return s.get();
+  const DefaultBody* def = nullptr;
+  if (which > 2 && !(def = defaultBody(why))) return nullptr;
+  s = std::make_unique<Subject>();
+  if (which <= 2) {
+    s->owned = std::make_unique<Body>(makeIcosphere(20.0, 5 + which));
+    s->body = s->owned.get();
+  } else {
+    s->body = which == 3 ? &def->body : &def->domain.surface;
+  }
+  s->solver = std::make_unique<HeatGeodesicSolver>(*s->body);
+  const Eigen::Vector3d lo = s->body->bboxMin(), hi = s->body->bboxMax();
+  const double mid = 0.5 * (lo(1) + hi(1)) + 0.0137 * (hi(1) - lo(1));
+  s->curve = levelSet(*s->body, [&](const Eigen::Vector3d& x) { return x(1) - mid; });
+  return s.get();
+}
+
+// The subject of a benchmark, or nullptr after marking the benchmark skipped.
+Subject* subjectOrSkip(benchmark::State& state) {
+  std::string why;
+  Subject* s = subject(static_cast<int>(state.range(0)), &why);
+  if (!s) state.SkipWithError(("default body unavailable: " + why).c_str());
+  return s;
+}
+
+void setLabel(benchmark::State& state, const Body& body) {
+  state.counters["vertices"] = body.numVertices();
+  state.counters["faces"] = body.numFaces();
+}
+
+void BM_Precompute(benchmark::State& state) {
+  Subject* s = subjectOrSkip(state);
+  if (!s) return;
+  const Body& body = *s->body;
+  for (auto _ : state) {
+    HeatGeodesicSolver solver(body);
+    benchmark::DoNotOptimize(&solver);
+  }
+  setLabel(state, body);
+}
+
+void BM_QueryPoint(benchmark::State& state) {
+  Subject* sp = subjectOrSkip(state);
+  if (!sp) return;
+  Subject& s = *sp;
+  const std::vector<SurfacePoint> src = {s.body->vertexPoint(s.body->numVertices() / 3)};
+  for (auto _ : state) {
+    Eigen::VectorXd d = s.solver->distance(src);
+    benchmark::DoNotOptimize(d.data());
+  }
+  setLabel(state, *s.body);
+}
+
+void BM_QueryCurve(benchmark::State& state) {
+  Subject* sp = subjectOrSkip(state);
+  if (!sp) return;
+  Subject& s = *sp;
+  for (auto _ : state) {
+    Eigen::VectorXd d = s.solver->distance(s.curve);
+    benchmark::DoNotOptimize(d.data());
+  }
+  setLabel(state, *s.body);
+  state.counters["segments"] = static_cast<double>(s.curve.size());
+}
+
+// One heat and one Poisson back-substitution of the solver's own factors.
+void BM_BackSubstitutionPair(benchmark::State& state) {
+  Subject* sp = subjectOrSkip(state);
+  if (!sp) return;
+  Subject& s = *sp;
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::VectorXd rhs(s.body->numVertices());
+  for (int i = 0; i < rhs.size(); ++i) rhs(i) = u(rng);
+  for (auto _ : state) {
+    Eigen::VectorXd heat = s.solver->solveHeat(rhs);
+    Eigen::VectorXd phi = s.solver->solvePoisson(heat);
+    benchmark::DoNotOptimize(phi.data());
+  }
+  setLabel(state, *s.body);
+}
+
+void subjects(benchmark::internal::Benchmark* b) {
+  for (int i = 0; i <= 4; ++i) b->Arg(i);
+  b->ArgName("subject"); // 0,1,2: icosphere s=5,6,7; 3: default body; 4: its garment domain
+  b->Unit(benchmark::kMillisecond);
+}
+
+} // namespace
+
+BENCHMARK(BM_Precompute)->Apply(subjects);
+BENCHMARK(BM_QueryPoint)->Apply(subjects);
+BENCHMARK(BM_QueryCurve)->Apply(subjects);
+BENCHMARK(BM_BackSubstitutionPair)->Apply(subjects);
