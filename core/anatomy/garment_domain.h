@@ -51,6 +51,6 @@ struct GarmentDomain {
 GarmentDomain makeGarmentDomain(const Body& body, const Anatomy& anatomy, GarmentKind kind = GarmentKind::FullSuit);
 
 // Number of boundary loops of a surface (for checks and reports).
-int countBoundaryLoops(const Body& surface);
+int boundaryLoopCount(const Body& surface);
 
 } // namespace stylevo

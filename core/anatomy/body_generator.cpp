@@ -1,0 +1,476 @@
+#include "core/anatomy/body_generator.h"
+
+#include "core/anatomy/anatomy_internal.h"
+#include "core/anatomy/body_shape.h"
+#include "core/anatomy/cut_loops.h"
+#include "core/anatomy/mesh_slice.h"
+#include "core/util/error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <unordered_map>
+
+namespace stylevo {
+
+using namespace anatomy_detail;
+
+namespace {
+
+struct Attachment {
+  int prim = 0;
+  bool far = false; // the right-side copy of a left limb
+  SegmentCoords coords;
+  double weight = 0;
+};
+
+Eigen::Vector3d mirrorX(const Eigen::Vector3d& p) {
+  return Eigen::Vector3d(-p.x(), p.y(), p.z());
+}
+
+constexpr int kSymmetricPrims[] = {PTorso, PNeck, PHead};
+bool symmetricPrim(int p) {
+  for (int s : kSymmetricPrims)
+    if (s == p) return true;
+  return false;
+}
+
+} // namespace
+
+struct BodyGenerator::Impl {
+  Eigen::MatrixX3d templatePositions;
+  Eigen::MatrixX3i faces;
+  Eigen::MatrixX3i adjacency;
+  VertexGraph graph;
+  std::vector<int> mirror;
+  std::vector<Region> regions;
+  std::vector<std::vector<int>> cutLoops; // per CutName
+  std::vector<int> canonical;             // vertices with x >= 0 (computed; the rest are mirrored)
+  std::vector<std::vector<Attachment>> attach;
+  ShapeParams reference;
+
+  Eigen::MatrixX3d mapPositions(const ShapeParams& s) const;
+};
+
+namespace {
+
+// ---------------------------------------------------------------------------------------------------------------
+// Mirror-symmetric surface nets of the implicit body.
+struct Polygonised {
+  Eigen::MatrixX3d P;
+  Eigen::MatrixX3i F;
+  std::vector<int> mirror;
+};
+
+Polygonised surfaceNets(const ShapeParams& s, double h, double oy, double oz) {
+  double X = 0, z0 = 1e9, z1 = -1e9;
+  for (const auto& g : s.seg) {
+    X = std::max(X, std::abs(g.centre.x()) + g.bound);
+    z0 = std::min(z0, g.centre.z() - g.bound);
+    z1 = std::max(z1, g.centre.z() + g.bound);
+  }
+  X += 2.0;
+  const int nx2 = static_cast<int>(std::ceil(X / h));
+  const int nx = 2 * nx2;
+  const double y0 = -2.0 + oy * h;
+  const int ny = static_cast<int>(std::ceil((s.height + 4.0) / h)) + 1;
+  const double zs = z0 - 2.0 + oz * h;
+  const int nz = static_cast<int>(std::ceil((z1 - z0 + 4.0) / h)) + 1;
+  auto xAt = [&](int i) { return (i - nx2 + 0.5) * h; };
+  auto at = [&](int i, int j, int k) { return Eigen::Vector3d(xAt(i), y0 + j * h, zs + k * h); };
+  auto idx = [&](int i, int j, int k) { return (static_cast<size_t>(i) * ny + j) * nz + k; };
+  std::vector<float> val(static_cast<size_t>(nx) * ny * nz);
+  for (int i = nx2; i < nx; ++i)
+    for (int j = 0; j < ny; ++j)
+      for (int k = 0; k < nz; ++k) {
+        double f = bodyField(s, at(i, j, k));
+        if (f == 0.0) f = 1e-7;
+        val[idx(i, j, k)] = static_cast<float>(f);
+        val[idx(nx - 1 - i, j, k)] = static_cast<float>(f);
+      }
+  auto inside = [&](int i, int j, int k) { return val[idx(i, j, k)] < 0.0f; };
+  // cell vertices
+  std::vector<int> cellVertex(static_cast<size_t>(nx - 1) * (ny - 1) * (nz - 1), -1);
+  auto cidx = [&](int i, int j, int k) { return (static_cast<size_t>(i) * (ny - 1) + j) * (nz - 1) + k; };
+  std::vector<Eigen::Vector3d> pos;
+  std::vector<std::array<int, 3>> cellOf;
+  for (int i = nx2 - 1; i < nx - 1; ++i)
+    for (int j = 0; j < ny - 1; ++j)
+      for (int k = 0; k < nz - 1; ++k) {
+        int cnt = 0;
+        for (int c = 0; c < 8; ++c) cnt += inside(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
+        if (cnt == 0 || cnt == 8) continue;
+        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+        int ne = 0;
+        static const int E[12][6] = {{0, 0, 0, 1, 0, 0}, {0, 1, 0, 1, 1, 0}, {0, 0, 1, 1, 0, 1}, {0, 1, 1, 1, 1, 1},
+                                     {0, 0, 0, 0, 1, 0}, {1, 0, 0, 1, 1, 0}, {0, 0, 1, 0, 1, 1}, {1, 0, 1, 1, 1, 1},
+                                     {0, 0, 0, 0, 0, 1}, {1, 0, 0, 1, 0, 1}, {0, 1, 0, 0, 1, 1}, {1, 1, 0, 1, 1, 1}};
+        for (const auto& e : E) {
+          int ia = i + e[0], ja = j + e[1], ka = k + e[2], ib = i + e[3], jb = j + e[4], kb = k + e[5];
+          double fa = val[idx(ia, ja, ka)], fb = val[idx(ib, jb, kb)];
+          if ((fa < 0) == (fb < 0)) continue;
+          double t = fa / (fa - fb);
+          sum += at(ia, ja, ka) + t * (at(ib, jb, kb) - at(ia, ja, ka));
+          ++ne;
+        }
+        Eigen::Vector3d p = sum / ne;
+        p = projectToSurface(s, p, 4);
+        if (i == nx2 - 1) p.x() = 0.0;
+        cellVertex[cidx(i, j, k)] = static_cast<int>(pos.size());
+        pos.push_back(p);
+        cellOf.push_back({i, j, k});
+      }
+  // mirrored cells
+  const size_t nHalf = pos.size();
+  std::vector<int> mirror(nHalf, -1);
+  for (size_t v = 0; v < nHalf; ++v) {
+    auto [i, j, k] = cellOf[v];
+    if (i == nx2 - 1) {
+      mirror[v] = static_cast<int>(v);
+      continue;
+    }
+    int mi = nx - 2 - i;
+    int id = static_cast<int>(pos.size());
+    cellVertex[cidx(mi, j, k)] = id;
+    pos.push_back(mirrorX(pos[v]));
+    mirror[v] = id;
+    mirror.push_back(static_cast<int>(v));
+  }
+  // quads around sign-changing grid edges
+  std::vector<std::array<int, 3>> tris;
+  auto emit = [&](int a, int b, int c, int d) {
+    if (a < 0 || b < 0 || c < 0 || d < 0) throw Error("body generator: surface nets found a hole in the grid");
+    if ((pos[static_cast<size_t>(a)] - pos[static_cast<size_t>(c)]).squaredNorm() <=
+        (pos[static_cast<size_t>(b)] - pos[static_cast<size_t>(d)]).squaredNorm()) {
+      tris.push_back({a, b, c});
+      tris.push_back({a, c, d});
+    } else {
+      tris.push_back({a, b, d});
+      tris.push_back({b, c, d});
+    }
+  };
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j)
+      for (int k = 0; k < nz; ++k) {
+        bool in0 = inside(i, j, k);
+        // x edge: cells (i, j-1..j, k-1..k), order in (y, z)
+        if (i + 1 < nx && j >= 1 && k >= 1 && j <= ny - 2 && k <= nz - 2 && in0 != inside(i + 1, j, k)) {
+          int a = cellVertex[cidx(i, j - 1, k - 1)], b = cellVertex[cidx(i, j, k - 1)], c = cellVertex[cidx(i, j, k)],
+              d = cellVertex[cidx(i, j - 1, k)];
+          if (in0)
+            emit(a, b, c, d);
+          else
+            emit(a, d, c, b);
+        }
+        // y edge: cells (i-1..i, j, k-1..k), order in (z, x)
+        if (j + 1 < ny && i >= 1 && k >= 1 && i <= nx - 2 && k <= nz - 2 && in0 != inside(i, j + 1, k)) {
+          int a = cellVertex[cidx(i - 1, j, k - 1)], b = cellVertex[cidx(i - 1, j, k)], c = cellVertex[cidx(i, j, k)],
+              d = cellVertex[cidx(i, j, k - 1)];
+          if (in0)
+            emit(a, b, c, d);
+          else
+            emit(a, d, c, b);
+        }
+        // z edge: cells (i-1..i, j-1..j, k), order in (x, y)
+        if (k + 1 < nz && i >= 1 && j >= 1 && i <= nx - 2 && j <= ny - 2 && in0 != inside(i, j, k + 1)) {
+          int a = cellVertex[cidx(i - 1, j - 1, k)], b = cellVertex[cidx(i, j - 1, k)], c = cellVertex[cidx(i, j, k)],
+              d = cellVertex[cidx(i - 1, j, k)];
+          if (in0)
+            emit(a, b, c, d);
+          else
+            emit(a, d, c, b);
+        }
+      }
+  Polygonised out;
+  out.P.resize(static_cast<int>(pos.size()), 3);
+  for (size_t v = 0; v < pos.size(); ++v) out.P.row(static_cast<int>(v)) = pos[v].transpose();
+  out.F.resize(static_cast<int>(tris.size()), 3);
+  for (size_t f = 0; f < tris.size(); ++f) out.F.row(static_cast<int>(f)) << tris[f][0], tris[f][1], tris[f][2];
+  out.mirror = mirror;
+  return out;
+}
+
+// Exact mirror of each vertex by position (after cuts); throws when one has none.
+std::vector<int> mirrorByPosition(const Eigen::MatrixX3d& P) {
+  auto key = [](const Eigen::Vector3d& p) {
+    auto q = [](double x) { return static_cast<long long>(std::llround(x * 1e6)); };
+    return std::to_string(q(p.x())) + "," + std::to_string(q(p.y())) + "," + std::to_string(q(p.z()));
+  };
+  std::unordered_map<std::string, int> byPos;
+  for (int i = 0; i < P.rows(); ++i) byPos[key(P.row(i).transpose())] = i;
+  std::vector<int> m(static_cast<size_t>(P.rows()), -1);
+  for (int i = 0; i < P.rows(); ++i) {
+    auto it = byPos.find(key(mirrorX(P.row(i).transpose())));
+    if (it == byPos.end())
+      throw Error("body generator: template vertex " + std::to_string(i) + " has no mirror vertex");
+    m[static_cast<size_t>(i)] = it->second;
+  }
+  return m;
+}
+
+void relax(Eigen::MatrixX3d& P, const VertexGraph& g, const std::vector<int>& mirror, const ShapeParams& s,
+           int iterations) {
+  const int nv = static_cast<int>(P.rows());
+  for (int it = 0; it < iterations; ++it) {
+    Eigen::MatrixX3d Q = P;
+    for (int v = 0; v < nv; ++v) {
+      if (P(v, 0) < 0) continue;
+      Eigen::Vector3d c = Eigen::Vector3d::Zero();
+      int n = 0;
+      for (int e = g.start[static_cast<size_t>(v)]; e < g.start[static_cast<size_t>(v) + 1]; ++e) {
+        c += P.row(g.adj[static_cast<size_t>(e)]).transpose();
+        ++n;
+      }
+      Eigen::Vector3d p = P.row(v).transpose();
+      Eigen::Vector3d nrm = fieldGradient(s, p).normalized();
+      Eigen::Vector3d d = c / n - p;
+      d -= d.dot(nrm) * nrm;
+      p = projectToSurface(s, p + 0.5 * d, 3);
+      if (mirror[static_cast<size_t>(v)] == v) p.x() = 0.0;
+      Q.row(v) = p.transpose();
+    }
+    for (int v = 0; v < nv; ++v)
+      if (P(v, 0) < 0) Q.row(v) = mirrorX(Q.row(mirror[static_cast<size_t>(v)]).transpose()).transpose();
+    P = Q;
+  }
+}
+
+std::vector<Attachment> attachmentsOf(const ShapeParams& s, const Eigen::Vector3d& p) {
+  struct C {
+    int prim;
+    bool far;
+    double d;
+  };
+  std::vector<C> cs;
+  for (int q = 0; q < PCount; ++q) {
+    cs.push_back({q, false, primField(s, q, p)});
+    if (!symmetricPrim(q)) cs.push_back({q, true, primField(s, q, mirrorX(p))});
+  }
+  double dmin = 1e9;
+  for (auto& c : cs) dmin = std::min(dmin, c.d);
+  const double sigma = 1.5;
+  std::sort(cs.begin(), cs.end(), [](const C& a, const C& b) { return a.d < b.d; });
+  std::vector<Attachment> out;
+  double wsum = 0;
+  for (auto& c : cs) {
+    if (c.d > dmin + 4 * sigma || out.size() >= 4) break;
+    Attachment a;
+    a.prim = c.prim;
+    a.far = c.far;
+    a.coords = segmentCoords(s.seg[static_cast<size_t>(c.prim)], c.far ? mirrorX(p) : p);
+    a.weight = std::exp(-(c.d - dmin) / sigma);
+    wsum += a.weight;
+    out.push_back(a);
+  }
+  for (auto& a : out) a.weight /= wsum;
+  return out;
+}
+
+} // namespace
+
+Eigen::MatrixX3d BodyGenerator::Impl::mapPositions(const ShapeParams& s) const {
+  Eigen::MatrixX3d P(templatePositions.rows(), 3);
+  for (size_t ci = 0; ci < canonical.size(); ++ci) {
+    const int v = canonical[ci];
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    for (const auto& a : attach[ci]) {
+      Eigen::Vector3d q = segmentPoint(s.seg[static_cast<size_t>(a.prim)], a.coords);
+      p += a.weight * (a.far ? mirrorX(q) : q);
+    }
+    p = projectToSurface(s, p, 3);
+    if (mirror[static_cast<size_t>(v)] == v) p.x() = 0.0;
+    P.row(v) = p.transpose();
+  }
+  for (int v = 0; v < P.rows(); ++v)
+    if (templatePositions(v, 0) < 0) P.row(v) = mirrorX(P.row(mirror[static_cast<size_t>(v)]).transpose()).transpose();
+  return P;
+}
+
+BodyGenerator::BodyGenerator(BodyGeneratorOptions options) : options_(options), impl_(std::make_unique<Impl>()) {
+  Impl& I = *impl_;
+  I.reference = makeShape(presetMeasurements(BodyPreset::Male), ShapeCorrection{});
+  const ShapeParams& s = I.reference;
+  // Surface nets can make a non-manifold edge where a grid face is ambiguous; shift the grid until none is.
+  Polygonised pg;
+  const double offsets[][2] = {{0.31, 0.17}, {0.43, 0.29}, {0.12, 0.61}, {0.77, 0.41}, {0.55, 0.83}, {0.21, 0.37}};
+  bool manifold = false;
+  for (const auto& o : offsets) {
+    pg = surfaceNets(s, 0.85 * options_.edgeLength, o[0], o[1]);
+    std::map<std::pair<int, int>, int> edgeFaces;
+    for (int f = 0; f < pg.F.rows(); ++f)
+      for (int k = 0; k < 3; ++k) edgeFaces[std::minmax(pg.F(f, k), pg.F(f, (k + 1) % 3))]++;
+    manifold = true;
+    for (auto& [e, c] : edgeFaces)
+      if (c != 2) manifold = false;
+    if (manifold) break;
+  }
+  if (!manifold) throw Error("body generator: the template polygonisation is not manifold for any grid offset");
+  VertexGraph g0 = vertexGraph(static_cast<int>(pg.P.rows()), pg.F);
+  relax(pg.P, g0, pg.mirror, s, options_.relaxIterations);
+  // landmarks and cut planes on the relaxed template, then the cut loops as edge loops
+  Eigen::MatrixX3i A0 = faceAdjacency(pg.F);
+  MeshArrays m0{&pg.P, &pg.F, &A0};
+  Landmarks L0 = findLandmarks(m0, s.skeleton);
+  std::vector<CutLoop> cuts = makeCutPlanes(L0, s.skeleton, s.height);
+  CutMesh cm = CutMesh::fromArrays(pg.P, pg.F);
+  I.cutLoops.resize(kCutCount);
+  for (const auto& c : cuts)
+    I.cutLoops[static_cast<size_t>(c.name)] =
+        insertCutLoop(cm, c.plane, c.anchor, 0.3 * options_.edgeLength, true, cutName(c.name));
+  I.templatePositions = cm.positionMatrix();
+  I.faces = cm.faceMatrix();
+  I.mirror = mirrorByPosition(I.templatePositions);
+  for (int v = 0; v < I.templatePositions.rows(); ++v)
+    if (I.mirror[static_cast<size_t>(v)] == v) I.templatePositions(v, 0) = 0.0;
+  I.adjacency = faceAdjacency(I.faces);
+  I.graph = vertexGraph(static_cast<int>(I.templatePositions.rows()), I.faces);
+  MeshArrays m1{&I.templatePositions, &I.faces, &I.adjacency};
+  Landmarks L1 = findLandmarks(m1, s.skeleton);
+  I.regions = labelRegions(m1, I.graph, L1, s.skeleton, s.height);
+  for (int v = 0; v < I.templatePositions.rows(); ++v)
+    if (I.templatePositions(v, 0) < 0)
+      I.regions[static_cast<size_t>(v)] =
+          mirrorRegion(I.regions[static_cast<size_t>(I.mirror[static_cast<size_t>(v)])]);
+  for (int v = 0; v < I.templatePositions.rows(); ++v)
+    if (I.templatePositions(v, 0) >= 0) {
+      I.canonical.push_back(v);
+      I.attach.push_back(attachmentsOf(s, I.templatePositions.row(v).transpose()));
+    }
+}
+
+BodyGenerator::~BodyGenerator() = default;
+
+const BodyGenerator& BodyGenerator::shared() {
+  static const BodyGenerator generator;
+  return generator;
+}
+
+const Eigen::MatrixX3i& BodyGenerator::faces() const {
+  return impl_->faces;
+}
+int BodyGenerator::numVertices() const {
+  return static_cast<int>(impl_->templatePositions.rows());
+}
+const std::vector<Region>& BodyGenerator::vertexRegion() const {
+  return impl_->regions;
+}
+const std::vector<int>& BodyGenerator::mirrorVertex() const {
+  return impl_->mirror;
+}
+
+namespace {
+
+struct Fit {
+  ShapeParams shape;
+  Eigen::MatrixX3d positions;
+  Landmarks landmarks;
+  BodyMeasurements measured;
+};
+
+// Stage A: correct the implicit shape until its girths at the key levels hit the targets times the gains.
+ShapeParams calibrateImplicit(const BodyMeasurements& m, ShapeCorrection& c, const std::array<double, 7>& gainTorso,
+                              double gainThigh, double gainNeck) {
+  ShapeParams s = makeShape(m, c);
+  for (int it = 0; it < 5; ++it) {
+    std::array<double, 7> ky = torsoKeyHeights(s);
+    for (size_t i = 0; i < 7; ++i) {
+      const auto& key = s.seg[PTorso].keys[i];
+      double g = implicitGirth(s, Eigen::Vector3d(0, ky[i], key.off), 120);
+      if (g > 0) c.torso[i] *= s.torsoTargets[i] * gainTorso[i] / g;
+    }
+    {
+      const Segment& th = s.seg[PThigh];
+      double y = m.inseam + c.crotchShift - 4.0;
+      double t = (th.A.y() - y) / (th.A.y() - th.B.y());
+      Eigen::Vector3d ctr = th.A + t * (th.B - th.A);
+      double g = implicitGirth(s, ctr, 120);
+      if (g > 0) c.thigh *= m.thigh * gainThigh / g;
+    }
+    {
+      const Segment& nk = s.seg[PNeck];
+      double y = 0.855 * m.height;
+      double t = (y - nk.A.y()) / (nk.B.y() - nk.A.y());
+      Eigen::Vector3d ctr = nk.A + t * (nk.B - nk.A);
+      double g = implicitGirth(s, ctr, 120);
+      if (g > 0) c.neck *= m.neck * gainNeck / g;
+    }
+    s = makeShape(m, c);
+  }
+  return s;
+}
+
+} // namespace
+
+Eigen::MatrixX3d BodyGenerator::positions(const BodyMeasurements& m) const {
+  return generate(m).body.positions();
+}
+
+GeneratedBody BodyGenerator::generate(const BodyMeasurements& m) const {
+  validateMeasurements(m);
+  const Impl& I = *impl_;
+  ShapeCorrection corr;
+  std::array<double, 7> gt{{1, 1, 1, 1, 1, 1, 1}};
+  double gThigh = 1, gNeck = 1;
+  Fit fit;
+  for (int pass = 0; pass <= options_.girthPasses; ++pass) {
+    ShapeCorrection c = corr;
+    fit.shape = calibrateImplicit(m, c, gt, gThigh, gNeck);
+    corr = c;
+    fit.positions = I.mapPositions(fit.shape);
+    MeshArrays arr{&fit.positions, &I.faces, &I.adjacency};
+    fit.landmarks = findLandmarks(arr, fit.shape.skeleton);
+    fit.measured = measureCanonical(arr, fit.landmarks, fit.shape.skeleton);
+    const BodyMeasurements& r = fit.measured;
+    auto ok = [](double want, double got, double tol) { return std::abs(got - want) <= tol * want; };
+    bool good = ok(m.chest, r.chest, 0.005) && ok(m.waist, r.waist, 0.005) && ok(m.hip, r.hip, 0.005) &&
+                ok(m.thigh, r.thigh, 0.005) && ok(m.neck, r.neck, 0.005) &&
+                std::abs(r.shoulderWidth - m.shoulderWidth) < 0.3 && std::abs(r.armLength - m.armLength) < 0.3 &&
+                std::abs(r.inseam - m.inseam) < 0.3;
+    if (good || pass == options_.girthPasses) break;
+    auto ratio = [](double want, double got) { return got > 0 ? std::clamp(want / got, 0.8, 1.25) : 1.0; };
+    auto shift = [](double d) { return std::clamp(d, -6.0, 6.0); };
+    const double rc = ratio(m.chest, r.chest);
+    gt[3] *= rc;
+    gt[4] *= rc;
+    gt[5] *= rc;
+    gt[2] *= ratio(m.waist, r.waist);
+    gt[1] *= ratio(m.hip, r.hip);
+    gThigh *= ratio(m.thigh, r.thigh);
+    gNeck *= ratio(m.neck, r.neck);
+    corr.shoulderX += shift(0.5 * (m.shoulderWidth - r.shoulderWidth));
+    corr.armScale *= ratio(m.armLength, r.armLength);
+    corr.crotchShift += shift(m.inseam - r.inseam);
+  }
+  std::string name = presetName(m.preset) + "_" + std::to_string(static_cast<int>(std::lround(m.height)));
+  GeneratedBody out{Body(fit.positions, I.faces, name), Anatomy{}, m, fit.measured};
+  Anatomy& a = out.anatomy;
+  a.up = Eigen::Vector3d::UnitY();
+  a.front = Eigen::Vector3d::UnitZ();
+  a.left = Eigen::Vector3d::UnitX();
+  a.floor = fit.positions.col(1).minCoeff();
+  a.landmarks = fit.landmarks;
+  a.skeleton = fit.shape.skeleton;
+  a.vertexRegion = I.regions;
+  a.sagittalPlane = Eigen::Vector4d(1, 0, 0, 0);
+  MeshArrays arr{&fit.positions, &I.faces, &I.adjacency};
+  findMidlines(arr, a.landmarks, a.skeleton, 1e-7, a.frontMidline, a.backMidline);
+  a.shoulderWidth = (a.landmarks.leftShoulder.position - a.landmarks.rightShoulder.position).norm();
+  a.mirrorVertex = I.mirror;
+  a.mirror.resize(I.mirror.size());
+  for (size_t v = 0; v < I.mirror.size(); ++v) a.mirror[v] = out.body.vertexPoint(I.mirror[v]);
+  a.cuts = makeCutPlanes(a.landmarks, a.skeleton, m.height);
+  for (auto& c : a.cuts) c.edgeLoop = I.cutLoops[static_cast<size_t>(c.name)];
+  return out;
+}
+
+DefaultBody makeBody(const BodyMeasurements& m, GarmentKind kind) {
+  GeneratedBody g = BodyGenerator::shared().generate(m);
+  GarmentDomain d = makeGarmentDomain(g.body, g.anatomy, kind);
+  return DefaultBody{std::move(g.body), std::move(g.anatomy), std::move(d), m};
+}
+
+DefaultBody makeDefaultBody() {
+  return makeBody(presetMeasurements(BodyPreset::Male));
+}
+
+} // namespace stylevo

@@ -1,0 +1,68 @@
+#include "core/anatomy/body_measurements.h"
+
+#include "core/util/error.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace stylevo {
+
+BodyMeasurements presetMeasurements(BodyPreset preset) {
+  BodyMeasurements m;
+  m.preset = preset;
+  if (preset == BodyPreset::Male) {
+    m.height = 175.0;
+    m.chest = 100.0;
+    m.waist = 86.0;
+    m.hip = 100.0;
+    m.thigh = 56.0;
+    m.neck = 39.0;
+    m.shoulderWidth = 38.5;
+    m.armLength = 56.0;
+    m.inseam = 80.0;
+  } else {
+    m.height = 165.0;
+    m.chest = 92.0;
+    m.waist = 72.0;
+    m.hip = 98.0;
+    m.thigh = 56.0;
+    m.neck = 33.0;
+    m.shoulderWidth = 35.5;
+    m.armLength = 52.5;
+    m.inseam = 75.0;
+  }
+  return m;
+}
+
+std::string presetName(BodyPreset preset) {
+  return preset == BodyPreset::Male ? "male" : "female";
+}
+
+BodyPreset parsePreset(const std::string& text) {
+  if (text == "male" || text == "Male" || text == "m") return BodyPreset::Male;
+  if (text == "female" || text == "Female" || text == "f") return BodyPreset::Female;
+  throw Error("body preset '" + text + "': expected 'female' or 'male'");
+}
+
+void validateMeasurements(const BodyMeasurements& m) {
+  auto check = [](const char* name, double v, double lo, double hi) {
+    if (!std::isfinite(v) || v < lo || v > hi) {
+      std::ostringstream s;
+      s << "body measurements: " << name << " = " << v << " cm is outside the supported range [" << lo << ", " << hi
+        << "]";
+      throw Error(s.str());
+    }
+  };
+  check("height", m.height, 130.0, 215.0);
+  const double h = m.height;
+  check("chest", m.chest, 0.40 * h, 0.85 * h);
+  check("waist", m.waist, 0.70 * m.chest * (m.preset == BodyPreset::Female ? 0.85 : 1.0), 1.15 * m.chest);
+  check("hip", m.hip, 0.85 * m.chest * (m.preset == BodyPreset::Female ? 0.95 : 1.0), 1.35 * m.chest);
+  check("thigh", m.thigh, 0.40 * m.hip, 0.72 * m.hip);
+  check("neck", m.neck, 0.16 * h, 0.27 * h);
+  check("shoulder width", m.shoulderWidth, 0.18 * h, 0.27 * h);
+  check("arm length", m.armLength, 0.27 * h, 0.37 * h);
+  check("inseam", m.inseam, 0.40 * h, 0.50 * h);
+}
+
+} // namespace stylevo
