@@ -7,8 +7,8 @@
 #include "core/util/error.h"
 
 #include <algorithm>
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <unordered_map>
@@ -28,6 +28,28 @@ Vec toEigen(const TriMesh::Point& p) {
 }
 TriMesh::Point toOm(const Vec& v) {
   return TriMesh::Point(v[0], v[1], v[2]);
+}
+
+// Distance from p to triangle abc (Ericson, Real-Time Collision Detection, 5.1.5).
+double pointTriangleDistance(const Vec& p, const Vec& a, const Vec& b, const Vec& c) {
+  const Vec ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return (p - a).norm();
+  const Vec bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return (p - b).norm();
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return (p - (a + ab * (d1 / (d1 - d3)))).norm();
+  const Vec cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return (p - c).norm();
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return (p - (a + ac * (d2 / (d2 - d6)))).norm();
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+    return (p - (b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6))))).norm();
+  const double denom = 1.0 / (va + vb + vc);
+  return (p - (a + ab * (vb * denom) + ac * (vc * denom))).norm();
 }
 
 // Closest points on the input's boundary edges, through a uniform hash grid of the segments.
@@ -97,20 +119,44 @@ private:
 
 class Remesher {
 public:
-  Remesher(TriMesh& m, double L) : m_(m), high_(4.0 / 3.0 * L), low_(4.0 / 5.0 * L) {}
+  Remesher(TriMesh& m, double L) : m_(m) { setTarget(L); }
+  void setTarget(double L) {
+    L_ = L;
+    high_ = 4.0 / 3.0 * L;
+    low_ = 4.0 / 5.0 * L;
+  }
+  double meanEdge() const {
+    double sum = 0;
+    size_t n = 0;
+    for (const auto& e : m_.edges()) {
+      sum += m_.calc_edge_length(e);
+      ++n;
+    }
+    return n ? sum / n : 0.0;
+  }
 
   int splitLong() {
     int n = 0;
     const double high2 = high_ * high_;
-    for (size_t i = 0; i < m_.n_edges(); ++i) {
-      const EH e(static_cast<int>(i));
-      if (m_.status(e).deleted()) continue;
-      const HH h = m_.halfedge_handle(e, 0);
-      const Vec a = toEigen(m_.point(m_.from_vertex_handle(h))), b = toEigen(m_.point(m_.to_vertex_handle(h)));
-      if ((b - a).squaredNorm() <= high2) continue;
-      m_.split(e, toOm(0.5 * (a + b)));
-      locked_.push_back(0);
-      ++n;
+    // Passes over the edges present at the start of each pass (as pmp-library does); splitting the new edges
+    // within the same pass would keep cutting the same slivers.
+    for (int pass = 0; pass < 10; ++pass) {
+      int splitsThisPass = 0;
+      const size_t ne = m_.n_edges();
+      for (size_t i = 0; i < ne; ++i) {
+        const EH e(static_cast<int>(i));
+        if (m_.status(e).deleted()) continue;
+        const HH h = m_.halfedge_handle(e, 0);
+        const Vec a = toEigen(m_.point(m_.from_vertex_handle(h))), b = toEigen(m_.point(m_.to_vertex_handle(h)));
+        if (!((b - a).squaredNorm() > high2)) continue;
+        m_.split(e, toOm(0.5 * (a + b)));
+        locked_.push_back(0);
+        if (m_.n_vertices() > maxVertices_)
+          throw Error("remesh: more than " + std::to_string(maxVertices_) + " vertices");
+        ++splitsThisPass;
+      }
+      n += splitsThisPass;
+      if (splitsThisPass == 0) break;
     }
     return n;
   }
@@ -160,6 +206,10 @@ public:
       const Vec nOld = nOld0.normalized() + nOld1.normalized();
       if (nNew0.dot(nOld) <= 0 || nNew1.dot(nOld) <= 0) continue;
       if (nNew0.normalized().dot(nNew1.normalized()) < 0.2) continue;
+      // Do not cut across a ridge: the two diagonals must nearly meet (gap between the lines ab and cd).
+      const Vec cross = (pb - pa).cross(pd - pc);
+      const double cn = cross.norm();
+      if (cn > 0 && std::abs((pc - pa).dot(cross)) / cn > 0.1 * L_) continue;
       m_.flip(e);
       ++n;
     }
@@ -182,7 +232,7 @@ public:
     }
   }
 
-  void relax(const FaceBvh* bvh, const BoundaryProjector* boundary) {
+  void relax(const FaceBvh* bvh, const Eigen::MatrixX3d* inputNormals, const BoundaryProjector* boundary) {
     const size_t nv = m_.n_vertices();
     // Vertex normals and areas (area-weighted face normals, a third of each face's area).
     std::vector<Vec> normal(nv, Vec::Zero());
@@ -222,7 +272,7 @@ public:
       if (!(nn > 0)) continue;
       const Vec n = normal[v.idx()] / nn;
       const Vec d = q - p;
-      next[v.idx()] = p + d - n * n.dot(d);
+      next[v.idx()] = p + relaxWeight_ * (d - n * n.dot(d));
     }
     for (const auto& v : m_.vertices()) {
       Vec p = next[v.idx()];
@@ -230,8 +280,13 @@ public:
         if (m_.is_boundary(v)) {
           if (boundary && !boundary->empty()) p = boundary->project(p);
         } else if (bvh) {
-          const ClosestPoint cp = bvh->closestPoint(p);
-          if (cp.point.valid()) p = cp.position;
+          // The closest point must lie on a part of the input facing the same way; where two sheets nearly touch
+          // (armpits, between the legs) the nearest point may belong to the other one: then the vertex stays.
+          const ClosestPoint cp = bvh->closestPoint(p, L_);
+          const double nn = normal[v.idx()].norm();
+          const bool agrees =
+              cp.point.valid() && nn > 0 && inputNormals->row(cp.point.face).dot(normal[v.idx()] / nn) > 0.3;
+          p = agrees ? cp.position : pos(v);
         }
       }
       m_.set_point(v, toOm(p));
@@ -279,12 +334,28 @@ private:
       if (nNew.dot(nOld) <= 0.2 * nOld.norm() * nNew.norm()) return false;
       if (nNew.norm() < 1e-12 * std::max(1.0, nOld.norm())) return false;
     }
-    (void)p0;
+    // The removed vertex must stay close to the surface that replaces it (keeps tips and thin features).
+    double nearest = INFINITY;
+    for (const auto& f : m_.vf_range(v0)) {
+      auto fv = m_.fv_iter(f);
+      VH c[3] = {*fv, *++fv, *++fv};
+      bool hasV1 = false;
+      for (VH x : c) hasV1 = hasV1 || x == v1;
+      if (hasV1) continue;
+      Vec q[3];
+      for (int k = 0; k < 3; ++k) q[k] = c[k] == v0 ? p1 : pos(c[k]);
+      nearest = std::min(nearest, pointTriangleDistance(p0, q[0], q[1], q[2]));
+    }
+    if (std::isfinite(nearest) && nearest > 0.1 * L_) return false;
     return true;
   }
 
   TriMesh& m_;
-  double high_, low_;
+  double L_ = 1.0, high_ = 4.0 / 3.0, low_ = 0.8;
+
+public:
+  size_t maxVertices_ = 50'000'000;
+  double relaxWeight_ = 1.0;
   std::vector<char> locked_;
 };
 
@@ -317,15 +388,26 @@ Body remesh(const Body& body, const RemeshOptions& options, RemeshStats* stats) 
       boundary = std::make_unique<BoundaryProjector>(body, 2.0 * std::max(L, body.meanEdgeLength()));
   }
   Remesher r(m, L);
+  r.relaxWeight_ = std::clamp(options.relaxation, 0.0, 1.0);
+  r.maxVertices_ = static_cast<size_t>(8 * expectedFaces) + 10 * body.numVertices() + 1000;
   RemeshStats st;
+  // The split/collapse band [4/5, 4/3] L leaves the mean edge anywhere inside it depending on the input, so the
+  // working target is corrected after each iteration to bring the mean edge to L.
+  double working = L;
   for (int it = 0; it < options.iterations; ++it) {
+    if (it > 0) {
+      const double mean = r.meanEdge();
+      if (mean > 0) working = std::clamp(working * L / mean, 0.75 * L, 1.33 * L);
+      r.setTarget(working);
+    }
     r.markCorners();
     st.splits += r.splitLong();
     st.collapses += r.collapseShort();
     m.garbage_collection();
     r.markCorners();
     st.flips += r.flipValence();
-    for (int s = 0; s < std::max(1, options.relaxationSteps); ++s) r.relax(bvh.get(), boundary.get());
+    for (int s = 0; s < std::max(1, options.relaxationSteps); ++s)
+      r.relax(bvh.get(), &body.faceNormals(), boundary.get());
   }
   m.garbage_collection();
   if (stats) *stats = st;

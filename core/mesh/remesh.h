@@ -17,6 +17,10 @@ struct RemeshOptions {
   int iterations = 5;         // split/collapse/flip/relax/project rounds
   bool projectToInput = true; // project vertices back onto the input surface after each relaxation
   int relaxationSteps = 1;    // tangential smoothing passes per iteration
+  // Fraction of the tangential smoothing step taken (1 = Botsch & Kobbelt's full step). Less keeps tight folds
+  // (armpits, ears, fingers) better: on the real body at 1 cm, 0.5 cuts the drift there (max deviation 0.6 cm
+  // instead of 0.95) for a smallest angle of 15 instead of 23 degrees.
+  double relaxation = 0.5;
 };
 
 struct RemeshStats {
@@ -25,8 +29,8 @@ struct RemeshStats {
   int flips = 0;
 };
 
-// Returns a new Body (named like the input). Throws Error when targetEdge is not positive or is so small that the
-// result would exceed maxVertices.
+// Returns a new Body (named like the input). Throws Error when targetEdge is not positive or so small that the
+// result would have more than 2e7 faces.
 Body remesh(const Body& body, const RemeshOptions& options = {}, RemeshStats* stats = nullptr);
 
 } // namespace stylevo
