@@ -358,21 +358,21 @@ void SceneRenderer::drawLines(const glm::mat4& view, const glm::mat4& proj, cons
   lines_->set("uViewportSize", glm::vec2(float(viewport.width), float(viewport.height)));
   lines_->set("uEyeOffset", options.lineEyeOffset);
   lines_->set("uOutlineWidth", 1.1f);
-  // Each layer sits a little closer to the eye than the one before, so later layers (strokes) cover earlier ones
-  // (streamlines) where they cross. The outline pass does not write depth, so a segment's outline never hides
-  // its neighbour's colour at a joint.
+  // Lines test against the body's depth but never write depth: anti-aliased rims would otherwise punch holes
+  // into neighbouring segments. Draw order decides among lines: per layer an outline pass, then the colour pass,
+  // layers in name order, so later layers (strokes) lie on top of earlier ones (streamlines).
+  glDepthMask(GL_FALSE);
   int layer = 0;
   for (const auto& [name, buffer] : lineLayers_) {
     if (buffer.vertexCount == 0) continue;
-    lines_->set("uEyeOffset", options.lineEyeOffset + 0.15f * float(layer++));
+    lines_->set("uEyeOffset", options.lineEyeOffset + 0.05f * float(layer++));
     glBindVertexArray(buffer.vao);
-    glDepthMask(GL_FALSE);
     lines_->set("uOutline", 1);
     glDrawArrays(GL_LINES, 0, buffer.vertexCount);
-    glDepthMask(GL_TRUE);
     lines_->set("uOutline", 0);
     glDrawArrays(GL_LINES, 0, buffer.vertexCount);
   }
+  glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
   glDepthFunc(GL_LESS);
 }

@@ -57,7 +57,7 @@ void main() {
   vec3 h = normalize(uKeyDir + v);
   float spec = pow(max(dot(n, h), 0.0), 48.0) * 0.10 * step(0.0, dot(n, uKeyDir));
 
-  vec3 light = vec3(1.00, 0.96, 0.90) * 1.55 * key + vec3(0.55, 0.65, 0.85) * 0.45 * fill +
+  vec3 light = vec3(1.00, 0.96, 0.90) * 1.40 * key + vec3(0.55, 0.65, 0.85) * 0.45 * fill +
                ambient * (0.35 + 0.65 * ao) * 1.1;
   vec3 c = albedo * light * mix(0.55, 1.0, ao) + vec3(0.95, 0.97, 1.0) * (spec + 0.22 * rim) * mix(0.6, 1.0, ao);
   c = c / (1.0 + 0.15 * c); // gentle highlight roll-off

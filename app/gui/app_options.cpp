@@ -3,6 +3,7 @@
 #include "core/util/error.h"
 
 #include <cstdio>
+#include <stdexcept>
 
 namespace stylevo::gui {
 
@@ -19,7 +20,7 @@ std::string appUsage() {
          "leggings]\n"
          "               [--streamlines FILE] [--design FILE] [--no-default-streamlines] [--no-default-design]\n"
          "               [--screenshot OUT.png [--view front|back|side|top] [--size WxH] [--with-ui] [--wireframe]\n"
-         "                [--color domain|panels|field]]\n";
+         "                [--color domain|panels|field] [--sketch x,y,x,y,... (repeatable)]]\n";
 }
 
 AppOptions parseAppOptions(const std::vector<std::string>& args) {
@@ -72,6 +73,24 @@ AppOptions parseAppOptions(const std::vector<std::string>& args) {
         throw Error("--size: '" + s + "' is not WIDTHxHEIGHT with sides in 64..8192");
       o.width = w;
       o.height = h;
+    } else if (a == "--sketch") {
+      const std::string& text = value();
+      std::vector<float> xy;
+      size_t start = 0;
+      while (start < text.size()) {
+        size_t end = text.find(',', start);
+        if (end == std::string::npos) end = text.size();
+        try {
+          size_t used = 0;
+          xy.push_back(std::stof(text.substr(start, end - start), &used));
+          if (used != end - start) throw std::invalid_argument("tail");
+        } catch (const std::exception&) {
+          throw Error("--sketch: '" + text + "' is not a comma-separated list of pixel coordinates");
+        }
+        start = end + 1;
+      }
+      if (xy.size() < 4 || xy.size() % 2 != 0) throw Error("--sketch: '" + text + "' needs at least two x,y points");
+      o.sketches.push_back(std::move(xy));
     } else if (a == "--help" || a == "-h")
       o.help = true;
     else

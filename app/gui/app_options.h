@@ -3,7 +3,7 @@
 //   stylevo [--body FILE | --sphere] [--preset male|female] [--garment full_suit|shorty|rash_guard|leggings]
 //           [--streamlines FILE] [--design FILE] [--no-default-streamlines] [--no-default-design]
 //           [--screenshot OUT.png [--view front|back|side|top] [--size WxH] [--with-ui] [--wireframe]
-//            [--color domain|panels|field]]
+//            [--color domain|panels|field] [--sketch x,y,x,y,... (repeatable)]]
 #include "render/camera.h"
 
 #include <string>
@@ -28,6 +28,8 @@ struct AppOptions {
   bool withUi = false; // screenshot includes the side panel
   bool wireframe = false;
   SurfaceColoring coloring = SurfaceColoring::Panels;
+  // Strokes to draw before the screenshot, as if dragged with the mouse: image pixels (origin top-left).
+  std::vector<std::vector<float>> sketches;
   bool help = false;
 };
 

@@ -193,6 +193,12 @@ void Viewer::createWindow(bool visible) {
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;
   applyStyle();
+  // A proportional font when the system has one; ImGui's built-in bitmap font otherwise.
+  for (const char* font :
+       {"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", "/usr/share/fonts/truetype/noto/NotoSans-Regular.ttf"}) {
+    std::error_code ec;
+    if (fs::is_regular_file(font, ec) && ImGui::GetIO().Fonts->AddFontFromFileTTF(font, 15.0f)) break;
+  }
   ImGui_ImplGlfw_InitForOpenGL(window_, true);
   ImGui_ImplOpenGL3_Init("#version 330");
   imguiReady_ = true;
@@ -432,6 +438,37 @@ void Viewer::finishSketch() {
   }
 }
 
+std::optional<RayHit> Viewer::pickSurface(float px, float py) const {
+  if (!workspace_) return std::nullopt;
+  const render::Ray r = camera_.ray(px, py, viewportRect());
+  return workspace_->surfaceBvh().intersect(Eigen::Vector3d(r.origin.x, r.origin.y, r.origin.z),
+                                            Eigen::Vector3d(r.direction.x, r.direction.y, r.direction.z));
+}
+
+bool Viewer::sketchAlong(const std::vector<float>& xy) {
+  sketchPoints_.clear();
+  sketchPositions_.clear();
+  // Image pixels (origin top-left) to viewport pixels.
+  int fbw = 1, fbh = 1;
+  glfwGetFramebufferSize(window_, &fbw, &fbh);
+  const render::Viewport vp = viewportRect();
+  const float ox = float(vp.x), oy = float(fbh - vp.y - vp.height);
+  for (size_t i = 0; i + 3 < xy.size(); i += 2) {
+    const float x0 = xy[i] - ox, y0 = xy[i + 1] - oy, x1 = xy[i + 2] - ox, y1 = xy[i + 3] - oy;
+    const int steps = std::max(1, int(std::hypot(x1 - x0, y1 - y0) / 4.0f));
+    for (int k = (i == 0 ? 0 : 1); k <= steps; ++k) {
+      const float t = float(k) / float(steps);
+      if (auto hit = pickSurface(x0 + t * (x1 - x0), y0 + t * (y1 - y0))) {
+        sketchPoints_.push_back(hit->point);
+        sketchPositions_.push_back(hit->position);
+      }
+    }
+  }
+  const int before = strokes_.count();
+  finishSketch();
+  return strokes_.count() > before;
+}
+
 void Viewer::handleInput() {
   ImGuiIO& io = ImGui::GetIO();
   const render::Viewport vp = viewportRect();
@@ -463,12 +500,7 @@ void Viewer::handleInput() {
     }
   }
 
-  auto pick = [&](float px, float py) -> std::optional<RayHit> {
-    if (!workspace_) return std::nullopt;
-    const render::Ray r = camera_.ray(px, py, vp);
-    return workspace_->surfaceBvh().intersect(Eigen::Vector3d(r.origin.x, r.origin.y, r.origin.z),
-                                              Eigen::Vector3d(r.direction.x, r.direction.y, r.direction.z));
-  };
+  auto pick = [&](float px, float py) { return pickSurface(px, py); };
 
   if (drag_ == Drag::None && inside && !io.WantCaptureMouse) {
     if (io.MouseWheel != 0.0f) camera_.zoom(io.MouseWheel);
@@ -598,10 +630,11 @@ int Viewer::run() {
 int Viewer::runScreenshot() {
   pollJobs(true);
   if (!workspace_) return 1; // message already printed
-  if (!options_.streamlinesPath.empty())
-    openStrokes(options_.streamlinesPath);
-  else if (options_.defaultStreamlines)
+  if (!options_.streamlinesPath.empty()) {
+    if (!openStrokes(options_.streamlinesPath)) return 1;
+  } else if (options_.defaultStreamlines) {
     loadDefaultStrokes();
+  }
   pollJobs(true);
   const std::string design =
       options_.designPath.empty() && options_.defaultDesign ? firstExemplarDesign() : options_.designPath;
@@ -612,6 +645,19 @@ int Viewer::runScreenshot() {
   }
   if (!options_.designPath.empty() && !design_) return 1;
   camera_.setView(options_.view);
+  syncScene();
+  fitView();
+  for (const std::vector<float>& xy : options_.sketches) {
+    if (!sketchAlong(xy)) {
+      std::cerr << "error: --sketch: the stroke does not hit the surface\n";
+      return 1;
+    }
+  }
+  if (!options_.sketches.empty()) {
+    strokes_.select(-1); // a screenshot shows no selection
+    std::cout << "sketched " << options_.sketches.size() << " strokes, " << strokes_.count() << " in all\n";
+    pollJobs(true);
+  }
   render::OffscreenTarget target(options_.width, options_.height, 4);
   for (int i = 0; i < 3; ++i) {
     ImGui_ImplOpenGL3_NewFrame();

@@ -60,7 +60,7 @@ private:
   void onWorkspaceReady(std::shared_ptr<const Workspace> ws);
   void requestField();
   void openDesign(const std::string& path);
-  void openStrokes(const std::string& path);
+  bool openStrokes(const std::string& path); // false (and a message) when the file cannot be used
   void saveStrokes(const std::string& path);
   void loadDefaultStrokes();
   void evaluateDesignFitness();
@@ -73,6 +73,9 @@ private:
   // input and UI
   void handleInput();
   void finishSketch();
+  // Picks along a polyline in image pixels (origin top-left) and adds the stroke, as a mouse drag would.
+  bool sketchAlong(const std::vector<float>& xy);
+  std::optional<RayHit> pickSurface(float px, float py) const;
   int pickStroke(const Eigen::Vector3d& position) const;
   void drawUi();
   void drawBodyPanel();
@@ -91,7 +94,7 @@ private:
   render::OrbitCamera camera_;
   render::RenderOptions renderOptions_;
   bool imguiReady_ = false;
-  float panelWidth_ = 390.0f;
+  float panelWidth_ = 420.0f;
 
   BodySource bodySource_;
   std::shared_ptr<const Workspace> workspace_;

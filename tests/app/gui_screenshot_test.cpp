@@ -222,6 +222,41 @@ TEST_F(GuiScreenshotTest, SphereWithStrokeAndDesign) {
   EXPECT_GT(difference(img.at(290, ringY - 40), img.at(290, ringY + 40)), 30);
 }
 
+// Sketching: a drag across the sphere (given as image pixels) becomes a stroke that hugs the surface; the
+// stroke colour then shows along the dragged path and nowhere far from it.
+TEST_F(GuiScreenshotTest, SketchedStrokeFollowsTheDrag) {
+  const std::string png = stylevo::test::outputPath("gui_sketch.png");
+  fs::remove(png);
+  const std::string log = stylevo::test::outputPath("gui_sketch.log");
+  ASSERT_EQ(
+      runApp("--sphere --no-default-design --screenshot " + png + " --size 640x480 --sketch 220,300,320,260,420,300",
+             log),
+      0)
+      << "see " << log;
+  {
+    std::ifstream in(log);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("sketched 1 strokes, 1 in all"), std::string::npos) << text;
+  }
+  const Image img = loadPng(png);
+  ASSERT_EQ(img.width, 640);
+  int near = 0, far = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      if (!isStrokeColor(img.at(x, y))) continue;
+      // Distance to the dragged polyline (220,300)-(320,260)-(420,300).
+      auto segDist = [&](double ax, double ay, double bx, double by) {
+        const double dx = bx - ax, dy = by - ay;
+        const double t = std::clamp(((x - ax) * dx + (y - ay) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+        return std::hypot(x - ax - t * dx, y - ay - t * dy);
+      };
+      const double d = std::min(segDist(220, 300, 320, 260), segDist(320, 260, 420, 300));
+      (d < 12.0 ? near : far) += 1;
+    }
+  EXPECT_GT(near, 600); // ~220 px of line, several pixels wide
+  EXPECT_LT(far, near / 20);
+}
+
 // The default run: the generated body with its full-suit domain (and the default streamlines and exemplar design
 // when the assets hold them). Checks the body's silhouette: a tall figure in the middle, backdrop around it.
 TEST_F(GuiScreenshotTest, DefaultBodyFrontAndBack) {
