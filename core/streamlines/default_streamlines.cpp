@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <tuple>
 
 namespace stylevo {
 namespace {
@@ -116,25 +117,28 @@ std::vector<LineSpec> lineSpecs(const Anatomy& an) {
     specs.push_back({p + "hamstring_outer", alongBone(thigh, 180 - 40, 0.35, 0.9, 6)});
     specs.push_back({p + "hamstring_inner", alongBone(thigh, 180 + 40, 0.4, 0.9, 6)});
 
-    // Deltoid fan: from the acromion region over the shoulder cap to the insertion on the outer upper arm.
-    const Eigen::Vector3d insertion = upperArm.at(0.45) + 30.0 * upperArm.lateral;
-    for (const auto& [name, tilt] :
-         {std::pair<const char*, double>{"deltoid_front", 0.7}, {"deltoid_middle", 0.0}, {"deltoid_back", -0.7}}) {
-      const Eigen::Vector3d start = (U * 1.0 + out * 0.25 + F * tilt).normalized();
-      specs.push_back({p + name, fan(shoulder, start, insertion - shoulder, 6)});
+    // Deltoid lines: front, middle and back fibres from the acromion over the shoulder cap, running into the
+    // upper arm's front-outer, outer and back-outer sides (they converge towards the insertion, so they stop
+    // before they meet).
+    for (const auto& [name, tilt, deg] : {std::tuple<const char*, double, double>{"deltoid_front", 0.9, 45.0},
+                                          {"deltoid_middle", 0.0, 90.0},
+                                          {"deltoid_back", -0.9, 135.0}}) {
+      const Eigen::Vector3d start = (U * 1.0 + out * 0.35 + F * tilt).normalized();
+      specs.push_back({p + name, sweep(shoulder, upperArm.at(0.4), start, upperArm.around(deg), 6)});
     }
 
-    // Pectoral lines: from the sternum out to the front of the armpit (upper and lower fibres).
+    // Pectoral lines: from beside the sternum out to the front of the armpit (upper and lower fibres).
     const Eigen::Vector3d chest = sk.chest;
     specs.push_back({p + "pectoral_upper",
-                     fan(chest, (F + 0.15 * out + 0.35 * U).normalized(), (F * 0.55 + out * 1.0 + U * 0.35), 6)});
+                     fan(chest, (F + 0.35 * out + 0.35 * U).normalized(), (F * 0.8 + out * 1.0 + U * 0.35), 6)});
     specs.push_back({p + "pectoral_lower",
-                     fan(chest, (F + 0.15 * out - 0.2 * U).normalized(), (F * 0.65 + out * 1.0 + U * 0.05), 6)});
+                     fan(chest, (F + 0.35 * out - 0.2 * U).normalized(), (F * 0.8 + out * 1.0 + U * 0.05), 6)});
 
     // Abdominal V: from above the hip bone (front-side) down and in to just above the pubis.
     const Eigen::Vector3d pelvis = sk.pelvis, waist = sk.pelvis + 0.45 * (sk.chest - sk.pelvis);
-    specs.push_back({p + "abdominal_v", sweep(waist, pelvis, (F * 0.7 + out * 1.0 - U * 0.1).normalized(),
-                                              (F * 1.0 + out * 0.12 - U * 0.45).normalized(), 6)});
+    specs.push_back({p + "abdominal_v",
+                     sweep(waist, pelvis + 0.1 * (sk.chest - sk.pelvis), (F * 0.7 + out * 1.0 - U * 0.1).normalized(),
+                           (F * 1.0 + out * 0.55 - U * 0.25).normalized(), 6)});
     // Obliques: from the side of the lower ribs down and forwards to the front of the abdomen.
     const Eigen::Vector3d ribs = sk.pelvis + 0.8 * (sk.chest - sk.pelvis);
     specs.push_back({p + "oblique", sweep(ribs, waist, (out * 1.0 + F * 0.15).normalized(),
@@ -142,14 +146,14 @@ std::vector<LineSpec> lineSpecs(const Anatomy& an) {
 
     // Spine: erector lines beside the back midline, pelvis to the upper back.
     specs.push_back(
-        {p + "erector", sweep(sk.pelvis + 0.15 * (sk.chest - sk.pelvis), sk.chest + 0.6 * (sk.neck - sk.chest),
-                              (-F + 0.25 * out).normalized(), (-F + 0.25 * out).normalized(), 7)});
+        {p + "erector", sweep(sk.pelvis + 0.45 * (sk.chest - sk.pelvis), sk.chest + 0.2 * (sk.neck - sk.chest),
+                              (-F + 0.3 * out).normalized(), (-F + 0.3 * out).normalized(), 7)});
 
     // Gluteal lines: from the sacrum down and out to the side of the hip (upper and lower fibres).
-    specs.push_back({p + "gluteal_upper", fan(pelvis + 0.25 * (sk.chest - sk.pelvis), (-F + 0.15 * out).normalized(),
+    specs.push_back({p + "gluteal_upper", fan(pelvis + 0.2 * (sk.chest - sk.pelvis), (-F + 0.4 * out).normalized(),
                                               (-F * 0.3 + out * 1.0 - U * 0.2).normalized(), 6)});
-    specs.push_back({p + "gluteal_lower", fan(pelvis, (-F + 0.15 * out - 0.25 * U).normalized(),
-                                              (-F * 0.35 + out * 1.0 - U * 0.6).normalized(), 6)});
+    specs.push_back({p + "gluteal_lower", fan(pelvis, (-F + 0.45 * out - 0.25 * U).normalized(),
+                                              (-F * 0.5 + out * 1.0 - U * 0.35).normalized(), 6)});
   }
   return specs;
 }
@@ -170,8 +174,20 @@ StrokeSet defaultStreamlines(const GarmentDomain& domain) {
   StrokeSet set;
   set.symmetry = FieldSymmetry::Four;
   // The trunk midlines come with the anatomy (sagittal section of the torso).
-  for (const SurfacePolyline* mid : {&an.frontMidline, &an.backMidline})
-    if (!mid->empty()) set.strokes.push_back(AnchorStroke{*mid, 1.0});
+  // Both end at the crotch, where they meet at an angle: stop them crotchClearance short of it.
+  const Eigen::Vector3d crotch = an.landmarks.crotch.position;
+  const double crotchClearance = 5.0;
+  for (const SurfacePolyline* mid : {&an.frontMidline, &an.backMidline}) {
+    SurfacePolyline kept;
+    for (const FaceSegment& seg : *mid)
+      if ((surface.position(seg.start()) - crotch).norm() > crotchClearance &&
+          (surface.position(seg.end()) - crotch).norm() > crotchClearance)
+        kept.push_back(seg);
+    if (kept.empty())
+      throw Error(surface.name() + ": default streamline " + std::string(mid == &an.frontMidline ? "front" : "back") +
+                  "_midline: the anatomy's midline is empty");
+    set.strokes.push_back(AnchorStroke{kept, 1.0});
+  }
   const double reach = 4.0 * (surface.bboxMax() - surface.bboxMin()).norm();
   for (const LineSpec& spec : lineSpecs(an)) {
     std::vector<SurfacePoint> points;
