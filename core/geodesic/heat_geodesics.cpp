@@ -49,6 +49,28 @@ SparseMatrix restrict(const SparseMatrix& a, const std::vector<int>& keep) {
   return r;
 }
 
+// The cotan Laplacian with its negative edge weights (positive off-diagonal entries: edges whose opposite angles sum
+// to more than pi) set to 0 and the diagonal rebalanced. Then M + tL is a Stieltjes matrix: its inverse is
+// non-negative (the heat stays positive: no spurious sign flips of grad u on meshes with obtuse triangles) and its
+// Cholesky factor has non-positive off-diagonals, so back-substitution keeps the relative accuracy of the far
+// field's tiny heat values instead of drowning them in rounding noise.
+SparseMatrix nonNegativeWeights(const SparseMatrix& l) {
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(l.nonZeros());
+  Eigen::VectorXd diag = Eigen::VectorXd::Zero(l.rows());
+  for (int c = 0; c < l.outerSize(); ++c) {
+    for (SparseMatrix::InnerIterator it(l, c); it; ++it) {
+      if (it.row() == it.col() || it.value() >= 0.0) continue;
+      t.emplace_back(it.row(), it.col(), it.value());
+      diag(it.row()) -= it.value();
+    }
+  }
+  for (int i = 0; i < l.rows(); ++i) t.emplace_back(i, i, diag(i));
+  SparseMatrix r(l.rows(), l.cols());
+  r.setFromTriplets(t.begin(), t.end());
+  return r;
+}
+
 int findRoot(std::vector<int>& parent, int i) {
   while (parent[i] != i) {
     parent[i] = parent[parent[i]];
@@ -141,7 +163,7 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Body& body, HeatGeodesicOptions opt
     fac.componentArea[fac.component[i]] += body.vertexAreas()(i);
   }
 
-  const SparseMatrix heatMatrix = SparseMatrix(body.lumpedMass() + time_ * body.cotanLaplacian());
+  const SparseMatrix heatMatrix = SparseMatrix(body.lumpedMass() + time_ * nonNegativeWeights(body.cotanLaplacian()));
   for (int i = 0; i < nv; ++i)
     if (!body.boundaryVertices()[i]) fac.interior.push_back(i);
   averageBoundaries_ = options.averageBoundaryConditions && body.hasBoundary() && !fac.interior.empty();

@@ -45,7 +45,8 @@ public:
   Eigen::VectorXd distance(const SurfacePolyline& segments) const { return distance({}, segments); }
 
   // Building blocks, exposed for benchmarks and for callers needing heat diffusion itself.
-  // Neumann heat step: solves (M + tL) u = rhs (#V).
+  // Neumann heat step: solves (M + tL+) u = rhs (#V), L+ = the cotan Laplacian with negative edge weights set to 0
+  // (identical to L on meshes without obtuse opposite-angle pairs; keeps the heat positive on poor meshes).
   Eigen::VectorXd solveHeat(const Eigen::VectorXd& rhs) const;
   // Dirichlet heat step (u = 0 on boundary vertices): solves the interior block; equals solveHeat on a closed body.
   Eigen::VectorXd solveHeatDirichlet(const Eigen::VectorXd& rhs) const;
