@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <random>
+#include <thread>
 
 using namespace stylevo;
 
@@ -271,6 +272,8 @@ TEST(SurfacePath, WrapsAroundTheReflexCornerOfAnLShape) {
     ASSERT_EQ(checkPath(l, p, a, b), "");
     EXPECT_NEAR(polylineLength(l, p), (corner - pa).norm() + (pb - corner).norm(), 1e-9);
   }
+  // The straight walk heads into the missing quadrant and stops at the boundary; path() then takes the shortest path.
+  EXPECT_FALSE(tracer.straightWalk(a, b).has_value());
   // Inside one arm the path is straight.
   const SurfacePoint c = pointAt(l, Eigen::Vector3d(1.7, 0.0, 18.9));
   const SurfacePolyline p = tracer.shortestPath(b, c);
@@ -315,4 +318,22 @@ TEST(SurfacePath, BadInputThrows) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("two spheres"), std::string::npos) << e.what();
   }
+}
+
+TEST(SurfacePath, QueriesAreThreadSafe) {
+  const Body s = makeIcosphere(20.0, 4);
+  const SurfacePathTracer tracer(s);
+  std::mt19937 rng(77);
+  std::vector<std::pair<SurfacePoint, SurfacePoint>> pairs;
+  for (int i = 0; i < 16; ++i) pairs.emplace_back(randomPoint(s, rng), randomPoint(s, rng));
+  std::vector<double> serial, parallel(pairs.size());
+  for (const auto& [a, b] : pairs) serial.push_back(polylineLength(s, tracer.path(a, b)));
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&, t] {
+      for (size_t i = t; i < pairs.size(); i += 4)
+        parallel[i] = polylineLength(s, tracer.path(pairs[i].first, pairs[i].second));
+    });
+  for (auto& th : threads) th.join();
+  for (size_t i = 0; i < pairs.size(); ++i) EXPECT_EQ(serial[i], parallel[i]);
 }
