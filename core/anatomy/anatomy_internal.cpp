@@ -179,14 +179,20 @@ Landmarks findLandmarks(const MeshArrays& m, const Skeleton& sk) {
     if (ci < 0) throw Error(std::string(apName) + ": the coronal plane through the shoulders does not cut the body");
     const SliceLoop& C = cor[static_cast<size_t>(ci)];
     const double jx = sx * (js.x() - sagX);
+    Eigen::Vector3d ad = el - js;
+    ad.z() = 0;
+    ad.normalize();
+    Eigen::Vector3d medial(sx * ad.y(), -sx * ad.x(), 0); // the arm axis turned towards the torso and down
+    if (medial.y() > 0) medial = -medial;
     size_t best = 0;
     double by = -std::numeric_limits<double>::infinity();
     for (size_t i = 0; i < C.points.size(); ++i) {
       const auto& p = C.points[i];
       double x = sx * (p.x() - sagX);
-      if (x < 0.3 * jx || x > jx + 2.0) continue;
+      if (x < 0.3 * jx) continue;
       if (p.y() < sk.chest.y() - 15.0 || p.y() > js.y() - 2.0) continue;
-      // inside the arm-torso gap: below the line from the shoulder joint to the elbow
+      // on the medial-down side of the arm axis (not the outer arm contour)
+      if ((p - js).dot(medial) < 0.5) continue;
       if (p.y() > by) {
         by = p.y();
         best = i;
@@ -207,31 +213,43 @@ Landmarks findLandmarks(const MeshArrays& m, const Skeleton& sk) {
     }
     double spX = sx * (ap.position.x() - sagX) + 3.0;
     std::vector<std::pair<double, double>> tv(top.begin(), top.end());
+    double prevSlope = 0;
+    bool havePrev = false;
     for (size_t i = 2; i + 2 < tv.size(); ++i) {
       double x0 = tv[i - 2].first * 0.5, x1 = tv[i + 2].first * 0.5;
       double slope = (tv[i + 2].second - tv[i - 2].second) / std::max(x1 - x0, 1e-6);
-      if (tv[i].first * 0.5 > 0.5 * jx && slope < -0.84) {
-        spX = tv[i].first * 0.5 + 0.25;
-        break;
+      const double thr = -0.84;
+      if (tv[i].first * 0.5 > 0.5 * jx) {
+        if (slope < thr) {
+          double xi = (tv[i].first + 0.5) * 0.5;
+          if (havePrev && prevSlope >= thr) xi -= 0.5 * (thr - slope) / (prevSlope - slope);
+          spX = xi;
+          break;
+        }
+        prevSlope = slope;
+        havePrev = true;
       }
     }
-    (void)el;
-    // the top contour point at spX
-    size_t sb = 0;
-    double sd = std::numeric_limits<double>::infinity();
-    for (size_t i = 0; i < C.points.size(); ++i) {
-      const auto& p = C.points[i];
-      if (p.y() < ap.position.y() + 2.0 || p.y() > L.neckBase.position.y() + 1.0) continue;
-      double x = sx * (p.x() - sagX);
-      double d = std::abs(x - spX) - 1e-3 * p.y();
-      if (d < sd) {
-        sd = d;
-        sb = i;
-      }
+    // the top contour point at x = spX: interpolate along the loop segment crossing it (highest such crossing)
+    Landmark shp;
+    double bestY = -std::numeric_limits<double>::infinity();
+    const size_t nC = C.points.size();
+    for (size_t i = 0; i < nC; ++i) {
+      const Eigen::Vector3d& a0 = C.points[i];
+      const Eigen::Vector3d& a1 = C.points[(i + 1) % nC];
+      double xa = sx * (a0.x() - sagX), xb = sx * (a1.x() - sagX);
+      if ((xa - spX) * (xb - spX) > 0 || xa == xb) continue;
+      double t = (spX - xa) / (xb - xa);
+      Eigen::Vector3d p = a0 + t * (a1 - a0);
+      if (p.y() < ap.position.y() + 2.0 || p.y() > L.neckBase.position.y() + 1.0 || p.y() <= bestY) continue;
+      bestY = p.y();
+      shp.position = p;
+      const int face = C.faces[i];
+      shp.point = SurfacePoint(face, baryOf(*m.positions, *m.faces, face, p));
     }
-    if (!std::isfinite(sd))
+    if (!std::isfinite(bestY))
       throw Error(std::string(side == 0 ? "left_shoulder" : "right_shoulder") + ": no shoulder contour found");
-    Landmark shp = landmarkAt(C, sb);
+
     if (side == 0) {
       L.leftArmpit = ap;
       L.leftShoulder = shp;

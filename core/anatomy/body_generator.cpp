@@ -225,7 +225,7 @@ void relax(Eigen::MatrixX3d& P, const VertexGraph& g, const std::vector<int>& mi
       Eigen::Vector3d nrm = fieldGradient(s, p).normalized();
       Eigen::Vector3d d = c / n - p;
       d -= d.dot(nrm) * nrm;
-      p = projectToSurface(s, p + 0.5 * d, 3);
+      p = projectToSurface(s, p + 0.5 * d, 2);
       if (mirror[static_cast<size_t>(v)] == v) p.x() = 0.0;
       Q.row(v) = p.transpose();
     }
@@ -292,7 +292,7 @@ BodyGenerator::BodyGenerator(BodyGeneratorOptions options) : options_(options), 
   const ShapeParams& s = I.reference;
   // Surface nets can make a non-manifold edge where a grid face is ambiguous; shift the grid until none is.
   Polygonised pg;
-  const double offsets[][2] = {{0.31, 0.17}, {0.43, 0.29}, {0.12, 0.61}, {0.77, 0.41}, {0.55, 0.83}, {0.21, 0.37}};
+  const double offsets[][2] = {{0.21, 0.37}, {0.31, 0.17}, {0.43, 0.29}, {0.12, 0.61}, {0.77, 0.41}, {0.55, 0.83}};
   bool manifold = false;
   for (const auto& o : offsets) {
     pg = surfaceNets(s, 0.85 * options_.edgeLength, o[0], o[1]);

@@ -19,9 +19,9 @@
 namespace stylevo {
 
 struct BodyGeneratorOptions {
-  double edgeLength = 1.0;  // target template edge length, cm (grid spacing of the polygonisation)
-  int relaxIterations = 10; // tangential relaxation passes of the template
-  int girthPasses = 4;      // girth correction passes in generate()
+  double edgeLength = 1.0; // target template edge length, cm (grid spacing of the polygonisation)
+  int relaxIterations = 5; // tangential relaxation passes of the template
+  int girthPasses = 6;     // girth correction passes in generate()
 };
 
 struct GeneratedBody {

@@ -283,6 +283,17 @@ int nearestVertex(const Eigen::MatrixX3d& P, const Eigen::Vector3d& p, const std
   return best;
 }
 
+Eigen::Vector3d baryOf(const Eigen::MatrixX3d& P, const Eigen::MatrixX3i& F, int f, const Eigen::Vector3d& x) {
+  Eigen::Vector3d a = P.row(F(f, 0)), b = P.row(F(f, 1)), c = P.row(F(f, 2));
+  Eigen::Vector3d v0 = b - a, v1 = c - a, v2 = x - a;
+  double d00 = v0.dot(v0), d01 = v0.dot(v1), d11 = v1.dot(v1), d20 = v2.dot(v0), d21 = v2.dot(v1);
+  double den = d00 * d11 - d01 * d01;
+  if (std::abs(den) < 1e-300) return Eigen::Vector3d(1.0 / 3, 1.0 / 3, 1.0 / 3);
+  double v = (d11 * d20 - d01 * d21) / den, w = (d00 * d21 - d01 * d20) / den;
+  Eigen::Vector3d r = Eigen::Vector3d(1 - v - w, v, w).cwiseMax(0.0);
+  return r / r.sum();
+}
+
 void perpendicularBasis(const Eigen::Vector3d& n, Eigen::Vector3d& e1, Eigen::Vector3d& e2) {
   Eigen::Vector3d a = std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
   e1 = (a - a.dot(n) * n).normalized();

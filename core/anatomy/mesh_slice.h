@@ -49,6 +49,9 @@ std::vector<int> floodFill(const VertexGraph& g, int seed, const std::function<b
 // Nearest vertex to p among those with keep(v) (all when keep is empty); -1 when none.
 int nearestVertex(const Eigen::MatrixX3d& P, const Eigen::Vector3d& p, const std::function<bool(int)>& keep = {});
 
+// Barycentric coordinates of x (a point on or near the face) in face f, clamped to the triangle.
+Eigen::Vector3d baryOf(const Eigen::MatrixX3d& P, const Eigen::MatrixX3i& F, int f, const Eigen::Vector3d& x);
+
 // Orthonormal basis (e1, e2) perpendicular to unit n.
 void perpendicularBasis(const Eigen::Vector3d& n, Eigen::Vector3d& e1, Eigen::Vector3d& e2);
 

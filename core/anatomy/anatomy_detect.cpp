@@ -1,0 +1,431 @@
+// Anatomy of a loaded body: orientation, skeleton estimate by horizontal slicing, landmarks, regions, cuts,
+// midlines, sagittal plane (refined by reflect / closest point / refit), left<->right map.
+#include "core/anatomy/anatomy.h"
+#include "core/anatomy/anatomy_internal.h"
+#include "core/mesh/bvh.h"
+#include "core/util/error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace stylevo {
+
+using namespace anatomy_detail;
+
+namespace {
+
+const Eigen::Vector3d kY = Eigen::Vector3d::UnitY();
+
+struct LoopInfo {
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  double perimeter = 0, minX = 0, maxX = 0;
+  const SliceLoop* loop = nullptr;
+};
+
+LoopInfo info(const SliceLoop& l) {
+  LoopInfo r;
+  r.loop = &l;
+  r.minX = std::numeric_limits<double>::infinity();
+  r.maxX = -r.minX;
+  double len = 0;
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  const size_t n = l.points.size();
+  for (size_t i = 0; i < n; ++i) {
+    const auto& a = l.points[i];
+    const auto& b = l.points[(i + 1) % n];
+    double e = (b - a).norm();
+    len += e;
+    c += e * 0.5 * (a + b);
+    r.minX = std::min(r.minX, a.x());
+    r.maxX = std::max(r.maxX, a.x());
+  }
+  r.perimeter = len;
+  r.centroid = len > 0 ? Eigen::Vector3d(c / len) : l.points.front();
+  return r;
+}
+
+struct Slab {
+  double y = 0;
+  std::vector<SliceLoop> loops;
+  std::vector<LoopInfo> info;
+};
+
+Slab slab(const MeshArrays& m, double y) {
+  Slab s;
+  s.y = y;
+  s.loops = slice(m, kY, y);
+  for (const auto& l : s.loops) s.info.push_back(info(l));
+  return s;
+}
+
+int componentsAt(const Eigen::MatrixX3d& P, const Eigen::MatrixX3i& F, const Eigen::MatrixX3i& A,
+                 const Eigen::Vector3d& up, double c) {
+  MeshArrays m{&P, &F, &A};
+  return static_cast<int>(slice(m, up, c).size());
+}
+
+Eigen::Vector3d snapAxis(Eigen::Vector3d v) {
+  v.normalize();
+  int i;
+  v.cwiseAbs().maxCoeff(&i);
+  if (std::abs(v[i]) > std::cos(10.0 * M_PI / 180.0)) {
+    Eigen::Vector3d a = Eigen::Vector3d::Zero();
+    a[i] = v[i] > 0 ? 1.0 : -1.0;
+    return a;
+  }
+  return v;
+}
+
+// Up, front, left of the body in its own coordinates.
+void detectFrame(const Body& body, const AnatomyOptions& opt, Anatomy& a) {
+  const auto& P = body.positions();
+  const auto& F = body.faces();
+  const auto& A = body.faceAdjacency();
+  Eigen::Vector3d mean = P.colwise().mean().transpose();
+  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+  for (int i = 0; i < P.rows(); ++i) {
+    Eigen::Vector3d d = P.row(i).transpose() - mean;
+    C += d * d.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
+  Eigen::Vector3d up;
+  if (opt.up) {
+    up = opt.up->normalized();
+  } else {
+    up = snapAxis(es.eigenvectors().col(2));
+    // the end with two components (the legs) is the bottom
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (int i = 0; i < P.rows(); ++i) {
+      double h = P.row(i).dot(up);
+      lo = std::min(lo, h);
+      hi = std::max(hi, h);
+    }
+    const double H = hi - lo;
+    int bottom = 0, top = 0;
+    for (double f : {0.06, 0.10, 0.14}) {
+      bottom += componentsAt(P, F, A, up, lo + f * H);
+      top += componentsAt(P, F, A, up, hi - f * H);
+    }
+    if (top > bottom) up = -up;
+  }
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (int i = 0; i < P.rows(); ++i) {
+    double h = P.row(i).dot(up);
+    lo = std::min(lo, h);
+    hi = std::max(hi, h);
+  }
+  const double H = hi - lo;
+  Eigen::Vector3d front;
+  if (opt.front) {
+    front = (*opt.front - opt.front->dot(up) * up).normalized();
+  } else {
+    // lateral: the horizontal direction of largest spread (arms, legs apart); front: perpendicular to it, the way
+    // the feet point (the lowest slab's centroid lies ahead of the shins')
+    Eigen::Matrix3d Ch = Eigen::Matrix3d::Zero();
+    Eigen::Matrix3d proj = Eigen::Matrix3d::Identity() - up * up.transpose();
+    for (int i = 0; i < P.rows(); ++i) {
+      Eigen::Vector3d d = proj * (P.row(i).transpose() - mean);
+      Ch += d * d.transpose();
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eh(Ch);
+    Eigen::Vector3d lateral = snapAxis(eh.eigenvectors().col(2));
+    Eigen::Vector3d depth = snapAxis(up.cross(lateral));
+    Eigen::Vector3d cFoot = Eigen::Vector3d::Zero(), cShin = Eigen::Vector3d::Zero();
+    double nFoot = 0, nShin = 0;
+    for (int i = 0; i < P.rows(); ++i) {
+      double h = P.row(i).dot(up) - lo;
+      if (h < 0.03 * H) {
+        cFoot += P.row(i).transpose();
+        nFoot += 1;
+      } else if (h > 0.08 * H && h < 0.16 * H) {
+        cShin += P.row(i).transpose();
+        nShin += 1;
+      }
+    }
+    if (nFoot == 0 || nShin == 0) throw Error("orientation: no feet at the bottom of the body");
+    double off = (cFoot / nFoot - cShin / nShin).dot(depth);
+    if (std::abs(off) < 0.005 * H)
+      throw Error("orientation: the feet do not tell the front (pass AnatomyOptions::front)");
+    front = off > 0 ? depth : Eigen::Vector3d(-depth);
+  }
+  a.up = up;
+  a.front = front;
+  a.left = up.cross(front).normalized();
+  a.floor = lo;
+}
+
+// Skeleton estimate in the canonical frame from horizontal slices and the arm vertices.
+Skeleton estimateSkeleton(const MeshArrays& m) {
+  const auto& Q = *m.positions;
+  const double H = Q.col(1).maxCoeff();
+  Skeleton k;
+  // torso centre from the section at 0.62 H: the longest loop
+  Slab mid = slab(m, 0.62 * H);
+  if (mid.info.empty()) throw Error("crotch: no body section at 62 % of the height");
+  const LoopInfo* torso = &mid.info[0];
+  for (const auto& i : mid.info)
+    if (i.perimeter > torso->perimeter) torso = &i;
+  const double x0 = torso->centroid.x();
+  // legs at 35 % of the height: the two longest loops either side of x0
+  Slab legs = slab(m, 0.35 * H);
+  const LoopInfo *legL = nullptr, *legR = nullptr;
+  for (const auto& i : legs.info) {
+    if (std::abs(i.centroid.x() - x0) > 0.15 * H) continue;
+    if (i.centroid.x() > x0 && (!legL || i.perimeter > legL->perimeter)) legL = &i;
+    if (i.centroid.x() < x0 && (!legR || i.perimeter > legR->perimeter)) legR = &i;
+  }
+  if (!legL || !legR) throw Error("crotch: the body does not split into two legs at 35 % of its height");
+  const double zLegs = 0.5 * (legL->centroid.z() + legR->centroid.z());
+  double yCrotch = -1;
+  for (double y = 0.35 * H; y < 0.65 * H; y += 0.5) {
+    Slab s = slab(m, y);
+    for (const auto& l : s.loops)
+      if (loopEncloses(l, kY, Eigen::Vector3d(x0, y, zLegs))) {
+        yCrotch = y;
+        break;
+      }
+    if (yCrotch > 0) break;
+  }
+  if (yCrotch < 0) throw Error("crotch: the legs never join below 65 % of the height");
+  // follow each leg downward from 5 cm under the crotch; the ankle is the narrowest section above the foot
+  auto followLeg = [&](double side, Eigen::Vector3d& hip, Eigen::Vector3d& knee, Eigen::Vector3d& ankle,
+                       Eigen::Vector3d& toe) {
+    Eigen::Vector3d prev = side > 0 ? legL->centroid : legR->centroid;
+    std::vector<std::pair<double, LoopInfo>> track;
+    for (double y = yCrotch - 5.0; y > 0.02 * H; y -= 0.5) {
+      Slab s = slab(m, y);
+      const LoopInfo* best = nullptr;
+      double bd = std::numeric_limits<double>::infinity();
+      for (const auto& i : s.info) {
+        if ((i.centroid.x() - x0) * side <= 0) continue;
+        double d = (Eigen::Vector2d(i.centroid.x(), i.centroid.z()) - Eigen::Vector2d(prev.x(), prev.z())).norm();
+        if (d < bd) {
+          bd = d;
+          best = &i;
+        }
+      }
+      if (!best) break;
+      LoopInfo copy = *best;
+      copy.loop = nullptr;
+      track.emplace_back(y, copy);
+      prev = best->centroid;
+    }
+    if (track.size() < 10)
+      throw Error(std::string(side > 0 ? "left_ankle" : "right_ankle") + ": cannot follow the leg down");
+    hip = track.front().second.centroid;
+    hip.y() = yCrotch + 0.045 * H;
+    const std::pair<double, LoopInfo>* an = nullptr;
+    for (const auto& t : track)
+      if (t.first > 0.03 * H && t.first < 0.12 * H && (!an || t.second.perimeter < an->second.perimeter)) an = &t;
+    if (!an) throw Error(std::string(side > 0 ? "left_ankle" : "right_ankle") + ": no leg section near the floor");
+    ankle = an->second.centroid;
+    const double yKnee = ankle.y() + 0.57 * (yCrotch - ankle.y());
+    knee = ankle;
+    for (const auto& t : track)
+      if (std::abs(t.first - yKnee) < 0.3) knee = t.second.centroid;
+    toe = ankle;
+    double bz = -std::numeric_limits<double>::infinity();
+    for (int i = 0; i < Q.rows(); ++i)
+      if (Q(i, 1) < 0.05 * H && (Q(i, 0) - x0) * side > 0 && Q(i, 2) > bz) {
+        bz = Q(i, 2);
+        toe = Q.row(i).transpose();
+      }
+  };
+  followLeg(1.0, k.leftHip, k.leftKnee, k.leftAnkle, k.leftToe);
+  followLeg(-1.0, k.rightHip, k.rightKnee, k.rightAnkle, k.rightToe);
+  // the torso section above the crotch; armpits where its lateral extent jumps (an arm joins)
+  const double z0 = torso->centroid.z();
+  auto torsoAt = [&](double y, Slab& s) -> const LoopInfo* {
+    s = slab(m, y);
+    for (const auto& i : s.info)
+      if (loopEncloses(*i.loop, kY, Eigen::Vector3d(x0, y, z0))) return &i;
+    return nullptr;
+  };
+  double yArm[2] = {-1, -1};
+  {
+    Slab s;
+    double prevExt[2] = {-1, -1};
+    for (double y = yCrotch + 0.2 * (H - yCrotch); y < 0.9 * H; y += 0.5) {
+      const LoopInfo* t = torsoAt(y, s);
+      if (!t) continue;
+      double ext[2] = {t->maxX - x0, x0 - t->minX};
+      for (int side = 0; side < 2; ++side) {
+        if (yArm[side] < 0 && prevExt[side] > 0 && ext[side] > prevExt[side] + 0.025 * H) yArm[side] = y;
+        prevExt[side] = ext[side];
+      }
+      if (yArm[0] > 0 && yArm[1] > 0) break;
+    }
+  }
+  for (int side = 0; side < 2; ++side)
+    if (yArm[side] < 0)
+      throw Error(std::string(side == 0 ? "left_armpit" : "right_armpit") +
+                  ": the arm never joins the torso (arms must be apart from the body, A- or T-pose)");
+  // arms: vertices beyond the torso side, principal axis, hand tip and the narrowest section (wrist)
+  for (int side = 0; side < 2; ++side) {
+    const double sx = side == 0 ? 1.0 : -1.0;
+    Slab s;
+    const LoopInfo* t = torsoAt(yArm[side] - 3.0, s);
+    if (!t) throw Error(std::string(side == 0 ? "left_wrist" : "right_wrist") + ": no torso section under the armpit");
+    const double half = side == 0 ? t->maxX - x0 : x0 - t->minX;
+    std::vector<Eigen::Vector3d> pts;
+    for (int i = 0; i < Q.rows(); ++i)
+      if ((Q(i, 0) - x0) * sx > half + 3.0 && Q(i, 1) > yCrotch - 0.12 * H) pts.push_back(Q.row(i).transpose());
+    const char* wname = side == 0 ? "left_wrist" : "right_wrist";
+    if (pts.size() < 50) throw Error(std::string(wname) + ": no arm vertices beside the torso");
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (auto& p : pts) c += p;
+    c /= static_cast<double>(pts.size());
+    Eigen::Matrix3d Ca = Eigen::Matrix3d::Zero();
+    for (auto& p : pts) Ca += (p - c) * (p - c).transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> ea(Ca);
+    Eigen::Vector3d d = ea.eigenvectors().col(2).normalized();
+    if (d.x() * sx < 0) d = -d;
+    double t0 = std::numeric_limits<double>::infinity(), t1 = -t0;
+    for (auto& p : pts) {
+      double tt = (p - c).dot(d);
+      t0 = std::min(t0, tt);
+      t1 = std::max(t1, tt);
+    }
+    const double L = t1 - t0;
+    const int nb = static_cast<int>(std::ceil(L)) + 1;
+    std::vector<double> rmax(static_cast<size_t>(nb), 0.0);
+    std::vector<Eigen::Vector3d> bc(static_cast<size_t>(nb), Eigen::Vector3d::Zero());
+    std::vector<int> bn(static_cast<size_t>(nb), 0);
+    for (auto& p : pts) {
+      double tt = (p - c).dot(d) - t0;
+      int b = std::clamp(static_cast<int>(tt), 0, nb - 1);
+      Eigen::Vector3d off = (p - c) - (p - c).dot(d) * d;
+      rmax[static_cast<size_t>(b)] = std::max(rmax[static_cast<size_t>(b)], off.norm());
+      bc[static_cast<size_t>(b)] += p;
+      bn[static_cast<size_t>(b)]++;
+    }
+    int wb = -1;
+    for (int b = static_cast<int>(0.70 * L); b <= static_cast<int>(0.94 * L) && b < nb; ++b)
+      if (bn[static_cast<size_t>(b)] > 0 && (wb < 0 || rmax[static_cast<size_t>(b)] < rmax[static_cast<size_t>(wb)]))
+        wb = b;
+    if (wb < 0) throw Error(std::string(wname) + ": no narrowing of the arm before the hand");
+    Eigen::Vector3d wrist = bc[static_cast<size_t>(wb)] / bn[static_cast<size_t>(wb)];
+    Eigen::Vector3d tip = c + t1 * d;
+    // shoulder joint: on the arm axis (through the wrist) 7 % of the height above the armpit
+    const double yJs = yArm[side] + 0.07 * H;
+    Eigen::Vector3d js = wrist + (yJs - wrist.y()) / std::min(d.y(), -0.05) * d;
+    if (d.y() > -0.05) js = wrist - (L * 0.75) * d; // T-pose: the axis is horizontal
+    js.z() = c.z();
+    Eigen::Vector3d el = js + 0.55 * (wrist - js);
+    if (side == 0) {
+      k.leftShoulder = js;
+      k.leftElbow = el;
+      k.leftWrist = wrist;
+      k.leftHandTip = tip;
+    } else {
+      k.rightShoulder = js;
+      k.rightElbow = el;
+      k.rightWrist = wrist;
+      k.rightHandTip = tip;
+    }
+  }
+  const double yA = std::min(yArm[0], yArm[1]);
+  Slab s;
+  const LoopInfo* tc = torsoAt(yA - 0.03 * H, s);
+  k.chest = Eigen::Vector3d(x0, yA - 0.03 * H, tc ? tc->centroid.z() : z0);
+  k.pelvis = Eigen::Vector3d(x0, yCrotch + 0.045 * H, z0);
+  Slab sn = slab(m, 0.845 * H);
+  const LoopInfo* nk = nullptr;
+  for (const auto& i : sn.info)
+    if (!nk || std::abs(i.centroid.x() - x0) < std::abs(nk->centroid.x() - x0)) nk = &i;
+  k.neck = nk ? nk->centroid : Eigen::Vector3d(x0, 0.845 * H, z0);
+  Slab sh = slab(m, 0.93 * H);
+  const LoopInfo* hd = nullptr;
+  for (const auto& i : sh.info)
+    if (!hd || i.perimeter > hd->perimeter) hd = &i;
+  k.head = hd ? hd->centroid : Eigen::Vector3d(x0, 0.93 * H, z0);
+  return k;
+}
+
+} // namespace
+
+void completeAnatomy(const Body& body, Anatomy& a, int icpIterations) {
+  const Frame f = frameOf(a);
+  Eigen::MatrixX3d Q = canonicalPositions(body.positions(), f);
+  MeshArrays m{&Q, &body.faces(), &body.faceAdjacency()};
+  auto to = [&](const Eigen::Vector3d& p) { return f.toCanonical(p); };
+  auto back = [&](const Eigen::Vector3d& q) { return f.toBody(q); };
+  Landmarks L = transformLandmarks(a.landmarks, to);
+  Skeleton sk = transformSkeleton(a.skeleton, to);
+  const double H = Q.col(1).maxCoeff();
+  VertexGraph g = vertexGraph(body.numVertices(), body.faces());
+  a.vertexRegion = labelRegions(m, g, L, sk, H);
+  std::vector<CutLoop> cuts = makeCutPlanes(L, sk, H);
+  for (auto& c : cuts) {
+    Eigen::Vector3d nb = f.dirToBody(c.plane.head<3>());
+    Eigen::Vector3d anchor = back(c.anchor);
+    c.plane.head<3>() = nb;
+    c.plane[3] = -nb.dot(anchor);
+    c.anchor = anchor;
+    c.edgeLoop.clear();
+  }
+  a.cuts = cuts;
+  a.shoulderWidth = (L.leftShoulder.position - L.rightShoulder.position).norm();
+  // sagittal plane: start at the hips' mid-plane, refine by reflect / closest point / bisect
+  FaceBvh bvh(body);
+  Eigen::Vector3d n = a.left;
+  double d = -n.dot(back(Eigen::Vector3d(0.5 * (sk.leftHip.x() + sk.rightHip.x()), 0, 0)));
+  const int nv = body.numVertices();
+  const int stride = std::max(1, nv / 4000);
+  for (int it = 0; it < icpIterations; ++it) {
+    Eigen::Vector3d nsum = Eigen::Vector3d::Zero();
+    double dsum = 0;
+    int cnt = 0;
+    for (int v = 0; v < nv; v += stride) {
+      Eigen::Vector3d p = body.positions().row(v).transpose();
+      Eigen::Vector3d r = p - 2.0 * (n.dot(p) + d) * n;
+      ClosestPoint c = bvh.closestPoint(r);
+      if (!c.point.valid()) continue;
+      Eigen::Vector3d q = c.position;
+      Eigen::Vector3d pq = p - q;
+      if (pq.dot(n) < 0) pq = -pq;
+      if (pq.norm() > 2.0) nsum += pq;
+      dsum += n.dot(0.5 * (p + q));
+      ++cnt;
+    }
+    if (cnt == 0 || nsum.norm() < 1e-9) break;
+    Eigen::Vector3d nn = nsum.normalized();
+    // keep the plane vertical (containing the up axis)
+    nn -= nn.dot(a.up) * a.up;
+    n = nn.normalized();
+    d = -dsum / cnt;
+  }
+  a.sagittalPlane = Eigen::Vector4d(n.x(), n.y(), n.z(), d);
+  a.mirror.resize(static_cast<size_t>(nv));
+  a.mirrorVertex.clear();
+  for (int v = 0; v < nv; ++v) {
+    Eigen::Vector3d p = body.positions().row(v).transpose();
+    a.mirror[static_cast<size_t>(v)] = bvh.closestPoint(p - 2.0 * (n.dot(p) + d) * n).point;
+  }
+  // midlines on the fitted plane (in canonical coordinates the plane is x = const after removing tilt)
+  const double sagX = to(-d * n).x();
+  findMidlines(m, L, sk, sagX, a.frontMidline, a.backMidline);
+}
+
+Anatomy detectAnatomy(const Body& body, const AnatomyOptions& options) {
+  Anatomy a;
+  detectFrame(body, options, a);
+  const Frame f = frameOf(a);
+  Eigen::MatrixX3d Q = canonicalPositions(body.positions(), f);
+  MeshArrays m{&Q, &body.faces(), &body.faceAdjacency()};
+  Skeleton sk = estimateSkeleton(m);
+  Landmarks L;
+  if (options.landmarks) {
+    L = transformLandmarks(*options.landmarks, [&](const Eigen::Vector3d& p) { return f.toCanonical(p); });
+  } else {
+    L = findLandmarks(m, sk);
+  }
+  auto back = [&](const Eigen::Vector3d& q) { return f.toBody(q); };
+  a.landmarks = transformLandmarks(L, back);
+  a.skeleton = transformSkeleton(sk, back);
+  completeAnatomy(body, a, options.icpIterations);
+  return a;
+}
+
+} // namespace stylevo
