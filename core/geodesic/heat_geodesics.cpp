@@ -10,6 +10,7 @@
 
 #include <Eigen/SparseCholesky>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <exception>
 #include <numeric>
@@ -69,6 +70,96 @@ SparseMatrix nonNegativeWeights(const SparseMatrix& l) {
   SparseMatrix r(l.rows(), l.cols());
   r.setFromTriplets(t.begin(), t.end());
   return r;
+}
+
+// Area of a triangle from its side lengths (Heron, in the cancellation-free ordering); 0 for a violated triangle
+// inequality.
+double heronArea(double a, double b, double c) {
+  if (a < b) std::swap(a, b);
+  if (b < c) std::swap(b, c);
+  if (a < b) std::swap(a, b);
+  const double q = (a + (b + c)) * (c - (a - b)) * (c + (a - b)) * (a + (b - c));
+  return q > 0.0 ? 0.25 * std::sqrt(q) : 0.0;
+}
+
+// Half the cotangent of the angle opposite side a in a triangle with sides a, b, c.
+double halfCot(double a, double b, double c) {
+  const double area = heronArea(a, b, c);
+  return area > 0.0 ? (b * b + c * c - a * a) / (8.0 * area) : 0.0;
+}
+
+// Cotan Laplacian (PSD, #V x #V) of the intrinsic Delaunay triangulation of the body (Bobenko & Springborn 2007):
+// edges whose cotan weight is negative are flipped intrinsically (lengths from the unfolded pair of triangles) until
+// none is left, so every weight is >= 0 and M + tL obeys the maximum principle, on the same vertices and the same
+// metric as the mesh. Flips OpenMesh cannot represent (the flipped edge already exists) are skipped; the few weights
+// they leave negative are set to 0.
+SparseMatrix intrinsicDelaunayLaplacian(const Body& body, int* flips) {
+  TriMesh mesh = body.mesh();
+  OpenMesh::EPropHandleT<double> length;
+  mesh.add_property(length);
+  for (auto eh : mesh.edges()) mesh.property(length, eh) = mesh.calc_edge_length(eh);
+  auto len = [&](TriMesh::HalfedgeHandle h) { return mesh.property(length, mesh.edge_handle(h)); };
+  // Cotan weight of an edge: half-cotangents of the angles opposite it in its one or two faces.
+  auto weight = [&](TriMesh::EdgeHandle eh) {
+    double w = 0.0;
+    for (int side = 0; side < 2; ++side) {
+      const auto h = mesh.halfedge_handle(eh, side);
+      if (mesh.is_boundary(h)) continue;
+      const auto n = mesh.next_halfedge_handle(h);
+      w += halfCot(len(h), len(n), len(mesh.next_halfedge_handle(n)));
+    }
+    return w;
+  };
+  std::vector<TriMesh::EdgeHandle> queue(mesh.edges_begin(), mesh.edges_end());
+  std::vector<char> queued(mesh.n_edges(), 1);
+  int count = 0;
+  const size_t maxFlips = 20 * mesh.n_edges();
+  while (!queue.empty() && static_cast<size_t>(count) < maxFlips) {
+    const auto eh = queue.back();
+    queue.pop_back();
+    queued[eh.idx()] = 0;
+    if (mesh.is_boundary(eh) || weight(eh) >= -1e-12 || !mesh.is_flip_ok(eh)) continue;
+    // Unfold the two triangles i-j-k and j-i-l into the plane; the new edge runs k-l.
+    const auto h0 = mesh.halfedge_handle(eh, 0), h1 = mesh.halfedge_handle(eh, 1);
+    const double lij = len(h0);
+    const double ljk = len(mesh.next_halfedge_handle(h0)), lki = len(mesh.prev_halfedge_handle(h0));
+    const double lil = len(mesh.next_halfedge_handle(h1)), llj = len(mesh.prev_halfedge_handle(h1));
+    const double xk = (lki * lki - ljk * ljk + lij * lij) / (2.0 * lij);
+    const double yk = std::sqrt(std::max(0.0, lki * lki - xk * xk));
+    const double xl = (lil * lil - llj * llj + lij * lij) / (2.0 * lij);
+    const double yl = -std::sqrt(std::max(0.0, lil * lil - xl * xl));
+    const double lkl = std::hypot(xk - xl, yk - yl);
+    const std::array<TriMesh::HalfedgeHandle, 4> outer = {mesh.next_halfedge_handle(h0), mesh.prev_halfedge_handle(h0),
+                                                          mesh.next_halfedge_handle(h1), mesh.prev_halfedge_handle(h1)};
+    mesh.flip(eh);
+    mesh.property(length, eh) = lkl;
+    ++count;
+    for (const auto h : outer) {
+      const auto e = mesh.edge_handle(h);
+      if (!queued[e.idx()]) {
+        queued[e.idx()] = 1;
+        queue.push_back(e);
+      }
+    }
+  }
+  if (flips) *flips = count;
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(4 * mesh.n_edges() + body.numVertices());
+  Eigen::VectorXd diag = Eigen::VectorXd::Zero(body.numVertices());
+  for (auto eh : mesh.edges()) {
+    const double w = std::max(0.0, weight(eh));
+    if (w == 0.0) continue;
+    const auto h = mesh.halfedge_handle(eh, 0);
+    const int i = mesh.from_vertex_handle(h).idx(), j = mesh.to_vertex_handle(h).idx();
+    t.emplace_back(i, j, -w);
+    t.emplace_back(j, i, -w);
+    diag(i) += w;
+    diag(j) += w;
+  }
+  for (int i = 0; i < body.numVertices(); ++i) t.emplace_back(i, i, diag(i));
+  SparseMatrix l(body.numVertices(), body.numVertices());
+  l.setFromTriplets(t.begin(), t.end());
+  return l;
 }
 
 int findRoot(std::vector<int>& parent, int i) {
@@ -163,7 +254,9 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Body& body, HeatGeodesicOptions opt
     fac.componentArea[fac.component[i]] += body.vertexAreas()(i);
   }
 
-  const SparseMatrix heatMatrix = SparseMatrix(body.lumpedMass() + time_ * nonNegativeWeights(body.cotanLaplacian()));
+  const SparseMatrix heatLaplacian = options.intrinsicDelaunay ? intrinsicDelaunayLaplacian(body, &intrinsicFlips_)
+                                                               : nonNegativeWeights(body.cotanLaplacian());
+  const SparseMatrix heatMatrix = SparseMatrix(body.lumpedMass() + time_ * heatLaplacian);
   for (int i = 0; i < nv; ++i)
     if (!body.boundaryVertices()[i]) fac.interior.push_back(i);
   averageBoundaries_ = options.averageBoundaryConditions && body.hasBoundary() && !fac.interior.empty();

@@ -16,6 +16,9 @@ struct HeatGeodesicOptions {
   double timeScale = 1.0;                // t = timeScale * (mean edge length)^2
   bool averageBoundaryConditions = true; // on open surfaces: mean of Neumann and Dirichlet heat solutions
   bool parallelFactorisation = true;     // factor the heat operator on a second thread while L is factored
+  // Heat step on the intrinsic Delaunay triangulation's Laplacian (all weights >= 0: the maximum principle holds on
+  // meshes with obtuse triangles); false: the mesh's cotan Laplacian with negative weights set to 0.
+  bool intrinsicDelaunay = true;
 };
 
 class HeatGeodesicSolver {
@@ -45,8 +48,8 @@ public:
   Eigen::VectorXd distance(const SurfacePolyline& segments) const { return distance({}, segments); }
 
   // Building blocks, exposed for benchmarks and for callers needing heat diffusion itself.
-  // Neumann heat step: solves (M + tL+) u = rhs (#V), L+ = the cotan Laplacian with negative edge weights set to 0
-  // (identical to L on meshes without obtuse opposite-angle pairs; keeps the heat positive on poor meshes).
+  // Neumann heat step: solves (M + tL+) u = rhs (#V), L+ = the intrinsic Delaunay cotan Laplacian (or L with its
+  // negative weights set to 0, see options); identical to L on a Delaunay mesh. The Poisson step uses L itself.
   Eigen::VectorXd solveHeat(const Eigen::VectorXd& rhs) const;
   // Dirichlet heat step (u = 0 on boundary vertices): solves the interior block; equals solveHeat on a closed body.
   Eigen::VectorXd solveHeatDirichlet(const Eigen::VectorXd& rhs) const;
@@ -54,6 +57,7 @@ public:
   Eigen::VectorXd solvePoisson(const Eigen::VectorXd& rhs) const;
 
   double time() const { return time_; }                                  // t, cm^2
+  int intrinsicFlips() const { return intrinsicFlips_; }                 // edges flipped for the heat Laplacian
   double pointWeight() const;                                            // sqrt(40 pi t), cm
   bool averagesBoundaryConditions() const { return averageBoundaries_; } // true on open bodies when asked
   const Body& body() const { return body_; }
@@ -63,6 +67,7 @@ private:
   const Body& body_;
   HeatGeodesicOptions options_;
   double time_ = 0.0;
+  int intrinsicFlips_ = 0;
   bool averageBoundaries_ = false;
   std::unique_ptr<Factors> factors_;
 };

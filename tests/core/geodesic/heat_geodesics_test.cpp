@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/SparseCholesky>
 #include <cmath>
 #include <functional>
 #include <thread>
@@ -421,4 +422,49 @@ TEST(HeatGeodesics, BuildingBlocksSolveTheirSystems) {
   rhs.array() -= rhs.sum() / rhs.size();
   const Eigen::VectorXd phi = solver.solvePoisson(rhs);
   EXPECT_LT((c.cotanLaplacian() * phi - rhs).norm(), 1e-8 * rhs.norm());
+}
+
+TEST(HeatGeodesics, IntrinsicDelaunayHeatStaysPositiveOnObtuseMeshes) {
+  // A flat grid whose rows are sheared alternately: most triangles get an angle near 150 degrees, so the mesh's own
+  // cotan Laplacian has negative weights and M + tL loses the maximum principle.
+  Body grid = makeGrid(30, 30, 1.0);
+  Eigen::MatrixX3d v = grid.positions();
+  for (int i = 0; i < v.rows(); ++i) v(i, 0) += (static_cast<int>(std::lround(v(i, 2))) % 2 == 0 ? 0.45 : -0.45);
+  const Body sheared(v, grid.faces(), "sheared grid");
+  int negative = 0;
+  for (int c = 0; c < sheared.cotanLaplacian().outerSize(); ++c)
+    for (SparseMatrix::InnerIterator it(sheared.cotanLaplacian(), c); it; ++it)
+      if (it.row() != it.col() && it.value() > 1e-12) ++negative;
+  ASSERT_GT(negative, 100);
+
+  const HeatGeodesicSolver solver(sheared);
+  EXPECT_GT(solver.intrinsicFlips(), 100);
+  Eigen::VectorXd delta = Eigen::VectorXd::Zero(sheared.numVertices());
+  delta(15 * 31 + 15) = 1.0;
+  EXPECT_GE(solver.solveHeat(delta).minCoeff(), 0.0); // maximum principle
+  const SparseMatrix plain = sheared.lumpedMass() + solver.time() * sheared.cotanLaplacian();
+  Eigen::SimplicialLDLT<SparseMatrix> ldlt(plain);
+  EXPECT_LT(ldlt.solve(delta).minCoeff(), 0.0); // the mesh's own Laplacian does not have it
+
+  // The distances: the gradient and divergence still live on the needles, so the error is well above the regular
+  // grid's, but the intrinsic heat step cuts it by more than half against clamping the negative weights.
+  const SurfacePoint src = sheared.vertexPoint(15 * 31 + 15);
+  const Eigen::Vector3d p = sheared.position(src);
+  double meanError[2] = {0.0, 0.0};
+  for (bool idt : {true, false}) {
+    HeatGeodesicOptions opt;
+    opt.intrinsicDelaunay = idt;
+    const HeatGeodesicSolver s(sheared, opt);
+    const Eigen::VectorXd d = s.distance({src});
+    const ErrorStats e = compare(
+        sheared, d, [&](int i) { return (sheared.positions().row(i).transpose() - p).norm(); }, 3.0);
+    std::printf("sheared grid (%s): max rel %.4f, mean rel %.4f, max abs %.3f cm\n",
+                idt ? "intrinsic Delaunay" : "clamped weights", e.maxRelative, e.meanRelative, e.maxAbsolute);
+    meanError[idt ? 0 : 1] = e.meanRelative;
+    if (idt) {
+      EXPECT_LT(e.maxRelative, 0.15);
+      EXPECT_LT(e.meanRelative, 0.05);
+    }
+  }
+  EXPECT_LT(meanError[0], 0.5 * meanError[1]);
 }

@@ -105,8 +105,25 @@ TEST(RealBodyGeodesics, KernelsStayValidOnTheRawScan) {
     EXPECT_LT(cp.distance, 1e-9);
   }
   const HeatGeodesicSolver solver(body);
+  EXPECT_GT(solver.intrinsicFlips(), 0);
   const Eigen::VectorXd d = solver.distance({body.vertexPoint(0)});
   ASSERT_TRUE(d.allFinite());
+  // Against traced paths, looser than on the remeshed body (measured: mean 0.5-1.6 %, max 8 %).
+  std::uniform_int_distribution<int> vertex(0, body.numVertices() - 1);
+  double sumRel = 0.0, worstRel = 0.0;
+  int n = 0;
+  for (int i = 0; i < 60; ++i) {
+    const int t = vertex(rng);
+    const double len = polylineLength(body, tracer.shortestPath(body.vertexPoint(0), body.vertexPoint(t)));
+    if (len < 5.0) continue;
+    const double rel = std::abs(d(t) - len) / len;
+    sumRel += rel;
+    worstRel = std::max(worstRel, rel);
+    ++n;
+  }
+  std::printf("raw scan: heat vs traced path over %d pairs: mean rel %.4f, max rel %.4f\n", n, sumRel / n, worstRel);
+  EXPECT_LT(sumRel / n, 0.03);
+  EXPECT_LT(worstRel, 0.12);
   EXPECT_GE(d.minCoeff(), 0.0);
   // Farther than the chord, less than a body height and a half.
   const Eigen::Vector3d p0 = body.positions().row(0).transpose();
