@@ -125,8 +125,15 @@ bool consistentTarget(const StrokeTargets& t, int f) {
 
 } // namespace
 
+DirectionField DirectionFieldSolver::solveFrom(const StrokeSet& strokes, const DirectionField& previous) const {
+  const int n = symmetryOrder(strokes.symmetry);
+  if (n != factors_->n || previous.symmetry != n || previous.sources.size() != body_.numFaces())
+    return solve(strokes, FieldFormulation::Guidance);
+  return solveWith(*factors_, strokes, FieldFormulation::Guidance, &previous.sources);
+}
+
 DirectionField DirectionFieldSolver::solveWith(const Factors& fac, const StrokeSet& strokes,
-                                               FieldFormulation formulation) const {
+                                               FieldFormulation formulation, const Eigen::VectorXcd* warm) const {
   const int nf = body_.numFaces();
   const int n = fac.n;
   StrokeTargets t = targets(strokes, n);
@@ -135,7 +142,7 @@ DirectionField DirectionFieldSolver::solveWith(const Factors& fac, const StrokeS
     if (consistentTarget(t, f)) strokeFaces.push_back(f);
   if (t.weight.maxCoeff() <= 0.0) return toField(Eigen::VectorXcd::Zero(nf), t, n);
 
-  Eigen::VectorXcd z;
+  Eigen::VectorXcd z, sources;
   int iterations = 0;
   if (formulation == FieldFormulation::Constrained) {
     ComplexSparse b = fac.a;
@@ -176,33 +183,71 @@ DirectionField DirectionFieldSolver::solveWith(const Factors& fac, const StrokeS
       }
       return worst;
     };
-    // Start from Knöppel's right-hand-side guidance (μ = weighted targets), rescaled to best fit the targets.
+    // Start from Knöppel's right-hand-side guidance (μ = weighted targets), rescaled to best fit the targets; after
+    // an edit, from the previous sources where there were any (new stroke faces get the rescaled targets).
     Eigen::VectorXcd x(k);
     for (int i = 0; i < k; ++i) x(i) = t.q(strokeFaces[i]);
     Eigen::VectorXcd zx;
-    Eigen::VectorXcd sx = applyS(x, zx);
+    Eigen::VectorXcd sx;
+    double scale = 0.0;
+    if (warm) {
+      double num = 0.0, den = 0.0;
+      for (int i = 0; i < k; ++i)
+        if (std::abs((*warm)(strokeFaces[i])) > 0.0) num += std::abs((*warm)(strokeFaces[i])), den += std::abs(x(i));
+      scale = den > 0.0 ? num / den : 0.0;
+    }
+    if (scale > 0.0) {
+      for (int i = 0; i < k; ++i) {
+        const Complex w = (*warm)(strokeFaces[i]);
+        x(i) = std::abs(w) > 0.0 ? w : scale * x(i);
+      }
+      sx = applyS(x, zx);
+      z = zx;
+    } else {
+      sx = applyS(x, zx);
+      scale = std::real(sx.dot(target)) / std::max(sx.squaredNorm(), 1e-300);
+      x *= scale;
+      sx *= scale;
+      z = zx * scale;
+    }
     iterations = 1;
-    const double scale = std::real(sx.dot(target)) / std::max(sx.squaredNorm(), 1e-300);
-    x *= scale;
-    sx *= scale;
-    z = zx * scale;
-    Eigen::VectorXcd r = target - sx, p = r;
-    double rr = r.squaredNorm();
+    // Preconditioner: the stroke-face block A_KK of A (S⁻¹ is its Schur complement A_KK − A_KU A_UU⁻¹ A_UK), applied
+    // as a sparse product.
+    std::vector<int> slot(nf, -1);
+    for (int i = 0; i < k; ++i) slot[strokeFaces[i]] = i;
+    std::vector<Eigen::Triplet<Complex>> trip;
+    for (int i = 0; i < k; ++i)
+      for (ComplexSparse::InnerIterator it(fac.a, strokeFaces[i]); it; ++it)
+        if (slot[it.row()] >= 0) trip.emplace_back(slot[it.row()], i, it.value());
+    ComplexSparse akk(k, k);
+    akk.setFromTriplets(trip.begin(), trip.end());
+    const bool precondition = options_.preconditionGuidance;
+    auto applyP = [&](const Eigen::VectorXcd& v) -> Eigen::VectorXcd {
+      return precondition ? Eigen::VectorXcd(akk * v) : v;
+    };
+    Eigen::VectorXcd r = target - sx;
+    Eigen::VectorXcd pr = applyP(r);
+    Eigen::VectorXcd p = pr;
+    Complex rz = r.dot(pr);
     for (int it = 0; it < options_.maxGuidanceIterations && worstPhase(z) > tol; ++it) {
       Eigen::VectorXcd zp;
       const Eigen::VectorXcd sp = applyS(p, zp);
       ++iterations;
-      const Complex alpha = rr / p.dot(sp);
+      const Complex alpha = rz / p.dot(sp);
       x += alpha * p;
       z += alpha * zp;
       r -= alpha * sp;
-      const double rrNew = r.squaredNorm();
-      p = r + (rrNew / rr) * p;
-      rr = rrNew;
+      pr = applyP(r);
+      const Complex rzNew = r.dot(pr);
+      p = pr + (rzNew / rz) * p;
+      rz = rzNew;
     }
+    sources = Eigen::VectorXcd::Zero(nf);
+    for (int i = 0; i < k; ++i) sources(strokeFaces[i]) = x(i);
   }
   DirectionField field = toField(z, t, n);
   field.iterations = iterations;
+  field.sources = std::move(sources);
   return field;
 }
 

@@ -40,6 +40,7 @@ struct FieldOptions {
   double strokeWeight = 1.0e3;           // λ of the constrained formulation (dimensionless, relative to E)
   int maxGuidanceIterations = 40;        // CG iterations of the guidance formulation (0 = Knöppel's single solve)
   double guidanceToleranceDegrees = 1.0; // stop when every stroke face is this close to its stroke
+  bool preconditionGuidance = true;      // precondition the CG with the stroke-face block of A
 };
 
 // #F by 3 unit tangent directions (one representative of the N), #F confidences |z_f| (scaled so the median over
@@ -51,6 +52,9 @@ struct DirectionField {
   // Solve statistics.
   int iterations = 0;                 // back-substitutions (guidance) or 1 (constrained)
   double maxStrokeErrorDegrees = 0.0; // largest angle (modulo 2π/N) between the field and a stroke face target
+  // Guidance formulation: the sources μ (#F, non-zero on stroke faces) with z = A⁻¹ μ; a warm start for the next
+  // solve after an edit (DirectionFieldSolver::solveFrom). Empty for the constrained formulation.
+  Eigen::VectorXcd sources;
 
   Eigen::Vector3d direction(int f) const { return directions.row(f).transpose(); }
   int numFaces() const { return static_cast<int>(directions.rows()); }
@@ -77,6 +81,10 @@ public:
   DirectionField solve(const StrokeSet& strokes) const;
   DirectionField solve(const StrokeSet& strokes, FieldFormulation formulation) const;
 
+  // After an edit: the guidance solve started from `previous` (a field of this solver with the same symmetry), so
+  // only the change has to be resolved. Falls back to solve(strokes) when previous has no sources.
+  DirectionField solveFrom(const StrokeSet& strokes, const DirectionField& previous) const;
+
   StrokeTargets targets(const StrokeSet& strokes, int n) const;
   // Angle of a 3D tangent in face f's frame, and the frame vectors.
   double angleInFace(int f, const Eigen::Vector3d& v) const;
@@ -91,7 +99,8 @@ public:
 private:
   struct Factors;
   std::unique_ptr<Factors> makeFactors(int n) const;
-  DirectionField solveWith(const Factors& factors, const StrokeSet& strokes, FieldFormulation formulation) const;
+  DirectionField solveWith(const Factors& factors, const StrokeSet& strokes, FieldFormulation formulation,
+                           const Eigen::VectorXcd* warm = nullptr) const;
   DirectionField toField(const Eigen::VectorXcd& z, const StrokeTargets& t, int n) const;
 
   const Body& body_;
