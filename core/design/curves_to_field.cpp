@@ -4,6 +4,9 @@
 #include "core/util/error.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
 
 namespace stylevo {
 
@@ -25,13 +28,75 @@ DesignField scaleDesignField(const Body& body, const Eigen::VectorXd& distance, 
   return d;
 }
 
+HeatGeodesicOptions designFieldHeatOptions() {
+  HeatGeodesicOptions o;
+  o.averageBoundaryConditions = false;
+  return o;
+}
+
+void correctNearCurves(const Body& body, const SurfacePolyline& segments, double radius, Eigen::VectorXd& g) {
+  if (radius <= 0.0 || segments.empty()) return;
+  const double cell = radius;
+  auto cellOf = [&](const Eigen::Vector3d& p) {
+    return Eigen::Vector3i(static_cast<int>(std::floor(p.x() / cell)), static_cast<int>(std::floor(p.y() / cell)),
+                           static_cast<int>(std::floor(p.z() / cell)));
+  };
+  auto key = [](const Eigen::Vector3i& c) {
+    return (static_cast<std::int64_t>(c.x() + 100000) * 200003 + (c.y() + 100000)) * 200003 + (c.z() + 100000);
+  };
+  std::unordered_map<std::int64_t, std::vector<int>> grid;
+  std::vector<Eigen::Vector3d> A(segments.size()), B(segments.size());
+  for (size_t i = 0; i < segments.size(); ++i) {
+    A[i] = body.position(segments[i].start());
+    B[i] = body.position(segments[i].end());
+    const Eigen::Vector3i lo = cellOf(A[i].cwiseMin(B[i])), hi = cellOf(A[i].cwiseMax(B[i]));
+    for (int x = lo.x(); x <= hi.x(); ++x)
+      for (int y = lo.y(); y <= hi.y(); ++y)
+        for (int z = lo.z(); z <= hi.z(); ++z) grid[key(Eigen::Vector3i(x, y, z))].push_back(static_cast<int>(i));
+  }
+  // Vertex normals: area-weighted face normals.
+  Eigen::MatrixX3d vn = Eigen::MatrixX3d::Zero(body.numVertices(), 3);
+  for (int f = 0; f < body.numFaces(); ++f)
+    for (int k = 0; k < 3; ++k) vn.row(body.faces()(f, k)) += body.faceAreas()[f] * body.faceNormals().row(f);
+  for (int v = 0; v < body.numVertices(); ++v) {
+    const Eigen::Vector3d p = body.positions().row(v).transpose();
+    const Eigen::Vector3d n = vn.row(v).normalized().transpose();
+    const Eigen::Vector3i c = cellOf(p);
+    double best = g[v];
+    for (int x = c.x() - 1; x <= c.x() + 1; ++x)
+      for (int y = c.y() - 1; y <= c.y() + 1; ++y)
+        for (int z = c.z() - 1; z <= c.z() + 1; ++z) {
+          auto it = grid.find(key(Eigen::Vector3i(x, y, z)));
+          if (it == grid.end()) continue;
+          for (int i : it->second) {
+            if (body.faceNormals().row(segments[i].face).dot(n) < 0.5) continue; // the other side of a crease
+            const Eigen::Vector3d ab = B[i] - A[i];
+            const double l2 = ab.squaredNorm();
+            const double t = l2 > 0.0 ? std::clamp((p - A[i]).dot(ab) / l2, 0.0, 1.0) : 0.0;
+            const double d = (A[i] + t * ab - p).norm();
+            if (d < radius) best = std::min(best, d);
+          }
+        }
+    g[v] = best;
+  }
+}
+
 DesignField curvesToField(const HeatGeodesicSolver& solver, const CurveNetwork& curves,
-                          const DesignFieldOptions& options, Eigen::VectorXd* distance) {
+                          const CurvesToFieldOptions& options, Eigen::VectorXd* distance) {
   if (curves.empty()) throw Error("curves to field: the design has no curves");
-  Eigen::VectorXd g = solver.distance(curves.allSegments());
-  DesignField d = scaleDesignField(solver.body(), g, options);
+  const SurfacePolyline segments = curves.allSegments();
+  Eigen::VectorXd g = solver.distance(segments);
+  correctNearCurves(solver.body(), segments, options.nearRadius, g);
+  DesignField d = scaleDesignField(solver.body(), g, options.field);
   if (distance) *distance = std::move(g);
   return d;
+}
+
+DesignField curvesToField(const HeatGeodesicSolver& solver, const CurveNetwork& curves,
+                          const DesignFieldOptions& options, Eigen::VectorXd* distance) {
+  CurvesToFieldOptions o;
+  o.field = options;
+  return curvesToField(solver, curves, o, distance);
 }
 
 } // namespace stylevo

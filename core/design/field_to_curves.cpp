@@ -314,29 +314,75 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
       }
     }
     if (c.closed() && sp.size() > 1) sp.back() = sp.front();
+    // Join consecutive points by surface paths. A path much longer than its chord is a detour (a point
+    // projected across a fold, e.g. the armpit): the point is skipped and the next one tried instead.
     SurfacePolyline line;
-    for (size_t i = 1; i < sp.size(); ++i) {
-      const SurfacePoint& a = sp[i - 1];
-      const SurfacePoint& b = sp[i];
-      if (!a.valid() || !b.valid()) continue;
-      if ((body_.position(a) - body_.position(b)).norm() < 1e-9) continue;
-      if (a.face == b.face) {
-        line.push_back(FaceSegment{a.face, a.bary, b.bary});
-        continue;
+    size_t i = 0;
+    while (i + 1 < sp.size()) {
+      size_t j = i + 1;
+      bool joined = false;
+      for (; j < sp.size() && j <= i + 6; ++j) {
+        const SurfacePoint& a = sp[i];
+        const SurfacePoint& b = sp[j];
+        if (!a.valid() || !b.valid()) continue;
+        const double chord = (body_.position(a) - body_.position(b)).norm();
+        if (chord < 1e-9) {
+          joined = true;
+          break;
+        }
+        if (a.face == b.face) {
+          line.push_back(FaceSegment{a.face, a.bary, b.bary});
+          joined = true;
+          break;
+        }
+        try {
+          SurfacePolyline piece = tracer_->path(a, b);
+          const bool last = j + 1 == sp.size() || j == i + 6;
+          if (!last && polylineLength(body_, piece) > std::max(3.0 * chord, chord + 2.0)) {
+            ++st.skippedPoints;
+            continue;
+          }
+          line.insert(line.end(), piece.begin(), piece.end());
+          joined = true;
+          break;
+        } catch (const Error&) {
+          ++st.failedPaths;
+        }
       }
-      try {
-        const SurfacePolyline piece = tracer_->path(a, b);
-        line.insert(line.end(), piece.begin(), piece.end());
-      } catch (const Error&) {
-        ++st.failedPaths; // split the curve here rather than leave the surface
+      if (!joined) { // split the curve here rather than leave the surface
         if (!line.empty()) polylines.push_back(std::move(line));
         line.clear();
+        j = i + 1;
       }
+      i = std::min(j, sp.size() - 1);
+      if (j >= sp.size()) break;
     }
     if (!line.empty()) polylines.push_back(std::move(line));
   }
 
   CurveNetwork net = CurveNetwork::fromPolylines(body_, polylines, options_.graph);
+  // Spurs left on the projected network (a terminal curve shorter than spurLength hanging off a junction,
+  // e.g. at the corner of a band's flat end at a cuff or in the fold of an armpit) are removed, repeatedly;
+  // a junction left with two curves joins them.
+  for (int iter = 0; iter < 100; ++iter) {
+    std::vector<SurfacePolyline> kept;
+    bool removed = false;
+    for (const auto& c : net.curves) {
+      if (!c.closed()) {
+        const auto ks = net.nodes[c.startNode].kind, ke = net.nodes[c.endNode].kind;
+        const bool spur = (ks == CurveNodeKind::Terminal && ke == CurveNodeKind::Junction) ||
+                          (ke == CurveNodeKind::Terminal && ks == CurveNodeKind::Junction);
+        if (spur && polylineLength(body_, c.segments) < options_.spurLength) {
+          removed = true;
+          ++st.prunedBranches;
+          continue;
+        }
+      }
+      kept.push_back(c.segments);
+    }
+    if (!removed) break;
+    net = CurveNetwork::fromPolylines(body_, kept, options_.graph);
+  }
   // Drop free fragments (no junction at either end) shorter than minFragmentLength.
   std::vector<SurfacePolyline> kept;
   bool dropped = false;

@@ -22,6 +22,7 @@ struct FieldToCurvesOptions {
   double maxNormalDeviationDeg = 90.0; // decimater's normal-flip guard
   double boundarySnapDistance = 2.0;   // cm: a terminal this close to the domain boundary is extended onto it
   double minFragmentLength = 3.0;      // cm: free curves and closed loops shorter than this are noise
+  double spurLength = 5.0;             // cm: terminal curves shorter than this hanging off a junction are removed
   double junctionTrim = 1.0;           // cm: junctions move to the intersection of lines fitted to their branches
   double junctionReach = 4.0;          //     between trim and reach from them (reach <= trim: keep centroids)
   int smoothingIterations = 3;         // Laplacian passes over the axis points before projection
@@ -34,7 +35,8 @@ struct FieldToCurvesStats {
   int bandVertices = 0, bandFaces = 0;
   DecimationStats decimation;
   int terminalTriangles = 0, sleeveTriangles = 0, junctionTriangles = 0;
-  int prunedBranches = 0, mergedJunctions = 0, droppedFragments = 0, boundarySnaps = 0, failedPaths = 0;
+  int prunedBranches = 0, mergedJunctions = 0, droppedFragments = 0, boundarySnaps = 0, failedPaths = 0,
+      skippedPoints = 0;
 };
 
 struct FieldToCurvesResult {

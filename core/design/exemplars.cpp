@@ -1,0 +1,440 @@
+#include "core/design/exemplars.h"
+
+#include "core/design/level_set_curves.h"
+#include "core/mesh/surface_path.h"
+#include "core/util/error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <map>
+
+namespace stylevo {
+namespace {
+
+using Pieces = std::vector<SurfacePolyline>;
+using Vec3 = Eigen::Vector3d;
+
+double pieceLength(const Body& b, const SurfacePolyline& p) {
+  double l = 0.0;
+  for (const auto& s : p) l += (b.position(s.end()) - b.position(s.start())).norm();
+  return l;
+}
+
+double distanceTo(const Body& b, const SurfacePolyline& p, const Vec3& q) {
+  double best = 1e300;
+  for (const auto& s : p) best = std::min(best, (b.position(s.start()) - q).norm());
+  if (!p.empty()) best = std::min(best, (b.position(p.back().end()) - q).norm());
+  return best;
+}
+
+Vec3 centroid(const Body& b, const SurfacePolyline& p) {
+  Vec3 c = Vec3::Zero();
+  for (const auto& s : p) c += b.position(s.start());
+  return p.empty() ? c : Vec3(c / static_cast<double>(p.size()));
+}
+
+bool isClosed(const Body& b, const SurfacePolyline& p) {
+  return !p.empty() && (b.position(p.front().start()) - b.position(p.back().end())).norm() < 1e-6;
+}
+
+// Everything a recipe needs: the surface, the frame and the landmark positions.
+struct Recipe {
+  const Body& s;
+  const Anatomy& a;
+  Vec3 up, front, left, mid; // mid: a point on the sagittal plane
+  Vec3 armpitL, armpitR, shoulderL, shoulderR, neckFront, neckBack, crotch;
+  Vec3 coronalPoint;
+
+  explicit Recipe(const GarmentDomain& d) : s(d.surface), a(d.anatomy) {
+    up = a.up.normalized();
+    front = a.front.normalized();
+    left = a.left.normalized();
+    const auto& L = a.landmarks;
+    armpitL = L.leftArmpit.position;
+    armpitR = L.rightArmpit.position;
+    shoulderL = L.leftShoulder.position;
+    shoulderR = L.rightShoulder.position;
+    neckFront = L.neckBase.position;
+    neckBack = L.neckBack.position;
+    crotch = L.crotch.position;
+    const Vec3 n = a.sagittalPlane.head<3>();
+    mid = -a.sagittalPlane[3] * n / n.squaredNorm();
+    coronalPoint = 0.5 * (armpitL + armpitR);
+  }
+  double height(const Vec3& p) const { return up.dot(p); }
+  // Mirror image across the sagittal plane.
+  Vec3 mirror(const Vec3& p) const {
+    const Vec3 n = a.sagittalPlane.head<3>().normalized();
+    const double d = (a.sagittalPlane.head<3>().dot(p) + a.sagittalPlane[3]) / a.sagittalPlane.head<3>().norm();
+    return p - 2.0 * d * n;
+  }
+  Eigen::VectorXd plane(const Vec3& point, const Vec3& normal) const { return planeThrough(s, point, normal); }
+  Pieces section(const Eigen::VectorXd& f, double minLength = 3.0) const {
+    Pieces out;
+    for (auto& p : levelSetCurves(s, f))
+      if (pieceLength(s, p) >= minLength) out.push_back(std::move(p));
+    return out;
+  }
+  Pieces clip(const Pieces& in, const Eigen::VectorXd& h) const { return clipPolylines(s, in, h, 1.0); }
+  // Front half (toward +front of the coronal plane through the armpits) or back half.
+  Eigen::VectorXd frontHalf() const { return plane(coronalPoint, front); }
+  Eigen::VectorXd backHalf() const { return plane(coronalPoint, -front); }
+  Eigen::VectorXd leftHalf() const { return plane(mid, left); }
+  Eigen::VectorXd rightHalf() const { return plane(mid, -left); }
+  Eigen::VectorXd above(double h) const { return plane(up * h, up); }
+  Eigen::VectorXd below(double h) const { return plane(up * h, -up); }
+  // The piece whose centroid is closest to anchor (loops around a limb or the torso).
+  Pieces around(const Pieces& in, const Vec3& anchor) const {
+    int best = -1;
+    double bd = 1e300;
+    for (int i = 0; i < static_cast<int>(in.size()); ++i) {
+      const double d = (centroid(s, in[i]) - anchor).norm();
+      if (d < bd) {
+        bd = d;
+        best = i;
+      }
+    }
+    return best < 0 ? Pieces{} : Pieces{in[best]};
+  }
+  Pieces near(const Pieces& in, const Vec3& q, double r) const {
+    Pieces out;
+    for (const auto& p : in)
+      if (distanceTo(s, p, q) <= r) out.push_back(p);
+    return out;
+  }
+  // Horizontal loop around the torso at height h (anchor: the trunk at that height).
+  Pieces torsoLoop(double h) const {
+    const Vec3 anchor = mid + up * (h - height(mid)) + front * front.dot(coronalPoint - mid);
+    return around(section(plane(up * h, up)), anchor);
+  }
+  Pieces coronal() const { return section(plane(coronalPoint, front)); }
+};
+
+Pieces operator+(Pieces a, const Pieces& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+Pieces sideSeams(const Recipe& r) {
+  return r.coronal();
+}
+
+Pieces princessLines(const Recipe& r) {
+  const double a = 0.5 * std::abs(r.left.dot(r.armpitL - r.mid));
+  Pieces out = r.coronal();
+  for (double sgn : {1.0, -1.0}) {
+    const Pieces cut = r.section(r.plane(r.mid + sgn * a * r.left, r.left));
+    out = out + r.clip(cut, r.frontHalf()) + r.clip(cut, r.backHalf());
+  }
+  return out;
+}
+
+Pieces chestYoke(const Recipe& r) {
+  const double hArm = 0.5 * (r.height(r.armpitL) + r.height(r.armpitR));
+  const double hCrotch = r.height(r.crotch);
+  return r.coronal() + r.torsoLoop(hArm - 5.0) + r.torsoLoop(0.5 * (hArm + hCrotch));
+}
+
+Pieces backYoke(const Recipe& r) {
+  const double hArm = 0.5 * (r.height(r.armpitL) + r.height(r.armpitR));
+  const double hShoulder = 0.5 * (r.height(r.shoulderL) + r.height(r.shoulderR));
+  const double hYoke = hArm + 0.45 * (hShoulder - hArm);
+  const Pieces yoke = r.clip(r.section(r.plane(r.up * hYoke, r.up)), r.backHalf());
+  return r.coronal() + yoke + r.torsoLoop(r.height(r.crotch) + 10.0);
+}
+
+Pieces raglan(const Recipe& r) {
+  Pieces out = r.coronal();
+  const double hArm = 0.5 * (r.height(r.armpitL) + r.height(r.armpitR));
+  for (int side = 0; side < 2; ++side) {
+    const Vec3 A = side == 0 ? r.armpitL : r.armpitR;
+    const double sgn = side == 0 ? 1.0 : -1.0;
+    const Vec3 B = r.neckFront + r.up * 3.0 + sgn * 5.0 * r.left;
+    const Vec3 n = (B - A).cross(r.front).normalized();
+    Pieces cut = r.section(r.plane(A, n));
+    cut = r.clip(cut, r.above(hArm - 1.5));
+    cut = r.clip(cut, side == 0 ? r.leftHalf() : r.rightHalf());
+    out = out + r.near(cut, A, 4.0);
+  }
+  return out;
+}
+
+Pieces setInSleeves(const Recipe& r) {
+  Pieces out = r.coronal();
+  const auto& sk = r.a.skeleton;
+  for (int side = 0; side < 2; ++side) {
+    const Vec3 S = side == 0 ? r.shoulderL : r.shoulderR;
+    const Vec3 A = side == 0 ? r.armpitL : r.armpitR;
+    const Vec3 joint = side == 0 ? sk.leftShoulder : sk.rightShoulder;
+    const Vec3 elbow = side == 0 ? sk.leftElbow : sk.rightElbow;
+    const Vec3 wrist = side == 0 ? sk.leftWrist : sk.rightWrist;
+    Vec3 axis = (elbow - joint).normalized();
+    const Vec3 sa = (S - A).normalized();
+    axis = (axis - axis.dot(sa) * sa).normalized();
+    const Vec3 p = 0.5 * (S + A);
+    out = out + r.around(r.near(r.section(r.plane(p, axis)), S, 3.0), p);
+    const Vec3 forearm = (wrist - elbow).normalized();
+    out = out + r.around(r.section(r.plane(elbow, forearm)), elbow);
+  }
+  return out;
+}
+
+Pieces diagonalWrap(const Recipe& r) {
+  Pieces out = r.coronal();
+  const double hCrotch = r.height(r.crotch);
+  const double hip = std::abs(r.left.dot(r.armpitL - r.mid));
+  for (int k = 0; k < 2; ++k) {
+    // Front: left shoulder to right hip; back: right shoulder to left hip.
+    const Vec3 P1 = k == 0 ? r.shoulderL : r.shoulderR;
+    const Vec3 P2 = r.mid + r.up * (hCrotch + 12.0 - r.height(r.mid)) + (k == 0 ? -1.0 : 1.0) * hip * r.left;
+    const Vec3 n = (P2 - P1).cross(r.front).normalized();
+    Pieces cut = r.section(r.plane(P1, n));
+    cut = r.clip(cut, k == 0 ? r.frontHalf() : r.backHalf());
+    cut = r.clip(cut, r.above(hCrotch + 5.0));
+    Pieces keep;
+    for (const auto& p : cut) {
+      bool l = false, rr = false;
+      for (const auto& s : p) {
+        const double x = r.left.dot(r.s.position(s.start()) - r.mid);
+        l = l || x > 2.0;
+        rr = rr || x < -2.0;
+      }
+      if (l && rr) keep.push_back(p);
+    }
+    out = out + keep;
+  }
+  return out;
+}
+
+Pieces spiralLegs(const Recipe& r) {
+  Pieces out = r.coronal();
+  const auto& sk = r.a.skeleton;
+  const double hLoop = r.height(r.crotch) - 5.0;
+  const double pitch = 40.0; // cm of leg per turn
+  for (int side = 0; side < 2; ++side) {
+    const Vec3 hipJ = side == 0 ? sk.leftHip : sk.rightHip;
+    const Vec3 ankle = side == 0 ? sk.leftAnkle : sk.rightAnkle;
+    const Vec3 axis = (ankle - hipJ).normalized();
+    const Vec3 anchor = hipJ + axis * ((r.height(hipJ) - hLoop) / std::max(1e-9, -r.up.dot(axis)));
+    out = out + r.around(r.section(r.plane(r.up * hLoop, r.up)), anchor);
+    // Double helix: zero set of sin(theta - 2 pi s / pitch) on this leg's side of the sagittal plane.
+    Eigen::VectorXd f(r.s.numVertices());
+    const double sgn = side == 0 ? 1.0 : -1.0;
+    Vec3 e1 = r.front - r.front.dot(axis) * axis;
+    e1.normalize();
+    const Vec3 e2 = sgn * axis.cross(e1);
+    for (int v = 0; v < r.s.numVertices(); ++v) {
+      const Vec3 p = r.s.positions().row(v).transpose();
+      const Vec3 q = p - hipJ;
+      const double t = q.dot(axis);
+      const Vec3 radial = q - t * axis;
+      const double theta = std::atan2(radial.dot(e2), radial.dot(e1));
+      const bool onLeg = sgn * r.left.dot(p - r.mid) > 0.0 && r.height(p) < hLoop + 3.0;
+      f[v] = onLeg ? std::sin(theta - 2.0 * M_PI * t / pitch) : 1.0;
+    }
+    Pieces helix = r.section(f);
+    helix = r.clip(helix, r.below(hLoop));
+    out = out + helix;
+  }
+  return out;
+}
+
+Pieces zipLine(const Recipe& r) {
+  const double hArm = 0.5 * (r.height(r.armpitL) + r.height(r.armpitR));
+  const double hCrotch = r.height(r.crotch);
+  const Pieces zip = r.clip(r.section(r.plane(r.mid, r.left)), r.backHalf());
+  return r.coronal() + r.clip(zip, r.above(hCrotch + 2.0)) + r.torsoLoop(0.5 * (hArm + hCrotch));
+}
+
+Pieces contrastSides(const Recipe& r) {
+  Pieces out = r.coronal();
+  const double hArm = 0.5 * (r.height(r.armpitL) + r.height(r.armpitR));
+  const double hCrotch = r.height(r.crotch);
+  const double hWaist = 0.5 * (hArm + hCrotch);
+  for (int side = 0; side < 2; ++side) {
+    const Vec3 A = side == 0 ? r.armpitL : r.armpitR;
+    const Vec3 P = A + r.up * (hWaist - r.height(A)) + r.front * r.front.dot(r.coronalPoint - A);
+    const double radius = 0.35 * (hArm - hCrotch);
+    Eigen::VectorXd f(r.s.numVertices());
+    for (int v = 0; v < r.s.numVertices(); ++v) {
+      const Vec3 p = r.s.positions().row(v).transpose();
+      const Region reg = r.a.vertexRegion.empty() ? Region::Chest : r.a.vertexRegion[v];
+      const bool torso = reg == Region::Chest || reg == Region::Abdomen || reg == Region::UpperBack ||
+                         reg == Region::LowerBack || r.a.vertexRegion.empty();
+      f[v] = torso ? (p - P).norm() - radius : 1.0;
+    }
+    Pieces oval;
+    for (auto& p : r.section(f))
+      if (isClosed(r.s, p) && distanceTo(r.s, p, P) <= radius + 3.0) oval.push_back(p);
+    out = out + oval;
+  }
+  return out;
+}
+
+using RecipeFn = std::function<Pieces(const Recipe&)>;
+
+const std::vector<std::pair<ExemplarInfo, RecipeFn>>& recipes() {
+  static const std::vector<std::pair<ExemplarInfo, RecipeFn>> list = {
+      {{"side_seams", true}, sideSeams},
+      {{"princess_lines", true}, princessLines},
+      {{"chest_yoke", true}, chestYoke},
+      {{"back_yoke", true}, backYoke},
+      {{"raglan", true}, raglan},
+      {{"set_in_sleeves", true}, setInSleeves},
+      {{"diagonal_wrap", false}, diagonalWrap},
+      {{"spiral_legs", true}, spiralLegs},
+      {{"zip_line", true}, zipLine},
+      {{"contrast_sides", true}, contrastSides},
+  };
+  return list;
+}
+
+} // namespace
+
+std::vector<SurfacePolyline> splitAtJunctions(const Body& body, const std::vector<SurfacePolyline>& lines,
+                                              double tolerance) {
+  // Split parameters per (line, segment): values in [0, 1]; 0 / 1 split at a segment joint.
+  std::vector<std::map<int, std::vector<double>>> splits(lines.size());
+  std::map<int, std::vector<std::pair<int, int>>> byFace;
+  for (int i = 0; i < static_cast<int>(lines.size()); ++i)
+    for (int k = 0; k < static_cast<int>(lines[i].size()); ++k) byFace[lines[i][k].face].push_back({i, k});
+  const double eps = 1e-7;
+  for (const auto& [face, segs] : byFace) {
+    for (size_t x = 0; x < segs.size(); ++x)
+      for (size_t y = x + 1; y < segs.size(); ++y) {
+        const auto [i, k] = segs[x];
+        const auto [j, l] = segs[y];
+        if (i == j) continue;
+        const FaceSegment& s1 = lines[i][k];
+        const FaceSegment& s2 = lines[j][l];
+        // Intersect in the affine plane of barycentric coordinates (first two components).
+        const Eigen::Vector2d p = s1.a.head<2>(), q = s2.a.head<2>();
+        const Eigen::Vector2d r = (s1.b - s1.a).head<2>(), t = (s2.b - s2.a).head<2>();
+        const double den = r.x() * t.y() - r.y() * t.x();
+        double u, w;
+        if (std::abs(den) < 1e-14) continue; // parallel: touching ends are welded by the junction graph
+        const Eigen::Vector2d pq = q - p;
+        u = (pq.x() * t.y() - pq.y() * t.x()) / den;
+        w = (pq.x() * r.y() - pq.y() * r.x()) / den;
+        const double l1 = std::max(1e-12, (body.position(s1.end()) - body.position(s1.start())).norm());
+        const double l2 = std::max(1e-12, (body.position(s2.end()) - body.position(s2.start())).norm());
+        const double tu = tolerance / l1, tw = tolerance / l2;
+        if (u < -tu || u > 1 + tu || w < -tw || w > 1 + tw) continue;
+        u = std::clamp(u, 0.0, 1.0);
+        w = std::clamp(w, 0.0, 1.0);
+        splits[i][k].push_back(u);
+        splits[j][l].push_back(w);
+      }
+  }
+  std::vector<SurfacePolyline> out;
+  for (int i = 0; i < static_cast<int>(lines.size()); ++i) {
+    SurfacePolyline cur;
+    const int n = static_cast<int>(lines[i].size());
+    auto flush = [&]() {
+      if (!cur.empty()) out.push_back(cur);
+      cur.clear();
+    };
+    for (int k = 0; k < n; ++k) {
+      const FaceSegment& s = lines[i][k];
+      std::vector<double> ts;
+      auto it = splits[i].find(k);
+      if (it != splits[i].end()) ts = it->second;
+      std::sort(ts.begin(), ts.end());
+      double prev = 0.0;
+      for (double t : ts) {
+        if (t <= eps) {
+          if (prev <= eps) flush(); // split at the joint before this segment
+          continue;
+        }
+        if (t >= 1.0 - eps) continue; // handled after the segment
+        if (t - prev < eps) continue;
+        cur.push_back(FaceSegment{s.face, s.a + prev * (s.b - s.a), s.a + t * (s.b - s.a)});
+        flush();
+        prev = t;
+      }
+      cur.push_back(FaceSegment{s.face, s.a + prev * (s.b - s.a), s.b});
+      if (!ts.empty() && ts.back() >= 1.0 - eps) flush();
+    }
+    flush();
+  }
+  return out;
+}
+
+CurveNetwork closeNetwork(const Body& body, CurveNetwork network) {
+  for (int iter = 0; iter < 1000; ++iter) {
+    std::vector<SurfacePolyline> keep;
+    bool removed = false;
+    for (const auto& c : network.curves) {
+      const bool free = !c.closed() && (network.nodes[c.startNode].kind == CurveNodeKind::Terminal ||
+                                        network.nodes[c.endNode].kind == CurveNodeKind::Terminal);
+      if (free) {
+        removed = true;
+        continue;
+      }
+      keep.push_back(c.segments);
+    }
+    if (!removed) break;
+    network = CurveNetwork::fromPolylines(body, keep);
+  }
+  return network;
+}
+
+CurveDistance mirrorDistance(const Body& body, const Eigen::Vector4d& plane, const CurveNetwork& network,
+                             double spacing) {
+  CurveDistance d;
+  const auto pts = samplePoints(body, network, spacing);
+  if (pts.empty()) return d;
+  // Reflect the network's segments, then measure from the original points to the reflection.
+  const Vec3 n = plane.head<3>();
+  const double nn = n.squaredNorm();
+  auto reflect = [&](const Vec3& p) { return Vec3(p - 2.0 * (n.dot(p) + plane[3]) / nn * n); };
+  const auto segs = segments3d(body, network);
+  double sum = 0.0;
+  for (const auto& p : pts) {
+    const Vec3 q = reflect(p);
+    double best = 1e300;
+    for (const auto& [a, b] : segs) {
+      const Vec3 ab = b - a;
+      const double t = std::clamp(ab.squaredNorm() > 0 ? (q - a).dot(ab) / ab.squaredNorm() : 0.0, 0.0, 1.0);
+      best = std::min(best, (a + t * ab - q).norm());
+    }
+    sum += best;
+    d.max = std::max(d.max, best);
+  }
+  d.mean = sum / static_cast<double>(pts.size());
+  return d;
+}
+
+const std::vector<ExemplarInfo>& exemplarCatalogue() {
+  static const std::vector<ExemplarInfo> list = [] {
+    std::vector<ExemplarInfo> l;
+    for (const auto& [info, fn] : recipes()) l.push_back(info);
+    return l;
+  }();
+  return list;
+}
+
+Design makeExemplar(const GarmentDomain& domain, const std::string& name) {
+  for (const auto& [info, fn] : recipes()) {
+    if (info.name != name) continue;
+    const Recipe r(domain);
+    const Pieces pieces = splitAtJunctions(domain.surface, fn(r));
+    Design d;
+    d.name = name;
+    d.curves = closeNetwork(domain.surface, CurveNetwork::fromPolylines(domain.surface, pieces));
+    if (d.curves.empty())
+      throw Error("exemplar " + name + ": the recipe gave no closed network on " + domain.surface.name());
+    d.lineage.operators = {"exemplar:" + name};
+    return d;
+  }
+  throw Error("exemplar " + name + ": no such recipe");
+}
+
+std::vector<Design> makeExemplars(const GarmentDomain& domain) {
+  std::vector<Design> out;
+  for (const auto& info : exemplarCatalogue()) out.push_back(makeExemplar(domain, info.name));
+  return out;
+}
+
+} // namespace stylevo
