@@ -309,7 +309,7 @@ TrunkLevels trunkLevels(const Landmarks& l, double height) {
   const double cr = l.crotch.position.y();
   const double sp = 0.5 * (l.leftShoulder.position.y() + l.rightShoulder.position.y());
   t.waist = cr + 0.55 * (ap - cr);
-  t.hipBottom = cr + 0.17 * (ap - cr);
+  t.hipBottom = cr + 0.3 * (ap - cr);
   t.underbust = cr + 0.75 * (ap - cr);
   t.chin = l.neckBase.position.y() + 0.3 * (height - l.neckBase.position.y());
   t.shoulderCap = 0.5 * (ap + sp);

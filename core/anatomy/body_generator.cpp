@@ -266,6 +266,61 @@ std::vector<Attachment> attachmentsOf(const ShapeParams& s, const Eigen::Vector3
   return out;
 }
 
+// Head/neck, hands and feet are exactly what lies beyond the neck, wrist and ankle loops.
+void fitRegionsToLoops(BodyGenerator::Impl& I, const Skeleton& sk) {
+  const auto& P = I.templatePositions;
+  const int nv = static_cast<int>(P.rows());
+  struct Part {
+    CutName cut;
+    Eigen::Vector3d seed;
+    Region outside;
+  };
+  const Part parts[] = {{CutName::Neck, sk.head + Eigen::Vector3d(0, 30, 0), Region::Neck},
+                        {CutName::LeftWrist, sk.leftHandTip, Region::LeftHand},
+                        {CutName::RightWrist, sk.rightHandTip, Region::RightHand},
+                        {CutName::LeftAnkle, sk.leftToe, Region::LeftFoot},
+                        {CutName::RightAnkle, sk.rightToe, Region::RightFoot}};
+  std::vector<char> outsideAll(static_cast<size_t>(nv), 0);
+  for (const Part& part : parts) {
+    const auto& loop = I.cutLoops[static_cast<size_t>(part.cut)];
+    std::vector<char> onLoop(static_cast<size_t>(nv), 0);
+    for (int v : loop) onLoop[static_cast<size_t>(v)] = 1;
+    int seed = nearestVertex(P, part.seed, [&](int v) { return !onLoop[static_cast<size_t>(v)]; });
+    std::vector<int> beyond = floodFill(I.graph, seed, [&](int v) { return !onLoop[static_cast<size_t>(v)]; });
+    if (beyond.size() > static_cast<size_t>(nv) / 3)
+      throw Error("body generator: the " + cutName(part.cut) + " loop does not separate its part");
+    for (int v : beyond) {
+      outsideAll[static_cast<size_t>(v)] = 1;
+      Region& r = I.regions[static_cast<size_t>(v)];
+      if (part.outside == Region::Neck) {
+        if (r != Region::Head) r = Region::Neck;
+      } else {
+        r = part.outside;
+      }
+    }
+  }
+  // vertices labelled outside but not beyond a loop take their neighbours' garment region
+  bool changed = true;
+  while (changed) {
+    changed = false;
+    for (int v = 0; v < nv; ++v) {
+      Region& r = I.regions[static_cast<size_t>(v)];
+      if (outsideAll[static_cast<size_t>(v)] || !outsideGarment(r)) continue;
+      std::map<Region, int> votes;
+      for (int e = I.graph.start[static_cast<size_t>(v)]; e < I.graph.start[static_cast<size_t>(v) + 1]; ++e) {
+        Region q = I.regions[static_cast<size_t>(I.graph.adj[static_cast<size_t>(e)])];
+        if (!outsideGarment(q)) votes[q]++;
+      }
+      if (votes.empty()) continue;
+      Region best = votes.begin()->first;
+      for (auto& [q, c] : votes)
+        if (c > votes[best]) best = q;
+      r = best;
+      changed = true;
+    }
+  }
+}
+
 } // namespace
 
 Eigen::MatrixX3d BodyGenerator::Impl::mapPositions(const ShapeParams& s) const {
@@ -327,6 +382,7 @@ BodyGenerator::BodyGenerator(BodyGeneratorOptions options) : options_(options), 
   MeshArrays m1{&I.templatePositions, &I.faces, &I.adjacency};
   Landmarks L1 = findLandmarks(m1, s.skeleton);
   I.regions = labelRegions(m1, I.graph, L1, s.skeleton, s.height);
+  fitRegionsToLoops(I, s.skeleton);
   for (int v = 0; v < I.templatePositions.rows(); ++v)
     if (I.templatePositions(v, 0) < 0)
       I.regions[static_cast<size_t>(v)] =
