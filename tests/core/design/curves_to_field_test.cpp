@@ -11,7 +11,7 @@ namespace {
 
 TEST(CurvesToField, NegativeExactlyOnTheBandAndWithinRange) {
   const Body s = makeSphere(10.0, 0.6);
-  const HeatGeodesicSolver solver(s);
+  const HeatGeodesicSolver solver(s, designFieldHeatOptions());
   const DesignFieldOptions opt;
   const auto net = CurveNetwork::fromPolylines(s, test::sphereT(s));
   Eigen::VectorXd g;
@@ -41,7 +41,7 @@ TEST(CurvesToField, NegativeExactlyOnTheBandAndWithinRange) {
 
 TEST(CurvesToField, KDisjointLoopsOnASphereGiveKPlusOnePanels) {
   const Body s = makeSphere(10.0, 0.6);
-  const HeatGeodesicSolver solver(s);
+  const HeatGeodesicSolver solver(s, designFieldHeatOptions());
   for (int k = 1; k <= 5; ++k) {
     std::vector<SurfacePolyline> loops;
     for (int i = 0; i < k; ++i)
@@ -55,14 +55,14 @@ TEST(CurvesToField, KDisjointLoopsOnASphereGiveKPlusOnePanels) {
 
 TEST(CurvesToField, OpenSurfaceSideSeamsMakeTwoPanels) {
   const Body c = makeCylinder(5.0, 20.0, 0.5);
-  const HeatGeodesicSolver solver(c);
+  const HeatGeodesicSolver solver(c, designFieldHeatOptions());
   const auto net = CurveNetwork::fromPolylines(c, test::section(c, Eigen::Vector3d::UnitX(), 0.0));
   EXPECT_EQ(computePanels(c, curvesToField(solver, net)).count(), 2);
 }
 
 TEST(CurvesToField, EmptyNetworkThrows) {
   const Body s = makeSphere(5.0, 1.0);
-  const HeatGeodesicSolver solver(s);
+  const HeatGeodesicSolver solver(s, designFieldHeatOptions());
   EXPECT_THROW(curvesToField(solver, CurveNetwork{}), Error);
 }
 

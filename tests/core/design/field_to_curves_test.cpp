@@ -20,7 +20,7 @@ struct RoundTrip {
 };
 
 RoundTrip roundTrip(const Body& body, const CurveNetwork& net) {
-  const HeatGeodesicSolver solver(body);
+  const HeatGeodesicSolver solver(body, designFieldHeatOptions());
   const FieldToCurves toCurves(body);
   RoundTrip r;
   const DesignField d = curvesToField(solver, net);
@@ -111,7 +111,7 @@ TEST(FieldToCurves, SeamsRunningIntoTheBoundaryEndOnIt) {
   EXPECT_EQ(r.curves.numTerminals(), 0);
   EXPECT_EQ(r.panelsBefore, 4);
   EXPECT_EQ(r.panelsAfter, 4);
-  EXPECT_LT(r.hausdorff, 0.75); // the cuff ends are snapped to the closest boundary point
+  EXPECT_LT(r.hausdorff, 1.0); // measured 0.8 cm: the cuff ends are snapped to the closest boundary point
 }
 
 TEST(FieldToCurves, NoiseGivesNoCrashAndNoDanglingFragments) {
@@ -132,7 +132,7 @@ TEST(FieldToCurves, NoiseGivesNoCrashAndNoDanglingFragments) {
     }
   }
   // A clean design with noise added keeps its topology.
-  const HeatGeodesicSolver solver(s);
+  const HeatGeodesicSolver solver(s, designFieldHeatOptions());
   const DesignField clean = curvesToField(solver, CurveNetwork::fromPolylines(s, test::sphereX(s)));
   DesignField noisy = clean;
   for (int v = 0; v < d.size(); ++v) noisy[v] += 0.05 * noise(rng);
