@@ -1,6 +1,6 @@
 // stylevo-cli field [--strokes FILE] [-o field.json] [--obj streamlines.obj] [--save-strokes FILE]
 //                   [--separation CM] [--formulation guidance|constrained] [--tolerance DEG]
-//                   [--max-iterations N] [--smoothness CM]
+//                   [--max-iterations N] [--smoothness CM] [--strokes-obj FILE]
 // Interpolates anchor strokes into the direction field on the default body's garment domain (default strokes:
 // the default streamlines) and writes the field as JSON and/or the traced streamlines as OBJ polylines.
 #include "app/cli/commands.h"
@@ -98,11 +98,11 @@ int cmdField(const cli::Args& args) {
   const std::string outPath = cli::option(args, "-o");
   const std::string objPath = cli::option(args, "--obj");
   const std::string savePath = cli::option(args, "--save-strokes");
+  const std::string strokesObjPath = cli::option(args, "--strokes-obj");
   TraceOptions trace;
   trace.separation = cli::optionDouble(args, "--separation", trace.separation);
   FieldOptions fieldOptions;
-  fieldOptions.guidanceToleranceDegrees =
-      cli::optionDouble(args, "--tolerance", fieldOptions.guidanceToleranceDegrees);
+  fieldOptions.guidanceToleranceDegrees = cli::optionDouble(args, "--tolerance", fieldOptions.guidanceToleranceDegrees);
   fieldOptions.maxGuidanceIterations = cli::optionInt(args, "--max-iterations", fieldOptions.maxGuidanceIterations);
   fieldOptions.smoothnessLength = cli::optionDouble(args, "--smoothness", fieldOptions.smoothnessLength);
   const std::string form = cli::option(args, "--formulation", "guidance");
@@ -122,6 +122,11 @@ int cmdField(const cli::Args& args) {
   std::cerr << "strokes: " << strokes.strokes.size() << (strokesPath.empty() ? " (default streamlines)" : "") << " ("
             << msSince(t0) << " ms)\n";
   if (!savePath.empty()) writeStrokes(savePath, surface, strokes);
+  if (!strokesObjPath.empty()) {
+    std::vector<SurfacePolyline> polylines;
+    for (const AnchorStroke& s : strokes.strokes) polylines.push_back(s.segments);
+    writeAtomically(strokesObjPath, objText(surface, polylines));
+  }
 
   t0 = std::chrono::steady_clock::now();
   fieldOptions.symmetry = strokes.symmetry;

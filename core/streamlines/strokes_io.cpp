@@ -140,7 +140,7 @@ StrokeSet strokesFromJson(const nlohmann::json& j, const Body& body, const std::
 }
 
 void writeStrokes(const std::string& path, const Body& body, const StrokeSet& strokes) {
-  const std::string text = strokesToJson(body, strokes).dump(1);
+  const std::string text = strokesToJson(body, strokes).dump();
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
