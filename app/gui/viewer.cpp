@@ -79,6 +79,7 @@ std::vector<int> spreadPanelLabels(const Body& s, const Eigen::VectorXi& labels)
 
 DesignView prepareDesign(std::shared_ptr<const Workspace> ws, const std::string& path) {
   DesignView view;
+  view.workspace = ws;
   view.path = path;
   const Body& surface = ws->surface();
   view.design = readDesign(path, surface);
@@ -97,6 +98,7 @@ FieldResult solveField(std::shared_ptr<const Workspace> ws, StrokeSet strokes, s
                        TraceOptions trace) {
   const auto t0 = std::chrono::steady_clock::now();
   FieldResult r;
+  r.workspace = ws;
   r.revision = revision;
   r.field = ws->fieldSolver().solve(strokes);
   if (!strokes.strokes.empty()) r.streamlines = traceStreamlines(ws->surface(), r.field, trace);
@@ -261,9 +263,12 @@ void Viewer::pollJobs(bool wait) {
   }
   if (fieldJob_.valid() && (wait || ready(fieldJob_))) {
     try {
-      field_ = fieldJob_.get();
-      overlaysDirty_ = true;
-      evaluateDesignFitness();
+      FieldResult result = fieldJob_.get();
+      if (result.workspace == workspace_) {
+        field_ = std::move(result);
+        overlaysDirty_ = true;
+        evaluateDesignFitness();
+      }
     } catch (const std::exception& e) {
       message(std::string("field: ") + e.what(), true);
     }
@@ -277,7 +282,9 @@ void Viewer::pollJobs(bool wait) {
   }
   if (designJob_.valid() && (wait || ready(designJob_))) {
     try {
-      design_ = designJob_.get();
+      DesignView view = designJob_.get();
+      if (view.workspace != workspace_) throw Error(view.path + ": the body changed while it was opened");
+      design_ = std::move(view);
       colorsDirty_ = overlaysDirty_ = true;
       evaluateDesignFitness();
       message("design " + design_->path + ": " + std::to_string(design_->panels.count()) + " panels", false);
@@ -391,7 +398,7 @@ void Viewer::syncScene() {
       for (int i = 0; i < static_cast<int>(set.size()); ++i) {
         const bool sel = i == strokes_.selected();
         for (auto& p : render::polylinesOnSurface(surface, set[i].segments, sel ? kSelectedStrokeColor : kStrokeColor,
-                                                  sel ? 7.0f : 5.5f, lift * 1.5f))
+                                                  sel ? 6.0f : 4.0f, lift * 1.5f))
           lines.push_back(p);
       }
       renderer_->setLineLayer("40_strokes", lines);

@@ -28,6 +28,7 @@ namespace stylevo::gui {
 
 // The traced field for one revision of the strokes.
 struct FieldResult {
+  std::shared_ptr<const Workspace> workspace; // the surface it was solved on (results for a replaced body are dropped)
   std::uint64_t revision = 0;
   DirectionField field;
   std::vector<SurfacePolyline> streamlines;
@@ -36,6 +37,7 @@ struct FieldResult {
 
 // An open design prepared for display: its field (from the file or computed from the curves) and panels.
 struct DesignView {
+  std::shared_ptr<const Workspace> workspace;
   std::string path;
   Design design;
   DesignField field;

@@ -270,12 +270,12 @@ TEST_F(GuiScreenshotTest, DefaultBodyFrontAndBack) {
     ASSERT_EQ(img.height, 800);
     for (auto [x, y] : std::vector<std::pair<int, int>>{{2, 2}, {597, 2}, {2, 797}, {597, 797}})
       EXPECT_TRUE(isBackdrop(img.at(x, y))) << view << " corner " << x << "," << y;
-    // The centre column crosses head, torso and legs (the legs are apart, so look just beside the centre too):
-    // most of the height is body.
+    // The middle third of the image crosses head, torso and legs (the legs stand apart, so look across the middle
+    // third, not only at the centre column): most of the height is body.
     int bodyRows = 0;
     for (int y = 0; y < img.height; ++y) {
       bool any = false;
-      for (int x = 270; x <= 330 && !any; x += 6) any = difference(img.at(x, y), img.at(2, y)) > 40;
+      for (int x = 200; x <= 400 && !any; x += 4) any = difference(img.at(x, y), img.at(2, y)) > 40;
       bodyRows += any ? 1 : 0;
     }
     EXPECT_GT(bodyRows, img.height * 7 / 10) << view;
@@ -284,9 +284,20 @@ TEST_F(GuiScreenshotTest, DefaultBodyFrontAndBack) {
     for (int y = 0; y < img.height; ++y)
       for (int x : {10, 30, 570, 590}) sideBody += difference(img.at(x, y), img.at(2, y)) > 40 ? 1 : 0;
     EXPECT_LT(sideBody, img.height / 10) << view;
-    // Overlays from the default assets, when they exist.
-    if (fs::exists(fs::path(STYLEVO_ASSET_DIR) / "streamlines" / "default.json")) {
-      EXPECT_GT(countPixels(img, isStrokeColor), 200) << view << ": default strokes";
+    // The default streamlines (stored or rebuilt from the domain's anatomy) are drawn in the stroke colour.
+    {
+      std::ifstream in(log);
+      const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      EXPECT_NE(text.find("default streamlines: "), std::string::npos) << text;
+    }
+    EXPECT_GT(countPixels(img, isStrokeColor), 1000) << view << ": default strokes";
+    // An exemplar design's curves, when the assets hold one.
+    bool haveExemplar = false;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(fs::path(STYLEVO_ASSET_DIR) / "designs", ec))
+      haveExemplar |= e.path().extension() == ".json";
+    if (haveExemplar) {
+      EXPECT_GT(countPixels(img, isCurveColor), 500) << view << ": exemplar design curves";
     }
   }
 }
