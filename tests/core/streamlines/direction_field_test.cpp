@@ -82,6 +82,27 @@ TEST(DirectionField, SingleGuidanceSolveIsLessFaithful) {
   EXPECT_LE(devIter, devPlain + 1e-9);
 }
 
+TEST(DirectionField, WarmStartAfterAnEditMatchesAColdSolve) {
+  const Body sphere = makeSphere(50.0, 2.0);
+  DirectionFieldSolver solver(sphere);
+  const StrokeSet all = sphereStrokes(sphere, FieldSymmetry::Four);
+  StrokeSet less = all;
+  less.strokes.pop_back();
+  const DirectionField before = solver.solve(less);
+  ASSERT_EQ(before.sources.size(), sphere.numFaces());
+  const DirectionField cold = solver.solve(all);
+  const DirectionField warm = solver.solveFrom(all, before);
+  EXPECT_LT(maxStrokeDeviation(sphere, warm, all), 2.0);
+  EXPECT_LE(warm.iterations, cold.iterations);
+  // Both are the same hard-constrained interpolant, up to the solver tolerance.
+  double worst = 0.0;
+  for (int f = 0; f < sphere.numFaces(); ++f)
+    if (cold.magnitudes(f) > 0.1) worst = std::max(worst, fieldAngleDegrees(warm, f, cold.direction(f)));
+  EXPECT_LT(worst, 5.0);
+  // A field from another symmetry (or without sources) falls back to a cold solve.
+  EXPECT_EQ(solver.solveFrom(all, DirectionField{}).iterations, cold.iterations);
+}
+
 TEST(DirectionField, CylinderLengthwiseStrokeGivesLengthwiseField) {
   const Body cyl = makeCylinder(8.0, 40.0, 1.0);
   for (FieldSymmetry sym : {FieldSymmetry::Four, FieldSymmetry::Two}) {
