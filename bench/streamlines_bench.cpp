@@ -1,0 +1,110 @@
+// Direction field and streamline benchmarks on the default body's full-suit domain with the default streamlines:
+// factorisation, a cold solve (both formulations), one stroke edit (warm start), tracing.
+#include "core/anatomy/body_generator.h"
+#include "core/streamlines/default_streamlines.h"
+#include "core/streamlines/direction_field.h"
+#include "core/streamlines/streamline_tracer.h"
+
+#include <benchmark/benchmark.h>
+
+namespace {
+
+using namespace stylevo;
+
+struct Fixture {
+  DefaultBody def = makeDefaultBody();
+  StrokeSet strokes = defaultStreamlines(def.domain);
+  DirectionFieldSolver solver{def.domain.surface};
+  const Body& surface() const { return def.domain.surface; }
+};
+
+Fixture& fixture() {
+  static Fixture f;
+  return f;
+}
+
+void BM_FieldFactorisation(benchmark::State& state) {
+  Fixture& f = fixture();
+  for (auto _ : state) {
+    DirectionFieldSolver solver(f.surface());
+    benchmark::DoNotOptimize(&solver);
+  }
+  state.counters["faces"] = f.surface().numFaces();
+}
+BENCHMARK(BM_FieldFactorisation)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_FieldSolveGuidanceCold(benchmark::State& state) {
+  Fixture& f = fixture();
+  int solves = 0;
+  for (auto _ : state) {
+    DirectionField field = f.solver.solve(f.strokes, FieldFormulation::Guidance);
+    solves = field.iterations;
+    benchmark::DoNotOptimize(field.directions.data());
+  }
+  state.counters["back_substitutions"] = solves;
+}
+BENCHMARK(BM_FieldSolveGuidanceCold)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_FieldSolveConstrained(benchmark::State& state) {
+  Fixture& f = fixture();
+  double err = 0;
+  for (auto _ : state) {
+    DirectionField field = f.solver.solve(f.strokes, FieldFormulation::Constrained);
+    err = field.maxStrokeErrorDegrees;
+    benchmark::DoNotOptimize(field.directions.data());
+  }
+  state.counters["max_error_deg"] = err;
+}
+BENCHMARK(BM_FieldSolveConstrained)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// One stroke edit: stroke `range(0)` removed from the previous field, then put back (the app's undo/redo).
+void BM_FieldStrokeEdit(benchmark::State& state) {
+  Fixture& f = fixture();
+  StrokeSet less = f.strokes;
+  less.strokes.erase(less.strokes.begin() + state.range(0));
+  const DirectionField before = f.solver.solve(less);
+  int solves = 0;
+  for (auto _ : state) {
+    DirectionField field = f.solver.solveFrom(f.strokes, before);
+    solves = field.iterations;
+    benchmark::DoNotOptimize(field.directions.data());
+  }
+  state.counters["back_substitutions"] = solves;
+}
+BENCHMARK(BM_FieldStrokeEdit)->Arg(5)->Arg(20)->Arg(36)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+void BM_OneBackSubstitution(benchmark::State& state) {
+  Fixture& f = fixture();
+  FieldOptions o;
+  o.maxGuidanceIterations = 0;
+  DirectionFieldSolver plain(f.surface(), o);
+  for (auto _ : state) {
+    DirectionField field = plain.solve(f.strokes);
+    benchmark::DoNotOptimize(field.directions.data());
+  }
+}
+BENCHMARK(BM_OneBackSubstitution)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+void BM_TraceStreamlines(benchmark::State& state) {
+  Fixture& f = fixture();
+  const DirectionField field = f.solver.solve(f.strokes);
+  size_t lines = 0;
+  for (auto _ : state) {
+    auto traced = traceStreamlines(f.surface(), field);
+    lines = traced.size();
+    benchmark::DoNotOptimize(traced.data());
+  }
+  state.counters["lines"] = static_cast<double>(lines);
+}
+BENCHMARK(BM_TraceStreamlines)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+void BM_DefaultStreamlinesFromLandmarks(benchmark::State& state) {
+  Fixture& f = fixture();
+  for (auto _ : state) {
+    StrokeSet s = defaultStreamlines(f.def.domain);
+    benchmark::DoNotOptimize(s.strokes.data());
+  }
+}
+BENCHMARK(BM_DefaultStreamlinesFromLandmarks)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+} // namespace
