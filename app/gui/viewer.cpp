@@ -243,8 +243,11 @@ void Viewer::onWorkspaceReady(std::shared_ptr<const Workspace> ws) {
   requestField();
   if (!workspace_->domainError().empty())
     message("no garment domain: " + workspace_->domainError(), true);
-  else
-    message("body ready: " + workspace_->description(), false);
+  else {
+    std::string t;
+    for (const std::string& s : workspace_->timings()) t += (t.empty() ? "" : ", ") + s;
+    message("body ready: " + workspace_->description() + " (" + t + ")", false);
+  }
 }
 
 void Viewer::requestField() {

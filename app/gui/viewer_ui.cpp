@@ -77,6 +77,8 @@ void Viewer::drawBodyPanel() {
   const bool busy = workspaceJob_.valid();
   if (workspace_) ImGui::TextWrapped("%s", workspace_->description().c_str());
   if (busy) ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "%s", workspaceStatus_.c_str());
+  if (workspace_)
+    for (const std::string& note : workspace_->notes()) ImGui::TextDisabled("%s", note.c_str());
   if (workspace_ && !workspace_->domainError().empty())
     ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "No garment domain: %s", workspace_->domainError().c_str());
 

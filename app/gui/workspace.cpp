@@ -5,7 +5,9 @@
 #include "core/mesh/primitives.h"
 #include "core/util/error.h"
 
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <sstream>
 #include <thread>
@@ -13,6 +15,15 @@
 namespace stylevo::gui {
 
 std::shared_ptr<const Workspace> Workspace::build(const BodySource& source) {
+  using Clock = std::chrono::steady_clock;
+  auto t0 = Clock::now();
+  auto lap = [&t0](const char* what) {
+    const auto t1 = Clock::now();
+    char text[96];
+    std::snprintf(text, sizeof(text), "%s %.2f s", what, std::chrono::duration<double>(t1 - t0).count());
+    t0 = t1;
+    return std::string(text);
+  };
   std::shared_ptr<Workspace> ws(new Workspace());
   ws->source_ = source;
   switch (source.kind) {
@@ -41,10 +52,12 @@ std::shared_ptr<const Workspace> Workspace::build(const BodySource& source) {
     ws->domainError_ = "a sphere has no garment domain";
     break;
   }
+  ws->timings_.push_back(lap(source.kind == BodySource::Kind::File ? "load + domain" : "body + domain"));
   const Body& surface = ws->surface();
   ws->surfaceBvh_ = std::make_unique<FaceBvh>(surface);
   ws->tracer_ = std::make_unique<SurfacePathTracer>(surface);
   ws->solver_ = std::make_unique<DirectionFieldSolver>(surface);
+  ws->timings_.push_back(lap("bvh + field factorisation"));
   if (source.computeOcclusion) {
     if (ws->domain_) {
       FaceBvh bodyBvh(*ws->body_);
@@ -52,6 +65,7 @@ std::shared_ptr<const Workspace> Workspace::build(const BodySource& source) {
     } else {
       ws->occlusion_ = vertexOcclusion(*ws->body_, *ws->surfaceBvh_);
     }
+    ws->timings_.push_back(lap("ambient occlusion"));
   }
   return ws;
 }
@@ -109,6 +123,19 @@ std::vector<float> vertexOcclusion(const Body& body, const FaceBvh& bvh, int ray
   const int chunk = (n + threads - 1) / threads;
   for (int i = 0; i < threads; ++i) pool.emplace_back(work, i * chunk, std::min(n, (i + 1) * chunk));
   for (auto& th : pool) th.join();
+  // Two passes of neighbour averaging remove the sampling noise of a few dozen rays per vertex.
+  std::vector<std::vector<int>> nbr(static_cast<size_t>(n));
+  for (int f = 0; f < body.numFaces(); ++f)
+    for (int k = 0; k < 3; ++k) nbr[F(f, k)].push_back(F(f, (k + 1) % 3)), nbr[F(f, (k + 1) % 3)].push_back(F(f, k));
+  for (int pass = 0; pass < 2; ++pass) {
+    std::vector<float> next(out.size());
+    for (int v = 0; v < n; ++v) {
+      float sum = out[v];
+      for (int w : nbr[v]) sum += out[w];
+      next[v] = sum / float(1 + nbr[v].size());
+    }
+    out.swap(next);
+  }
   return out;
 }
 

@@ -45,6 +45,8 @@ public:
   const Anatomy* anatomy() const { return anatomy_ ? &*anatomy_ : nullptr; }
   const std::string& domainError() const { return domainError_; }
   const std::vector<std::string>& notes() const { return notes_; }
+  // How long each build step took ("body + domain 3.10 s", ...).
+  const std::vector<std::string>& timings() const { return timings_; }
 
   const Body& surface() const { return domain_ ? domain_->surface : *body_; }
   const FaceBvh& surfaceBvh() const { return *surfaceBvh_; }
@@ -62,6 +64,7 @@ private:
   std::optional<GarmentDomain> domain_;
   std::string domainError_;
   std::vector<std::string> notes_;
+  std::vector<std::string> timings_;
   std::unique_ptr<FaceBvh> surfaceBvh_;
   std::unique_ptr<SurfacePathTracer> tracer_;
   std::unique_ptr<DirectionFieldSolver> solver_;
@@ -70,6 +73,6 @@ private:
 
 // Per-vertex ambient occlusion by ray casting: `rays` cosine-weighted directions per vertex within `radius` cm
 // (deterministic: the generator is seeded by the vertex index).
-std::vector<float> vertexOcclusion(const Body& body, const FaceBvh& bvh, int rays = 24, double radius = 30.0);
+std::vector<float> vertexOcclusion(const Body& body, const FaceBvh& bvh, int rays = 16, double radius = 30.0);
 
 } // namespace stylevo::gui
