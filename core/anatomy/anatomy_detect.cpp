@@ -93,7 +93,13 @@ void detectFrame(const Body& body, const AnatomyOptions& opt, Anatomy& a) {
   if (opt.up) {
     up = opt.up->normalized();
   } else {
-    up = snapAxis(es.eigenvectors().col(2));
+    // the longest bounding-box axis (a standing body is taller than its arm span in an A-pose; a T-pose body
+    // should pass options.up)
+    Eigen::Vector3d ext = P.colwise().maxCoeff() - P.colwise().minCoeff();
+    int ax;
+    ext.maxCoeff(&ax);
+    up = Eigen::Vector3d::Zero();
+    up[ax] = 1.0;
     // the end with two components (the legs) is the bottom
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (int i = 0; i < P.rows(); ++i) {
@@ -308,7 +314,7 @@ Skeleton estimateSkeleton(const MeshArrays& m) {
     Eigen::Vector3d wrist = bc[static_cast<size_t>(wb)] / bn[static_cast<size_t>(wb)];
     Eigen::Vector3d tip = c + t1 * d;
     // shoulder joint: on the arm axis (through the wrist) 7 % of the height above the armpit
-    const double yJs = yArm[side] + 0.07 * H;
+    const double yJs = yArm[side] + 0.05 * H;
     Eigen::Vector3d js = wrist + (yJs - wrist.y()) / std::min(d.y(), -0.05) * d;
     if (d.y() > -0.05) js = wrist - (L * 0.75) * d; // T-pose: the axis is horizontal
     js.z() = c.z();

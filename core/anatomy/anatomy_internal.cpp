@@ -169,6 +169,7 @@ Landmarks findLandmarks(const MeshArrays& m, const Skeleton& sk) {
     L.neckBack = landmarkAt(S, bb);
   }
   // ---- coronal section through the shoulder joints: armpits and shoulder points
+  const double Happrox = (sk.head.y() - std::min(sk.leftAnkle.y(), sk.rightAnkle.y())) / 0.89;
   for (int side = 0; side < 2; ++side) {
     const Eigen::Vector3d js = side == 0 ? sk.leftShoulder : sk.rightShoulder;
     const Eigen::Vector3d el = side == 0 ? sk.leftElbow : sk.rightElbow;
@@ -190,7 +191,7 @@ Landmarks findLandmarks(const MeshArrays& m, const Skeleton& sk) {
       const auto& p = C.points[i];
       double x = sx * (p.x() - sagX);
       if (x < 0.3 * jx) continue;
-      if (p.y() < sk.chest.y() - 15.0 || p.y() > js.y() - 2.0) continue;
+      if (p.y() < sk.chest.y() - 15.0 || p.y() > std::min(js.y() - 2.0, sk.chest.y() + 0.065 * Happrox)) continue;
       // on the medial-down side of the arm axis (not the outer arm contour)
       if ((p - js).dot(medial) < 0.5) continue;
       if (p.y() > by) {
@@ -248,7 +249,10 @@ Landmarks findLandmarks(const MeshArrays& m, const Skeleton& sk) {
       shp.point = SurfacePoint(face, baryOf(*m.positions, *m.faces, face, p));
     }
     if (!std::isfinite(bestY))
-      throw Error(std::string(side == 0 ? "left_shoulder" : "right_shoulder") + ": no shoulder contour found");
+      throw Error(std::string(side == 0 ? "left_shoulder" : "right_shoulder") +
+                  ": no shoulder contour between the armpit (height " + std::to_string(ap.position.y()) +
+                  ") and the neck base (height " + std::to_string(L.neckBase.position.y()) + ") at " +
+                  std::to_string(spX) + " cm from the midline");
 
     if (side == 0) {
       L.leftArmpit = ap;
