@@ -367,7 +367,39 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
   for (int iter = 0; iter < 100; ++iter) {
     std::vector<SurfacePolyline> kept;
     bool removed = false;
-    for (const auto& c : net.curves) {
+    // Bubbles: two curves joining the same two junctions, both shorter than 3 spurLength (a positive island
+    // inside a wide stretch of band, e.g. in the fold of an armpit): the longer one goes. A loop from a
+    // junction back to itself shorter than 3 spurLength goes too.
+    std::vector<bool> bubble(net.curves.size(), false);
+    for (int i = 0; i < net.numCurves(); ++i) {
+      const Curve& a = net.curves[i];
+      if (a.closed()) continue;
+      const double la = polylineLength(body_, a.segments);
+      if (la >= 3.0 * options_.spurLength) continue;
+      if (a.startNode == a.endNode && net.nodes[a.startNode].kind == CurveNodeKind::Junction) {
+        bubble[i] = true;
+        continue;
+      }
+      for (int j = i + 1; j < net.numCurves(); ++j) {
+        const Curve& b = net.curves[j];
+        if (b.closed()) continue;
+        const bool same = (a.startNode == b.startNode && a.endNode == b.endNode) ||
+                          (a.startNode == b.endNode && a.endNode == b.startNode);
+        if (!same || net.nodes[a.startNode].kind != CurveNodeKind::Junction ||
+            net.nodes[a.endNode].kind != CurveNodeKind::Junction)
+          continue;
+        const double lb = polylineLength(body_, b.segments);
+        if (lb >= 3.0 * options_.spurLength) continue;
+        bubble[la > lb ? i : j] = true;
+      }
+    }
+    for (int ci = 0; ci < net.numCurves(); ++ci) {
+      const Curve& c = net.curves[ci];
+      if (bubble[ci]) {
+        removed = true;
+        ++st.prunedBranches;
+        continue;
+      }
       if (!c.closed()) {
         const auto ks = net.nodes[c.startNode].kind, ke = net.nodes[c.endNode].kind;
         const bool spur = (ks == CurveNodeKind::Terminal && ke == CurveNodeKind::Junction) ||

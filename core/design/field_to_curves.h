@@ -21,8 +21,8 @@ struct FieldToCurvesOptions {
   ChordalAxisOptions axis;             // pruning (minSleeve = 3) and X merging (1 cm ~ deltaD)
   double maxNormalDeviationDeg = 90.0; // decimater's normal-flip guard
   double boundarySnapDistance = 2.0;   // cm: a terminal this close to the domain boundary is extended onto it
-  double minFragmentLength = 3.0;      // cm: free curves and closed loops shorter than this are noise
-  double spurLength = 5.0;             // cm: terminal curves shorter than this hanging off a junction are removed
+  double minFragmentLength = 5.0;      // cm: free curves and closed loops shorter than this are noise
+  double spurLength = 8.0;             // cm: terminal curves shorter than this hanging off a junction are removed
   double junctionTrim = 1.0;           // cm: junctions move to the intersection of lines fitted to their branches
   double junctionReach = 4.0;          //     between trim and reach from them (reach <= trim: keep centroids)
   int smoothingIterations = 3;         // Laplacian passes over the axis points before projection
