@@ -9,13 +9,18 @@
 //
 // Stroke targets q_f = Σ w ℓ e^{iNφ_segment} / h over the segments crossing f (ℓ their length in f, h the mean
 // edge length). Two formulations (see FieldFormulation):
-//  - Constrained:  (A + λC) z = λ C q̂ with C = diag(Σ w ℓ / h): exact on stroke faces; the matrix changes with the
-//    stroke faces, so every solve is a numeric refactorisation (the symbolic analysis is cached).
+//  - Constrained:  (A + λC) z = λ C q̂ with C = diag(Σ w ℓ / h): a penalty, accurate on isolated strokes but a few
+//    degrees off where strokes at different angles run close together; the matrix changes with the stroke faces,
+//    so every solve is a numeric refactorisation (A's fill-reducing ordering is reused).
 //  - Guidance:     hard constraints z_K = q̂_K on the stroke faces K, through the fixed factorisation of A (computed
 //    once per body): z = A⁻¹ Pᵀ μ with S μ = q̂_K, S = P A⁻¹ Pᵀ, solved by conjugate gradients started from
-//    Knöppel's right-hand-side guidance (μ = weighted targets). Each iteration is one back-substitution; it stops
-//    when every stroke face is within guidanceToleranceDegrees. Off the stroke faces both formulations satisfy
-//    A z = 0 (screened smoothest interpolation).
+//    Knöppel's right-hand-side guidance (μ = weighted targets, one back-substitution) or, after an edit, from the
+//    previous sources (solveFrom), and preconditioned by the sparse stroke-face block A_KK (S⁻¹ is its Schur
+//    complement). Each iteration is one back-substitution; it stops when every stroke face is within
+//    guidanceToleranceDegrees. Off the stroke faces both formulations satisfy A z = 0 (screened smoothest
+//    interpolation). This is the default: measured on the default body (57.8k faces, 42 default strokes, 2 cores)
+//    it reaches 0.6° in 14 back-substitutions cold and a stroke edit takes 6-9 (~11 ms each), while the
+//    constrained penalty costs a refactorisation (~90 ms) per edit and stays ~6° off where strokes crowd.
 // A face crossed by segments at different angles (a kink, or two strokes) gets their length-weighted mean q̂_f;
 // faces whose segments cancel out (|q_f| < weight / 2) are left unconstrained in the guidance formulation.
 #include "core/mesh/body.h"
