@@ -54,6 +54,10 @@ PolygonMesh readPolygonMesh(const std::string& path, const LoadOptions& options,
   if (ec) throw InputError(path, "cannot read the file size");
   if (size == 0) throw InputError(path, "empty file");
   const std::string ext = extensionOf(path);
+  // A generous bound on the bytes per face of any supported format (OBJ with vt/vn lines and comments).
+  if (size > 400ull * options.maxFaces + (1u << 20))
+    throw InputError(path, "too large: " + std::to_string(size >> 20) + " MiB for at most " +
+                               std::to_string(options.maxFaces) + " faces");
 
   detail::RawRead raw;
   if (ext == "obj") {
