@@ -110,6 +110,20 @@ void BM_Precompute(benchmark::State& state) {
   setLabel(state, body);
 }
 
+// The same on one thread: its CPU time is the whole precompute's (BM_Precompute's CPU column counts only the thread
+// factoring L while the heat operator is factored on a second one).
+void BM_PrecomputeOneThread(benchmark::State& state) {
+  Subject* s = subjectOrSkip(state);
+  if (!s) return;
+  HeatGeodesicOptions options;
+  options.parallelFactorisation = false;
+  for (auto _ : state) {
+    HeatGeodesicSolver solver(*s->body, options);
+    benchmark::DoNotOptimize(&solver);
+  }
+  setLabel(state, *s->body);
+}
+
 void BM_QueryPoint(benchmark::State& state) {
   Subject* sp = subjectOrSkip(state);
   if (!sp) return;
@@ -160,6 +174,7 @@ void subjects(benchmark::internal::Benchmark* b) {
 } // namespace
 
 BENCHMARK(BM_Precompute)->Apply(subjects);
+BENCHMARK(BM_PrecomputeOneThread)->Apply(subjects);
 BENCHMARK(BM_QueryPoint)->Apply(subjects);
 BENCHMARK(BM_QueryCurve)->Apply(subjects);
 BENCHMARK(BM_BackSubstitutionPair)->Apply(subjects);
