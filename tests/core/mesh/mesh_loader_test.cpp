@@ -212,6 +212,106 @@ TEST(MeshLoader, GltfWeldsSeamSplitVertices) {
   EXPECT_EQ(got.report.cleanup.verticesWelded, 3 * file.numFaces() - file.numVertices());
 }
 
+namespace {
+
+// A one-primitive glTF with the given positions, optional uint16 indices (empty = none) and mode.
+void writeRawGltf(const std::string& path, const std::vector<float>& pos, const std::vector<std::uint16_t>& idx,
+                  int mode) {
+  tinygltf::Model model;
+  tinygltf::Buffer buf;
+  buf.data.resize(pos.size() * 4 + idx.size() * 2);
+  std::memcpy(buf.data.data(), pos.data(), pos.size() * 4);
+  if (!idx.empty()) std::memcpy(buf.data.data() + pos.size() * 4, idx.data(), idx.size() * 2);
+  model.buffers.push_back(buf);
+  tinygltf::BufferView pv;
+  pv.buffer = 0;
+  pv.byteLength = pos.size() * 4;
+  model.bufferViews.push_back(pv);
+  tinygltf::Accessor pa;
+  pa.bufferView = 0;
+  pa.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+  pa.count = pos.size() / 3;
+  pa.type = TINYGLTF_TYPE_VEC3;
+  model.accessors.push_back(pa);
+  tinygltf::Primitive prim;
+  prim.attributes["POSITION"] = 0;
+  prim.mode = mode;
+  if (!idx.empty()) {
+    tinygltf::BufferView iv;
+    iv.buffer = 0;
+    iv.byteOffset = pos.size() * 4;
+    iv.byteLength = idx.size() * 2;
+    model.bufferViews.push_back(iv);
+    tinygltf::Accessor ia;
+    ia.bufferView = 1;
+    ia.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+    ia.count = idx.size();
+    ia.type = TINYGLTF_TYPE_SCALAR;
+    model.accessors.push_back(ia);
+    prim.indices = 1;
+  }
+  tinygltf::Mesh mesh;
+  mesh.primitives.push_back(prim);
+  model.meshes.push_back(mesh);
+  tinygltf::Node node;
+  node.mesh = 0;
+  model.nodes.push_back(node);
+  tinygltf::Scene scene;
+  scene.nodes = {0};
+  model.scenes.push_back(scene);
+  model.defaultScene = 0;
+  model.asset.version = "2.0";
+  tinygltf::TinyGLTF writer;
+  ASSERT_TRUE(writer.WriteGltfSceneToFile(&model, path, true, true, false, false)) << path;
+}
+
+} // namespace
+
+TEST(MeshLoader, GltfStripsFansAndBadAccessors) {
+  LoadOptions opt;
+  opt.units = Units::None;
+  // A strip of 6 vertices zig-zagging along x: 4 triangles covering a 2 x 1 rectangle, all facing +Z.
+  const std::string strip = outputPath("strip.gltf");
+  writeRawGltf(strip, {0, 0, 0, 0, 1, 0, 1, 0, 0, 1, 1, 0, 2, 0, 0, 2, 1, 0}, {}, TINYGLTF_MODE_TRIANGLE_STRIP);
+  const LoadedBody s = loadBody(strip, opt);
+  EXPECT_EQ(s.body.numFaces(), 4);
+  EXPECT_NEAR(s.body.totalArea(), 2.0, 1e-6);
+  EXPECT_EQ(s.report.boundaryLoops, 1);
+  EXPECT_EQ(s.report.cleanup.facesReoriented % 4, 0); // all four agree (flipped together or not at all)
+  // A fan around the centre of a regular hexagon, indexed.
+  std::vector<float> hex = {0, 0, 0};
+  for (int k = 0; k <= 6; ++k)
+    for (float c : {std::cos(k * float(M_PI) / 3), std::sin(k * float(M_PI) / 3), 0.0f}) hex.push_back(c);
+  std::vector<std::uint16_t> fan = {0, 1, 2, 3, 4, 5, 6, 7};
+  const std::string fanPath = outputPath("fan.gltf");
+  writeRawGltf(fanPath, hex, fan, TINYGLTF_MODE_TRIANGLE_FAN);
+  const LoadedBody f = loadBody(fanPath, opt);
+  EXPECT_EQ(f.body.numFaces(), 6);
+  EXPECT_EQ(f.body.numVertices(), 7); // the closing vertex is welded to the first rim vertex
+  EXPECT_NEAR(f.body.totalArea(), 3.0 * std::sqrt(3.0) / 2.0, 1e-5);
+
+  // Index out of range, indices of the wrong type, a stride below the element size, a missing buffer view.
+  const std::string badIndex = outputPath("badindex.gltf");
+  writeRawGltf(badIndex, {0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, 3}, TINYGLTF_MODE_TRIANGLES);
+  expectInputError(badIndex, "index 3 out of range (3 vertices)");
+  auto edited = [&](const std::string& name, const std::string& from, const std::string& to) {
+    std::ifstream in(badIndex);
+    std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const size_t at = json.find(from);
+    EXPECT_NE(at, std::string::npos) << from << " in " << json;
+    if (at != std::string::npos) json.replace(at, from.size(), to);
+    const std::string p = outputPath(name);
+    writeText(p, json);
+    return p;
+  };
+  expectInputError(edited("floatindex.gltf", "\"componentType\":5123", "\"componentType\":5126"),
+                   "indices accessor 1 (3 elements) exceeds its buffer view"); // 3 floats do not fit 6 bytes
+  expectInputError(edited("stride.gltf", "\"byteLength\":36", "\"byteLength\":36,\"byteStride\":4"),
+                   "below its element size");
+  expectInputError(edited("noview.gltf", "\"bufferView\":1", "\"bufferView\":7"),
+                   "invalid bufferView"); // caught by tinygltf
+}
+
 TEST(MeshLoader, DetectsUnits) {
   const Body figure = makeTestFigure(3);
   const std::vector<std::pair<Units, std::string>> units = {{Units::Metre, "m"},
