@@ -55,7 +55,7 @@ double minAngleDeg(const Body& b) {
   return m;
 }
 
-void expectGoodRemesh(const Body& in, const Body& out, double L, double areaTol = 0.01) {
+void expectGoodRemesh(const Body& in, const Body& out, double L, double areaTol = 0.01, double flippedFraction = 0) {
   EXPECT_NEAR(out.meanEdgeLength(), L, 0.1 * L) << "mean edge";
   EXPECT_EQ(out.hasBoundary(), in.hasBoundary());
   EXPECT_EQ(countBoundaryLoops(out), countBoundaryLoops(in));
@@ -63,6 +63,15 @@ void expectGoodRemesh(const Body& in, const Body& out, double L, double areaTol 
   EXPECT_GT(regularFraction(out), 0.85);
   EXPECT_GT(minAngleDeg(out), 5.0);
   for (int f = 0; f < out.numFaces(); ++f) ASSERT_GT(out.faceAreas()(f), 0.0) << "face " << f;
+  // No face is flipped: each output normal agrees with the input's normal at the closest point. (On thin folds of
+  // a real body, ears and fingers, the closest input point may lie on the other side of the fold.)
+  const FaceBvh bvh(in);
+  int flipped = 0;
+  for (int f = 0; f < out.numFaces(); ++f) {
+    const ClosestPoint cp = bvh.closestPoint((out.corner(f, 0) + out.corner(f, 1) + out.corner(f, 2)) / 3.0);
+    if (in.faceNormals().row(cp.point.face).dot(out.faceNormals().row(f)) <= 0) ++flipped;
+  }
+  EXPECT_LE(flipped, flippedFraction * out.numFaces());
 }
 
 } // namespace
@@ -143,7 +152,7 @@ TEST(Remesh, SharedRealBody) {
   if (path.empty()) GTEST_SKIP() << "shared body absent";
   const LoadedBody body = loadBody(path);
   const Body out = remesh(body.body, RemeshOptions{});
-  expectGoodRemesh(body.body, out, 1.0);
+  expectGoodRemesh(body.body, out, 1.0, 0.01, 1e-3);
   EXPECT_EQ(countBoundaryLoops(out), 0);
   // At 1 cm the remesh cannot follow the ears, fingers and the tight armpit fold: there it deviates by up to
   // ~0.6 cm. Elsewhere it stays within a few mm: check the distribution of input-vertex distances.
