@@ -291,29 +291,7 @@ public:
       }
       next[v.idx()] = p;
     }
-    // Apply the moves, then undo those that turn a face over (more than ~85 degrees from its normal before the
-    // move), which happens where the surface folds tightly (ears, armpits, between fingers).
-    std::vector<Vec> old(nv);
-    for (const auto& v : m_.vertices()) {
-      old[v.idx()] = pos(v);
-      m_.set_point(v, toOm(next[v.idx()]));
-    }
-    for (int round = 0; round < 5; ++round) {
-      int reverted = 0;
-      for (const auto& f : m_.faces()) {
-        auto fv = m_.fv_iter(f);
-        const VH a = *fv, b = *++fv, c = *++fv;
-        const Vec nOld = (old[b.idx()] - old[a.idx()]).cross(old[c.idx()] - old[a.idx()]);
-        const Vec nNew = (pos(b) - pos(a)).cross(pos(c) - pos(a));
-        if (nNew.dot(nOld) > 0.1 * nNew.norm() * nOld.norm()) continue;
-        for (VH v : {a, b, c})
-          if (pos(v) != old[v.idx()]) {
-            m_.set_point(v, toOm(old[v.idx()]));
-            ++reverted;
-          }
-      }
-      if (reverted == 0) break;
-    }
+    for (const auto& v : m_.vertices()) m_.set_point(v, toOm(next[v.idx()]));
   }
 
 private:
