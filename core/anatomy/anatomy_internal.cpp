@@ -351,7 +351,7 @@ std::vector<CutLoop> makeCutPlanes(const Landmarks& l, const Skeleton& sk, doubl
     Eigen::Vector3d sh = (an - kn).normalized();
     set(L ? CutName::LeftAnkle : CutName::RightAnkle, -sh, an - 3.0 * sh);
     Eigen::Vector3d ua = (el - js).normalized();
-    set(L ? CutName::LeftShortSleeve : CutName::RightShortSleeve, -ua, js + 0.4 * (el - js));
+    set(L ? CutName::LeftShortSleeve : CutName::RightShortSleeve, -ua, js + 0.55 * (el - js));
     Eigen::Vector3d th = (kn - hp).normalized();
     set(L ? CutName::LeftShortLeg : CutName::RightShortLeg, -th, hp + 0.45 * (kn - hp));
   }
@@ -466,7 +466,60 @@ std::vector<Region> labelRegions(const MeshArrays& m, const VertexGraph& g, cons
     else
       reg[static_cast<size_t>(v)] = front ? Region::Abdomen : Region::LowerBack;
   }
+  makeRegionsConnected(g, reg);
   return reg;
+}
+
+void makeRegionsConnected(const VertexGraph& g, std::vector<Region>& reg) {
+  const int nv = static_cast<int>(reg.size());
+  for (int round = 0; round < 8; ++round) {
+    // components of equal labels
+    std::vector<int> comp(static_cast<size_t>(nv), -1);
+    std::vector<int> size;
+    std::vector<Region> label;
+    for (int v0 = 0; v0 < nv; ++v0) {
+      if (comp[static_cast<size_t>(v0)] >= 0) continue;
+      const int id = static_cast<int>(size.size());
+      const Region r = reg[static_cast<size_t>(v0)];
+      std::vector<int> q{v0};
+      comp[static_cast<size_t>(v0)] = id;
+      for (size_t h = 0; h < q.size(); ++h)
+        for (int e = g.start[static_cast<size_t>(q[h])]; e < g.start[static_cast<size_t>(q[h]) + 1]; ++e) {
+          int w = g.adj[static_cast<size_t>(e)];
+          if (comp[static_cast<size_t>(w)] < 0 && reg[static_cast<size_t>(w)] == r) {
+            comp[static_cast<size_t>(w)] = id;
+            q.push_back(w);
+          }
+        }
+      size.push_back(static_cast<int>(q.size()));
+      label.push_back(r);
+    }
+    std::map<Region, int> largest; // region -> component id of its largest piece
+    for (size_t c = 0; c < size.size(); ++c) {
+      auto it = largest.find(label[c]);
+      if (it == largest.end() || size[c] > size[static_cast<size_t>(it->second)])
+        largest[label[c]] = static_cast<int>(c);
+    }
+    bool changed = false;
+    std::vector<Region> next = reg;
+    for (int v = 0; v < nv; ++v) {
+      const int c = comp[static_cast<size_t>(v)];
+      if (largest[label[static_cast<size_t>(c)]] == c) continue;
+      std::map<Region, int> votes;
+      for (int e = g.start[static_cast<size_t>(v)]; e < g.start[static_cast<size_t>(v) + 1]; ++e) {
+        int w = g.adj[static_cast<size_t>(e)];
+        if (comp[static_cast<size_t>(w)] != c) votes[reg[static_cast<size_t>(w)]]++;
+      }
+      if (votes.empty()) continue;
+      Region best = votes.begin()->first;
+      for (auto& [r, n] : votes)
+        if (n > votes[best]) best = r;
+      next[static_cast<size_t>(v)] = best;
+      changed = true;
+    }
+    reg = next;
+    if (!changed) break;
+  }
 }
 
 void findMidlines(const MeshArrays& m, const Landmarks& l, const Skeleton& sk, double sagX, SurfacePolyline& front,

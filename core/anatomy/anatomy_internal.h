@@ -40,6 +40,9 @@ std::vector<CutLoop> makeCutPlanes(const Landmarks& l, const Skeleton& sk, doubl
 std::vector<Region> labelRegions(const MeshArrays& m, const VertexGraph& g, const Landmarks& l, const Skeleton& sk,
                                  double height);
 
+// Keep the largest connected piece of each region; smaller pieces join the region most of their neighbours have.
+void makeRegionsConnected(const VertexGraph& g, std::vector<Region>& regions);
+
 // Front (neck base -> crotch) and back (neck back -> crotch) midlines on the plane x = sagX.
 void findMidlines(const MeshArrays& m, const Landmarks& l, const Skeleton& sk, double sagX, SurfacePolyline& front,
                   SurfacePolyline& back);

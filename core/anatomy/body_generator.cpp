@@ -383,6 +383,7 @@ BodyGenerator::BodyGenerator(BodyGeneratorOptions options) : options_(options), 
   Landmarks L1 = findLandmarks(m1, s.skeleton);
   I.regions = labelRegions(m1, I.graph, L1, s.skeleton, s.height);
   fitRegionsToLoops(I, s.skeleton);
+  makeRegionsConnected(I.graph, I.regions);
   for (int v = 0; v < I.templatePositions.rows(); ++v)
     if (I.templatePositions(v, 0) < 0)
       I.regions[static_cast<size_t>(v)] =

@@ -182,7 +182,7 @@ ShapeParams makeShape(const BodyMeasurements& m, const ShapeCorrection& c) {
   // ---- torso: vertical segment, keys at crotch base, hip, waist, underbust, chest, armpit, top
   const double yCrotch = m.inseam + c.crotchShift;
   const double yBottom = yCrotch + 0.027 * H; // the bottom dome (cap 0.03 H) reaches down to the crotch
-  const double yTop = 0.795 * H;
+  const double yTop = 0.785 * H;
   std::array<double, 7> ky = {yBottom, yCrotch + 0.05 * H, (female ? 0.625 : 0.61) * H, 0.68 * H, 0.72 * H, 0.75 * H,
                               yTop};
   const double underbust = female ? 0.55 * m.waist + 0.45 * m.chest - 1.0 : 0.35 * m.waist + 0.65 * m.chest;
@@ -267,7 +267,7 @@ ShapeParams makeShape(const BodyMeasurements& m, const ShapeCorrection& c) {
   }
 
   // ---- shoulders and arms (left; x > 0)
-  const Eigen::Vector3d js(0.5 * m.shoulderWidth - 3.0 + c.shoulderX, 0.805 * H, -0.5);
+  const Eigen::Vector3d js(0.5 * m.shoulderWidth - 3.0 + c.shoulderX, 0.79 * H, -0.5);
   Eigen::Vector3d dir(std::sin(deg(40)), -std::cos(deg(40)), 0.06);
   dir.normalize();
   const double lu = 0.54 * m.armLength * c.armScale, lf = 0.44 * m.armLength * c.armScale;
@@ -277,7 +277,7 @@ ShapeParams makeShape(const BodyMeasurements& m, const ShapeCorrection& c) {
   const double ra = (female ? 0.30 : 0.31) * m.chest / (2 * M_PI);
   Segment& girdle = s.seg[PGirdle];
   girdle.A = Eigen::Vector3d(0, 0.80 * H, -1.8);
-  girdle.B = js + Eigen::Vector3d(0, 1.5, -0.5);
+  girdle.B = js + Eigen::Vector3d(0, 1.0, -0.5);
   girdle.e2hint = Eigen::Vector3d::UnitZ();
   girdle.keys = {{0, 5.5, 5.0, 5.5, 0, 2}, {1, 4.8, 4.8, 4.8, 0, 2}};
   girdle.capA = girdle.capB = 4.0;
@@ -325,7 +325,7 @@ ShapeParams makeShape(const BodyMeasurements& m, const ShapeCorrection& c) {
   const double hx = 0.095 * m.hip;
   const Eigen::Vector3d hipJ(hx, yCrotch + 0.045 * H, 0.5);
   const double yKnee = 0.285 * H, yAnkle = 0.045 * H;
-  const double spread = std::tan(deg(6.0));
+  const double spread = std::tan(deg(4.5));
   const Eigen::Vector3d knee(hx + spread * (hipJ.y() - yKnee), yKnee, 0.8);
   const Eigen::Vector3d ankle(hx + spread * (hipJ.y() - yAnkle), yAnkle, -0.5);
   const double rt = m.thigh * c.thigh / (2 * M_PI);

@@ -1,10 +1,12 @@
 #include "core/anatomy/garment_domain.h"
 
+#include "core/anatomy/anatomy_internal.h"
 #include "core/anatomy/cut_loops.h"
 #include "core/anatomy/mesh_slice.h"
 #include "core/mesh/bvh.h"
 #include "core/util/error.h"
 
+#include <map>
 #include <set>
 
 namespace stylevo {
@@ -234,6 +236,7 @@ GarmentDomain makeGarmentDomain(const Body& body, const Anatomy& anatomy, Garmen
       a.vertexRegion[i] = r;
     }
   }
+  makeRegionsConnected(vertexGraph(d.surface.numVertices(), d.surface.faces()), a.vertexRegion);
   FaceBvh bvh(d.surface);
   auto project = [&](const Landmark& l) {
     Landmark r;

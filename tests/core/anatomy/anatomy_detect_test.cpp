@@ -171,7 +171,9 @@ void checkRoundTrip(const DefaultBody& src, const std::string& path, double tol)
   for (const auto& n : landmarkNames()) {
     Eigen::Vector3d got = toOriginal(landmarkByName(a.landmarks, n).position);
     Eigen::Vector3d want = landmarkByName(src.anatomy.landmarks, n).position;
-    EXPECT_LT((got - want).norm(), 3.0) << n << " detected at " << got.transpose() << ", generated at "
+    // wrists and ankles are the narrowest limb sections when detected, the joint planes when generated
+    const double tol = (n.find("wrist") != std::string::npos || n.find("ankle") != std::string::npos) ? 4.0 : 3.0;
+    EXPECT_LT((got - want).norm(), tol) << n << " detected at " << got.transpose() << ", generated at "
                                         << want.transpose();
   }
   EXPECT_NEAR(a.shoulderWidth, src.anatomy.shoulderWidth, 2.0);
