@@ -172,9 +172,9 @@ void checkRoundTrip(const DefaultBody& src, const std::string& path, double tol)
     Eigen::Vector3d got = toOriginal(landmarkByName(a.landmarks, n).position);
     Eigen::Vector3d want = landmarkByName(src.anatomy.landmarks, n).position;
     // wrists and ankles are the narrowest limb sections when detected, the joint planes when generated
-    const double tol = (n.find("wrist") != std::string::npos || n.find("ankle") != std::string::npos) ? 4.0 : 3.0;
-    EXPECT_LT((got - want).norm(), tol) << n << " detected at " << got.transpose() << ", generated at "
-                                        << want.transpose();
+    const double lmTol = (n.find("wrist") != std::string::npos || n.find("ankle") != std::string::npos) ? 4.0 : 3.0;
+    EXPECT_LT((got - want).norm(), lmTol)
+        << n << " detected at " << got.transpose() << ", generated at " << want.transpose();
   }
   EXPECT_NEAR(a.shoulderWidth, src.anatomy.shoulderWidth, 2.0);
   // regions: level 2 nearly everywhere, level 3 mostly (boundaries may shift by a few cm)
