@@ -31,7 +31,7 @@ struct Curve {
 };
 
 struct JunctionGraphOptions {
-  double weldDistance = 0.05;     // cm: curve ends closer than this are one node
+  double weldDistance = 0.1;      // cm: curve ends closer than this are one node
   double boundaryDistance = 0.05; // cm: an end this close to the domain boundary is a Boundary node
 };
 

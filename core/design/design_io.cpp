@@ -164,7 +164,7 @@ Design designFromJson(const json& j, const Body& body, const std::string& source
                ")");
       if (!line.empty()) {
         const double gap = (body.position(line.back().end()) - body.position(a)).norm();
-        if (gap > 0.01)
+        if (gap > 0.15)
           r.fail(sw + " does not start where the previous segment ends (gap " + std::to_string(gap) + " cm)");
       }
       line.push_back(FaceSegment{a.face, a.bary, b.bary});

@@ -5,7 +5,8 @@
 //    "curves": [ {"segments": [ [{"face": f, "bary": [u, v, w]}, {"face": f, "bary": [u, v, w]}], ... ]}, ... ],
 //    "field": [V numbers] (optional), "fitness": number or null,
 //    "lineage": {"parents": [...], "operators": [...], "generation": g}}
-// Every segment is a pair of {face, bary} points in the same face. The junction graph is not stored: it is
+// Every segment is a pair of {face, bary} points in the same face; consecutive segments meet within 1.5 mm
+// (curves joined at a welded node may keep a gap up to the weld distance). The junction graph is not stored: it is
 // rebuilt on read (CurveNetwork::fromPolylines). Validated on read: another body (vertex/face counts or
 // connectivity hash differ), a face index out of range, barycentrics that are not a convex combination, NaN
 // anywhere, missing keys or wrong types: InputError(file, fault), and nothing is returned half-loaded.

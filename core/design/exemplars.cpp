@@ -121,7 +121,8 @@ Pieces sideSeams(const Recipe& r) {
 }
 
 Pieces princessLines(const Recipe& r) {
-  const double a = 0.5 * std::abs(r.left.dot(r.armpitL - r.mid));
+  // (+0.37 mm keeps the planes off the vertex columns of the mirror-symmetric template.)
+  const double a = 0.5 * std::abs(r.left.dot(r.armpitL - r.mid)) + 0.037;
   Pieces out = r.coronal();
   for (double sgn : {1.0, -1.0}) {
     const Pieces cut = r.section(r.plane(r.mid + sgn * a * r.left, r.left));
@@ -327,6 +328,24 @@ std::vector<SurfacePolyline> splitAtJunctions(const Body& body, const std::vecto
         splits[j][l].push_back(w);
       }
   }
+  // Curve ends on another curve's interior in a neighbouring face (the end lies on a shared edge): 3D test.
+  for (int i = 0; i < static_cast<int>(lines.size()); ++i) {
+    if (lines[i].empty()) continue;
+    for (int e = 0; e < 2; ++e) {
+      const Vec3 p = body.position(e == 0 ? lines[i].front().start() : lines[i].back().end());
+      for (int j = 0; j < static_cast<int>(lines.size()); ++j) {
+        if (j == i) continue;
+        for (int k = 0; k < static_cast<int>(lines[j].size()); ++k) {
+          const Vec3 a = body.position(lines[j][k].start()), b = body.position(lines[j][k].end());
+          const Vec3 ab = b - a;
+          const double l2 = ab.squaredNorm();
+          if (l2 <= 0.0) continue;
+          const double t = std::clamp((p - a).dot(ab) / l2, 0.0, 1.0);
+          if ((a + t * ab - p).norm() <= tolerance) splits[j][k].push_back(t);
+        }
+      }
+    }
+  }
   std::vector<SurfacePolyline> out;
   for (int i = 0; i < static_cast<int>(lines.size()); ++i) {
     SurfacePolyline cur;
@@ -361,7 +380,7 @@ std::vector<SurfacePolyline> splitAtJunctions(const Body& body, const std::vecto
   return out;
 }
 
-CurveNetwork closeNetwork(const Body& body, CurveNetwork network) {
+CurveNetwork closeNetwork(const Body& body, CurveNetwork network, const JunctionGraphOptions& graph) {
   for (int iter = 0; iter < 1000; ++iter) {
     std::vector<SurfacePolyline> keep;
     bool removed = false;
@@ -375,7 +394,7 @@ CurveNetwork closeNetwork(const Body& body, CurveNetwork network) {
       keep.push_back(c.segments);
     }
     if (!removed) break;
-    network = CurveNetwork::fromPolylines(body, keep);
+    network = CurveNetwork::fromPolylines(body, keep, graph);
   }
   return network;
 }
@@ -415,14 +434,26 @@ const std::vector<ExemplarInfo>& exemplarCatalogue() {
   return list;
 }
 
+std::vector<SurfacePolyline> exemplarPieces(const GarmentDomain& domain, const std::string& name) {
+  for (const auto& [info, fn] : recipes())
+    if (info.name == name) return fn(Recipe(domain));
+  throw Error("exemplar " + name + ": no such recipe");
+}
+
 Design makeExemplar(const GarmentDomain& domain, const std::string& name) {
   for (const auto& [info, fn] : recipes()) {
     if (info.name != name) continue;
     const Recipe r(domain);
-    const Pieces pieces = splitAtJunctions(domain.surface, fn(r));
+    // Plane sections meet within rounding; 1 mm welds them (the surface's edges are ~1 cm).
+    const double weld = 0.1;
+    Pieces pieces;
+    for (auto& p : splitAtJunctions(domain.surface, fn(r), weld))
+      if (pieceLength(domain.surface, p) > weld) pieces.push_back(std::move(p));
+    JunctionGraphOptions graph;
+    graph.weldDistance = weld;
     Design d;
     d.name = name;
-    d.curves = closeNetwork(domain.surface, CurveNetwork::fromPolylines(domain.surface, pieces));
+    d.curves = closeNetwork(domain.surface, CurveNetwork::fromPolylines(domain.surface, pieces, graph), graph);
     if (d.curves.empty())
       throw Error("exemplar " + name + ": the recipe gave no closed network on " + domain.surface.name());
     d.lineage.operators = {"exemplar:" + name};

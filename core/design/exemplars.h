@@ -35,13 +35,15 @@ const std::vector<ExemplarInfo>& exemplarCatalogue();
 // naming the recipe when a recipe yields no curves on this body.
 std::vector<Design> makeExemplars(const GarmentDomain& domain);
 Design makeExemplar(const GarmentDomain& domain, const std::string& name);
+// The recipe's raw curve pieces (plane sections, clipped), before junction splitting and closing.
+std::vector<SurfacePolyline> exemplarPieces(const GarmentDomain& domain, const std::string& name);
 
 // Splits curves where another curve's end lies on their interior (within tolerance cm), so that T and X
 // crossings become nodes of the junction graph.
 std::vector<SurfacePolyline> splitAtJunctions(const Body& body, const std::vector<SurfacePolyline>& lines,
                                               double tolerance = 0.05);
 // Removes curves with a free (Terminal) end until none is left: the network becomes closed.
-CurveNetwork closeNetwork(const Body& body, CurveNetwork network);
+CurveNetwork closeNetwork(const Body& body, CurveNetwork network, const JunctionGraphOptions& graph = {});
 
 // Mirror asymmetry of a network: mean and max distance (cm) from its points, reflected across the sagittal
 // plane, to the network.

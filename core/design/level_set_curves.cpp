@@ -74,12 +74,8 @@ std::vector<SurfacePolyline> clipPolyline(const Body& body, const SurfacePolylin
     return b[0] * h[F(face, 0)] + b[1] * h[F(face, 1)] + b[2] * h[F(face, 2)];
   };
   auto flush = [&]() {
-    if (!cur.empty()) {
-      double len = 0.0;
-      for (const auto& s : cur) len += (body.position(s.end()) - body.position(s.start())).norm();
-      if (len >= minLength) out.push_back(cur);
-      cur.clear();
-    }
+    if (!cur.empty()) out.push_back(cur);
+    cur.clear();
   };
   for (const FaceSegment& s : line) {
     const double ha = value(s.face, s.a), hb = value(s.face, s.b);
@@ -100,15 +96,22 @@ std::vector<SurfacePolyline> clipPolyline(const Body& body, const SurfacePolylin
   flush();
   // A closed loop cut open: join the last piece onto the first when they meet.
   if (out.size() >= 2 && !line.empty()) {
-    const bool closed = (body.position(line.front().start()) - body.position(line.back().end())).norm() < 1e-9;
-    if (closed && (body.position(out.back().back().end()) - body.position(out.front().front().start())).norm() < 1e-9) {
+    const bool closed = (body.position(line.front().start()) - body.position(line.back().end())).norm() < 1e-6;
+    if (closed && (body.position(out.back().back().end()) - body.position(out.front().front().start())).norm() < 1e-6) {
       SurfacePolyline joined = out.back();
       joined.insert(joined.end(), out.front().begin(), out.front().end());
       out.front() = std::move(joined);
       out.pop_back();
     }
   }
-  return out;
+  // Short pieces go only now, so a loop cut open just after its start still joins up.
+  std::vector<SurfacePolyline> kept;
+  for (auto& p : out) {
+    double len = 0.0;
+    for (const auto& s : p) len += (body.position(s.end()) - body.position(s.start())).norm();
+    if (len >= minLength) kept.push_back(std::move(p));
+  }
+  return kept;
 }
 
 std::vector<SurfacePolyline> clipPolylines(const Body& body, const std::vector<SurfacePolyline>& lines,
