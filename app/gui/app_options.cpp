@@ -18,7 +18,8 @@ render::ViewPreset parseView(const std::string& text) {
 std::string appUsage() {
   return "usage: stylevo [--body FILE | --sphere] [--preset male|female] [--garment full_suit|shorty|rash_guard|"
          "leggings]\n"
-         "               [--streamlines FILE] [--design FILE] [--no-default-streamlines] [--no-default-design]\n"
+         "               [--streamlines FILE] [--design FILE | --exemplar NAME] [--no-default-streamlines]\n"
+         "               [--no-default-design]\n"
          "               [--screenshot OUT.png [--view front|back|side|top] [--size WxH] [--with-ui] [--wireframe]\n"
          "                [--color domain|panels|field] [--sketch x,y,x,y,... (repeatable)]]\n";
 }
@@ -43,6 +44,8 @@ AppOptions parseAppOptions(const std::vector<std::string>& args) {
       o.streamlinesPath = value();
     else if (a == "--design")
       o.designPath = value();
+    else if (a == "--exemplar")
+      o.exemplar = value();
     else if (a == "--no-default-streamlines")
       o.defaultStreamlines = false;
     else if (a == "--no-default-design")

@@ -1,7 +1,7 @@
 #pragma once
 // Command line of the desktop app.
 //   stylevo [--body FILE | --sphere] [--preset male|female] [--garment full_suit|shorty|rash_guard|leggings]
-//           [--streamlines FILE] [--design FILE] [--no-default-streamlines] [--no-default-design]
+//           [--streamlines FILE] [--design FILE | --exemplar NAME] [--no-default-streamlines] [--no-default-design]
 //           [--screenshot OUT.png [--view front|back|side|top] [--size WxH] [--with-ui] [--wireframe]
 //            [--color domain|panels|field] [--sketch x,y,x,y,... (repeatable)]]
 #include "render/camera.h"
@@ -18,8 +18,9 @@ struct AppOptions {
   bool sphere = false;         // a test sphere instead of a body
   std::string preset = "male"; // generated body preset
   std::string garment = "full_suit";
-  std::string streamlinesPath; // "" = the default streamlines when they exist
-  std::string designPath;      // "" = the first exemplar design when it exists
+  std::string streamlinesPath;             // "" = the default streamlines when they exist
+  std::string designPath;                  // "" = the exemplar below (when the body has a garment domain)
+  std::string exemplar = "chest_yoke"; // exemplar recipe shown by default (core/design/exemplars.h)
   bool defaultStreamlines = true;
   bool defaultDesign = true;
   std::string screenshotPath; // non-empty: draw, write the PNG, exit

@@ -2,6 +2,7 @@
 
 #include "core/design/curves_to_field.h"
 #include "core/design/design_io.h"
+#include "core/design/exemplars.h"
 #include "core/geodesic/heat_geodesics.h"
 #include "core/streamlines/streamline_tracer.h"
 #include "core/util/error.h"
@@ -77,20 +78,48 @@ std::vector<int> spreadPanelLabels(const Body& s, const Eigen::VectorXi& labels)
   return out;
 }
 
-DesignView prepareDesign(std::shared_ptr<const Workspace> ws, const std::string& path) {
+// Field (from the design, or computed from its curves) and panels of a design on the workspace surface.
+DesignView finishDesign(std::shared_ptr<const Workspace> ws, Design design, const std::string& label) {
   DesignView view;
   view.workspace = ws;
-  view.path = path;
+  view.path = label;
+  view.design = std::move(design);
   const Body& surface = ws->surface();
-  view.design = readDesign(path, surface);
   if (view.design.field && view.design.field->size() == surface.numVertices()) {
     view.field = *view.design.field;
   } else {
-    if (view.design.curves.empty()) throw InputError(path, "the design has no curves and no field");
+    if (view.design.curves.empty()) throw InputError(label, "the design has no curves and no field");
     HeatGeodesicSolver heat(surface);
     view.field = curvesToField(heat, view.design.curves);
   }
   view.panels = computePanels(surface, view.field);
+  return view;
+}
+
+DesignView prepareDesign(std::shared_ptr<const Workspace> ws, const std::string& path) {
+  DesignView view = finishDesign(ws, readDesign(path, ws->surface()), path);
+  return view;
+}
+
+// An exemplar recipe on this body: the stored assets/designs/<name>.json when it fits the surface, else built
+// from the domain's anatomy.
+DesignView prepareExemplar(std::shared_ptr<const Workspace> ws, const std::string& name) {
+  if (!ws->domain()) throw Error("exemplar " + name + ": needs a garment domain (" + ws->domainError() + ")");
+  const fs::path stored = fs::path(STYLEVO_ASSET_DIR) / "designs" / (name + ".json");
+  std::error_code ec;
+  if (fs::is_regular_file(stored, ec)) {
+    try {
+      DesignView view = finishDesign(ws, readDesign(stored.string(), ws->surface()), stored.string());
+      view.exemplar = name;
+      return view;
+    } catch (const InputError&) {
+      // another body: build the recipe on this one
+    }
+  }
+  Design design = makeExemplar(*ws->domain(), name);
+  if (design.name.empty()) design.name = name;
+  DesignView view = finishDesign(ws, std::move(design), "exemplar " + name);
+  view.exemplar = name;
   return view;
 }
 
@@ -136,17 +165,6 @@ void applyStyle() {
 const GarmentKind kGarmentKinds[] = {GarmentKind::FullSuit, GarmentKind::Shorty, GarmentKind::RashGuard,
                                      GarmentKind::Leggings};
 
-std::string firstExemplarDesign() {
-  const fs::path dir = fs::path(STYLEVO_ASSET_DIR) / "designs";
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) return "";
-  std::vector<std::string> files;
-  for (const auto& e : fs::directory_iterator(dir, ec))
-    if (e.path().extension() == ".json") files.push_back(e.path().string());
-  std::sort(files.begin(), files.end());
-  return files.empty() ? "" : files.front();
-}
-
 } // namespace
 
 Viewer::Viewer(AppOptions options) : options_(std::move(options)) {
@@ -156,6 +174,8 @@ Viewer::Viewer(AppOptions options) : options_(std::move(options)) {
   for (int i = 0; i < 4; ++i)
     if (garmentKindName(kGarmentKinds[i]) == options_.garment) garmentIndex_ = i;
   presetIndex_ = options_.preset == "female" ? 0 : 1;
+  for (size_t i = 0; i < exemplarCatalogue().size(); ++i)
+    if (exemplarCatalogue()[i].name == options_.exemplar) exemplarIndex_ = static_cast<int>(i);
   std::snprintf(bodyPathBuf_, sizeof(bodyPathBuf_), "%s", options_.bodyPath.c_str());
   std::snprintf(strokesPathBuf_, sizeof(strokesPathBuf_), "%s",
                 options_.streamlinesPath.empty() ? "strokes.json" : options_.streamlinesPath.c_str());
@@ -237,7 +257,12 @@ void Viewer::onWorkspaceReady(std::shared_ptr<const Workspace> ws) {
     fitness_.reset();
   } else {
     field_.reset();
-    if (design_) openDesign(design_->path);
+    if (design_) {
+      if (!design_->exemplar.empty())
+        openExemplar(design_->exemplar);
+      else
+        openDesign(design_->path);
+    }
   }
   surfaceDirty_ = colorsDirty_ = overlaysDirty_ = true;
   requestField();
@@ -290,7 +315,9 @@ void Viewer::pollJobs(bool wait) {
       design_ = std::move(view);
       colorsDirty_ = overlaysDirty_ = true;
       evaluateDesignFitness();
-      message("design " + design_->path + ": " + std::to_string(design_->panels.count()) + " panels", false);
+      message("design " + design_->path + ": " + std::to_string(design_->design.curves.numCurves()) + " curves, " +
+                  std::to_string(design_->panels.count()) + " panels",
+              false);
     } catch (const std::exception& e) {
       message(e.what(), true);
     }
@@ -311,6 +338,19 @@ void Viewer::openDesign(const std::string& path) {
   if (!workspace_) return;
   if (designJob_.valid()) designJob_.wait();
   designJob_ = std::async(std::launch::async, prepareDesign, workspace_, path);
+}
+
+void Viewer::openExemplar(const std::string& name) {
+  if (!workspace_) return;
+  if (designJob_.valid()) designJob_.wait();
+  designJob_ = std::async(std::launch::async, prepareExemplar, workspace_, name);
+}
+
+void Viewer::openDefaultDesign() {
+  if (!options_.designPath.empty())
+    openDesign(options_.designPath);
+  else if (options_.defaultDesign && workspace_ && workspace_->domain())
+    openExemplar(options_.exemplar);
 }
 
 render::Viewport Viewer::viewportRect() const {
@@ -392,7 +432,7 @@ void Viewer::syncScene() {
     if (showCurves_ && design_) {
       std::vector<render::Polyline> lines;
       for (const Curve& c : design_->design.curves.curves)
-        for (auto& p : render::polylinesOnSurface(surface, c.segments, kCurveColor, 4.5f, lift)) lines.push_back(p);
+        for (auto& p : render::polylinesOnSurface(surface, c.segments, kCurveColor, 5.0f, lift)) lines.push_back(p);
       renderer_->setLineLayer("30_curves", lines);
     }
     if (showStrokes_) {
@@ -401,7 +441,7 @@ void Viewer::syncScene() {
       for (int i = 0; i < static_cast<int>(set.size()); ++i) {
         const bool sel = i == strokes_.selected();
         for (auto& p : render::polylinesOnSurface(surface, set[i].segments, sel ? kSelectedStrokeColor : kStrokeColor,
-                                                  sel ? 6.0f : 4.0f, lift * 1.5f))
+                                                  sel ? 5.5f : 3.5f, lift * 1.5f))
           lines.push_back(p);
       }
       renderer_->setLineLayer("40_strokes", lines);
@@ -622,9 +662,7 @@ int Viewer::run() {
         openStrokes(options_.streamlinesPath);
       else if (options_.defaultStreamlines)
         loadDefaultStrokes();
-      std::string design =
-          options_.designPath.empty() && options_.defaultDesign ? firstExemplarDesign() : options_.designPath;
-      if (!design.empty()) openDesign(design);
+      openDefaultDesign();
     }
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
@@ -646,13 +684,8 @@ int Viewer::runScreenshot() {
     loadDefaultStrokes();
   }
   pollJobs(true);
-  const std::string design =
-      options_.designPath.empty() && options_.defaultDesign ? firstExemplarDesign() : options_.designPath;
-  if (!design.empty()) {
-    openDesign(design);
-    pollJobs(true);
-    if (!design_ && !options_.designPath.empty()) return 1;
-  }
+  openDefaultDesign();
+  pollJobs(true);
   if (!options_.designPath.empty() && !design_) return 1;
   camera_.setView(options_.view);
   syncScene();

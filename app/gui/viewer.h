@@ -38,7 +38,8 @@ struct FieldResult {
 // An open design prepared for display: its field (from the file or computed from the curves) and panels.
 struct DesignView {
   std::shared_ptr<const Workspace> workspace;
-  std::string path;
+  std::string path;     // file, or "exemplar <name>"
+  std::string exemplar; // recipe name when it is an exemplar
   Design design;
   DesignField field;
   PanelSet panels;
@@ -62,6 +63,8 @@ private:
   void onWorkspaceReady(std::shared_ptr<const Workspace> ws);
   void requestField();
   void openDesign(const std::string& path);
+  void openExemplar(const std::string& name);
+  void openDefaultDesign();                  // --design, else the default exemplar when there is a domain
   bool openStrokes(const std::string& path); // false (and a message) when the file cannot be used
   void saveStrokes(const std::string& path);
   void loadDefaultStrokes();
@@ -133,6 +136,7 @@ private:
   char strokesPathBuf_[512] = "";
   char designPathBuf_[512] = "";
   int garmentIndex_ = 0;
+  int exemplarIndex_ = 0;
   int presetIndex_ = 1;
   std::string message_;
   bool messageIsError_ = false;

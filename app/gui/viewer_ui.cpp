@@ -2,6 +2,7 @@
 #include "app/gui/viewer.h"
 
 #include "core/anatomy/body_measurements.h"
+#include "core/design/exemplars.h"
 
 #include <GLFW/glfw3.h>
 #include <algorithm>
@@ -86,7 +87,7 @@ void Viewer::drawBodyPanel() {
   ImGui::Combo("Garment", &garmentIndex_, kGarmentLabels, IM_ARRAYSIZE(kGarmentLabels));
   helpMarker("The part of the body the garment covers; strokes and designs live on it.");
 
-  if (ImGui::TreeNodeEx("Generate from measurements", ImGuiTreeNodeFlags_DefaultOpen)) {
+  if (ImGui::TreeNodeEx("Generate from measurements")) {
     const char* presets[] = {"Female", "Male"};
     if (ImGui::Combo("Preset", &presetIndex_, presets, 2)) {
       bodySource_.measurements = presetMeasurements(presetIndex_ == 0 ? BodyPreset::Female : BodyPreset::Male);
@@ -245,6 +246,19 @@ void Viewer::drawDesignPanel() {
   ImGui::BeginDisabled(!workspace_ || designPathBuf_[0] == 0);
   if (ImGui::Button("Open")) openDesign(designPathBuf_);
   ImGui::EndDisabled();
+  {
+    const auto& catalogue = exemplarCatalogue();
+    std::vector<const char*> names;
+    for (const ExemplarInfo& e : catalogue) names.push_back(e.name.c_str());
+    exemplarIndex_ = std::clamp(exemplarIndex_, 0, std::max(0, static_cast<int>(names.size()) - 1));
+    ImGui::SetNextItemWidth(-70);
+    ImGui::Combo("##exemplar", &exemplarIndex_, names.data(), static_cast<int>(names.size()));
+    helpMarker("The ten exemplar recipes (paper Sec. 5), built from this body's anatomy.");
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!workspace_ || !workspace_->domain() || names.empty() || designJob_.valid());
+    if (ImGui::Button("Show")) openExemplar(catalogue[exemplarIndex_].name);
+    ImGui::EndDisabled();
+  }
   if (designJob_.valid()) ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "Preparing the design ...");
   if (design_) {
     const Design& d = design_->design;
@@ -259,7 +273,14 @@ void Viewer::drawDesignPanel() {
       std::vector<float> h(fitness_->histogram.begin(), fitness_->histogram.end());
       char overlay[64];
       std::snprintf(overlay, sizeof(overlay), "E(l) in [0, pi/4], %zu bins", h.size());
-      ImGui::PlotHistogram("##hist", h.data(), static_cast<int>(h.size()), 0, overlay, 0.0f, 1.0f, ImVec2(-1, 110));
+      // Paper Fig. 4: share of the curve length per bin of the segment score E(l), from 0 (aligned with the field
+      // modulo 90 degrees) to pi/4 (diagonal to it).
+      const float width = ImGui::GetContentRegionAvail().x;
+      const float top = h.empty() ? 1.0f : std::max(0.25f, *std::max_element(h.begin(), h.end()) * 1.1f);
+      ImGui::PlotHistogram("##hist", h.data(), static_cast<int>(h.size()), 0, overlay, 0.0f, top, ImVec2(width, 110));
+      ImGui::TextDisabled("E(l) = 0");
+      ImGui::SameLine(width - ImGui::CalcTextSize("pi/4").x);
+      ImGui::TextDisabled("pi/4");
       ImGui::TextDisabled("left F = %.3f, right F = %.3f", fitness_->leftF, fitness_->rightF);
     } else if (d.fitness) {
       ImGui::Text("Fitness (stored) F = %.3f", *d.fitness);
