@@ -426,9 +426,9 @@ struct Fit {
 
 // Stage A: correct the implicit shape until its girths at the key levels hit the targets times the gains.
 ShapeParams calibrateImplicit(const BodyMeasurements& m, ShapeCorrection& c, const std::array<double, 7>& gainTorso,
-                              double gainThigh, double gainNeck) {
+                              double gainThigh, double gainNeck, int iterations) {
   ShapeParams s = makeShape(m, c);
-  for (int it = 0; it < 5; ++it) {
+  for (int it = 0; it < iterations; ++it) {
     std::array<double, 7> ky = torsoKeyHeights(s);
     for (size_t i = 0; i < 7; ++i) {
       const auto& key = s.seg[PTorso].keys[i];
@@ -471,7 +471,7 @@ GeneratedBody BodyGenerator::generate(const BodyMeasurements& m) const {
   Fit fit;
   for (int pass = 0; pass <= options_.girthPasses; ++pass) {
     ShapeCorrection c = corr;
-    fit.shape = calibrateImplicit(m, c, gt, gThigh, gNeck);
+    fit.shape = calibrateImplicit(m, c, gt, gThigh, gNeck, 5);
     corr = c;
     fit.positions = I.mapPositions(fit.shape);
     MeshArrays arr{&fit.positions, &I.faces, &I.adjacency};

@@ -79,7 +79,15 @@ std::vector<int> insertCutLoop(CutMesh& m, const Eigen::Vector4d& plane, const E
       }
       if (z == 2) ok = false;
     }
-    if (!ok) continue;
+    if (!ok) {
+      // cannot join the loop without a face lying in the plane: push it clear of the plane instead (no sliver)
+      if (move) {
+        const double target = s >= 0 ? snapTol : -snapTol;
+        m.positions[static_cast<size_t>(v)] += (target - s) * n;
+        sd[static_cast<size_t>(v)] = target;
+      }
+      continue;
+    }
     if (move) m.positions[static_cast<size_t>(v)] -= s * n;
     sd[static_cast<size_t>(v)] = 0.0;
     zero[static_cast<size_t>(v)] = 1;
