@@ -456,20 +456,13 @@ ShapeParams calibrateImplicit(const BodyMeasurements& m, ShapeCorrection& c, con
   return s;
 }
 
-} // namespace
-
-Eigen::MatrixX3d BodyGenerator::positions(const BodyMeasurements& m) const {
-  return generate(m).body.positions();
-}
-
-GeneratedBody BodyGenerator::generate(const BodyMeasurements& m) const {
-  validateMeasurements(m);
-  const Impl& I = *impl_;
+// Stages A and B: the shape whose measured body hits the request.
+Fit fitMeasurements(const BodyGenerator::Impl& I, const BodyMeasurements& m, int passes) {
   ShapeCorrection corr;
   std::array<double, 7> gt{{1, 1, 1, 1, 1, 1, 1}};
   double gThigh = 1, gNeck = 1;
   Fit fit;
-  for (int pass = 0; pass <= options_.girthPasses; ++pass) {
+  for (int pass = 0; pass <= passes; ++pass) {
     ShapeCorrection c = corr;
     fit.shape = calibrateImplicit(m, c, gt, gThigh, gNeck, 5);
     corr = c;
@@ -483,7 +476,7 @@ GeneratedBody BodyGenerator::generate(const BodyMeasurements& m) const {
                 ok(m.thigh, r.thigh, 0.005) && ok(m.neck, r.neck, 0.005) &&
                 std::abs(r.shoulderWidth - m.shoulderWidth) < 0.3 && std::abs(r.armLength - m.armLength) < 0.3 &&
                 std::abs(r.inseam - m.inseam) < 0.3;
-    if (good || pass == options_.girthPasses) break;
+    if (good || pass == passes) break;
     auto ratio = [](double want, double got) { return got > 0 ? std::clamp(want / got, 0.8, 1.25) : 1.0; };
     auto shift = [](double d) { return std::clamp(d, -6.0, 6.0); };
     const double rc = ratio(m.chest, r.chest);
@@ -498,6 +491,20 @@ GeneratedBody BodyGenerator::generate(const BodyMeasurements& m) const {
     corr.armScale *= ratio(m.armLength, r.armLength);
     corr.crotchShift += shift(m.inseam - r.inseam);
   }
+  return fit;
+}
+
+} // namespace
+
+Eigen::MatrixX3d BodyGenerator::positions(const BodyMeasurements& m) const {
+  validateMeasurements(m);
+  return fitMeasurements(*impl_, m, options_.girthPasses).positions;
+}
+
+GeneratedBody BodyGenerator::generate(const BodyMeasurements& m) const {
+  validateMeasurements(m);
+  const Impl& I = *impl_;
+  Fit fit = fitMeasurements(I, m, options_.girthPasses);
   std::string name = presetName(m.preset) + "_" + std::to_string(static_cast<int>(std::lround(m.height)));
   GeneratedBody out{Body(fit.positions, I.faces, name), Anatomy{}, m, fit.measured};
   Anatomy& a = out.anatomy;

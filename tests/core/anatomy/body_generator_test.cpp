@@ -8,7 +8,9 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 
 namespace stylevo {
 namespace {
@@ -222,6 +224,35 @@ TEST(BodyGenerator, TrunkLineRunsDownTheMiddle) {
   }
   EXPECT_GT(b.position(d.anatomy.frontMidline[5].start()).z(), 0.0);
   EXPECT_LT(b.position(d.anatomy.backMidline[5].start()).z(), 0.0);
+}
+
+TEST(BodyGenerator, PositionsFastPathMatchesGenerate) {
+  BodyMeasurements m = presetMeasurements(BodyPreset::Male);
+  m.waist = 92;
+  Eigen::MatrixX3d p = BodyGenerator::shared().positions(m);
+  GeneratedBody g = BodyGenerator::shared().generate(m);
+  EXPECT_EQ((p - g.body.positions()).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(p.rows(), BodyGenerator::shared().numVertices());
+}
+
+TEST(AnatomyReport, JsonHasMeasurementsLandmarksAndRegionAreas) {
+  const DefaultBody& d = test::defaultBody();
+  nlohmann::json j = anatomyReportJson(d.body, d.anatomy);
+  EXPECT_NEAR(j["measurements"]["height"].get<double>(), d.measurements.height, 0.5);
+  EXPECT_NEAR(j["measurements"]["chest"].get<double>(), d.measurements.chest, 0.02 * d.measurements.chest);
+  for (const auto& n : landmarkNames()) ASSERT_TRUE(j["landmarks"].contains(n)) << n;
+  double area = 0;
+  for (auto& [k, v] : j["region_areas_cm2"].items()) {
+    EXPECT_NO_THROW(regionFromName(k));
+    EXPECT_GT(v.get<double>(), 0.0) << k;
+    area += v.get<double>();
+  }
+  EXPECT_NEAR(area, d.body.totalArea(), 1e-6 * d.body.totalArea());
+  EXPECT_NEAR(j["shoulder_width_cm"].get<double>(), d.anatomy.shoulderWidth, 1e-9);
+  std::ostringstream text;
+  printAnatomyReport(text, d.body, d.anatomy);
+  EXPECT_NE(text.str().find("left_armpit"), std::string::npos);
+  EXPECT_NE(text.str().find("shoulder width D_s"), std::string::npos);
 }
 
 TEST(BodyGenerator, RejectsUnsupportedMeasurements) {
