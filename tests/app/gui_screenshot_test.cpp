@@ -257,8 +257,8 @@ TEST_F(GuiScreenshotTest, SketchedStrokeFollowsTheDrag) {
   EXPECT_LT(far, near / 20);
 }
 
-// The default run: the generated body with its full-suit domain (and the default streamlines and exemplar design
-// when the assets hold them). Checks the body's silhouette: a tall figure in the middle, backdrop around it.
+// The default run: the generated body with its full-suit domain, the default streamlines and the default
+// exemplar design. Checks the body's silhouette: a tall figure in the middle, backdrop around it.
 TEST_F(GuiScreenshotTest, DefaultBodyFrontAndBack) {
   for (const std::string view : {"front", "back"}) {
     const std::string png = stylevo::test::outputPath("gui_default_" + view + ".png");
@@ -291,14 +291,22 @@ TEST_F(GuiScreenshotTest, DefaultBodyFrontAndBack) {
       EXPECT_NE(text.find("default streamlines: "), std::string::npos) << text;
     }
     EXPECT_GT(countPixels(img, isStrokeColor), 1000) << view << ": default strokes";
-    // An exemplar design's curves, when the assets hold one.
-    bool haveExemplar = false;
-    std::error_code ec;
-    for (const auto& e : fs::directory_iterator(fs::path(STYLEVO_ASSET_DIR) / "designs", ec))
-      haveExemplar |= e.path().extension() == ".json";
-    if (haveExemplar) {
-      EXPECT_GT(countPixels(img, isCurveColor), 500) << view << ": exemplar design curves";
+    // The default exemplar design's curves (crimson) cut the suit into panels.
+    {
+      std::ifstream in(log);
+      const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      EXPECT_NE(text.find("design exemplar chest_yoke: "), std::string::npos) << text;
     }
+    EXPECT_GT(countPixels(img, isCurveColor), 500) << view << ": exemplar design curves";
+    // The head lies outside the full-suit domain: skin-toned pixels (red > green > blue, warm) near the top.
+    int skin = 0;
+    for (int y = img.height / 20; y < img.height * 3 / 20; ++y)
+      for (int x = 0; x < img.width; ++x) {
+        const unsigned char* p = img.at(x, y);
+        const int r = p[0], g = p[1], b = p[2];
+        skin += (r > 120 && r - g >= 8 && r - g <= 50 && g - b >= 4 && g - b <= 40) ? 1 : 0;
+      }
+    EXPECT_GT(skin, 1500) << view << ": skin outside the garment domain";
   }
 }
 
