@@ -367,15 +367,15 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
   for (int iter = 0; iter < 100; ++iter) {
     std::vector<SurfacePolyline> kept;
     bool removed = false;
-    // Bubbles: two curves joining the same two junctions, both shorter than 3 spurLength (a positive island
+    // Bubbles: two curves joining the same two junctions, both shorter than spurLength (a positive island
     // inside a wide stretch of band, e.g. in the fold of an armpit): the longer one goes. A loop from a
-    // junction back to itself shorter than 3 spurLength goes too.
+    // junction back to itself shorter than spurLength goes too.
     std::vector<bool> bubble(net.curves.size(), false);
     for (int i = 0; i < net.numCurves(); ++i) {
       const Curve& a = net.curves[i];
       if (a.closed()) continue;
       const double la = polylineLength(body_, a.segments);
-      if (la >= 3.0 * options_.spurLength) continue;
+      if (la >= options_.spurLength) continue;
       if (a.startNode == a.endNode && net.nodes[a.startNode].kind == CurveNodeKind::Junction) {
         bubble[i] = true;
         continue;
@@ -389,7 +389,7 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
             net.nodes[a.endNode].kind != CurveNodeKind::Junction)
           continue;
         const double lb = polylineLength(body_, b.segments);
-        if (lb >= 3.0 * options_.spurLength) continue;
+        if (lb >= options_.spurLength) continue;
         bubble[la > lb ? i : j] = true;
       }
     }
