@@ -13,6 +13,9 @@
 namespace stylevo {
 namespace {
 
+constexpr double kTorsoReach = 40.0; // cm
+constexpr double kLimbReach = 12.0;  // cm: a limb's radius is well below this, the torso's width well above
+
 // A guide ray: from an inside point, in a direction; its first hit on the domain is a stroke point.
 struct GuideRay {
   Eigen::Vector3d origin;
@@ -22,6 +25,8 @@ struct GuideRay {
 struct LineSpec {
   std::string name;
   std::vector<GuideRay> rays;
+  double side = 0.0;                // +1: hits must lie on the body's left, -1: right, 0: anywhere
+  double maxDistance = kTorsoReach; // cm from the ray origin: a limb ray that leaves its limb hits nothing
 };
 
 Eigen::Vector3d slerpDir(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double t) {
@@ -84,6 +89,7 @@ std::vector<LineSpec> lineSpecs(const Anatomy& an) {
   const Skeleton& sk = an.skeleton;
   std::vector<LineSpec> specs;
   for (int side = 0; side < 2; ++side) {
+    const size_t firstOfSide = specs.size();
     const double s = side == 0 ? 1.0 : -1.0; // +1 = left (towards +left), -1 = right
     const std::string p = side == 0 ? "left_" : "right_";
     const Eigen::Vector3d& shoulder = side == 0 ? sk.leftShoulder : sk.rightShoulder;
@@ -154,6 +160,13 @@ std::vector<LineSpec> lineSpecs(const Anatomy& an) {
                                               (-F * 0.3 + out * 1.0 - U * 0.2).normalized(), 6)});
     specs.push_back({p + "gluteal_lower", fan(pelvis, (-F + 0.45 * out - 0.25 * U).normalized(),
                                               (-F * 0.5 + out * 1.0 - U * 0.35).normalized(), 6)});
+    for (size_t i = firstOfSide; i < specs.size(); ++i) {
+      specs[i].side = s;
+      const std::string& n = specs[i].name;
+      if (n.find("_arm_") != std::string::npos || n.find("_leg_") != std::string::npos ||
+          n.find("hamstring") != std::string::npos)
+        specs[i].maxDistance = kLimbReach;
+    }
   }
   return specs;
 }
@@ -188,12 +201,14 @@ StrokeSet defaultStreamlines(const GarmentDomain& domain) {
                   "_midline: the anatomy's midline is empty");
     set.strokes.push_back(AnchorStroke{kept, 1.0});
   }
-  const double reach = 4.0 * (surface.bboxMax() - surface.bboxMin()).norm();
+  const Eigen::Vector4d plane = an.sagittalPlane;
   for (const LineSpec& spec : lineSpecs(an)) {
     std::vector<SurfacePoint> points;
     for (const GuideRay& ray : spec.rays) {
-      std::optional<RayHit> hit = bvh.intersect(ray.origin, ray.dir.normalized(), reach);
-      if (hit) points.push_back(hit->point);
+      std::optional<RayHit> hit = bvh.intersect(ray.origin, ray.dir.normalized(), spec.maxDistance);
+      if (!hit) continue;
+      if (spec.side != 0.0 && spec.side * (plane.head<3>().dot(hit->position) + plane(3)) <= 0.0) continue;
+      points.push_back(hit->point);
     }
     if (points.size() < 2)
       throw Error(surface.name() + ": default streamline " + spec.name + ": fewer than two guide rays hit the surface");
