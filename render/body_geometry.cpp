@@ -81,11 +81,19 @@ glm::vec3 hsv(float h, float s, float v) {
 } // namespace
 
 glm::vec4 panelColor(int index) {
+  // Soft fabric tones that stay clear of the overlay colours (orange strokes, crimson curves); past the list, a
+  // golden-ratio hue walk.
+  static const glm::vec3 kPalette[] = {{0.55f, 0.72f, 0.88f}, {0.62f, 0.82f, 0.70f}, {0.78f, 0.70f, 0.90f},
+                                       {0.90f, 0.86f, 0.58f}, {0.55f, 0.80f, 0.82f}, {0.80f, 0.80f, 0.84f},
+                                       {0.66f, 0.62f, 0.86f}, {0.74f, 0.86f, 0.56f}, {0.88f, 0.72f, 0.84f},
+                                       {0.52f, 0.64f, 0.78f}, {0.70f, 0.88f, 0.86f}, {0.86f, 0.80f, 0.68f}};
+  constexpr int kCount = static_cast<int>(sizeof(kPalette) / sizeof(kPalette[0]));
+  if (index >= 0 && index < kCount) return glm::vec4(kPalette[index], 1.0f);
   const float golden = 0.61803398875f;
   const float h = 0.57f + golden * static_cast<float>(index);
-  const float s = (index % 3 == 0) ? 0.38f : (index % 3 == 1 ? 0.50f : 0.30f);
+  const float sat = (index % 3 == 0) ? 0.38f : (index % 3 == 1 ? 0.50f : 0.30f);
   const float v = (index % 2 == 0) ? 0.88f : 0.78f;
-  return glm::vec4(hsv(h, s, v), 1.0f);
+  return glm::vec4(hsv(h, sat, v), 1.0f);
 }
 
 glm::vec4 divergingColor(float t) {

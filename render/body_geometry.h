@@ -18,7 +18,7 @@ SurfaceGeometry surfaceGeometry(const Body& body);
 std::vector<Polyline> polylinesOnSurface(const Body& body, const SurfacePolyline& segments, const glm::vec4& color,
                                          float width, float lift);
 
-// Distinct, pleasant colours for panel i (golden-ratio hue walk at fixed saturation and value), sRGB.
+// Distinct soft colours for panel i (a fixed list of twelve, then a golden-ratio hue walk), sRGB.
 glm::vec4 panelColor(int index);
 // Diverging map for t in [-1, 1]: blue (negative) - near white (0) - orange/red (positive), sRGB.
 glm::vec4 divergingColor(float t);

@@ -109,7 +109,8 @@ DesignView prepareExemplar(std::shared_ptr<const Workspace> ws, const std::strin
   std::error_code ec;
   if (fs::is_regular_file(stored, ec)) {
     try {
-      DesignView view = finishDesign(ws, readDesign(stored.string(), ws->surface()), stored.string());
+      DesignView view = finishDesign(ws, readDesign(stored.string(), ws->surface()),
+                                     "exemplar " + name + " (" + stored.string() + ")");
       view.exemplar = name;
       return view;
     } catch (const InputError&) {

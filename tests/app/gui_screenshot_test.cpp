@@ -295,7 +295,7 @@ TEST_F(GuiScreenshotTest, DefaultBodyFrontAndBack) {
     {
       std::ifstream in(log);
       const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-      EXPECT_NE(text.find("design exemplar chest_yoke: "), std::string::npos) << text;
+      EXPECT_NE(text.find("design exemplar chest_yoke"), std::string::npos) << text;
     }
     EXPECT_GT(countPixels(img, isCurveColor), 500) << view << ": exemplar design curves";
     // The head lies outside the full-suit domain: skin-toned pixels (red > green > blue, warm) near the top.
