@@ -1,6 +1,7 @@
 // stylevo-cli field [--strokes FILE] [-o field.json] [--obj streamlines.obj] [--save-strokes FILE]
 //                   [--separation CM] [--formulation guidance|constrained] [--tolerance DEG]
-//                   [--max-iterations N] [--smoothness CM] [--strokes-obj FILE]
+//                   [--max-iterations N] [--smoothness CM] [--strokes-obj FILE] [--rebuild]
+// Regenerate the shipped asset: stylevo-cli field --rebuild --save-strokes assets/streamlines/default.json
 // Interpolates anchor strokes into the direction field on the default body's garment domain (default strokes:
 // the default streamlines) and writes the field as JSON and/or the traced streamlines as OBJ polylines.
 #include "app/cli/commands.h"
@@ -117,8 +118,10 @@ int cmdField(const cli::Args& args) {
   std::cerr << "body: " << surface.name() << ", " << surface.numVertices() << " vertices, " << surface.numFaces()
             << " faces (" << msSince(t0) << " ms)\n";
   t0 = std::chrono::steady_clock::now();
-  const StrokeSet strokes =
-      strokesPath.empty() ? loadDefaultStreamlines(def.domain) : readStrokes(strokesPath, surface);
+  // --rebuild: the default streamlines from this body's landmarks, ignoring the stored asset (to regenerate it).
+  const StrokeSet strokes = !strokesPath.empty()              ? readStrokes(strokesPath, surface)
+                            : cli::hasFlag(args, "--rebuild") ? defaultStreamlines(def.domain)
+                                                              : loadDefaultStreamlines(def.domain);
   std::cerr << "strokes: " << strokes.strokes.size() << (strokesPath.empty() ? " (default streamlines)" : "") << " ("
             << msSince(t0) << " ms)\n";
   if (!savePath.empty()) writeStrokes(savePath, surface, strokes);
