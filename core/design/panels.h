@@ -7,7 +7,7 @@
 // d = 0. Its boundary is the zero contour inside its faces plus the positive part of the domain boundary
 // (neckline, cuffs) it touches. Compactness C = L^2 / A (§4.2); a disc has 4 pi.
 // Because curves are closed off by the band, a closed network of curves gives exactly one component per region
-// it encloses; components smaller than minArea (noise between two nearly touching bands) are not panels.
+// it encloses; components smaller than minArea (islands between nearly touching bands) are not panels.
 #include "core/design/design_field.h"
 #include "core/mesh/body.h"
 
@@ -16,7 +16,8 @@
 namespace stylevo {
 
 struct PanelOptions {
-  double minArea = 0.5; // cm^2: smaller positive components are noise, not panels
+  double minArea = 5.0; // cm^2: smaller positive components are noise between bands (a real panel is wider than
+                        // the 2 cm band; measured: round trips on the body leave 0.5-4 cm^2 islands)
 };
 
 struct Panel {
