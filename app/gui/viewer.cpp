@@ -267,7 +267,7 @@ void Viewer::onWorkspaceReady(std::shared_ptr<const Workspace> ws) {
   }
   surfaceDirty_ = colorsDirty_ = overlaysDirty_ = true;
   requestField();
-  if (!workspace_->domainError().empty())
+  if (!workspace_->domainError().empty() && workspace_->source().kind != BodySource::Kind::Sphere)
     message("no garment domain: " + workspace_->domainError(), true);
   else {
     std::string t;
@@ -655,13 +655,19 @@ int Viewer::run() {
 
   bool defaultsApplied = false;
   while (!glfwWindowShouldClose(window_)) {
-    glfwPollEvents();
+    // Idle: sleep until input (or a quarter second, to pick up finished jobs); busy: keep drawing.
+    const bool busy =
+        workspaceJob_.valid() || fieldJob_.valid() || designJob_.valid() || fieldWanted_ || drag_ != Drag::None;
+    if (busy)
+      glfwPollEvents();
+    else
+      glfwWaitEventsTimeout(0.25);
     pollJobs(false);
     if (!defaultsApplied && workspace_) {
       defaultsApplied = true;
       if (!options_.streamlinesPath.empty())
         openStrokes(options_.streamlinesPath);
-      else if (options_.defaultStreamlines)
+      else if (options_.defaultStreamlines && workspace_->domain())
         loadDefaultStrokes();
       openDefaultDesign();
     }
@@ -681,7 +687,7 @@ int Viewer::runScreenshot() {
   if (!workspace_) return 1; // message already printed
   if (!options_.streamlinesPath.empty()) {
     if (!openStrokes(options_.streamlinesPath)) return 1;
-  } else if (options_.defaultStreamlines) {
+  } else if (options_.defaultStreamlines && workspace_->domain()) {
     loadDefaultStrokes();
   }
   pollJobs(true);

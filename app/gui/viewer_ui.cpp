@@ -84,8 +84,16 @@ void Viewer::drawBodyPanel() {
     ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "No garment domain: %s", workspace_->domainError().c_str());
 
   ImGui::SetNextItemWidth(-110);
-  ImGui::Combo("Garment", &garmentIndex_, kGarmentLabels, IM_ARRAYSIZE(kGarmentLabels));
-  helpMarker("The part of the body the garment covers; strokes and designs live on it.");
+  ImGui::BeginDisabled(busy);
+  if (ImGui::Combo("Garment", &garmentIndex_, kGarmentLabels, IM_ARRAYSIZE(kGarmentLabels)) && workspace_ &&
+      workspace_->source().kind != BodySource::Kind::Sphere) {
+    BodySource src = workspace_->source(); // same body, another domain
+    src.garment = kGarmentKinds[garmentIndex_];
+    startWorkspace(src);
+  }
+  ImGui::EndDisabled();
+  helpMarker("The part of the body the garment covers; strokes and designs live on it. Changing it rebuilds the "
+             "domain (strokes and designs on the old domain are dropped).");
 
   if (ImGui::TreeNodeEx("Generate from measurements")) {
     const char* presets[] = {"Female", "Male"};
