@@ -11,11 +11,14 @@
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 
 #include <cctype>
+#include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 namespace stylevo::detail {
 namespace {
@@ -32,7 +35,76 @@ struct HeaderCounts {
   long long vertices = -1; // -1: unknown
   long long faces = -1;
   bool binary = false;
+  std::streamoff dataStart = 0; // ASCII: offset of the first record
+  struct Element {
+    std::string name;
+    long long count = 0;
+    int scalarProperties = 0;
+    bool hasList = false;
+  };
+  std::vector<Element> elements; // PLY
 };
+
+bool isNumber(const std::string& t) {
+  if (t.empty()) return false;
+  char* end = nullptr;
+  const double v = std::strtod(t.c_str(), &end);
+  return end == t.c_str() + t.size() && std::isfinite(v);
+}
+
+bool isIndex(const std::string& t, long long& out) {
+  if (t.empty() || t.size() > 18) return false;
+  size_t i = t[0] == '-' ? 1 : 0;
+  if (i == t.size()) return false;
+  for (size_t k = i; k < t.size(); ++k)
+    if (!std::isdigit(static_cast<unsigned char>(t[k]))) return false;
+  out = std::stoll(t);
+  return true;
+}
+
+// Next non-empty, non-comment line split into tokens; false at the end of the file.
+bool nextRecord(std::istream& in, std::vector<std::string>& tokens, long long& lineNo) {
+  std::string line;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    const size_t hash = line.find('#');
+    if (hash != std::string::npos) line.resize(hash);
+    std::istringstream ls(line);
+    tokens.clear();
+    std::string t;
+    while (ls >> t) tokens.push_back(t);
+    if (!tokens.empty()) return true;
+  }
+  return false;
+}
+
+// Checks the face records of an ASCII OFF or PLY file before OpenMesh reads it: OpenMesh trusts the corner count
+// of each face (a corrupted one makes it allocate gigabytes) and skips faces with bad indices without saying why.
+void checkFaceRecord(const std::string& path, const std::vector<std::string>& tok, long long nv, long long face,
+                     long long lineNo) {
+  const std::string where =
+      (lineNo >= 0 ? "line " + std::to_string(lineNo) + ": " : "") + "face " + std::to_string(face);
+  long long n = 0;
+  if (!isIndex(tok[0], n) || n < 3 || n > 1000)
+    throw InputError(path, where + " has a malformed corner count '" + tok[0] + "'");
+  if (static_cast<long long>(tok.size()) < n + 1) throw InputError(path, where + " has fewer indices than corners");
+  for (long long k = 1; k <= n; ++k) {
+    long long v = 0;
+    if (!isIndex(tok[k], v)) throw InputError(path, where + " has a malformed vertex index '" + tok[k] + "'");
+    if (v < 0 || v >= nv)
+      throw InputError(path, where + " has vertex index " + std::to_string(v) + " out of range (" + std::to_string(nv) +
+                                 " vertices)");
+  }
+}
+
+void checkVertexRecord(const std::string& path, const std::vector<std::string>& tok, int minValues, long long vertex,
+                       long long lineNo) {
+  const std::string where =
+      (lineNo >= 0 ? "line " + std::to_string(lineNo) + ": " : "") + "vertex " + std::to_string(vertex);
+  if (static_cast<int>(tok.size()) < minValues) throw InputError(path, where + " has too few values");
+  for (int k = 0; k < minValues; ++k)
+    if (!isNumber(tok[k])) throw InputError(path, where + ": malformed or non-finite number '" + tok[k] + "'");
+}
 
 // Reads whitespace-separated tokens of an ASCII header, skipping # comments.
 std::string nextToken(std::istream& in) {
@@ -78,6 +150,21 @@ HeaderCounts offHeader(const std::string& path) {
     throw InputError(path, "malformed OFF header (expected vertex and face counts)");
   h.vertices = nv;
   h.faces = nf;
+  // Records: the rest of the count line is ignored; then nv vertex and nf face lines.
+  std::string rest;
+  std::getline(in, rest);
+  std::vector<std::string> tok;
+  long long lineNo = 0;
+  for (long long i = 0; i < nv; ++i) {
+    if (!nextRecord(in, tok, lineNo))
+      throw InputError(path, "truncated: " + std::to_string(i) + " of " + std::to_string(nv) + " vertices");
+    checkVertexRecord(path, tok, 3, i, -1); // OFF headers are read by tokens: no line numbers
+  }
+  for (long long f = 0; f < nf; ++f) {
+    if (!nextRecord(in, tok, lineNo))
+      throw InputError(path, "truncated: " + std::to_string(f) + " of " + std::to_string(nf) + " faces");
+    checkFaceRecord(path, tok, nv, f, -1);
+  }
   return h;
 }
 
@@ -106,6 +193,15 @@ HeaderCounts plyHeader(const std::string& path) {
         throw InputError(path, "malformed PLY header: element " + name + " count '" + count + "'");
       if (name == "vertex") h.vertices = n;
       if (name == "face") h.faces = n;
+      h.elements.push_back({name, n, 0, false});
+    } else if (kw == "property") {
+      if (h.elements.empty()) throw InputError(path, "malformed PLY header: property before any element");
+      std::string type;
+      ls >> type;
+      if (type == "list")
+        h.elements.back().hasList = true;
+      else
+        ++h.elements.back().scalarProperties;
     } else if (kw == "end_header") {
       ended = true;
       break;
@@ -114,6 +210,18 @@ HeaderCounts plyHeader(const std::string& path) {
   if (!ended) throw InputError(path, "malformed PLY header (no end_header)");
   if (h.vertices < 0) throw InputError(path, "PLY file has no vertex element");
   if (h.faces < 0) throw InputError(path, "PLY file has no face element (not a mesh)");
+  if (!h.binary) {
+    std::vector<std::string> tok;
+    long long lineNo = lines + 1;
+    for (const auto& e : h.elements)
+      for (long long i = 0; i < e.count; ++i) {
+        if (!nextRecord(in, tok, lineNo))
+          throw InputError(path, "truncated: " + std::to_string(i) + " of " + std::to_string(e.count) + " " + e.name +
+                                     " records");
+        if (e.name == "vertex") checkVertexRecord(path, tok, e.scalarProperties, i, lineNo);
+        if (e.name == "face") checkFaceRecord(path, tok, h.vertices, i, lineNo);
+      }
+  }
   return h;
 }
 

@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <random>
 
 using namespace stylevo;
 using stylevo::test::outputPath;
@@ -546,8 +547,16 @@ TEST(MeshLoader, BadInputThrowsInputErrorNamingTheFile) {
   expectInputError(bad("notoff.off", "hello\n"), "not an OFF file");
   expectInputError(bad("offnofaces.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n"), "no faces");
   expectInputError(bad("offtrunc.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n"), "of 4 vertices");
-  expectInputError(bad("offindex.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n"), "faces");
-  expectInputError(bad("offnan.off", "OFF\n3 1 0\nnan 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), "");
+  expectInputError(bad("offindex.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n"),
+                   "face 0 has vertex index 7 out of range (3 vertices)");
+  expectInputError(bad("offnan.off", "OFF\n3 1 0\nnan 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
+                   "vertex 0: malformed or non-finite");
+  expectInputError(bad("offcorners.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4000000000 0 1 2\n"),
+                   "malformed corner count");
+  expectInputError(bad("plyindex.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                       "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                                       "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 -2\n"),
+                   "line 13: face 0 has vertex index -2 out of range");
   expectInputError(bad("notply.ply", "solid nonsense\n"), "not a PLY file");
   expectInputError(bad("plyheader.ply", "ply\nformat ascii 1.0\nelement vertex 3\n"), "no end_header");
   expectInputError(bad("plynoface.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n1\n"),
@@ -587,6 +596,56 @@ TEST(MeshLoader, BadInputThrowsInputErrorNamingTheFile) {
   const size_t colon = json.find(':', cnt), comma = json.find_first_of(",}\n", colon);
   json.replace(colon + 1, comma - colon - 1, " 99999999");
   expectInputError(bad("overrun.gltf", json), "exceeds its buffer view");
+}
+
+TEST(MeshLoader, CorruptedFilesNeverCrash) {
+  // Truncations and random byte changes of valid files in every format either load or throw stylevo::Error.
+  const Body figure = inFileFrame(makeTestFigure(2), 100.0);
+  std::vector<std::string> files;
+  auto add = [&](const std::string& name, const std::function<void(const std::string&)>& write) {
+    files.push_back(outputPath("fuzz_src_" + name));
+    write(files.back());
+  };
+  add("a.obj", [&](const std::string& p) { saveObj(figure, p); });
+  add("a.off", [&](const std::string& p) { writeWithOpenMesh(figure, p, false); });
+  add("a.ply", [&](const std::string& p) { writeWithOpenMesh(figure, p, false); });
+  add("b.ply", [&](const std::string& p) { writeWithOpenMesh(figure, p, true); });
+  add("b.stl", [&](const std::string& p) { writeWithOpenMesh(figure, p, true); });
+  add("a.stl", [&](const std::string& p) { writeWithOpenMesh(figure, p, false); });
+  add("a.glb", [&](const std::string& p) { writeGltf(figure, p, true); });
+  add("a.gltf", [&](const std::string& p) { writeGltf(figure, p, false); });
+  std::mt19937 rng(12345);
+  int loaded = 0, rejected = 0;
+  for (const std::string& src : files) {
+    std::ifstream in(src, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string ext = std::filesystem::path(src).extension().string();
+    for (int trial = 0; trial < 12; ++trial) {
+      std::string b = bytes;
+      if (trial % 3 == 0) {
+        b.resize(std::uniform_int_distribution<size_t>(0, b.size() - 1)(rng));
+      } else {
+        const int changes = 1 + trial;
+        for (int c = 0; c < changes; ++c) {
+          const size_t at = std::uniform_int_distribution<size_t>(0, b.size() - 1)(rng);
+          b[at] = static_cast<char>(std::uniform_int_distribution<int>(0, 255)(rng));
+        }
+      }
+      const std::string path =
+          outputPath("fuzz_" + std::to_string(trial) + "_" + std::filesystem::path(src).stem().string() + ext);
+      writeText(path, b);
+      try {
+        loadBody(path);
+        ++loaded;
+      } catch (const Error&) {
+        ++rejected;
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << path << ": unexpected exception " << e.what();
+      }
+    }
+  }
+  EXPECT_EQ(loaded + rejected, 12 * static_cast<int>(files.size()));
+  EXPECT_GT(rejected, 0);
 }
 
 TEST(MeshLoader, SaveObjRoundTrip) {
