@@ -20,7 +20,8 @@ std::string appUsage() {
          "leggings]\n"
          "               [--streamlines FILE] [--design FILE | --exemplar NAME] [--no-default-streamlines]\n"
          "               [--no-default-design]\n"
-         "               [--screenshot OUT.png [--view front|back|side|top] [--size WxH] [--with-ui] [--wireframe]\n"
+         "               [--screenshot OUT.png [--view front|back|side|top] [--size WxH] [--with-ui] [--wireframe] "
+         "[--crosses]\n"
          "                [--color domain|panels|field] [--sketch x,y,x,y,... (repeatable)]]\n";
 }
 
@@ -58,6 +59,8 @@ AppOptions parseAppOptions(const std::vector<std::string>& args) {
       o.withUi = true;
     else if (a == "--wireframe")
       o.wireframe = true;
+    else if (a == "--crosses")
+      o.crosses = true;
     else if (a == "--color") {
       const std::string& c = value();
       if (c == "domain")

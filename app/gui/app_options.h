@@ -2,7 +2,7 @@
 // Command line of the desktop app.
 //   stylevo [--body FILE | --sphere] [--preset male|female] [--garment full_suit|shorty|rash_guard|leggings]
 //           [--streamlines FILE] [--design FILE | --exemplar NAME] [--no-default-streamlines] [--no-default-design]
-//           [--screenshot OUT.png [--view front|back|side|top] [--size WxH] [--with-ui] [--wireframe]
+//           [--screenshot OUT.png [--view front|back|side|top] [--size WxH] [--with-ui] [--wireframe] [--crosses]
 //            [--color domain|panels|field] [--sketch x,y,x,y,... (repeatable)]]
 #include "render/camera.h"
 
@@ -18,8 +18,8 @@ struct AppOptions {
   bool sphere = false;         // a test sphere instead of a body
   std::string preset = "male"; // generated body preset
   std::string garment = "full_suit";
-  std::string streamlinesPath;             // "" = the default streamlines when they exist
-  std::string designPath;                  // "" = the exemplar below (when the body has a garment domain)
+  std::string streamlinesPath;         // "" = the default streamlines when they exist
+  std::string designPath;              // "" = the exemplar below (when the body has a garment domain)
   std::string exemplar = "chest_yoke"; // exemplar recipe shown by default (core/design/exemplars.h)
   bool defaultStreamlines = true;
   bool defaultDesign = true;
@@ -28,6 +28,7 @@ struct AppOptions {
   int width = 1600, height = 1000;
   bool withUi = false; // screenshot includes the side panel
   bool wireframe = false;
+  bool crosses = false; // short field crosses per face
   SurfaceColoring coloring = SurfaceColoring::Panels;
   // Strokes to draw before the screenshot, as if dragged with the mouse: image pixels (origin top-left).
   std::vector<std::vector<float>> sketches;

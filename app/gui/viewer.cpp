@@ -171,6 +171,7 @@ const GarmentKind kGarmentKinds[] = {GarmentKind::FullSuit, GarmentKind::Shorty,
 Viewer::Viewer(AppOptions options) : options_(std::move(options)) {
   coloring_ = options_.coloring;
   renderOptions_.wireframe = options_.wireframe;
+  showCrosses_ = options_.crosses;
   camera_.setView(options_.view);
   for (int i = 0; i < 4; ++i)
     if (garmentKindName(kGarmentKinds[i]) == options_.garment) garmentIndex_ = i;
@@ -417,8 +418,8 @@ void Viewer::syncScene() {
     }
     if (showCrosses_ && field_ && !strokes_.strokes().strokes.empty()) {
       std::vector<render::Polyline> crosses;
-      const double h = 0.35 * surface.meanEdgeLength();
-      const int step = std::max(1, surface.numFaces() / 6000);
+      const double h = 0.6 * surface.meanEdgeLength();
+      const int step = std::max(1, surface.numFaces() / 3000);
       for (int f = 0; f < surface.numFaces(); f += step) {
         if (field_->field.magnitudes(f) < 0.05) continue;
         const Eigen::Vector3d c = (surface.corner(f, 0) + surface.corner(f, 1) + surface.corner(f, 2)) / 3.0 +
