@@ -1,7 +1,11 @@
-// stylevo-cli body info FILE [--json] [--group NAME] [--remesh CM] [--units U]: loads a body mesh and prints what
-// was found and fixed (counts, units, axes, bounding box, height, components, boundary loops, warnings).
+// stylevo-cli body info FILE|--default [--json] [--group NAME] [--remesh CM] [--units U] [--landmarks FILE]
+// [--no-anatomy]: loads a body mesh (or generates the default body) and prints what was found and fixed (counts,
+// units, axes, bounding box, height, components, boundary loops, warnings), then its anatomy (measurements,
+// landmarks, region areas, D_s), detected by slicing or built from a landmarks file.
 #include "app/cli/commands.h"
 
+#include "core/anatomy/anatomy_report.h"
+#include "core/anatomy/body_generator.h"
 #include "core/mesh/mesh_loader.h"
 #include "core/util/error.h"
 
@@ -9,6 +13,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 namespace {
@@ -75,17 +80,98 @@ void printBodyInfo(std::ostream& os, const stylevo::Body& body, const stylevo::L
   for (const auto& w : r.warnings) os << "warning: " << w << "\n";
 }
 
+// The anatomy of a body, or why it could not be found: detection failure is reported, not fatal, since a body
+// without anatomy still loads (it just cannot run crossover, symmetrisation or the default streamlines).
+struct AnatomyResult {
+  std::optional<stylevo::Anatomy> anatomy;
+  std::string error;
+};
+
+AnatomyResult findAnatomy(const stylevo::Body& body, const std::string& landmarksFile) {
+  AnatomyResult out;
+  try {
+    stylevo::AnatomyOptions opt;
+    if (!landmarksFile.empty()) opt.landmarks = stylevo::readLandmarksJson(landmarksFile, body);
+    out.anatomy = stylevo::detectAnatomy(body, opt);
+  } catch (const stylevo::InputError&) {
+    throw; // a bad landmarks file is the user's fault: fail loudly
+  } catch (const std::exception& e) {
+    out.error = e.what();
+  }
+  return out;
+}
+
+void printAnatomy(std::ostream& os, const stylevo::Body& body, const AnatomyResult& a, nlohmann::json* j) {
+  if (j) {
+    if (a.anatomy)
+      (*j)["anatomy"] = stylevo::anatomyReportJson(body, *a.anatomy);
+    else
+      (*j)["anatomy_error"] = a.error;
+    return;
+  }
+  if (a.anatomy)
+    stylevo::printAnatomyReport(os, body, *a.anatomy);
+  else
+    os << "anatomy: not detected: " << a.error << "\n";
+}
+
+int defaultBodyInfo(const stylevo::cli::Args& args) {
+  const stylevo::DefaultBody d = stylevo::makeDefaultBody();
+  const stylevo::Body& b = d.body;
+  const Eigen::Vector3d lo = b.bboxMin(), hi = b.bboxMax();
+  const int loops = stylevo::countBoundaryLoops(d.domain.surface);
+  if (stylevo::cli::hasFlag(args, "--json")) {
+    nlohmann::json j;
+    j["source"] = "default";
+    j["preset"] = stylevo::presetName(d.measurements.preset);
+    j["vertices"] = b.numVertices();
+    j["faces"] = b.numFaces();
+    j["units"] = "cm";
+    j["bbox_min"] = {lo.x(), lo.y(), lo.z()};
+    j["bbox_max"] = {hi.x(), hi.y(), hi.z()};
+    j["height_cm"] = hi.y() - lo.y();
+    j["mean_edge_cm"] = b.meanEdgeLength();
+    j["components"] = 1;
+    j["boundary_loops"] = stylevo::countBoundaryLoops(b);
+    j["fingerprint"] = b.fingerprint().hex();
+    j["domain"] = {{"kind", "full suit"},
+                   {"vertices", d.domain.surface.numVertices()},
+                   {"faces", d.domain.surface.numFaces()},
+                   {"boundary_loops", loops},
+                   {"fingerprint", d.domain.surface.fingerprint().hex()}};
+    j["anatomy"] = stylevo::anatomyReportJson(b, d.anatomy);
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << "body: default (generated, " << stylevo::presetName(d.measurements.preset) << " preset)\n";
+  std::cout << "vertices: " << b.numVertices() << "\nfaces: " << b.numFaces() << "\nunits: cm\n";
+  std::cout << "bounding box: [" << fmt("%.1f", lo.x()) << ", " << fmt("%.1f", lo.y()) << ", " << fmt("%.1f", lo.z())
+            << "] - [" << fmt("%.1f", hi.x()) << ", " << fmt("%.1f", hi.y()) << ", " << fmt("%.1f", hi.z()) << "] cm\n";
+  std::cout << "height: " << fmt("%.1f", hi.y() - lo.y()) << " cm\n";
+  std::cout << "mean edge: " << fmt("%.3f", b.meanEdgeLength()) << " cm\n";
+  std::cout << "components: 1\nboundary loops: " << stylevo::countBoundaryLoops(b) << "\n";
+  std::cout << "garment domain: full suit, " << d.domain.surface.numVertices() << " vertices, "
+            << d.domain.surface.numFaces() << " faces, " << loops << " boundary loops\n";
+  stylevo::printAnatomyReport(std::cout, b, d.anatomy);
+  return 0;
+}
+
 int cmdBodyInfo(const stylevo::cli::Args& args) {
   using namespace stylevo::cli;
   if (hasFlag(args, "--help")) {
-    std::cout << "usage: stylevo-cli body info FILE [--json] [--group NAME] [--remesh CM] [--units U]\n"
+    std::cout << "usage: stylevo-cli body info FILE|--default [--json] [--group NAME] [--remesh CM] [--units U]\n"
+                 "                              [--landmarks FILE] [--no-anatomy]\n"
+                 "  --default     the built-in default body (generated from the male preset)\n"
                  "  --json        print the report as JSON\n"
                  "  --group NAME  OBJ group to load (default: the largest sensible one)\n"
                  "  --remesh CM   remesh isotropically to this edge length in cm\n"
-                 "  --units U     file unit: auto (default), none, m, dm, cm, mm, in\n";
+                 "  --units U     file unit: auto (default), none, m, dm, cm, mm, in\n"
+                 "  --landmarks FILE  landmarks JSON to use instead of detecting them\n"
+                 "  --no-anatomy  skip landmark detection\n";
     return 0;
   }
-  const auto files = positionals(args, {"--group", "--remesh", "--units"});
+  if (hasFlag(args, "--default")) return defaultBodyInfo(args);
+  const auto files = positionals(args, {"--group", "--remesh", "--units", "--landmarks"});
   if (files.size() != 1) throw stylevo::Error("body info expects one FILE (see --help)");
   stylevo::LoadOptions opt;
   opt.group = option(args, "--group");
@@ -93,7 +179,22 @@ int cmdBodyInfo(const stylevo::cli::Args& args) {
   if (opt.remeshEdge < 0) throw stylevo::Error("option --remesh expects a positive edge length in cm");
   opt.units = stylevo::parseUnits(option(args, "--units", "auto"));
   const stylevo::LoadedBody loaded = stylevo::loadBody(files[0], opt);
-  printBodyInfo(std::cout, loaded.body, loaded.report, hasFlag(args, "--json"));
+  const bool json = hasFlag(args, "--json");
+  if (hasFlag(args, "--no-anatomy")) {
+    printBodyInfo(std::cout, loaded.body, loaded.report, json);
+    return 0;
+  }
+  const AnatomyResult anatomy = findAnatomy(loaded.body, option(args, "--landmarks"));
+  if (json) {
+    nlohmann::json j = loaded.report.toJson();
+    j["name"] = loaded.body.name();
+    j["fingerprint"] = loaded.body.fingerprint().hex();
+    printAnatomy(std::cout, loaded.body, anatomy, &j);
+    std::cout << j.dump(2) << "\n";
+  } else {
+    printBodyInfo(std::cout, loaded.body, loaded.report, false);
+    printAnatomy(std::cout, loaded.body, anatomy, nullptr);
+  }
   return 0;
 }
 

@@ -2,6 +2,7 @@
 // the exit code and message on bad input.
 #include "core/mesh/mesh_loader.h"
 #include "core/mesh/primitives.h"
+#include "support/cli_run.h"
 #include "support/meshes.h"
 
 #include <gtest/gtest.h>
@@ -14,26 +15,11 @@
 #include <sys/wait.h>
 
 using namespace stylevo;
+using stylevo::test::CliRun;
+using stylevo::test::lineStarting;
+using stylevo::test::runCli;
 
 namespace {
-
-struct CliRun {
-  int exitCode = -1;
-  std::string out; // stdout and stderr
-};
-
-CliRun runCli(const std::string& args) {
-  CliRun r;
-  const std::string cmd = std::string("\"") + STYLEVO_CLI_PATH + "\" " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(p);
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
 
 // A 170 cm tall closed figure written in metres, Y up.
 std::string writeFigure(const std::string& name) {
@@ -47,18 +33,6 @@ std::string writeFigure(const std::string& name) {
   const std::string path = test::outputPath(name);
   saveObj(Body(P, s.faces(), "figure"), path);
   return path;
-}
-
-std::string lineStarting(const std::string& text, const std::string& prefix) {
-  size_t at = 0;
-  while (at < text.size()) {
-    const size_t nl = text.find('\n', at);
-    const std::string line = text.substr(at, nl == std::string::npos ? std::string::npos : nl - at);
-    if (line.rfind(prefix, 0) == 0) return line;
-    if (nl == std::string::npos) break;
-    at = nl + 1;
-  }
-  return "";
 }
 
 } // namespace
