@@ -5,6 +5,7 @@
 #include "core/util/error.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -108,7 +109,47 @@ struct Recipe {
     const Vec3 anchor = mid + up * (h - height(mid)) + front * front.dot(coronalPoint - mid);
     return around(section(plane(up * h, up)), anchor);
   }
-  Pieces coronal() const { return section(plane(coronalPoint, front)); }
+  // The side seams: the coronal plane through the armpits on the trunk, bent on each limb onto the coronal plane
+  // through the limb's axis (shoulder-elbow-wrist, hip-knee-ankle), so the front and back seams reach each cuff
+  // on opposite sides of it. (The flat plane cut the wrists 2.7 cm apart: closer than two bands, their bands
+  // merged into a Y junction that migrated up the arm over round trips.) The bend fades in along the limb's
+  // first segment and out between 10 and 14 cm from its axis, so the function is continuous.
+  Pieces coronal() const {
+    const auto& sk = a.skeleton;
+    const std::array<std::array<Vec3, 3>, 4> limbs = {{{sk.leftShoulder, sk.leftElbow, sk.leftWrist},
+                                                       {sk.rightShoulder, sk.rightElbow, sk.rightWrist},
+                                                       {sk.leftHip, sk.leftKnee, sk.leftAnkle},
+                                                       {sk.rightHip, sk.rightKnee, sk.rightAnkle}}};
+    auto smoothstep = [](double x) {
+      x = std::clamp(x, 0.0, 1.0);
+      return x * x * (3.0 - 2.0 * x);
+    };
+    Eigen::VectorXd f(s.numVertices());
+    for (int v = 0; v < s.numVertices(); ++v) {
+      const Vec3 p = s.positions().row(v).transpose();
+      double offset = 0.0;
+      for (const auto& limb : limbs) {
+        // Closest point on the limb's two segments and the arc parameter along the limb.
+        const double l0 = (limb[1] - limb[0]).norm();
+        double best = 1e300, along = 0.0;
+        Vec3 axisPoint = limb[0];
+        for (int k = 0; k < 2; ++k) {
+          const Vec3 ab = limb[k + 1] - limb[k];
+          const double t = std::clamp((p - limb[k]).dot(ab) / std::max(1e-12, ab.squaredNorm()), 0.0, 1.0);
+          const Vec3 q = limb[k] + t * ab;
+          if ((p - q).norm() < best) {
+            best = (p - q).norm();
+            axisPoint = q;
+            along = k == 0 ? t * l0 : l0 + t * ab.norm();
+          }
+        }
+        const double w = smoothstep(along / std::max(1e-9, 0.6 * l0)) * (1.0 - smoothstep((best - 10.0) / 4.0));
+        offset += w * front.dot(axisPoint - coronalPoint);
+      }
+      f[v] = front.dot(p - coronalPoint) - offset;
+    }
+    return section(f);
+  }
 };
 
 Pieces operator+(Pieces a, const Pieces& b) {

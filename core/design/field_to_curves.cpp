@@ -371,6 +371,45 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
     // inside a wide stretch of band, e.g. in the fold of an armpit): the longer one goes. A loop from a
     // junction back to itself shorter than spurLength goes too.
     std::vector<bool> bubble(net.curves.size(), false);
+    // Forks at a band's flat end: where a band runs into a cuff, the axis of its flat end splits into short
+    // branches to the two corners of the end, both on the domain boundary. Every junction with two or more such
+    // branches (shorter than spurLength, ending on the boundary) loses them, and the curve through it runs on to
+    // the boundary point closest to the middle of their ends, i.e. the middle of the band's flat end (where the
+    // seam ran into the cuff). Left alone the fork's junction creeps up the limb by about a band width per
+    // round trip.
+    std::vector<SurfacePolyline> forkPaths;
+    std::vector<std::vector<int>> boundaryBranches(net.nodes.size());
+    for (int i = 0; i < net.numCurves(); ++i) {
+      const Curve& a = net.curves[i];
+      if (a.closed() || a.startNode == a.endNode) continue;
+      const auto ks = net.nodes[a.startNode].kind, ke = net.nodes[a.endNode].kind;
+      const int j = ks == CurveNodeKind::Junction && ke == CurveNodeKind::Boundary   ? a.startNode
+                    : ke == CurveNodeKind::Junction && ks == CurveNodeKind::Boundary ? a.endNode
+                                                                                     : -1;
+      if (j >= 0 && polylineLength(body_, a.segments) < options_.spurLength) boundaryBranches[j].push_back(i);
+    }
+    for (size_t j = 0; j < net.nodes.size(); ++j) {
+      if (boundaryBranches[j].size() < 2 || boundaryEdges_.empty()) continue;
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      for (int i : boundaryBranches[j]) {
+        const Curve& a = net.curves[i];
+        mean += net.nodes[a.startNode == static_cast<int>(j) ? a.endNode : a.startNode].position;
+      }
+      mean /= static_cast<double>(boundaryBranches[j].size());
+      double dist = 0.0;
+      const SurfacePoint end = closestBoundary(mean, dist);
+      SurfacePolyline path;
+      try {
+        path = tracer_->path(net.nodes[j].point, end);
+      } catch (const Error&) {
+        ++st.failedPaths;
+        continue;
+      }
+      for (int i : boundaryBranches[j]) bubble[i] = true;
+      if (!path.empty()) forkPaths.push_back(std::move(path));
+      ++st.boundarySnaps;
+    }
+    kept = forkPaths;
     for (int i = 0; i < net.numCurves(); ++i) {
       const Curve& a = net.curves[i];
       if (a.closed()) continue;
