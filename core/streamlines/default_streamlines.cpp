@@ -13,10 +13,12 @@
 namespace stylevo {
 namespace {
 
-constexpr double kTorsoReach = 40.0; // cm
-constexpr double kLimbReach = 12.0;  // cm: a limb's radius is well below this, the torso's width well above
+constexpr double kTorsoReach = 40.0;   // cm
+constexpr double kLimbReach = 12.0;    // cm: a limb's radius is well below this, the torso's width well above
+constexpr double kInsideMargin = 0.05; // cm: a ray from this close to the surface is not trusted to start inside
+constexpr double kMinDepth = 1.5;      // cm: a ray origin shallower than this is moved to the middle of the body
 
-// A guide ray: from an inside point, in a direction; its first hit on the domain is a stroke point.
+// A guide ray: from an inside point, in a direction; where it leaves the domain is a stroke point.
 struct GuideRay {
   Eigen::Vector3d origin;
   Eigen::Vector3d dir;
@@ -171,6 +173,41 @@ std::vector<LineSpec> lineSpecs(const Anatomy& an) {
   return specs;
 }
 
+// The first hit of the ray within tMax when it leaves the surface there (the ray starts inside the body: the hit
+// face's outward normal points along the ray); none when it misses or first enters the surface from outside.
+std::optional<RayHit> exitHit(const Body& surface, const FaceBvh& bvh, const Eigen::Vector3d& origin,
+                              const Eigen::Vector3d& dir, double tMax) {
+  std::optional<RayHit> hit = bvh.intersect(origin, dir, tMax);
+  if (!hit || surface.faceNormals().row(hit->point.face).dot(dir) <= 0.0) return std::nullopt;
+  return hit;
+}
+
+// A point well inside the body near `origin`. Joints estimated on a loaded body can lie outside a limb or just
+// under its skin (a ray from there leaves the body at once, or enters it from outside): then step in from the
+// closest surface point to the middle of the chord through the body along the inward normal. An origin at least
+// kMinDepth inside is kept.
+std::optional<Eigen::Vector3d> insidePoint(const Body& surface, const FaceBvh& bvh, const Eigen::Vector3d& origin) {
+  const ClosestPoint cp = bvh.closestPoint(origin);
+  if (cp.point.face < 0) return std::nullopt;
+  const Eigen::Vector3d n = surface.faceNormals().row(cp.point.face).transpose();
+  const double offset = (origin - cp.position).dot(n);
+  if (offset < 0.0 && cp.distance >= kMinDepth) return origin;
+  const Eigen::Vector3d start = cp.position - kInsideMargin * n;
+  std::optional<RayHit> across = exitHit(surface, bvh, start, -n, kTorsoReach);
+  if (!across) return std::nullopt;
+  return 0.5 * (cp.position + across->position);
+}
+
+// The guide point of a ray: where it leaves the surface, cast from its origin when that is well inside the body,
+// else from a point stepped inside near it (approximate joints on a loaded body). None when it misses.
+std::optional<SurfacePoint> guidePoint(const Body& surface, const FaceBvh& bvh, const GuideRay& ray,
+                                       double maxDistance) {
+  const std::optional<Eigen::Vector3d> inside = insidePoint(surface, bvh, ray.origin);
+  if (!inside) return std::nullopt;
+  if (std::optional<RayHit> hit = exitHit(surface, bvh, *inside, ray.dir.normalized(), maxDistance)) return hit->point;
+  return std::nullopt;
+}
+
 } // namespace
 
 std::vector<std::string> defaultStreamlineNames() {
@@ -205,13 +242,14 @@ StrokeSet defaultStreamlines(const GarmentDomain& domain) {
   for (const LineSpec& spec : lineSpecs(an)) {
     std::vector<SurfacePoint> points;
     for (const GuideRay& ray : spec.rays) {
-      std::optional<RayHit> hit = bvh.intersect(ray.origin, ray.dir.normalized(), spec.maxDistance);
-      if (!hit) continue;
-      if (spec.side != 0.0 && spec.side * (plane.head<3>().dot(hit->position) + plane(3)) <= 0.0) continue;
-      points.push_back(hit->point);
+      std::optional<SurfacePoint> p = guidePoint(surface, bvh, ray, spec.maxDistance);
+      if (!p) continue;
+      if (spec.side != 0.0 && spec.side * (plane.head<3>().dot(surface.position(*p)) + plane(3)) <= 0.0) continue;
+      points.push_back(*p);
     }
     if (points.size() < 2)
-      throw Error(surface.name() + ": default streamline " + spec.name + ": fewer than two guide rays hit the surface");
+      throw Error(surface.name() + ": default streamline " + spec.name +
+                  ": fewer than two guide rays leave the surface on its side of the body");
     set.strokes.push_back(strokeFromPoints(tracer, points));
   }
   return set;
