@@ -6,6 +6,8 @@
 // the default streamlines) and writes the field as JSON and/or the traced streamlines as OBJ polylines.
 #include "app/cli/commands.h"
 
+#include "core/util/atomic_file.h"
+
 #include "core/anatomy/body_generator.h"
 #include "core/streamlines/default_streamlines.h"
 #include "core/streamlines/direction_field.h"
@@ -25,20 +27,6 @@
 namespace {
 
 using namespace stylevo;
-
-void writeAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path, "cannot open " + tmp + " for writing");
-    out << text;
-    out.flush();
-    if (!out) throw InputError(path, "write failed");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw InputError(path, "cannot move the written file into place");
-}
 
 nlohmann::json fieldJson(const Body& body, const DirectionField& field) {
   nlohmann::json j;
@@ -128,7 +116,7 @@ int cmdField(const cli::Args& args) {
   if (!strokesObjPath.empty()) {
     std::vector<SurfacePolyline> polylines;
     for (const AnchorStroke& s : strokes.strokes) polylines.push_back(s.segments);
-    writeAtomically(strokesObjPath, objText(surface, polylines));
+    writeFileAtomically(strokesObjPath, objText(surface, polylines));
   }
 
   t0 = std::chrono::steady_clock::now();
@@ -140,12 +128,12 @@ int cmdField(const cli::Args& args) {
   const double solveMs = msSince(t0);
   std::cerr << "field: N = " << field.symmetry << ", factor " << factorMs << " ms, solve " << solveMs << " ms ("
             << field.iterations << " back-substitutions), max stroke error " << field.maxStrokeErrorDegrees << " deg\n";
-  if (!outPath.empty()) writeAtomically(outPath, fieldJson(surface, field).dump() + "\n");
+  if (!outPath.empty()) writeFileAtomically(outPath, fieldJson(surface, field).dump() + "\n");
   if (!objPath.empty()) {
     t0 = std::chrono::steady_clock::now();
     const std::vector<SurfacePolyline> lines = traceStreamlines(surface, field, trace);
     std::cerr << "streamlines: " << lines.size() << " (" << msSince(t0) << " ms)\n";
-    writeAtomically(objPath, objText(surface, lines));
+    writeFileAtomically(objPath, objText(surface, lines));
   }
   return 0;
 }

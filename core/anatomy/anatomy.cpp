@@ -1,5 +1,7 @@
 #include "core/anatomy/anatomy.h"
 
+#include "core/util/atomic_file.h"
+
 #include "core/anatomy/anatomy_internal.h"
 #include "core/mesh/bvh.h"
 #include "core/util/error.h"
@@ -162,14 +164,7 @@ Landmarks landmarksFromJson(const nlohmann::json& j, const Body& body, const std
 }
 
 void writeLandmarksJson(const std::string& path, const Landmarks& l) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp);
-    if (!f) throw Error(path + ": cannot write landmarks file");
-    f << landmarksToJson(l).dump(2) << "\n";
-    if (!f) throw Error(path + ": writing landmarks failed");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw Error(path + ": cannot rename the temporary file");
+  writeFileAtomically(path, landmarksToJson(l).dump(2) + "\n");
 }
 
 Landmarks readLandmarksJson(const std::string& path, const Body& body) {

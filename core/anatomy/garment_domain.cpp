@@ -48,31 +48,6 @@ std::vector<CutName> garmentCuts(GarmentKind k) {
   return {};
 }
 
-int boundaryLoopCount(const Body& surface) {
-  const auto& F = surface.faces();
-  const auto& A = surface.faceAdjacency();
-  std::set<std::pair<int, int>> seen;
-  int loops = 0;
-  // boundary half-edges a -> b; follow next boundary edge starting at b
-  std::map<int, int> next;
-  for (int f = 0; f < F.rows(); ++f)
-    for (int k = 0; k < 3; ++k)
-      if (A(f, k) < 0) next[F(f, k)] = F(f, (k + 1) % 3);
-  std::set<int> visited;
-  for (auto& [a, b] : next) {
-    if (visited.count(a)) continue;
-    ++loops;
-    int v = a;
-    while (!visited.count(v)) {
-      visited.insert(v);
-      auto it = next.find(v);
-      if (it == next.end()) break;
-      v = it->second;
-    }
-  }
-  return loops;
-}
-
 SurfacePoint GarmentDomain::toBody(const Body& body, const SurfacePoint& p) const {
   (void)body;
   if (!p.valid()) return p;
@@ -206,7 +181,7 @@ GarmentDomain makeGarmentDomain(const Body& body, const Anatomy& anatomy, Garmen
   }
   d.faceToBody.resize(faceList.size());
   for (size_t i = 0; i < faceList.size(); ++i) d.faceToBody[i] = cm.faceParent[static_cast<size_t>(faceList[i])];
-  const int loops = boundaryLoopCount(d.surface);
+  const int loops = countBoundaryLoops(d.surface);
   if (loops != static_cast<int>(names.size()))
     throw Error("garment domain " + garmentKindName(kind) + ": expected " + std::to_string(names.size()) +
                 " boundary loops, found " + std::to_string(loops));

@@ -50,7 +50,4 @@ struct GarmentDomain {
 // manifold with the expected number of boundary loops.
 GarmentDomain makeGarmentDomain(const Body& body, const Anatomy& anatomy, GarmentKind kind = GarmentKind::FullSuit);
 
-// Number of boundary loops of a surface (for checks and reports).
-int boundaryLoopCount(const Body& surface);
-
 } // namespace stylevo

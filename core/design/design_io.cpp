@@ -199,25 +199,6 @@ Design designFromJson(const json& j, const Body& body, const std::string& source
   return d;
 }
 
-void writeFileAtomically(const std::string& path, const std::string& text) {
-  static std::atomic<int> counter{0};
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path, "cannot write the temporary file " + tmp);
-    out << text;
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw InputError(path, "writing the temporary file " + tmp + " failed");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw InputError(path, "cannot rename " + tmp + " over the file");
-  }
-}
-
 void writeDesign(const std::string& path, const Design& design, const Body& body) {
   writeFileAtomically(path, designToJson(design, body).dump(1) + "\n");
 }

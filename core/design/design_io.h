@@ -13,6 +13,7 @@
 // Written atomically (a temporary file beside the target, then rename).
 #include "core/design/design.h"
 #include "core/mesh/body.h"
+#include "core/util/atomic_file.h" // writeFileAtomically, used by the design writers
 
 #include <nlohmann/json.hpp>
 #include <string>
@@ -28,9 +29,5 @@ Design readDesign(const std::string& path, const Body& body);
 
 // The fingerprint stored in a design file, without validating the rest (for picking the body to load).
 BodyFingerprint readDesignFingerprint(const std::string& path);
-
-// Write `text` to `path` atomically: path + ".tmp.<n>", flushed, then renamed over path. Throws InputError(path,
-// fault) when the file cannot be written.
-void writeFileAtomically(const std::string& path, const std::string& text);
 
 } // namespace stylevo

@@ -171,4 +171,21 @@ SurfacePoint Body::vertexPoint(int vertex) const {
   return SurfacePoint(f, b);
 }
 
+int countBoundaryLoops(const Body& body) {
+  const TriMesh& m = body.mesh();
+  std::vector<bool> seen(m.n_halfedges(), false);
+  int loops = 0;
+  for (const auto& h : m.halfedges()) {
+    if (!m.is_boundary(h) || seen[h.idx()]) continue;
+    ++loops;
+    auto c = h;
+    size_t guard = 0;
+    do {
+      seen[c.idx()] = true;
+      c = m.next_halfedge_handle(c);
+    } while (c != h && ++guard <= m.n_halfedges());
+  }
+  return loops;
+}
+
 } // namespace stylevo

@@ -108,4 +108,7 @@ private:
   SparseMatrix divergence_;
 };
 
+// Number of boundary loops (closed chains of boundary half-edges): 0 for a closed surface.
+int countBoundaryLoops(const Body& body);
+
 } // namespace stylevo

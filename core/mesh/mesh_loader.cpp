@@ -1,5 +1,7 @@
 #include "core/mesh/mesh_loader.h"
 
+#include "core/util/atomic_file.h"
+
 #include "core/mesh/mesh_readers.h"
 #include "core/mesh/remesh.h"
 #include "core/util/error.h"
@@ -82,23 +84,6 @@ PolygonMesh readPolygonMesh(const std::string& path, const LoadOptions& options,
     for (auto& w : raw.warnings) report->warnings.push_back(w);
   }
   return std::move(raw.mesh);
-}
-
-int countBoundaryLoops(const Body& body) {
-  const TriMesh& m = body.mesh();
-  std::vector<bool> seen(m.n_halfedges(), false);
-  int loops = 0;
-  for (const auto& h : m.halfedges()) {
-    if (!m.is_boundary(h) || seen[h.idx()]) continue;
-    ++loops;
-    auto c = h;
-    size_t guard = 0;
-    do {
-      seen[c.idx()] = true;
-      c = m.next_halfedge_handle(c);
-    } while (c != h && ++guard <= m.n_halfedges());
-  }
-  return loops;
 }
 
 LoadedBody loadBody(const std::string& path, const LoadOptions& options) {
@@ -196,29 +181,23 @@ nlohmann::json LoadReport::toJson() const {
 }
 
 void saveObj(const Body& body, const std::string& path) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) throw Error(path + ": cannot write: " + std::strerror(errno));
-    bool ok = std::fprintf(f, "# stylevo body %s: %d vertices, %d faces, centimetres, Y up\n", body.name().c_str(),
-                           body.numVertices(), body.numFaces()) > 0;
-    const auto& P = body.positions();
-    const auto& F = body.faces();
-    for (int i = 0; ok && i < body.numVertices(); ++i)
-      ok = std::fprintf(f, "v %.17g %.17g %.17g\n", P(i, 0), P(i, 1), P(i, 2)) > 0;
-    for (int i = 0; ok && i < body.numFaces(); ++i)
-      ok = std::fprintf(f, "f %d %d %d\n", F(i, 0) + 1, F(i, 1) + 1, F(i, 2) + 1) > 0;
-    ok = (std::fclose(f) == 0) && ok;
-    if (!ok) {
-      std::remove(tmp.c_str());
-      throw Error(path + ": write failed");
-    }
+  std::string text;
+  text.reserve(static_cast<size_t>(body.numVertices()) * 60 + static_cast<size_t>(body.numFaces()) * 24);
+  char line[160];
+  std::snprintf(line, sizeof line, "# stylevo body %s: %d vertices, %d faces, centimetres, Y up\n", body.name().c_str(),
+                body.numVertices(), body.numFaces());
+  text += line;
+  const auto& P = body.positions();
+  const auto& F = body.faces();
+  for (int i = 0; i < body.numVertices(); ++i) {
+    std::snprintf(line, sizeof line, "v %.17g %.17g %.17g\n", P(i, 0), P(i, 1), P(i, 2));
+    text += line;
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    std::remove(tmp.c_str());
-    throw Error(path + ": cannot rename the temporary file: " + why);
+  for (int i = 0; i < body.numFaces(); ++i) {
+    std::snprintf(line, sizeof line, "f %d %d %d\n", F(i, 0) + 1, F(i, 1) + 1, F(i, 2) + 1);
+    text += line;
   }
+  writeFileAtomically(path, text);
 }
 
 } // namespace stylevo

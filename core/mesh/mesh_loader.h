@@ -68,9 +68,6 @@ LoadedBody loadBody(const std::string& path, const LoadOptions& options = {});
 // `report` when given.
 PolygonMesh readPolygonMesh(const std::string& path, const LoadOptions& options = {}, LoadReport* report = nullptr);
 
-// Counts the boundary loops of a body.
-int countBoundaryLoops(const Body& body);
-
 // Writes an OBJ (v and f lines, full double precision) to a temporary file beside `path`, then renames it.
 // Throws Error when the file cannot be written.
 void saveObj(const Body& body, const std::string& path);

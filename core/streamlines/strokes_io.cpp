@@ -1,5 +1,7 @@
 #include "core/streamlines/strokes_io.h"
 
+#include "core/util/atomic_file.h"
+
 #include "core/util/error.h"
 
 #include <cmath>
@@ -140,21 +142,7 @@ StrokeSet strokesFromJson(const nlohmann::json& j, const Body& body, const std::
 }
 
 void writeStrokes(const std::string& path, const Body& body, const StrokeSet& strokes) {
-  const std::string text = strokesToJson(body, strokes).dump();
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path, "cannot open " + tmp + " for writing");
-    out << text << '\n';
-    out.flush();
-    if (!out) throw InputError(path, "write failed");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw InputError(path, "cannot move the written file into place");
-  }
+  writeFileAtomically(path, strokesToJson(body, strokes).dump() + "\n");
 }
 
 StrokeSet readStrokes(const std::string& path, const Body& body) {

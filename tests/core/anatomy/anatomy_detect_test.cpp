@@ -206,7 +206,7 @@ void checkRoundTrip(const DefaultBody& src, const std::string& path, double tol)
   EXPECT_NEAR(got.height, want.height, 0.5);
   // its garment domain: cut through faces along the planes, 5 loops
   GarmentDomain d = makeGarmentDomain(loaded.body, a, GarmentKind::FullSuit);
-  EXPECT_EQ(boundaryLoopCount(d.surface), 5);
+  EXPECT_EQ(countBoundaryLoops(d.surface), 5);
   EXPECT_NEAR(d.surface.totalArea(), src.domain.surface.totalArea(), 0.05 * src.domain.surface.totalArea());
   for (int v = 0; v < d.surface.numVertices(); v += 11)
     EXPECT_LT(
@@ -290,7 +290,7 @@ TEST(AnatomyDetect, SharedRealBody) {
   for (Region r : a.vertexRegion) groups[level2(r)]++;
   EXPECT_EQ(groups.size(), static_cast<size_t>(kRegionGroupCount));
   GarmentDomain d = makeGarmentDomain(b, a, GarmentKind::FullSuit);
-  EXPECT_EQ(boundaryLoopCount(d.surface), 5);
+  EXPECT_EQ(countBoundaryLoops(d.surface), 5);
   std::cout << anatomyReportJson(b, a).dump(1) << "\n";
 }
 

@@ -43,7 +43,7 @@ TEST(GarmentDomain, EveryKindIsAnOpenManifoldWithItsBoundaryLoops) {
     SCOPED_TRACE(garmentKindName(k));
     GarmentDomain d = makeGarmentDomain(b.body, b.anatomy, k);
     EXPECT_TRUE(d.surface.hasBoundary());
-    EXPECT_EQ(boundaryLoopCount(d.surface), static_cast<int>(garmentCuts(k).size()));
+    EXPECT_EQ(countBoundaryLoops(d.surface), static_cast<int>(garmentCuts(k).size()));
     EXPECT_LT(d.surface.numVertices(), b.body.numVertices());
     EXPECT_GT(d.surface.totalArea(), 0.2 * b.body.totalArea());
     // maps back to the body
