@@ -5,6 +5,7 @@
 #include "core/design/design_io.h"
 #include "core/mesh/primitives.h"
 #include "core/streamlines/strokes_io.h"
+#include "support/cli_run.h"
 #include "support/meshes.h"
 
 #include <gtest/gtest.h>
@@ -30,16 +31,7 @@ using stylevo::FaceSegment;
 using stylevo::SurfacePolyline;
 
 bool haveXvfb() {
-  const char* path = std::getenv("PATH");
-  std::string p = path ? path : "/usr/bin:/bin";
-  size_t start = 0;
-  while (start <= p.size()) {
-    size_t end = p.find(':', start);
-    if (end == std::string::npos) end = p.size();
-    if (fs::exists(fs::path(p.substr(start, end - start)) / "xvfb-run")) return true;
-    start = end + 1;
-  }
-  return false;
+  return stylevo::test::onPath("xvfb-run");
 }
 
 struct Image {

@@ -2,6 +2,8 @@
 // Runs stylevo-cli (STYLEVO_CLI_PATH, defined for tests/app/*) and captures its output and exit code.
 #include <array>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <sys/wait.h>
 
@@ -30,6 +32,20 @@ inline CliRun runCli(const std::string& args) {
   return runProgram(STYLEVO_CLI_PATH, args);
 }
 #endif
+
+// True when `program` is an executable name found on PATH (e.g. xvfb-run, which the GUI tests need).
+inline bool onPath(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  const std::string p = path ? path : "/usr/bin:/bin";
+  size_t start = 0;
+  while (start <= p.size()) {
+    size_t end = p.find(':', start);
+    if (end == std::string::npos) end = p.size();
+    if (std::filesystem::exists(std::filesystem::path(p.substr(start, end - start)) / program)) return true;
+    start = end + 1;
+  }
+  return false;
+}
 
 // The first line of text that starts with prefix, or "".
 inline std::string lineStarting(const std::string& text, const std::string& prefix) {
