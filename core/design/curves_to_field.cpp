@@ -79,6 +79,21 @@ void correctNearCurves(const Body& body, const SurfacePolyline& segments, double
         }
     g[v] = best;
   }
+  // The corners of every face a segment runs through get their exact distance to it whatever their normal:
+  // inside one face the straight distance is the surface distance. In a sharp fold (the front of the armpit on
+  // the default body, face normals 90 degrees apart) the normal test above skipped them, their heat distance
+  // stayed above deltaD, the band had a hole on the curve itself and two panels leaked into one (princess
+  // lines).
+  for (size_t i = 0; i < segments.size(); ++i) {
+    const Eigen::Vector3d ab = B[i] - A[i];
+    const double l2 = ab.squaredNorm();
+    for (int k = 0; k < 3; ++k) {
+      const int v = body.faces()(segments[i].face, k);
+      const Eigen::Vector3d p = body.positions().row(v).transpose();
+      const double t = l2 > 0.0 ? std::clamp((p - A[i]).dot(ab) / l2, 0.0, 1.0) : 0.0;
+      g[v] = std::min(g[v], (A[i] + t * ab - p).norm());
+    }
+  }
 }
 
 DesignField curvesToField(const HeatGeodesicSolver& solver, const CurveNetwork& curves,
@@ -87,6 +102,24 @@ DesignField curvesToField(const HeatGeodesicSolver& solver, const CurveNetwork& 
   const SurfacePolyline segments = curves.allSegments();
   Eigen::VectorXd g = solver.distance(segments);
   correctNearCurves(solver.body(), segments, options.nearRadius, g);
+  // A curve must cut every mesh edge it crosses out of its panels: where both ends of a crossed edge are more
+  // than deltaD from the curve (edges longer than the band, e.g. slivers in the fold at the front of the
+  // armpit), the end closer to the crossing is pulled into the band (to 0.9 deltaD). Without it the two
+  // positive ends stay joined across the curve and the panels on its two sides count as one.
+  const Body& body = solver.body();
+  const double inside = 0.9 * options.field.deltaD;
+  for (const FaceSegment& seg : segments)
+    for (const Eigen::Vector3d& bary : {seg.a, seg.b}) {
+      int zero = -1;
+      for (int k = 0; k < 3; ++k)
+        if (std::abs(bary[k]) < 1e-9) zero = k;
+      if (zero < 0) continue; // not on an edge
+      const int k1 = (zero + 1) % 3, k2 = (zero + 2) % 3;
+      const int v1 = body.faces()(seg.face, k1), v2 = body.faces()(seg.face, k2);
+      if (g[v1] <= inside || g[v2] <= inside) continue;
+      const int v = bary[k1] >= bary[k2] ? v1 : v2;
+      g[v] = inside;
+    }
   DesignField d = scaleDesignField(solver.body(), g, options.field);
   if (distance) *distance = std::move(g);
   return d;

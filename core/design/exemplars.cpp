@@ -79,8 +79,9 @@ struct Recipe {
   }
   Pieces clip(const Pieces& in, const Eigen::VectorXd& h) const { return clipPolylines(s, in, h, 1.0); }
   // Front half (toward +front of the coronal plane through the armpits) or back half.
-  Eigen::VectorXd frontHalf() const { return plane(coronalPoint, front); }
-  Eigen::VectorXd backHalf() const { return plane(coronalPoint, -front); }
+  // (Split by the side seams' own function, so pieces clipped to a half end exactly on a side seam.)
+  Eigen::VectorXd frontHalf() const { return coronalField(); }
+  Eigen::VectorXd backHalf() const { return -coronalField(); }
   Eigen::VectorXd leftHalf() const { return plane(mid, left); }
   Eigen::VectorXd rightHalf() const { return plane(mid, -left); }
   Eigen::VectorXd above(double h) const { return plane(up * h, up); }
@@ -114,7 +115,7 @@ struct Recipe {
   // on opposite sides of it. (The flat plane cut the wrists 2.7 cm apart: closer than two bands, their bands
   // merged into a Y junction that migrated up the arm over round trips.) The bend fades in along the limb's
   // first segment and out between 10 and 14 cm from its axis, so the function is continuous.
-  Pieces coronal() const {
+  Eigen::VectorXd coronalField() const {
     const auto& sk = a.skeleton;
     const std::array<std::array<Vec3, 3>, 4> limbs = {{{sk.leftShoulder, sk.leftElbow, sk.leftWrist},
                                                        {sk.rightShoulder, sk.rightElbow, sk.rightWrist},
@@ -148,8 +149,9 @@ struct Recipe {
       }
       f[v] = front.dot(p - coronalPoint) - offset;
     }
-    return section(f);
+    return f;
   }
+  Pieces coronal() const { return section(coronalField()); }
 };
 
 Pieces operator+(Pieces a, const Pieces& b) {
