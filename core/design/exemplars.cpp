@@ -194,7 +194,10 @@ Pieces raglan(const Recipe& r) {
   for (int side = 0; side < 2; ++side) {
     const Vec3 A = side == 0 ? r.armpitL : r.armpitR;
     const double sgn = side == 0 ? 1.0 : -1.0;
-    const Vec3 B = r.neckFront + r.up * 3.0 + sgn * 5.0 * r.left;
+    // B on the shoulder 4-5 cm outside the neckline: the line meets the side seam on the shoulder in a
+    // junction. (Aimed 5 cm off the centre line it reached the neckline 1.3 and 3.5 cm from the side seam's
+    // end; the three bands merged there into islands that grew over round trips.)
+    const Vec3 B = r.neckFront + r.up * 3.0 + sgn * 11.0 * r.left;
     const Vec3 n = (B - A).cross(r.front).normalized();
     Pieces cut = r.section(r.plane(A, n));
     cut = r.clip(cut, r.above(hArm - 1.5));
