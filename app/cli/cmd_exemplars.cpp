@@ -17,6 +17,15 @@ namespace {
 using namespace stylevo;
 
 int cmdExemplars(const cli::Args& args) {
+  if (cli::hasFlag(args, "--help") || cli::hasFlag(args, "-h")) {
+    std::printf("usage: stylevo-cli exemplars [-o DIR]\n"
+                "Generates the ten exemplar designs on the default body's full-suit domain from its landmarks and\n"
+                "writes DIR/<name>.json (default: %s/designs).\n",
+                STYLEVO_ASSET_DIR);
+    return 0;
+  }
+  const auto extra = cli::positionals(args, {"-o"});
+  if (!extra.empty()) throw Error("exemplars takes no positional argument ('" + extra[0] + "'); see --help");
   const std::string dir = cli::option(args, "-o", std::string(STYLEVO_ASSET_DIR) + "/designs");
   std::filesystem::create_directories(dir);
   const DefaultBody body = makeDefaultBody();
