@@ -11,6 +11,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <unordered_map>
 
 namespace stylevo {
 namespace {
@@ -277,6 +278,94 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
     }
     return best;
   };
+  // Flat ends: the boundary intervals where d < 0 (a band running into the domain boundary), found on the
+  // boundary loops. A terminal snapping into such an interval goes to its middle (along the loop), not to the
+  // boundary point nearest it: the chordal axis of a flat end stops near one of its corners, and snapping to the
+  // nearest point slides the seam's end along the cuff on every round trip. Only the terminal closest to an
+  // interval gets its middle, so two terminals never meet there (no new junction).
+  const auto& F = body_.faces();
+  const int nbe = static_cast<int>(boundaryEdges_.size());
+  std::vector<int> edgeInterval(nbe, -1);
+  std::vector<SurfacePoint> intervalMiddle;
+  {
+    std::unordered_map<int, int> edgeFrom; // boundary edge by its first vertex
+    for (int e = 0; e < nbe; ++e) edgeFrom[F(boundaryEdges_[e][0], boundaryEdges_[e][1])] = e;
+    auto edgeV = [&](int e, int i) {
+      const auto& [f, k] = boundaryEdges_[e];
+      return F(f, (k + i) % 3);
+    };
+    std::vector<bool> seen(nbe, false);
+    for (int e0 = 0; e0 < nbe; ++e0) {
+      if (seen[e0]) continue;
+      std::vector<int> loop;
+      bool ok = true;
+      for (int e = e0; !seen[e];) {
+        seen[e] = true;
+        loop.push_back(e);
+        const auto it = edgeFrom.find(edgeV(e, 1));
+        if (it == edgeFrom.end()) {
+          ok = false;
+          break;
+        }
+        e = it->second;
+      }
+      if (!ok || loop.size() < 3 || edgeFrom[edgeV(loop.back(), 1)] != loop.front()) continue;
+      const int n = static_cast<int>(loop.size());
+      std::vector<double> len(n), s(n + 1, 0.0);
+      for (int i = 0; i < n; ++i) {
+        const auto& [f, k] = boundaryEdges_[loop[i]];
+        len[i] = (body_.corner(f, (k + 1) % 3) - body_.corner(f, k)).norm();
+        s[i + 1] = s[i] + len[i];
+      }
+      const double total = s[n];
+      auto val = [&](int i) { return field[edgeV(loop[((i % n) + n) % n], 0)]; };
+      int first = -1; // a vertex with d >= 0 to start the scan from
+      for (int i = 0; i < n && first < 0; ++i)
+        if (val(i) >= 0.0) first = i;
+      if (first < 0 || total <= 0.0) continue; // the whole loop inside a band: no flat end
+      for (int off = 1; off <= n; ++off) {
+        const int i0 = first + off; // vertex index (unwrapped)
+        if (val(i0) >= 0.0 || val(i0 - 1) < 0.0) continue;
+        // run of negative vertices i0..i1
+        int i1 = i0;
+        while (val(i1 + 1) < 0.0) ++i1;
+        auto at = [&](int i) { return s[((i % n) + n) % n] + total * std::floor(static_cast<double>(i) / n); };
+        const double a0 = val(i0 - 1), b0 = val(i0);
+        const double sStart = at(i0 - 1) + len[((i0 - 1) % n + n) % n] * a0 / (a0 - b0);
+        const double a1 = val(i1), b1 = val(i1 + 1);
+        const double sEnd = at(i1) + len[((i1 % n) + n) % n] * a1 / (a1 - b1);
+        const int id = static_cast<int>(intervalMiddle.size());
+        for (int i = i0 - 1; i <= i1; ++i) edgeInterval[loop[((i % n) + n) % n]] = id;
+        double sm = std::fmod(0.5 * (sStart + sEnd), total);
+        if (sm < 0.0) sm += total;
+        int i = static_cast<int>(std::upper_bound(s.begin(), s.end(), sm) - s.begin()) - 1;
+        i = std::clamp(i, 0, n - 1);
+        const double t = len[i] > 0.0 ? std::clamp((sm - s[i]) / len[i], 0.0, 1.0) : 0.0;
+        const auto& [f, k] = boundaryEdges_[loop[i]];
+        Eigen::Vector3d bary = Eigen::Vector3d::Zero();
+        bary[k] = 1.0 - t;
+        bary[(k + 1) % 3] = t;
+        intervalMiddle.push_back(SurfacePoint(f, bary));
+        off = i1 - first; // continue after the run
+      }
+    }
+  }
+  auto boundaryEdgeOf = [&](const SurfacePoint& p) {
+    for (int k = 0; k < 3; ++k) {
+      if (p.bary[(k + 2) % 3] != 0.0) continue;
+      const auto it = std::find(boundaryEdges_.begin(), boundaryEdges_.end(), std::array<int, 2>{p.face, k});
+      if (it != boundaryEdges_.end()) return static_cast<int>(it - boundaryEdges_.begin());
+    }
+    return -1;
+  };
+  struct Snap {
+    AxisCurve* curve;
+    int end;
+    SurfacePoint point;
+    double dist;
+    int interval;
+  };
+  std::vector<Snap> snaps;
   for (auto& c : curves) {
     if (c.closed()) continue;
     for (int end = 0; end < 2; ++end) {
@@ -286,8 +375,48 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
       double dist = 0.0;
       const SurfacePoint bp = closestBoundary(q, dist);
       if (dist > options_.boundarySnapDistance) continue;
+      const int e = boundaryEdgeOf(bp);
+      int interval = e >= 0 ? edgeInterval[e] : -1;
+      if (interval >= 0 && (body_.position(intervalMiddle[interval]) - q).norm() > 2.0 * options_.boundarySnapDistance)
+        interval = -1; // a long contact (a band along the boundary), not a flat end
+      snaps.push_back({&c, end, bp, dist, interval});
+    }
+  }
+  std::vector<int> closestSnap(intervalMiddle.size(), -1), snapCount(intervalMiddle.size(), 0);
+  for (int i = 0; i < static_cast<int>(snaps.size()); ++i) {
+    const int id = snaps[i].interval;
+    if (id >= 0) ++snapCount[id];
+    if (id >= 0 && (closestSnap[id] < 0 || snaps[i].dist < snaps[closestSnap[id]].dist)) closestSnap[id] = i;
+  }
+  for (size_t id = 0; id < snapCount.size(); ++id)
+    if (snapCount[id] > 1) closestSnap[id] = -1;
+  for (int i = 0; i < static_cast<int>(snaps.size()); ++i) {
+    AxisCurve& c = *snaps[i].curve;
+    const int end = snaps[i].end;
+    const int id = snaps[i].interval;
+    const SurfacePoint bp = id >= 0 && closestSnap[id] == i ? intervalMiddle[id] : snaps[i].point;
+    {
       ++st.boundarySnaps;
       const Eigen::Vector3d pos = body_.position(bp);
+      if (id >= 0 && closestSnap[id] == i) {
+        // The axis bends towards the corner of the flat end where it stops: its last points (within 2.5 times
+        // the terminal's distance from the middle) go, so the curve runs straight into the middle. Left in, the
+        // kink skews the next band's flat end towards that corner and the middle creeps along the cuff.
+        const double tm = (pos - (end == 0 ? c.points.front() : c.points.back())).norm();
+        const double trimRadius = 2.5 * tm;
+        if (end == 0) {
+          std::reverse(c.points.begin(), c.points.end());
+          std::reverse(c.exact.begin(), c.exact.end());
+        }
+        while (c.points.size() > 2 && !c.exact.back() && (c.points.back() - pos).norm() < trimRadius) {
+          c.points.pop_back();
+          c.exact.pop_back();
+        }
+        if (end == 0) {
+          std::reverse(c.points.begin(), c.points.end());
+          std::reverse(c.exact.begin(), c.exact.end());
+        }
+      }
       if (end == 0) {
         c.points.insert(c.points.begin(), pos);
         c.exact.insert(c.exact.begin(), bp);
@@ -397,7 +526,11 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
       }
       mean /= static_cast<double>(boundaryBranches[j].size());
       double dist = 0.0;
-      const SurfacePoint end = closestBoundary(mean, dist);
+      SurfacePoint end = closestBoundary(mean, dist);
+      if (const int e = boundaryEdgeOf(end); e >= 0 && edgeInterval[e] >= 0) {
+        const SurfacePoint& mid = intervalMiddle[edgeInterval[e]];
+        if ((body_.position(mid) - mean).norm() <= 2.0 * options_.boundarySnapDistance) end = mid;
+      }
       SurfacePolyline path;
       try {
         path = tracer_->path(net.nodes[j].point, end);
