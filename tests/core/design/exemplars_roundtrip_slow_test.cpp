@@ -1,10 +1,7 @@
 // Each exemplar survives 10 round trips curves -> field -> curves with the same panel count (issue 5), and
 // the committed exemplar files load on the default body.
 //
-// One test per exemplar. Three exemplars do not yet keep their panel count over 10 trips on the default body
-// (the end of a seam at the neck cuff slides ~0.7 cm per trip and eventually opens a gap or a wrist island;
-// see the issue 5 note). Their tests are DISABLED_ so the gate covers the seven that hold; run them with
-// --gtest_also_run_disabled_tests. Issue 5 stays open until they pass.
+// One test per exemplar, so a failure names the recipe.
 #include "core/anatomy/body_generator.h"
 #include "core/design/design_io.h"
 #include "core/design/exemplars.h"
@@ -56,14 +53,13 @@ TEST(ExemplarRoundTrips, SpiralLegs) {
 TEST(ExemplarRoundTrips, ContrastSides) {
   expectTenRoundTripsKeepThePanelCount("contrast_sides");
 }
-// Known to fail today (issue 5 open): see the comment at the top.
-TEST(ExemplarRoundTrips, DISABLED_BackYoke) {
+TEST(ExemplarRoundTrips, BackYoke) {
   expectTenRoundTripsKeepThePanelCount("back_yoke");
 }
-TEST(ExemplarRoundTrips, DISABLED_DiagonalWrap) {
+TEST(ExemplarRoundTrips, DiagonalWrap) {
   expectTenRoundTripsKeepThePanelCount("diagonal_wrap");
 }
-TEST(ExemplarRoundTrips, DISABLED_ZipLine) {
+TEST(ExemplarRoundTrips, ZipLine) {
   expectTenRoundTripsKeepThePanelCount("zip_line");
 }
 
