@@ -29,7 +29,7 @@ struct CommandRegistration {
 
 #define STYLEVO_CLI_CONCAT_(a, b) a##b
 #define STYLEVO_CLI_CONCAT(a, b) STYLEVO_CLI_CONCAT_(a, b)
-#define STYLEVO_CLI_COMMAND(name, summary, fn)                                                                        \
+#define STYLEVO_CLI_COMMAND(name, summary, fn)                                                                         \
   static const ::stylevo::cli::CommandRegistration STYLEVO_CLI_CONCAT(stylevoCliCommand_, __LINE__)(name, summary, fn)
 
 // Small argument helpers shared by the commands.

@@ -71,7 +71,8 @@ namespace {
 void usage(std::ostream& os) {
   os << "usage: stylevo-cli <command> [args]   (stylevo-cli <command> --help for its options)\n"
         "commands:\n";
-  for (const auto& [name, cmd] : stylevo::cli::commandRegistry()) os << "  " << name << "\n      " << cmd.summary << "\n";
+  for (const auto& [name, cmd] : stylevo::cli::commandRegistry())
+    os << "  " << name << "\n      " << cmd.summary << "\n";
 }
 
 } // namespace
