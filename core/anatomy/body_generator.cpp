@@ -422,7 +422,45 @@ struct Fit {
   Eigen::MatrixX3d positions;
   Landmarks landmarks;
   BodyMeasurements measured;
+  BodyFitState state;
 };
+
+// The fit's unknowns: the shape correction and the girth gains.
+struct FitUnknowns {
+  ShapeCorrection corr;
+  std::array<double, 7> gainTorso{{1, 1, 1, 1, 1, 1, 1}};
+  double gainThigh = 1, gainNeck = 1;
+};
+
+BodyFitState pack(const FitUnknowns& u, BodyPreset preset) {
+  BodyFitState s;
+  s.valid = true;
+  s.preset = preset;
+  size_t i = 0;
+  for (double v : u.corr.torso) s.values[i++] = v;
+  for (double v : {u.corr.thigh, u.corr.neck, u.corr.shoulderX, u.corr.armScale, u.corr.crotchShift})
+    s.values[i++] = v;
+  for (double v : u.gainTorso) s.values[i++] = v;
+  s.values[i++] = u.gainThigh;
+  s.values[i++] = u.gainNeck;
+  return s;
+}
+
+// The unknowns to start from: the given state when it is usable for this preset, else the neutral start.
+FitUnknowns unpack(const BodyFitState* s, BodyPreset preset) {
+  FitUnknowns u;
+  if (!s || !s->valid || s->preset != preset) return u;
+  for (double v : s->values)
+    if (!std::isfinite(v)) return u;
+  size_t i = 0;
+  for (double& v : u.corr.torso) v = s->values[i++];
+  for (double* v : {&u.corr.thigh, &u.corr.neck, &u.corr.shoulderX, &u.corr.armScale, &u.corr.crotchShift})
+    *v = s->values[i++];
+  for (double& v : u.gainTorso) v = s->values[i++];
+  u.gainThigh = s->values[i++];
+  u.gainNeck = s->values[i++];
+  return u;
+}
 
 // Stage A: correct the implicit shape until its girths at the key levels hit the targets times the gains.
 ShapeParams calibrateImplicit(const BodyMeasurements& m, ShapeCorrection& c, const std::array<double, 7>& gainTorso,
@@ -457,10 +495,12 @@ ShapeParams calibrateImplicit(const BodyMeasurements& m, ShapeCorrection& c, con
 }
 
 // Stages A and B: the shape whose measured body hits the request.
-Fit fitMeasurements(const BodyGenerator::Impl& I, const BodyMeasurements& m, int passes) {
-  ShapeCorrection corr;
-  std::array<double, 7> gt{{1, 1, 1, 1, 1, 1, 1}};
-  double gThigh = 1, gNeck = 1;
+Fit fitMeasurements(const BodyGenerator::Impl& I, const BodyMeasurements& m, int passes, const BodyFitState* start) {
+  FitUnknowns u = unpack(start, m.preset);
+  ShapeCorrection& corr = u.corr;
+  std::array<double, 7>& gt = u.gainTorso;
+  double& gThigh = u.gainThigh;
+  double& gNeck = u.gainNeck;
   Fit fit;
   for (int pass = 0; pass <= passes; ++pass) {
     ShapeCorrection c = corr;
@@ -476,6 +516,7 @@ Fit fitMeasurements(const BodyGenerator::Impl& I, const BodyMeasurements& m, int
                 ok(m.thigh, r.thigh, 0.005) && ok(m.neck, r.neck, 0.005) &&
                 std::abs(r.shoulderWidth - m.shoulderWidth) < 0.3 && std::abs(r.armLength - m.armLength) < 0.3 &&
                 std::abs(r.inseam - m.inseam) < 0.3;
+    fit.state = pack(u, m.preset);
     if (good || pass == passes) break;
     auto ratio = [](double want, double got) { return got > 0 ? std::clamp(want / got, 0.8, 1.25) : 1.0; };
     auto shift = [](double d) { return std::clamp(d, -6.0, 6.0); };
@@ -496,17 +537,22 @@ Fit fitMeasurements(const BodyGenerator::Impl& I, const BodyMeasurements& m, int
 
 } // namespace
 
-Eigen::MatrixX3d BodyGenerator::positions(const BodyMeasurements& m) const {
+BodyPreview BodyGenerator::preview(const BodyMeasurements& m, const BodyFitState* start) const {
   validateMeasurements(m);
-  return fitMeasurements(*impl_, m, options_.girthPasses).positions;
+  Fit fit = fitMeasurements(*impl_, m, options_.girthPasses, start);
+  return BodyPreview{std::move(fit.positions), fit.measured, fit.state};
 }
 
-GeneratedBody BodyGenerator::generate(const BodyMeasurements& m) const {
+Eigen::MatrixX3d BodyGenerator::positions(const BodyMeasurements& m) const {
+  return preview(m).positions;
+}
+
+GeneratedBody BodyGenerator::generate(const BodyMeasurements& m, const BodyFitState* start) const {
   validateMeasurements(m);
   const Impl& I = *impl_;
-  Fit fit = fitMeasurements(I, m, options_.girthPasses);
+  Fit fit = fitMeasurements(I, m, options_.girthPasses, start);
   std::string name = presetName(m.preset) + "_" + std::to_string(static_cast<int>(std::lround(m.height)));
-  GeneratedBody out{Body(fit.positions, I.faces, name), Anatomy{}, m, fit.measured};
+  GeneratedBody out{Body(fit.positions, I.faces, name), Anatomy{}, m, fit.measured, fit.state};
   Anatomy& a = out.anatomy;
   a.up = Eigen::Vector3d::UnitY();
   a.front = Eigen::Vector3d::UnitZ();

@@ -14,6 +14,7 @@
 #include "core/anatomy/garment_domain.h"
 #include "core/mesh/body.h"
 
+#include <array>
 #include <memory>
 
 namespace stylevo {
@@ -24,11 +25,29 @@ struct BodyGeneratorOptions {
   int girthPasses = 6;     // girth correction passes in generate()
 };
 
+// Where the girth fit of one request ended. Handing it to the next request (the next position of a dragged
+// slider) starts that fit there, so it needs one or two passes instead of several. Without it every request
+// starts from the preset's proportions; either way the result meets the same tolerances, so results may differ
+// by a fraction of a millimetre depending on the start (connectivity never changes). Opaque to callers.
+struct BodyFitState {
+  bool valid = false;
+  BodyPreset preset = BodyPreset::Male;
+  std::array<double, 21> values{};
+};
+
 struct GeneratedBody {
   Body body;
   Anatomy anatomy; // the template's regions/cuts, landmarks and midlines at this body's positions
   BodyMeasurements requested;
   BodyMeasurements measured; // measureBody() on the result
+  BodyFitState fit;
+};
+
+// Just the vertex positions for a request: the live path while a slider is dragged (no Body, no anatomy).
+struct BodyPreview {
+  Eigen::MatrixX3d positions; // #V x 3, cm, on BodyGenerator::faces()
+  BodyMeasurements measured;
+  BodyFitState fit;
 };
 
 class BodyGenerator {
@@ -42,9 +61,12 @@ public:
   // The process-wide template with default options (built on first use, thread-safe, const afterwards).
   static const BodyGenerator& shared();
 
-  // Throws Error (validateMeasurements) for unsupported measurements. Thread-safe (const).
-  GeneratedBody generate(const BodyMeasurements& m) const;
-  // Just the vertex positions (#V x 3, cm) for the measurements: the fast path for a slider.
+  // Throws Error (validateMeasurements) for unsupported measurements. Thread-safe (const). `start` (may be null)
+  // is the fit of a previous request, used only when it is valid and of the same preset.
+  GeneratedBody generate(const BodyMeasurements& m, const BodyFitState* start = nullptr) const;
+  // The same positions generate() makes for (m, start), without building the Body and anatomy.
+  BodyPreview preview(const BodyMeasurements& m, const BodyFitState* start = nullptr) const;
+  // Just the vertex positions (#V x 3, cm): preview(m).positions.
   Eigen::MatrixX3d positions(const BodyMeasurements& m) const;
 
   const Eigen::MatrixX3i& faces() const;
