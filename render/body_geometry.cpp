@@ -5,51 +5,89 @@
 
 namespace stylevo::render {
 
+Eigen::Vector3d MeshPose::position(const SurfacePoint& p) const {
+  return p.bary(0) * corner(p.face, 0) + p.bary(1) * corner(p.face, 1) + p.bary(2) * corner(p.face, 2);
+}
+
+MeshPose meshPose(const Body& body) {
+  MeshPose pose;
+  pose.positions = body.positions();
+  pose.faces = body.faces();
+  pose.faceNormals = body.faceNormals();
+  pose.meanEdgeLength = body.meanEdgeLength();
+  return pose;
+}
+
+MeshPose meshPose(Eigen::MatrixX3d positions, const Eigen::MatrixX3i& faces) {
+  MeshPose pose;
+  pose.positions = std::move(positions);
+  pose.faces = faces;
+  pose.faceNormals.resize(faces.rows(), 3);
+  double edges = 0.0;
+  for (int f = 0; f < faces.rows(); ++f) {
+    const Eigen::Vector3d a = pose.corner(f, 0), b = pose.corner(f, 1), c = pose.corner(f, 2);
+    const Eigen::Vector3d n = (b - a).cross(c - a);
+    const double len = n.norm();
+    pose.faceNormals.row(f) = len > 0 ? Eigen::RowVector3d(n.transpose() / len) : Eigen::RowVector3d::Zero();
+    edges += (b - a).norm() + (c - b).norm() + (a - c).norm();
+  }
+  pose.meanEdgeLength = faces.rows() > 0 ? edges / (3.0 * double(faces.rows())) : 0.0;
+  return pose;
+}
+
+std::vector<glm::vec3> vertexNormals(const Eigen::MatrixX3d& P, const Eigen::MatrixX3i& F) {
+  std::vector<Eigen::Vector3d> sum(static_cast<size_t>(P.rows()), Eigen::Vector3d::Zero());
+  for (int f = 0; f < F.rows(); ++f) {
+    const Eigen::Vector3d a = P.row(F(f, 0)).transpose();
+    // Area-weighted: the unnormalised cross product has length twice the area.
+    const Eigen::Vector3d n = (P.row(F(f, 1)).transpose() - a).cross(P.row(F(f, 2)).transpose() - a);
+    for (int k = 0; k < 3; ++k) sum[F(f, k)] += n;
+  }
+  std::vector<glm::vec3> out(sum.size());
+  for (size_t i = 0; i < sum.size(); ++i) {
+    const double len = sum[i].norm();
+    const Eigen::Vector3d n = len > 0 ? Eigen::Vector3d(sum[i] / len) : Eigen::Vector3d::UnitY();
+    out[i] = glm::vec3(n.x(), n.y(), n.z());
+  }
+  return out;
+}
+
+std::vector<glm::vec3> toGlm(const Eigen::MatrixX3d& P) {
+  std::vector<glm::vec3> out(static_cast<size_t>(P.rows()));
+  for (int i = 0; i < P.rows(); ++i) out[i] = glm::vec3(P(i, 0), P(i, 1), P(i, 2));
+  return out;
+}
+
 SurfaceGeometry surfaceGeometry(const Body& body) {
   SurfaceGeometry g;
-  const auto& P = body.positions();
   const auto& F = body.faces();
-  g.positions.resize(static_cast<size_t>(P.rows()));
-  std::vector<Eigen::Vector3d> normals(static_cast<size_t>(P.rows()), Eigen::Vector3d::Zero());
-  for (int i = 0; i < P.rows(); ++i) g.positions[i] = glm::vec3(P(i, 0), P(i, 1), P(i, 2));
+  g.positions = toGlm(body.positions());
+  g.normals = vertexNormals(body.positions(), F);
   g.triangles.resize(static_cast<size_t>(F.rows()));
-  for (int f = 0; f < F.rows(); ++f) {
-    g.triangles[f] = glm::uvec3(F(f, 0), F(f, 1), F(f, 2));
-    // Area-weighted: the unnormalised cross product has length twice the area.
-    const Eigen::Vector3d n = (body.corner(f, 1) - body.corner(f, 0)).cross(body.corner(f, 2) - body.corner(f, 0));
-    for (int k = 0; k < 3; ++k) normals[F(f, k)] += n;
-  }
-  g.normals.resize(normals.size());
-  for (size_t i = 0; i < normals.size(); ++i) {
-    const double len = normals[i].norm();
-    const Eigen::Vector3d n = len > 0 ? Eigen::Vector3d(normals[i] / len) : Eigen::Vector3d::UnitY();
-    g.normals[i] = glm::vec3(n.x(), n.y(), n.z());
-  }
+  for (int f = 0; f < F.rows(); ++f) g.triangles[f] = glm::uvec3(F(f, 0), F(f, 1), F(f, 2));
   return g;
 }
 
-std::vector<Polyline> polylinesOnSurface(const Body& body, const SurfacePolyline& segments, const glm::vec4& color,
+std::vector<Polyline> polylinesOnSurface(const MeshPose& pose, const SurfacePolyline& segments, const glm::vec4& color,
                                          float width, float lift) {
   std::vector<Polyline> out;
-  const double joinTolerance = 1e-3 * std::max(body.meanEdgeLength(), 1e-9);
+  const double joinTolerance = 1e-3 * std::max(pose.meanEdgeLength, 1e-9);
+  auto point = [](const Eigen::Vector3d& x) { return glm::vec3(float(x.x()), float(x.y()), float(x.z())); };
   Eigen::Vector3d lastEnd(0, 0, 0);
   for (const FaceSegment& s : segments) {
-    if (s.face < 0 || s.face >= body.numFaces()) continue;
-    const Eigen::Vector3d n = body.faceNormals().row(s.face).transpose() * lift;
-    const Eigen::Vector3d a = body.position(s.start());
-    const Eigen::Vector3d b = body.position(s.end());
+    if (s.face < 0 || s.face >= pose.numFaces()) continue;
+    const Eigen::Vector3d n = pose.faceNormals.row(s.face).transpose() * lift;
+    const Eigen::Vector3d a = pose.position(s.start());
+    const Eigen::Vector3d b = pose.position(s.end());
     if (out.empty() || (a - lastEnd).norm() > joinTolerance) {
       out.push_back(Polyline{{}, color, width});
-      out.back().points.push_back(
-          glm::vec3((a + n).cast<float>().x(), (a + n).cast<float>().y(), (a + n).cast<float>().z()));
+      out.back().points.push_back(point(a + n));
     } else {
       // Shared point between two faces: average the two lifts so the line does not break at the crease.
       glm::vec3& p = out.back().points.back();
-      const Eigen::Vector3d mid = a + n;
-      p = 0.5f * (p + glm::vec3(float(mid.x()), float(mid.y()), float(mid.z())));
+      p = 0.5f * (p + point(a + n));
     }
-    const Eigen::Vector3d e = b + n;
-    out.back().points.push_back(glm::vec3(float(e.x()), float(e.y()), float(e.z())));
+    out.back().points.push_back(point(b + n));
     lastEnd = b;
   }
   return out;

@@ -94,14 +94,27 @@ void SceneRenderer::setSurface(const SurfaceGeometry& geometry) {
   occlusion_.clear();
   hasScalars_ = false;
   triangleCount_ = static_cast<GLsizei>(geometry_.triangles.size());
-  if (!geometry_.positions.empty()) {
-    boundsMin_ = boundsMax_ = geometry_.positions.front();
-    for (const glm::vec3& p : geometry_.positions) {
-      boundsMin_ = glm::min(boundsMin_, p);
-      boundsMax_ = glm::max(boundsMax_, p);
-    }
-  }
+  updateBounds();
   surfaceDirty_ = true;
+}
+
+bool SceneRenderer::setSurfacePositions(const std::vector<glm::vec3>& positions,
+                                        const std::vector<glm::vec3>& normals) {
+  if (positions.size() != geometry_.positions.size() || normals.size() != geometry_.positions.size()) return false;
+  geometry_.positions = positions;
+  geometry_.normals = normals;
+  updateBounds();
+  surfaceDirty_ = true;
+  return true;
+}
+
+void SceneRenderer::updateBounds() {
+  if (geometry_.positions.empty()) return;
+  boundsMin_ = boundsMax_ = geometry_.positions.front();
+  for (const glm::vec3& p : geometry_.positions) {
+    boundsMin_ = glm::min(boundsMin_, p);
+    boundsMax_ = glm::max(boundsMax_, p);
+  }
 }
 
 void SceneRenderer::setSurfaceColors(const std::vector<glm::vec4>& cornerColors) {

@@ -56,6 +56,9 @@ public:
 
   // Replaces the surface; resets colours to the default skin tone and clears the scalars.
   void setSurface(const SurfaceGeometry& geometry);
+  // Moves the vertices of the current surface (same vertex count, same triangles), keeping colours, scalars and
+  // occlusion. Returns false and changes nothing when the counts do not match.
+  bool setSurfacePositions(const std::vector<glm::vec3>& positions, const std::vector<glm::vec3>& normals);
   bool hasSurface() const { return triangleCount_ > 0; }
   glm::vec3 boundsMin() const { return boundsMin_; }
   glm::vec3 boundsMax() const { return boundsMax_; }
@@ -80,6 +83,7 @@ private:
     GLsizei vertexCount = 0;
   };
   void uploadSurface();
+  void updateBounds();
   void ensureShadowMap();
   void drawBackground(const RenderOptions& options);
   void drawShadowPass(const glm::mat4& lightViewProj);

@@ -15,6 +15,24 @@ render::ViewPreset parseView(const std::string& text) {
   throw Error("--view: unknown view '" + text + "' (front, back, side, top)");
 }
 
+double BodyMeasurements::*measurementMember(const std::string& name) {
+  static const std::pair<const char*, double BodyMeasurements::*> kNames[] = {
+      {"height", &BodyMeasurements::height},
+      {"chest", &BodyMeasurements::chest},
+      {"waist", &BodyMeasurements::waist},
+      {"hip", &BodyMeasurements::hip},
+      {"thigh", &BodyMeasurements::thigh},
+      {"neck", &BodyMeasurements::neck},
+      {"shoulder_width", &BodyMeasurements::shoulderWidth},
+      {"arm_length", &BodyMeasurements::armLength},
+      {"inseam", &BodyMeasurements::inseam},
+  };
+  for (const auto& [n, member] : kNames)
+    if (name == n) return member;
+  throw Error("--measure: unknown measurement '" + name +
+              "' (height, chest, waist, hip, thigh, neck, shoulder_width, arm_length, inseam)");
+}
+
 std::string appUsage() {
   return "usage: stylevo [--body FILE | --sphere] [--preset male|female] [--garment full_suit|shorty|rash_guard|"
          "leggings]\n"
@@ -22,7 +40,8 @@ std::string appUsage() {
          "               [--no-default-design]\n"
          "               [--screenshot OUT.png [--view front|back|side|top] [--size WxH] [--with-ui] [--wireframe] "
          "[--crosses]\n"
-         "                [--color domain|panels|field] [--sketch x,y,x,y,... (repeatable)]]\n";
+         "                [--color domain|panels|field] [--sketch x,y,x,y,... (repeatable)]\n"
+         "                [--measure name=value[,name=value...] (repeatable) [--measure-rebuild]]]\n";
 }
 
 AppOptions parseAppOptions(const std::vector<std::string>& args) {
@@ -97,7 +116,32 @@ AppOptions parseAppOptions(const std::vector<std::string>& args) {
       }
       if (xy.size() < 4 || xy.size() % 2 != 0) throw Error("--sketch: '" + text + "' needs at least two x,y points");
       o.sketches.push_back(std::move(xy));
-    } else if (a == "--help" || a == "-h")
+    } else if (a == "--measure") {
+      const std::string& text = value();
+      size_t start = 0;
+      while (start <= text.size()) {
+        size_t end = text.find(',', start);
+        if (end == std::string::npos) end = text.size();
+        const std::string item = text.substr(start, end - start);
+        const size_t eq = item.find('=');
+        if (eq == std::string::npos || eq == 0)
+          throw Error("--measure: '" + item + "' is not name=value (e.g. chest=120)");
+        const std::string name = item.substr(0, eq);
+        measurementMember(name); // throws for an unknown name
+        double v = 0.0;
+        try {
+          size_t used = 0;
+          v = std::stod(item.substr(eq + 1), &used);
+          if (used != item.size() - eq - 1) throw std::invalid_argument("tail");
+        } catch (const std::exception&) {
+          throw Error("--measure: '" + item + "' does not give a number of centimetres");
+        }
+        o.measures.emplace_back(name, v);
+        start = end + 1;
+      }
+    } else if (a == "--measure-rebuild")
+      o.measureRebuild = true;
+    else if (a == "--help" || a == "-h")
       o.help = true;
     else
       throw Error("unknown argument '" + a + "'");

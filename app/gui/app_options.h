@@ -3,7 +3,9 @@
 //   stylevo [--body FILE | --sphere] [--preset male|female] [--garment full_suit|shorty|rash_guard|leggings]
 //           [--streamlines FILE] [--design FILE | --exemplar NAME] [--no-default-streamlines] [--no-default-design]
 //           [--screenshot OUT.png [--view front|back|side|top] [--size WxH] [--with-ui] [--wireframe] [--crosses]
-//            [--color domain|panels|field] [--sketch x,y,x,y,... (repeatable)]]
+//            [--color domain|panels|field] [--sketch x,y,x,y,... (repeatable)]
+//            [--measure name=value[,name=value...] (repeatable) [--measure-rebuild]]]
+#include "core/anatomy/body_measurements.h"
 #include "render/camera.h"
 
 #include <string>
@@ -32,6 +34,10 @@ struct AppOptions {
   SurfaceColoring coloring = SurfaceColoring::Panels;
   // Strokes to draw before the screenshot, as if dragged with the mouse: image pixels (origin top-left).
   std::vector<std::vector<float>> sketches;
+  // Measurement changes (cm) applied to the generated body through the live preview, as if the sliders were dragged:
+  // before the screenshot, or once the first body is ready in the interactive app (which then also rebuilds).
+  std::vector<std::pair<std::string, double>> measures;
+  bool measureRebuild = false; // screenshot: after the preview, rebuild the body as a released slider does
   bool help = false;
 };
 
@@ -40,5 +46,9 @@ AppOptions parseAppOptions(const std::vector<std::string>& args);
 std::string appUsage();
 
 render::ViewPreset parseView(const std::string& text); // throws Error for unknown names
+
+// The measurement a --measure name sets: height, chest, waist, hip, thigh, neck, shoulder_width, arm_length,
+// inseam. Throws Error naming the text for any other name.
+double BodyMeasurements::*measurementMember(const std::string& name);
 
 } // namespace stylevo::gui

@@ -1,5 +1,6 @@
 #include "app/gui/display_mesh.h"
 
+#include "core/util/error.h"
 #include "render/body_geometry.h"
 
 namespace stylevo::gui {
@@ -55,6 +56,51 @@ DisplayMesh buildDisplayMesh(const Workspace& ws) {
     }
   }
   return m;
+}
+
+DisplayPose poseDisplayMesh(const Workspace& ws, const Eigen::MatrixX3d& bodyPositions) {
+  const Body& body = ws.body();
+  if (bodyPositions.rows() != body.numVertices())
+    throw Error("body preview: " + std::to_string(bodyPositions.rows()) + " positions for a body of " +
+                std::to_string(body.numVertices()) + " vertices");
+  DisplayPose pose;
+  pose.positions = render::toGlm(bodyPositions);
+  pose.normals = render::vertexNormals(bodyPositions, body.faces());
+  const GarmentDomain* domain = ws.domain();
+  if (!domain) {
+    pose.surface = render::meshPose(bodyPositions, body.faces());
+    return pose;
+  }
+  // Same layout as buildDisplayMesh: body vertices, then the domain surface's vertices.
+  const int n = domain->surface.numVertices();
+  Eigen::MatrixX3d surfacePositions(n, 3);
+  const size_t bodyCount = pose.positions.size();
+  pose.positions.resize(bodyCount + static_cast<size_t>(n));
+  pose.normals.resize(bodyCount + static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const int bv = i < static_cast<int>(domain->vertexToBody.size()) ? domain->vertexToBody[i] : -1;
+    Eigen::Vector3d x = domain->surface.positions().row(i).transpose();
+    glm::vec3 nrm(0.0f, 1.0f, 0.0f);
+    if (bv >= 0) {
+      x = bodyPositions.row(bv).transpose();
+      nrm = pose.normals[bv];
+    } else if (i < static_cast<int>(domain->vertexToBodyPoint.size()) && domain->vertexToBodyPoint[i].valid()) {
+      const SurfacePoint& p = domain->vertexToBodyPoint[i];
+      x.setZero();
+      glm::vec3 sum(0.0f);
+      for (int k = 0; k < 3; ++k) {
+        const int c = body.faces()(p.face, k);
+        x += p.bary[k] * bodyPositions.row(c).transpose();
+        sum += float(p.bary[k]) * pose.normals[c];
+      }
+      if (glm::length(sum) > 0.0f) nrm = glm::normalize(sum);
+    }
+    surfacePositions.row(i) = x.transpose();
+    pose.positions[bodyCount + i] = glm::vec3(float(x.x()), float(x.y()), float(x.z()));
+    pose.normals[bodyCount + i] = nrm;
+  }
+  pose.surface = render::meshPose(std::move(surfacePositions), domain->surface.faces());
+  return pose;
 }
 
 std::vector<glm::vec4> displayCornerColors(const DisplayMesh& mesh, const std::vector<glm::vec4>& surfaceVertexColors) {

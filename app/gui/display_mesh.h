@@ -3,6 +3,7 @@
 // the domain surface's own faces, so per-domain-vertex data (panels, design field) colours the domain part
 // directly. Without a domain it is just the body.
 #include "app/gui/workspace.h"
+#include "render/body_geometry.h"
 #include "render/scene_renderer.h"
 
 #include <vector>
@@ -19,6 +20,17 @@ struct DisplayMesh {
 };
 
 DisplayMesh buildDisplayMesh(const Workspace& ws);
+
+// The display mesh of `ws` with its body moved to `bodyPositions` (#V x 3 of ws.body(), same connectivity: another
+// size from the same template): new display positions and normals, and the work surface at the new positions
+// (domain vertices follow their body vertex, or their body surface point for vertices made by cutting).
+struct DisplayPose {
+  std::vector<glm::vec3> positions; // per display vertex
+  std::vector<glm::vec3> normals;   // per display vertex, unit
+  render::MeshPose surface;         // the work surface (domain or body) at the new positions
+};
+// Throws Error when the row count does not match the body.
+DisplayPose poseDisplayMesh(const Workspace& ws, const Eigen::MatrixX3d& bodyPositions);
 
 // Per-corner colours: skin outside the domain; inside, `surfaceVertexColors` (#V of the work surface) or the
 // fabric tone when empty.

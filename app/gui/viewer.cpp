@@ -44,15 +44,17 @@ glm::vec3 toGlm(const Eigen::Vector3d& v) {
   return glm::vec3(float(v.x()), float(v.y()), float(v.z()));
 }
 
-// Boundary loops of a surface as lifted 3D polylines (one polyline per boundary edge chain).
-std::vector<render::Polyline> boundaryLines(const Body& s, float lift, const glm::vec4& color, float width) {
+// Boundary loops of a surface (connectivity from `s`, positions from `pose`) as lifted 3D polylines (one
+// polyline per boundary edge).
+std::vector<render::Polyline> boundaryLines(const Body& s, const render::MeshPose& pose, float lift,
+                                            const glm::vec4& color, float width) {
   std::vector<render::Polyline> out;
   const auto& adj = s.faceAdjacency();
-  for (int f = 0; f < s.numFaces(); ++f) {
+  for (int f = 0; f < s.numFaces() && f < pose.numFaces(); ++f) {
     for (int k = 0; k < 3; ++k) {
       if (adj(f, k) >= 0) continue;
-      const Eigen::Vector3d n = s.faceNormals().row(f).transpose() * lift;
-      render::Polyline p{{toGlm(s.corner(f, k) + n), toGlm(s.corner(f, (k + 1) % 3) + n)}, color, width};
+      const Eigen::Vector3d n = pose.faceNormals.row(f).transpose() * lift;
+      render::Polyline p{{toGlm(pose.corner(f, k) + n), toGlm(pose.corner(f, (k + 1) % 3) + n)}, color, width};
       out.push_back(std::move(p));
     }
   }
@@ -136,6 +138,35 @@ FieldResult solveField(std::shared_ptr<const Workspace> ws, StrokeSet strokes, s
   return r;
 }
 
+// The template's positions for `m` (warm-started from `start`) and the display of `ws` posed on them.
+PreviewResult previewBody(std::shared_ptr<const Workspace> ws, BodyMeasurements m, BodyFitState start) {
+  const auto t0 = std::chrono::steady_clock::now();
+  PreviewResult r;
+  r.workspace = ws;
+  r.requested = m;
+  r.preview = BodyGenerator::shared().preview(m, start.valid ? &start : nullptr);
+  if (ws && ws->source().kind == BodySource::Kind::Generated &&
+      ws->body().numVertices() == static_cast<int>(r.preview.positions.rows()))
+    r.pose = poseDisplayMesh(*ws, r.preview.positions);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+// The open design moved to a rebuilt body of the same connectivity: the same curves (face + barycentric
+// coordinates), their field and panels recomputed on the new surface.
+DesignView carryDesign(std::shared_ptr<const Workspace> ws, Design design, std::string label, std::string exemplar) {
+  if (!design.curves.empty()) design.field.reset();
+  DesignView view = finishDesign(ws, std::move(design), label);
+  view.exemplar = std::move(exemplar);
+  return view;
+}
+
+bool sameMeasurements(const BodyMeasurements& a, const BodyMeasurements& b) {
+  return a.preset == b.preset && a.height == b.height && a.chest == b.chest && a.waist == b.waist && a.hip == b.hip &&
+         a.thigh == b.thigh && a.neck == b.neck && a.shoulderWidth == b.shoulderWidth && a.armLength == b.armLength &&
+         a.inseam == b.inseam;
+}
+
 void applyStyle() {
   ImGui::StyleColorsDark();
   ImGuiStyle& s = ImGui::GetStyle();
@@ -189,6 +220,7 @@ Viewer::~Viewer() {
   if (workspaceJob_.valid()) workspaceJob_.wait();
   if (fieldJob_.valid()) fieldJob_.wait();
   if (designJob_.valid()) designJob_.wait();
+  if (previewJob_.valid()) previewJob_.wait();
   renderer_.reset();
   if (imguiReady_) {
     ImGui_ImplOpenGL3_Shutdown();
@@ -250,22 +282,38 @@ void Viewer::onWorkspaceReady(std::shared_ptr<const Workspace> ws) {
   // Strokes and designs carry over only to a surface with the same connectivity.
   const bool sameSurface =
       workspace_ && workspace_->surface().fingerprint().sameConnectivity(ws->surface().fingerprint());
+  // A generated body rebuilt at other measurements keeps the camera where the designer left it.
+  const bool resized = sameSurface && workspace_->source().kind == BodySource::Kind::Generated &&
+                       ws->source().kind == BodySource::Kind::Generated;
   workspace_ = std::move(ws);
   displayMesh_ = buildDisplayMesh(*workspace_);
+  workspaceSurface_ = render::meshPose(workspace_->surface());
+  if (!lastFit_.valid && workspace_->fit().valid) lastFit_ = workspace_->fit();
+  // A preview newer than this body (the sliders moved on while it was built) stays shown, posed on the new body.
+  if (shownPreview_) {
+    const bool newer = liveMeasurements() &&
+                       !sameMeasurements(shownPreview_->requested, workspace_->source().measurements) &&
+                       shownPreview_->preview.positions.rows() == workspace_->body().numVertices();
+    if (newer) {
+      shownPreview_->workspace = workspace_;
+      shownPreview_->pose = poseDisplayMesh(*workspace_, shownPreview_->preview.positions);
+    } else {
+      shownPreview_.reset();
+    }
+  }
+  if (liveMeasurements() && !sameMeasurements(bodySource_.measurements, shownRequest())) previewWanted_ = true;
   if (!sameSurface) {
     strokes_.reset();
     field_.reset();
     design_.reset();
     fitness_.reset();
+    designCarryWanted_ = false;
   } else {
-    field_.reset();
-    if (design_) {
-      if (!design_->exemplar.empty())
-        openExemplar(design_->exemplar);
-      else
-        openDesign(design_->path);
-    }
+    // Strokes stay as they are (barycentric on the same faces); the old streamlines stay shown until the field
+    // is solved again on the new body; the design's curves move over and get their field and panels there.
+    designCarryWanted_ = design_.has_value();
   }
+  keepCamera_ = resized;
   surfaceDirty_ = colorsDirty_ = overlaysDirty_ = true;
   requestField();
   if (!workspace_->domainError().empty() && workspace_->source().kind != BodySource::Kind::Sphere)
@@ -281,6 +329,69 @@ void Viewer::requestField() {
   fieldWanted_ = true;
 }
 
+bool Viewer::liveMeasurements() const {
+  return workspace_ && workspace_->source().kind == BodySource::Kind::Generated;
+}
+
+const BodyMeasurements& Viewer::shownRequest() const {
+  return shownPreview_ ? shownPreview_->requested : workspace_->source().measurements;
+}
+
+const render::MeshPose& Viewer::shownSurface() const {
+  return shownPreview_ && shownPreview_->pose ? shownPreview_->pose->surface : workspaceSurface_;
+}
+
+const BodyMeasurements* Viewer::shownMeasured() const {
+  if (shownPreview_) return &shownPreview_->preview.measured;
+  if (workspace_ && workspace_->measured()) return &*workspace_->measured();
+  return nullptr;
+}
+
+void Viewer::onMeasurementsEdited() {
+  try {
+    validateMeasurements(bodySource_.measurements);
+    measurementError_.clear();
+  } catch (const std::exception& e) {
+    measurementError_ = e.what();
+    return;
+  }
+  if (liveMeasurements()) previewWanted_ = true;
+}
+
+void Viewer::requestRebuild() {
+  BodySource src = bodySource_;
+  src.kind = BodySource::Kind::Generated;
+  src.garment = kGarmentKinds[garmentIndex_];
+  src.fit = lastFit_;
+  try {
+    validateMeasurements(src.measurements);
+  } catch (const std::exception& e) {
+    message(e.what(), true);
+    return;
+  }
+  if (workspaceJob_.valid())
+    pendingSource_ = src; // started when the running build lands (newest wins)
+  else
+    startWorkspace(src);
+}
+
+void Viewer::onPreviewReady(PreviewResult r) {
+  lastPreviewSeconds_ = r.seconds;
+  if (r.preview.fit.valid) lastFit_ = r.preview.fit;
+  if (r.workspace != workspace_ || !r.pose) {
+    // The body was replaced while this ran: keep its fit as the next start, preview the sliders on the new body.
+    if (liveMeasurements() && !sameMeasurements(bodySource_.measurements, shownRequest())) previewWanted_ = true;
+    return;
+  }
+  if (sameMeasurements(r.requested, workspace_->source().measurements)) {
+    // Back at the body's own measurements: show its own positions.
+    if (shownPreview_) shownPreview_.reset(), poseDirty_ = true;
+    return;
+  }
+  shownPreview_ = std::move(r);
+  poseDirty_ = true;
+}
+
 void Viewer::pollJobs(bool wait) {
   if (workspaceJob_.valid() && (wait || ready(workspaceJob_))) {
     try {
@@ -290,6 +401,13 @@ void Viewer::pollJobs(bool wait) {
       message(e.what(), true);
     }
     workspaceStatus_.clear();
+    if (pendingSource_) {
+      const BodySource next = *pendingSource_;
+      pendingSource_.reset();
+      if (!workspace_ || next.kind != workspace_->source().kind || next.garment != workspace_->source().garment ||
+          !sameMeasurements(next.measurements, workspace_->source().measurements))
+        startWorkspace(next);
+    }
   }
   if (fieldJob_.valid() && (wait || ready(fieldJob_))) {
     try {
@@ -310,18 +428,39 @@ void Viewer::pollJobs(bool wait) {
         std::async(std::launch::async, solveField, workspace_, strokes_.strokes(), strokes_.revision(), traceOptions_);
     if (wait) pollJobs(true);
   }
+  if (designCarryWanted_ && design_ && workspace_ && !workspaceJob_.valid() && !designJob_.valid()) {
+    designCarryWanted_ = false;
+    designJob_ =
+        std::async(std::launch::async, carryDesign, workspace_, design_->design, design_->path, design_->exemplar);
+  }
   if (designJob_.valid() && (wait || ready(designJob_))) {
     try {
       DesignView view = designJob_.get();
-      if (view.workspace != workspace_) throw Error(view.path + ": the body changed while it was opened");
-      design_ = std::move(view);
-      colorsDirty_ = overlaysDirty_ = true;
-      evaluateDesignFitness();
-      message("design " + design_->path + ": " + std::to_string(design_->design.curves.numCurves()) + " curves, " +
-                  std::to_string(design_->panels.count()) + " panels",
-              false);
+      if (view.workspace != workspace_ && !designCarryWanted_)
+        throw Error(view.path + ": the body changed while it was opened");
+      // (a result for a replaced body while a carry is wanted is dropped: the design moves to the new body next)
+      if (view.workspace == workspace_) {
+        design_ = std::move(view);
+        colorsDirty_ = overlaysDirty_ = true;
+        evaluateDesignFitness();
+        message("design " + design_->path + ": " + std::to_string(design_->design.curves.numCurves()) + " curves, " +
+                    std::to_string(design_->panels.count()) + " panels",
+                false);
+      }
     } catch (const std::exception& e) {
       message(e.what(), true);
+    }
+  }
+  if (previewWanted_ && !liveMeasurements()) previewWanted_ = false;
+  if (previewWanted_ && !previewJob_.valid() && measurementError_.empty()) {
+    previewWanted_ = false;
+    previewJob_ = std::async(std::launch::async, previewBody, workspace_, bodySource_.measurements, lastFit_);
+  }
+  if (previewJob_.valid() && (wait || ready(previewJob_))) {
+    try {
+      onPreviewReady(previewJob_.get());
+    } catch (const std::exception& e) {
+      message(std::string("preview: ") + e.what(), true);
     }
   }
 }
@@ -374,13 +513,25 @@ void Viewer::fitView() {
 void Viewer::syncScene() {
   if (!workspace_) return;
   const Body& surface = workspace_->surface();
+  const render::MeshPose& pose = shownSurface();
   const float lift = float(0.08 * surface.meanEdgeLength());
   if (surfaceDirty_) {
     renderer_->setSurface(displayMesh_.geometry);
     renderer_->setSurfaceOcclusion(displayMesh_.occlusion);
-    fitView();
+    if (!keepCamera_) fitView();
+    keepCamera_ = false;
     surfaceDirty_ = false;
     colorsDirty_ = true;
+    poseDirty_ = shownPreview_.has_value();
+  }
+  if (poseDirty_) {
+    // Same connectivity: only positions and normals change; colours, scalars and occlusion stay.
+    if (shownPreview_ && shownPreview_->pose)
+      renderer_->setSurfacePositions(shownPreview_->pose->positions, shownPreview_->pose->normals);
+    else
+      renderer_->setSurfacePositions(displayMesh_.geometry.positions, displayMesh_.geometry.normals);
+    poseDirty_ = false;
+    overlaysDirty_ = true;
   }
   if (colorsDirty_) {
     std::vector<glm::vec4> colors;
@@ -409,23 +560,27 @@ void Viewer::syncScene() {
   if (overlaysDirty_) {
     renderer_->clearLineLayers();
     if (showBoundary_ && workspace_->domain())
-      renderer_->setLineLayer("10_boundary", boundaryLines(surface, lift, kBoundaryColor, 2.5f));
+      renderer_->setLineLayer("10_boundary", boundaryLines(surface, pose, lift, kBoundaryColor, 2.5f));
     if (showStreamlines_ && field_) {
       std::vector<render::Polyline> lines;
       for (const SurfacePolyline& s : field_->streamlines)
-        for (auto& p : render::polylinesOnSurface(surface, s, kStreamlineColor, 1.6f, lift)) lines.push_back(p);
+        for (auto& p : render::polylinesOnSurface(pose, s, kStreamlineColor, 1.6f, lift)) lines.push_back(p);
       renderer_->setLineLayer("20_streamlines", lines);
     }
     if (showCrosses_ && field_ && !strokes_.strokes().strokes.empty()) {
       std::vector<render::Polyline> crosses;
       const double h = 0.6 * surface.meanEdgeLength();
       const int step = std::max(1, surface.numFaces() / 3000);
-      for (int f = 0; f < surface.numFaces(); f += step) {
+      for (int f = 0; f < surface.numFaces() && f < pose.numFaces(); f += step) {
         if (field_->field.magnitudes(f) < 0.05) continue;
-        const Eigen::Vector3d c = (surface.corner(f, 0) + surface.corner(f, 1) + surface.corner(f, 2)) / 3.0 +
-                                  surface.faceNormals().row(f).transpose() * lift;
-        const Eigen::Vector3d d = field_->field.direction(f) * h;
-        const Eigen::Vector3d e = surface.faceNormals().row(f).transpose().cross(d);
+        const Eigen::Vector3d nrm = pose.faceNormals.row(f).transpose();
+        const Eigen::Vector3d c = (pose.corner(f, 0) + pose.corner(f, 1) + pose.corner(f, 2)) / 3.0 + nrm * lift;
+        // The direction in the (possibly moved) face's plane.
+        Eigen::Vector3d d = field_->field.direction(f);
+        d -= nrm * nrm.dot(d);
+        if (d.norm() < 1e-9) continue;
+        d *= h / d.norm();
+        const Eigen::Vector3d e = nrm.cross(d);
         crosses.push_back({{toGlm(c - d), toGlm(c + d)}, kCrossColor, 1.2f});
         if (field_->field.symmetry == 4) crosses.push_back({{toGlm(c - e), toGlm(c + e)}, kCrossColor, 1.2f});
       }
@@ -434,7 +589,7 @@ void Viewer::syncScene() {
     if (showCurves_ && design_) {
       std::vector<render::Polyline> lines;
       for (const Curve& c : design_->design.curves.curves)
-        for (auto& p : render::polylinesOnSurface(surface, c.segments, kCurveColor, 5.0f, lift)) lines.push_back(p);
+        for (auto& p : render::polylinesOnSurface(pose, c.segments, kCurveColor, 5.0f, lift)) lines.push_back(p);
       renderer_->setLineLayer("30_curves", lines);
     }
     if (showStrokes_) {
@@ -442,7 +597,7 @@ void Viewer::syncScene() {
       const auto& set = strokes_.strokes().strokes;
       for (int i = 0; i < static_cast<int>(set.size()); ++i) {
         const bool sel = i == strokes_.selected();
-        for (auto& p : render::polylinesOnSurface(surface, set[i].segments, sel ? kSelectedStrokeColor : kStrokeColor,
+        for (auto& p : render::polylinesOnSurface(pose, set[i].segments, sel ? kSelectedStrokeColor : kStrokeColor,
                                                   sel ? 5.5f : 3.5f, lift * 1.5f))
           lines.push_back(p);
       }
@@ -566,7 +721,7 @@ void Viewer::handleInput() {
         drag_ = Drag::Pan;
       else if (right)
         drag_ = Drag::Orbit;
-      else if (sketchMode_ && workspace_ && pick(mx, my))
+      else if (sketchMode_ && workspace_ && !shownPreview_ && pick(mx, my)) // no drawing on a preview
         drag_ = Drag::Sketch;
       else
         drag_ = Drag::Orbit;
@@ -657,8 +812,8 @@ int Viewer::run() {
   bool defaultsApplied = false;
   while (!glfwWindowShouldClose(window_)) {
     // Idle: sleep until input (or a quarter second, to pick up finished jobs); busy: keep drawing.
-    const bool busy =
-        workspaceJob_.valid() || fieldJob_.valid() || designJob_.valid() || fieldWanted_ || drag_ != Drag::None;
+    const bool busy = workspaceJob_.valid() || fieldJob_.valid() || designJob_.valid() || fieldWanted_ ||
+                      previewJob_.valid() || previewWanted_ || pendingSource_ || drag_ != Drag::None;
     if (busy)
       glfwPollEvents();
     else
@@ -671,6 +826,11 @@ int Viewer::run() {
       else if (options_.defaultStreamlines && workspace_->domain())
         loadDefaultStrokes();
       openDefaultDesign();
+      if (!options_.measures.empty() && liveMeasurements()) {
+        for (const auto& [name, value] : options_.measures) bodySource_.measurements.*measurementMember(name) = value;
+        onMeasurementsEdited();
+        requestRebuild();
+      }
     }
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
@@ -681,6 +841,52 @@ int Viewer::run() {
     glfwSwapBuffers(window_);
   }
   return 0;
+}
+
+bool Viewer::applyScreenshotMeasures() {
+  if (!liveMeasurements()) {
+    std::cerr << "error: --measure: needs a generated body (not --body or --sphere)\n";
+    return false;
+  }
+  fitView(); // frame the default body: the shot then compares with one without --measure
+  for (const auto& [name, value] : options_.measures) bodySource_.measurements.*measurementMember(name) = value;
+  onMeasurementsEdited();
+  if (!measurementError_.empty()) {
+    std::cerr << "error: --measure: " << measurementError_ << "\n";
+    return false;
+  }
+  pollJobs(true); // the live preview, through the same job as a dragged slider
+  const BodyMeasurements* measured = shownMeasured();
+  if (!measured) {
+    std::cerr << "error: --measure: the preview did not arrive\n";
+    return false;
+  }
+  std::string line = shownPreview_ ? "preview:" : "preview (the body's own measurements):";
+  for (const auto& [name, value] : options_.measures) {
+    char text[128];
+    std::snprintf(text, sizeof(text), " %s %.1f (measured %.1f)", name.c_str(), value,
+                  measured->*measurementMember(name));
+    line += text;
+  }
+  std::cout << line << " in " << lastPreviewSeconds_ << " s; moved " << strokes_.count() << " strokes, "
+            << (field_ ? field_->streamlines.size() : 0) << " streamlines, "
+            << (design_ ? design_->design.curves.numCurves() : 0) << " design curves\n";
+  if (options_.measureRebuild) {
+    const std::string design = design_ ? design_->path : "";
+    requestRebuild();
+    pollJobs(true);
+    pollJobs(true);
+    if (!workspace_ || !sameMeasurements(workspace_->source().measurements, bodySource_.measurements)) {
+      std::cerr << "error: --measure-rebuild: the body was not rebuilt\n";
+      return false;
+    }
+    std::cout << "rebuilt at the new measurements: kept " << strokes_.count() << " strokes, "
+              << (field_ ? field_->streamlines.size() : 0) << " streamlines, design "
+              << (design_ ? design_->path + " (" + std::to_string(design_->design.curves.numCurves()) + " curves)"
+                          : std::string("none"))
+              << "\n";
+  }
+  return true;
 }
 
 int Viewer::runScreenshot() {
@@ -709,6 +915,7 @@ int Viewer::runScreenshot() {
     std::cout << "sketched " << options_.sketches.size() << " strokes, " << strokes_.count() << " in all\n";
     pollJobs(true);
   }
+  if (!options_.measures.empty() && !applyScreenshotMeasures()) return 1;
   render::OffscreenTarget target(options_.width, options_.height, 4);
   for (int i = 0; i < 3; ++i) {
     ImGui_ImplOpenGL3_NewFrame();
@@ -716,7 +923,7 @@ int Viewer::runScreenshot() {
     ImGui::NewFrame();
     if (options_.withUi) drawUi();
     syncScene();
-    fitView();
+    if (options_.measures.empty()) fitView(); // with --measure: the default body's framing, to compare with it
     target.bind();
     glViewport(0, 0, options_.width, options_.height);
     glClearColor(0.105f, 0.11f, 0.125f, 1.0f);

@@ -1,17 +1,26 @@
 #pragma once
 // The desktop viewer: a GLFW window with a fixed ImGui side panel and the 3D viewport. Owns the GL renderer, the
 // camera, the workspace (body, domain, solvers), the stroke history, the traced field and the open design.
-// Slow work (building a body, solving the field, preparing a design) runs on std::async jobs over immutable
-// inputs; the UI thread picks up finished results each frame and never waits (except in screenshot mode).
+// Slow work (building a body, solving the field, preparing a design, previewing a body size) runs on std::async
+// jobs over immutable inputs; the UI thread picks up finished results each frame and never waits (except in
+// screenshot mode).
+//
+// Live measurements: while a slider moves, preview jobs (at most one in flight, the newest slider values next,
+// warm-started from the previous fit) return the template's positions for the new size; the viewport moves the
+// body, the domain and every overlay that is a surface point (strokes, streamlines, design curves) onto them. When
+// the drag ends the workspace is rebuilt, and strokes and the open design carry over to it by their barycentric
+// coordinates (same connectivity), then the field is solved again.
 #include "app/gui/app_options.h"
 #include "app/gui/display_mesh.h"
 #include "app/gui/stroke_history.h"
 #include "app/gui/workspace.h"
+#include "core/anatomy/body_generator.h"
 #include "core/design/design.h"
 #include "core/design/fitness.h"
 #include "core/design/panels.h"
 #include "core/streamlines/direction_field.h"
 #include "core/streamlines/streamline_tracer.h"
+#include "render/body_geometry.h"
 #include "render/camera.h"
 #include "render/scene_renderer.h"
 
@@ -33,6 +42,16 @@ struct FieldResult {
   DirectionField field;
   std::vector<SurfacePolyline> streamlines;
   double seconds = 0.0;
+};
+
+// A live preview of the body at other measurements: the template's positions for the request, and the display
+// posed on them.
+struct PreviewResult {
+  std::shared_ptr<const Workspace> workspace; // the body it was posed for (the pose is dropped for a replaced body)
+  BodyMeasurements requested;
+  BodyPreview preview;
+  std::optional<DisplayPose> pose; // absent when the workspace is not a body of the generator's template
+  double seconds = 0.0;            // generator + pose
 };
 
 // An open design prepared for display: its field (from the file or computed from the curves) and panels.
@@ -62,6 +81,14 @@ private:
   void pollJobs(bool wait);
   void onWorkspaceReady(std::shared_ptr<const Workspace> ws);
   void requestField();
+  // Live measurements: the sliders changed (preview them), the drag ended (rebuild the workspace at them).
+  void onMeasurementsEdited();
+  void requestRebuild();
+  void onPreviewReady(PreviewResult result);
+  bool liveMeasurements() const;                // the workspace is a generated body, so the sliders preview on it
+  const BodyMeasurements& shownRequest() const; // the measurements the shown positions are for
+  const render::MeshPose& shownSurface() const; // the work surface as shown (preview or the workspace's own)
+  const BodyMeasurements* shownMeasured() const;
   void openDesign(const std::string& path);
   void openExemplar(const std::string& name);
   void openDefaultDesign();                  // --design, else the default exemplar when there is a domain
@@ -92,6 +119,7 @@ private:
   void message(const std::string& text, bool error);
 
   int runScreenshot();
+  bool applyScreenshotMeasures(); // --measure (and --measure-rebuild); false after printing an error
 
   AppOptions options_;
   GLFWwindow* window_ = nullptr;
@@ -116,6 +144,17 @@ private:
 
   std::optional<DesignView> design_;
   std::future<DesignView> designJob_;
+  bool designCarryWanted_ = false; // move the open design onto a rebuilt body of the same connectivity
+
+  // live measurements
+  std::future<PreviewResult> previewJob_;
+  bool previewWanted_ = false;
+  BodyFitState lastFit_;                      // where the newest fit ended: the next request starts there
+  std::optional<PreviewResult> shownPreview_; // what the viewport shows instead of the workspace's own positions
+  render::MeshPose workspaceSurface_;         // the work surface at the workspace's own positions
+  std::optional<BodySource> pendingSource_;   // a rebuild asked for while another one runs (newest wins)
+  double lastPreviewSeconds_ = 0.0;
+  std::string measurementError_;
   std::optional<FitnessReport> fitness_;
   std::uint64_t fitnessRevision_ = 0;
 
@@ -124,6 +163,8 @@ private:
   bool showStrokes_ = true, showStreamlines_ = true, showCurves_ = true, showBoundary_ = true, showCrosses_ = false;
   bool sketchMode_ = true;
   bool surfaceDirty_ = true, colorsDirty_ = true, overlaysDirty_ = true;
+  bool poseDirty_ = false;  // upload the shown positions (preview or the workspace's own) into the renderer
+  bool keepCamera_ = false; // the next surface upload keeps the camera (a rebuild at other measurements)
 
   // sketching and camera gestures
   enum class Drag { None, Orbit, Pan, Sketch } drag_ = Drag::None;

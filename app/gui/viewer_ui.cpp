@@ -95,35 +95,55 @@ void Viewer::drawBodyPanel() {
   helpMarker("The part of the body the garment covers; strokes and designs live on it. Changing it rebuilds the "
              "domain (strokes and designs on the old domain are dropped).");
 
-  if (ImGui::TreeNodeEx("Generate from measurements")) {
+  if (ImGui::TreeNodeEx("Generate from measurements", ImGuiTreeNodeFlags_DefaultOpen)) {
+    const bool live = liveMeasurements();
     const char* presets[] = {"Female", "Male"};
     if (ImGui::Combo("Preset", &presetIndex_, presets, 2)) {
       bodySource_.measurements = presetMeasurements(presetIndex_ == 0 ? BodyPreset::Female : BodyPreset::Male);
+      onMeasurementsEdited();
+      if (live) requestRebuild();
     }
     helpMarker("Average proportions for the preset; the sliders then adjust them.");
     BodyMeasurements& m = bodySource_.measurements;
     m.preset = presetIndex_ == 0 ? BodyPreset::Female : BodyPreset::Male;
+    const BodyMeasurements* measured = shownMeasured();
     for (const MeasurementSlider& s : kSliders) {
       ImGui::PushID(s.label);
       float v = float(m.*(s.field));
+      // The value asked for, and the one measured on the body shown (the generator hits girths within ~2 %).
+      char format[64];
+      if (measured)
+        std::snprintf(format, sizeof(format), "%%.1f cm  (measured %.1f)", measured->*(s.field));
+      else
+        std::snprintf(format, sizeof(format), "%%.1f cm");
       ImGui::SetNextItemWidth(-130);
-      if (ImGui::SliderFloat(s.label, &v, s.lo, s.hi, "%.1f cm")) m.*(s.field) = v;
+      if (ImGui::SliderFloat(s.label, &v, s.lo, s.hi, format)) {
+        m.*(s.field) = v;
+        onMeasurementsEdited();
+      }
+      if (ImGui::IsItemDeactivatedAfterEdit() && live) requestRebuild();
       helpMarker(s.help);
       ImGui::PopID();
     }
-    ImGui::BeginDisabled(busy);
-    if (ImGui::Button("Generate body", ImVec2(-1, 0))) {
-      BodySource src = bodySource_;
-      src.kind = BodySource::Kind::Generated;
-      src.garment = kGarmentKinds[garmentIndex_];
-      try {
-        validateMeasurements(src.measurements);
-        startWorkspace(src);
-      } catch (const std::exception& e) {
-        message(e.what(), true);
-      }
+    if (!measurementError_.empty())
+      ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", measurementError_.c_str());
+    if (live) {
+      if (previewJob_.valid() || previewWanted_)
+        ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "Previewing ... (last %.0f ms)",
+                           1000.0 * lastPreviewSeconds_);
+      else if (lastPreviewSeconds_ > 0)
+        ImGui::TextDisabled("Live preview: %.0f ms per update", 1000.0 * lastPreviewSeconds_);
+      if (busy || pendingSource_)
+        ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f),
+                           "Rebuilding at the new size; strokes and design carry over");
+      else if (shownPreview_)
+        ImGui::TextDisabled("Preview shown; release the slider to rebuild (drawing waits for it).");
+    } else {
+      ImGui::TextDisabled("The sliders preview live on a generated body.");
     }
-    ImGui::EndDisabled();
+    if (ImGui::Button("Generate body", ImVec2(-1, 0))) requestRebuild();
+    helpMarker("Builds the body at these measurements. On a generated body this happens by itself when a slider is "
+               "released; use the button to go from a loaded mesh or the sphere to a generated body.");
     ImGui::TreePop();
   }
   if (ImGui::TreeNodeEx("Open a mesh file", ImGuiTreeNodeFlags_DefaultOpen)) {

@@ -28,10 +28,17 @@ std::shared_ptr<const Workspace> Workspace::build(const BodySource& source) {
   ws->source_ = source;
   switch (source.kind) {
   case BodySource::Kind::Generated: {
-    DefaultBody generated = makeBody(source.measurements, source.garment);
+    GeneratedBody generated =
+        BodyGenerator::shared().generate(source.measurements, source.fit.valid ? &source.fit : nullptr);
     ws->body_ = std::make_unique<Body>(std::move(generated.body));
     ws->anatomy_.emplace(std::move(generated.anatomy));
-    ws->domain_.emplace(std::move(generated.domain));
+    ws->measured_ = generated.measured;
+    ws->fit_ = generated.fit;
+    try {
+      ws->domain_.emplace(makeGarmentDomain(*ws->body_, *ws->anatomy_, source.garment));
+    } catch (const std::exception& e) {
+      ws->domainError_ = e.what();
+    }
     break;
   }
   case BodySource::Kind::File: {

@@ -5,6 +5,7 @@
 //
 // Strokes, the field and designs live on `surface()`: the garment domain when there is one, else the body.
 #include "core/anatomy/anatomy.h"
+#include "core/anatomy/body_generator.h"
 #include "core/anatomy/body_measurements.h"
 #include "core/anatomy/garment_domain.h"
 #include "core/mesh/body.h"
@@ -23,6 +24,7 @@ namespace stylevo::gui {
 struct BodySource {
   enum class Kind { Generated, File, Sphere } kind = Kind::Generated;
   BodyMeasurements measurements;               // Generated
+  BodyFitState fit;                            // Generated: warm start (the last live preview's fit), may be invalid
   std::string path;                            // File
   GarmentKind garment = GarmentKind::FullSuit; // domain to cut (Generated and File)
   bool computeOcclusion = true;                // per-vertex ambient occlusion for display (~1 s)
@@ -44,6 +46,9 @@ public:
   const GarmentDomain* domain() const { return domain_ ? &*domain_ : nullptr; }
   const Anatomy* anatomy() const { return anatomy_ ? &*anatomy_ : nullptr; }
   const std::string& domainError() const { return domainError_; }
+  // Generated bodies: the measurements measured on the result and where the fit ended.
+  const std::optional<BodyMeasurements>& measured() const { return measured_; }
+  const BodyFitState& fit() const { return fit_; }
   const std::vector<std::string>& notes() const { return notes_; }
   // How long each build step took ("body + domain 3.10 s", ...).
   const std::vector<std::string>& timings() const { return timings_; }
@@ -63,6 +68,8 @@ private:
   std::optional<Anatomy> anatomy_;
   std::optional<GarmentDomain> domain_;
   std::string domainError_;
+  std::optional<BodyMeasurements> measured_;
+  BodyFitState fit_;
   std::vector<std::string> notes_;
   std::vector<std::string> timings_;
   std::unique_ptr<FaceBvh> surfaceBvh_;
