@@ -118,6 +118,7 @@ AppOptions parseAppOptions(const std::vector<std::string>& args) {
       o.sketches.push_back(std::move(xy));
     } else if (a == "--measure") {
       const std::string& text = value();
+      o.measures.emplace_back();
       size_t start = 0;
       while (start <= text.size()) {
         size_t end = text.find(',', start);
@@ -136,7 +137,7 @@ AppOptions parseAppOptions(const std::vector<std::string>& args) {
         } catch (const std::exception&) {
           throw Error("--measure: '" + item + "' does not give a number of centimetres");
         }
-        o.measures.emplace_back(name, v);
+        o.measures.back().emplace_back(name, v);
         start = end + 1;
       }
     } else if (a == "--measure-rebuild")

@@ -35,9 +35,10 @@ struct AppOptions {
   // Strokes to draw before the screenshot, as if dragged with the mouse: image pixels (origin top-left).
   std::vector<std::vector<float>> sketches;
   // Measurement changes (cm) applied to the generated body through the live preview, as if the sliders were dragged:
-  // before the screenshot, or once the first body is ready in the interactive app (which then also rebuilds).
-  std::vector<std::pair<std::string, double>> measures;
-  bool measureRebuild = false; // screenshot: after the preview, rebuild the body as a released slider does
+  // before the screenshot (each --measure one step of the drag, a frame apart), or once the first body is ready in
+  // the interactive app (which then also rebuilds).
+  std::vector<std::vector<std::pair<std::string, double>>> measures;
+  bool measureRebuild = false; // screenshot: each step is also a release, which rebuilds the body
   bool help = false;
 };
 

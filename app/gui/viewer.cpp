@@ -19,6 +19,7 @@
 #include <imgui.h>
 #include <iostream>
 #include <stb/stb_image_write.h>
+#include <thread>
 
 namespace stylevo::gui {
 
@@ -827,7 +828,8 @@ int Viewer::run() {
         loadDefaultStrokes();
       openDefaultDesign();
       if (!options_.measures.empty() && liveMeasurements()) {
-        for (const auto& [name, value] : options_.measures) bodySource_.measurements.*measurementMember(name) = value;
+        for (const auto& changes : options_.measures)
+          for (const auto& [name, value] : changes) bodySource_.measurements.*measurementMember(name) = value;
         onMeasurementsEdited();
         requestRebuild();
       }
@@ -849,43 +851,61 @@ bool Viewer::applyScreenshotMeasures() {
     return false;
   }
   fitView(); // frame the default body: the shot then compares with one without --measure
-  for (const auto& [name, value] : options_.measures) bodySource_.measurements.*measurementMember(name) = value;
-  onMeasurementsEdited();
-  if (!measurementError_.empty()) {
-    std::cerr << "error: --measure: " << measurementError_ << "\n";
-    return false;
-  }
-  pollJobs(true); // the live preview, through the same job as a dragged slider
-  const BodyMeasurements* measured = shownMeasured();
-  if (!measured) {
-    std::cerr << "error: --measure: the preview did not arrive\n";
-    return false;
-  }
-  std::string line = shownPreview_ ? "preview:" : "preview (the body's own measurements):";
-  for (const auto& [name, value] : options_.measures) {
-    char text[128];
-    std::snprintf(text, sizeof(text), " %s %.1f (measured %.1f)", name.c_str(), value,
-                  measured->*measurementMember(name));
-    line += text;
-  }
-  std::cout << line << " in " << lastPreviewSeconds_ << " s; moved " << strokes_.count() << " strokes, "
-            << (field_ ? field_->streamlines.size() : 0) << " streamlines, "
-            << (design_ ? design_->design.curves.numCurves() : 0) << " design curves\n";
-  if (options_.measureRebuild) {
-    const std::string design = design_ ? design_->path : "";
-    requestRebuild();
-    pollJobs(true);
-    pollJobs(true);
-    if (!workspace_ || !sameMeasurements(workspace_->source().measurements, bodySource_.measurements)) {
-      std::cerr << "error: --measure-rebuild: the body was not rebuilt\n";
+  // Each --measure is one step of a slider drag, a frame apart, through the same non-blocking jobs as the
+  // interactive app (newest request wins); with --measure-rebuild each step is also a release.
+  auto step = [this] {
+    pollJobs(false);
+    syncScene();
+    std::this_thread::sleep_for(std::chrono::milliseconds(16));
+  };
+  std::vector<std::string> names;
+  for (const auto& changes : options_.measures) {
+    for (const auto& [name, value] : changes) {
+      bodySource_.measurements.*measurementMember(name) = value;
+      if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+    }
+    onMeasurementsEdited();
+    if (!measurementError_.empty()) {
+      std::cerr << "error: --measure: " << measurementError_ << "\n";
       return false;
     }
-    std::cout << "rebuilt at the new measurements: kept " << strokes_.count() << " strokes, "
-              << (field_ ? field_->streamlines.size() : 0) << " streamlines, design "
-              << (design_ ? design_->path + " (" + std::to_string(design_->design.curves.numCurves()) + " curves)"
-                          : std::string("none"))
-              << "\n";
+    if (options_.measureRebuild) requestRebuild();
+    step();
   }
+  auto busy = [this] {
+    return workspaceJob_.valid() || pendingSource_ || fieldJob_.valid() || fieldWanted_ || designJob_.valid() ||
+           designCarryWanted_ || previewJob_.valid() || previewWanted_;
+  };
+  const auto start = std::chrono::steady_clock::now();
+  while (busy()) {
+    if (std::chrono::steady_clock::now() - start > std::chrono::minutes(5)) {
+      std::cerr << "error: --measure: the body did not settle within 5 minutes\n";
+      return false;
+    }
+    step();
+  }
+  const BodyMeasurements* measured = shownMeasured();
+  if (!measured) {
+    std::cerr << "error: --measure: no measured values for the body shown\n";
+    return false;
+  }
+  const bool rebuilt = sameMeasurements(workspace_->source().measurements, bodySource_.measurements);
+  if (options_.measureRebuild && !rebuilt) {
+    std::cerr << "error: --measure-rebuild: the body was not rebuilt\n";
+    return false;
+  }
+  std::string line = options_.measureRebuild ? "rebuilt:" : shownPreview_ ? "preview:" : "preview (the body's own):";
+  for (const std::string& name : names) {
+    char text[128];
+    std::snprintf(text, sizeof(text), " %s %.1f (measured %.1f)", name.c_str(),
+                  bodySource_.measurements.*measurementMember(name), measured->*measurementMember(name));
+    line += text;
+  }
+  std::cout << line << "; last preview " << lastPreviewSeconds_ << " s; "
+            << (options_.measureRebuild ? "kept" : "moved") << " " << strokes_.count() << " strokes, "
+            << (field_ ? field_->streamlines.size() : 0) << " streamlines, "
+            << (design_ ? design_->design.curves.numCurves() : 0) << " design curves"
+            << (design_ ? " (" + design_->path + ")" : std::string()) << "\n";
   return true;
 }
 

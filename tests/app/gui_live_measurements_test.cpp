@@ -184,22 +184,27 @@ TEST_F(GuiLiveMeasurementsTest, PreviewWidensTheChestAndMovesTheDesign) {
   ASSERT_GT(strokes, 0) << defaultShot_->log;
   ASSERT_GT(curves, 0) << defaultShot_->log;
   EXPECT_NE(s.log.find("preview: chest 115.0 (measured 11"), std::string::npos) << s.log;
+  EXPECT_EQ(s.log.find("rebuilt"), std::string::npos) << s.log;
   EXPECT_EQ(logNumber(s.log, "moved (\\d+) strokes"), strokes) << s.log;
   EXPECT_EQ(logNumber(s.log, "streamlines, (\\d+) design curves"), curves) << s.log;
   expectWiderChest(s.image, "preview");
 }
 
+// A drag in three steps, each one also a release: rebuilds queue behind the running one (newest wins) while
+// previews run beside them; at the end the body is rebuilt at the last values with the strokes and the design.
 TEST_F(GuiLiveMeasurementsTest, RebuildKeepsStrokesAndDesign) {
-  const Shot s = shoot("--measure chest=115 --measure-rebuild", "gui_live_rebuild");
+  const Shot s =
+      shoot("--measure chest=105 --measure chest=110 --measure chest=115 --measure-rebuild", "gui_live_rebuild");
   ASSERT_EQ(s.exitCode, 0) << s.log;
   const int strokes = logNumber(defaultShot_->log, "default streamlines: (\\d+) strokes");
   const int curves = logNumber(defaultShot_->log, "design exemplar chest_yoke[^\\n]*: (\\d+) curves");
   // Same connectivity: the strokes and the open design carry over (not reloaded), and the field is solved again.
-  EXPECT_EQ(logNumber(s.log, "rebuilt at the new measurements: kept (\\d+) strokes"), strokes) << s.log;
+  EXPECT_NE(s.log.find("rebuilt: chest 115.0 (measured 11"), std::string::npos) << s.log;
+  EXPECT_EQ(logNumber(s.log, "kept (\\d+) strokes"), strokes) << s.log;
   EXPECT_GT(logNumber(s.log, "kept \\d+ strokes, (\\d+) streamlines"), 0) << s.log;
-  EXPECT_EQ(logNumber(s.log, "design exemplar chest_yoke[^\\n]*\\((\\d+) curves\\)\\n"), curves) << s.log;
-  EXPECT_EQ(s.log.find("default streamlines: " + std::to_string(strokes) + " strokes", s.log.find("preview")),
-            std::string::npos)
+  EXPECT_EQ(logNumber(s.log, "streamlines, (\\d+) design curves \\(exemplar chest_yoke"), curves) << s.log;
+  const std::string loaded = "default streamlines: " + std::to_string(strokes) + " strokes";
+  EXPECT_EQ(s.log.find(loaded, s.log.find(loaded) + 1), std::string::npos)
       << "the strokes were reloaded instead of carried over:\n"
       << s.log;
   expectWiderChest(s.image, "rebuild");
