@@ -437,9 +437,6 @@ void Viewer::pollJobs(bool wait) {
   if (designJob_.valid() && (wait || ready(designJob_))) {
     try {
       DesignView view = designJob_.get();
-      if (view.workspace != workspace_ && !designCarryWanted_)
-        throw Error(view.path + ": the body changed while it was opened");
-      // (a result for a replaced body while a carry is wanted is dropped: the design moves to the new body next)
       if (view.workspace == workspace_) {
         design_ = std::move(view);
         colorsDirty_ = overlaysDirty_ = true;
@@ -447,22 +444,34 @@ void Viewer::pollJobs(bool wait) {
         message("design " + design_->path + ": " + std::to_string(design_->design.curves.numCurves()) + " curves, " +
                     std::to_string(design_->panels.count()) + " panels",
                 false);
+      } else if (!designCarryWanted_) {
+        // Opened on a body that was rebuilt meanwhile: with the same connectivity it is shown now and moves to the
+        // new body next; otherwise it is dropped. (With a carry wanted, a newer one follows: drop this result.)
+        if (!workspace_ ||
+            !view.workspace->surface().fingerprint().sameConnectivity(workspace_->surface().fingerprint()))
+          throw Error(view.path + ": the body changed while it was opened");
+        design_ = std::move(view);
+        designCarryWanted_ = true;
+        colorsDirty_ = overlaysDirty_ = true;
       }
     } catch (const std::exception& e) {
       message(e.what(), true);
     }
   }
-  if (previewWanted_ && !liveMeasurements()) previewWanted_ = false;
-  if (previewWanted_ && !previewJob_.valid() && measurementError_.empty()) {
-    previewWanted_ = false;
-    previewJob_ = std::async(std::launch::async, previewBody, workspace_, bodySource_.measurements, lastFit_);
-  }
-  if (previewJob_.valid() && (wait || ready(previewJob_))) {
+  // Live preview: take a finished one first, so the next request starts from its fit.
+  auto landPreview = [this] {
     try {
       onPreviewReady(previewJob_.get());
     } catch (const std::exception& e) {
       message(std::string("preview: ") + e.what(), true);
     }
+  };
+  if (previewJob_.valid() && (wait || ready(previewJob_))) landPreview();
+  if (previewWanted_ && !liveMeasurements()) previewWanted_ = false;
+  if (previewWanted_ && !previewJob_.valid() && measurementError_.empty()) {
+    previewWanted_ = false;
+    previewJob_ = std::async(std::launch::async, previewBody, workspace_, bodySource_.measurements, lastFit_);
+    if (wait) landPreview();
   }
 }
 
