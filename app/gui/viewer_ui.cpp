@@ -26,6 +26,12 @@ void helpMarker(const char* text) {
   }
 }
 
+void disabledWrapped(const char* text) {
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("%s", text);
+  ImGui::PopStyleColor();
+}
+
 const char* kGarmentLabels[] = {"Full suit", "Shorty", "Rash guard", "Leggings"};
 const GarmentKind kGarmentKinds[] = {GarmentKind::FullSuit, GarmentKind::Shorty, GarmentKind::RashGuard,
                                      GarmentKind::Leggings};
@@ -134,12 +140,11 @@ void Viewer::drawBodyPanel() {
       else if (lastPreviewSeconds_ > 0)
         ImGui::TextDisabled("Live preview: %.0f ms per update", 1000.0 * lastPreviewSeconds_);
       if (busy || pendingSource_)
-        ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f),
-                           "Rebuilding at the new size; strokes and design carry over");
+        ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "Rebuilding; strokes and design carry over");
       else if (shownPreview_)
-        ImGui::TextDisabled("Preview shown; release the slider to rebuild (drawing waits for it).");
+        disabledWrapped("Preview shown: release the slider to rebuild; drawing resumes on the rebuilt body.");
     } else {
-      ImGui::TextDisabled("The sliders preview live on a generated body.");
+      disabledWrapped("The sliders preview live on a generated body; Generate body makes one.");
     }
     if (ImGui::Button("Generate body", ImVec2(-1, 0))) requestRebuild();
     helpMarker("Builds the body at these measurements. On a generated body this happens by itself when a slider is "
