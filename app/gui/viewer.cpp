@@ -294,6 +294,7 @@ void Viewer::onWorkspaceReady(std::shared_ptr<const Workspace> ws) {
   if (shownPreview_) {
     const bool newer = liveMeasurements() &&
                        !sameMeasurements(shownPreview_->requested, workspace_->source().measurements) &&
+                       !sameMeasurements(bodySource_.measurements, workspace_->source().measurements) &&
                        shownPreview_->preview.positions.rows() == workspace_->body().numVertices();
     if (newer) {
       shownPreview_->workspace = workspace_;
