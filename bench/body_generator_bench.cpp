@@ -30,6 +30,29 @@ void BM_Generate(benchmark::State& state) {
 }
 BENCHMARK(BM_Generate)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
+// A slider drag as the app does it: each request starts from the previous one's fit state. Arg 1: preview only
+// (positions, no Body or anatomy), the live path; arg 0: the whole generate().
+void BM_Drag(benchmark::State& state) {
+  const BodyGenerator& g = BodyGenerator::shared();
+  BodyMeasurements m = presetMeasurements(BodyPreset::Female);
+  BodyFitState fit = g.preview(m).fit;
+  double dir = 0.25;
+  for (auto _ : state) {
+    m.chest += dir; // 0.25 cm per request, back and forth over 10 cm
+    if (m.chest > 100 || m.chest < 90) dir = -dir;
+    if (state.range(0)) {
+      BodyPreview p = g.preview(m, &fit);
+      fit = p.fit;
+      benchmark::DoNotOptimize(p.positions.data());
+    } else {
+      GeneratedBody b = g.generate(m, &fit);
+      fit = b.fit;
+      benchmark::DoNotOptimize(b.body.numVertices());
+    }
+  }
+}
+BENCHMARK(BM_Drag)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
 void BM_MakeDefaultBody(benchmark::State& state) {
   BodyGenerator::shared();
   for (auto _ : state) {

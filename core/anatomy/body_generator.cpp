@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <unordered_map>
 
@@ -48,6 +49,12 @@ struct BodyGenerator::Impl {
   std::vector<int> canonical;             // vertices with x >= 0 (computed; the rest are mirrored)
   std::vector<std::vector<Attachment>> attach;
   ShapeParams reference;
+  std::unique_ptr<Body> body; // the template as a Body: generate() reuses its connectivity
+  // Landmarks found on the template, as surface points: every generated body carries them by their barycentric
+  // coordinates (like the regions and cut loops), so its measurements change smoothly with the request.
+  Landmarks landmarks;
+  // Where a request without a usable start begins: the converged fit of its preset's own measurements.
+  std::array<BodyFitState, 2> presetStart;
 
   Eigen::MatrixX3d mapPositions(const ShapeParams& s) const;
 };
@@ -332,7 +339,7 @@ Eigen::MatrixX3d BodyGenerator::Impl::mapPositions(const ShapeParams& s) const {
       Eigen::Vector3d q = segmentPoint(s.seg[static_cast<size_t>(a.prim)], a.coords);
       p += a.weight * (a.far ? mirrorX(q) : q);
     }
-    p = projectToSurface(s, p, 3);
+    p = projectToSurfaceFast(s, p, 1e-4);
     if (mirror[static_cast<size_t>(v)] == v) p.x() = 0.0;
     P.row(v) = p.transpose();
   }
@@ -340,6 +347,10 @@ Eigen::MatrixX3d BodyGenerator::Impl::mapPositions(const ShapeParams& s) const {
     if (templatePositions(v, 0) < 0) P.row(v) = mirrorX(P.row(mirror[static_cast<size_t>(v)]).transpose()).transpose();
   return P;
 }
+
+namespace {
+void fitPresets(BodyGenerator::Impl& I, int passes);
+} // namespace
 
 BodyGenerator::BodyGenerator(BodyGeneratorOptions options) : options_(options), impl_(std::make_unique<Impl>()) {
   Impl& I = *impl_;
@@ -381,6 +392,7 @@ BodyGenerator::BodyGenerator(BodyGeneratorOptions options) : options_(options), 
   I.graph = vertexGraph(static_cast<int>(I.templatePositions.rows()), I.faces);
   MeshArrays m1{&I.templatePositions, &I.faces, &I.adjacency};
   Landmarks L1 = findLandmarks(m1, s.skeleton);
+  I.landmarks = L1;
   I.regions = labelRegions(m1, I.graph, L1, s.skeleton, s.height);
   fitRegionsToLoops(I, s.skeleton);
   makeRegionsConnected(I.graph, I.regions);
@@ -393,6 +405,8 @@ BodyGenerator::BodyGenerator(BodyGeneratorOptions options) : options_(options), 
       I.canonical.push_back(v);
       I.attach.push_back(attachmentsOf(s, I.templatePositions.row(v).transpose()));
     }
+  I.body = std::make_unique<Body>(I.templatePositions, I.faces, "template");
+  fitPresets(I, options_.girthPasses);
 }
 
 BodyGenerator::~BodyGenerator() = default;
@@ -430,6 +444,10 @@ struct FitUnknowns {
   ShapeCorrection corr;
   std::array<double, 7> gainTorso{{1, 1, 1, 1, 1, 1, 1}};
   double gainThigh = 1, gainNeck = 1;
+  // Per control, from the last pass of the request this state comes from: the secant slope (0: none yet), and the
+  // unknown, the measured value and the target of that pass (logarithms for log-scale controls).
+  std::array<double, 8> slope{}, lastX{}, lastY{}, lastWant{};
+  bool hasLast = false;
 };
 
 BodyFitState pack(const FitUnknowns& u, BodyPreset preset) {
@@ -438,20 +456,28 @@ BodyFitState pack(const FitUnknowns& u, BodyPreset preset) {
   s.preset = preset;
   size_t i = 0;
   for (double v : u.corr.torso) s.values[i++] = v;
-  for (double v : {u.corr.thigh, u.corr.neck, u.corr.shoulderX, u.corr.armScale, u.corr.crotchShift})
-    s.values[i++] = v;
+  for (double v : {u.corr.thigh, u.corr.neck, u.corr.shoulderX, u.corr.armScale, u.corr.crotchShift}) s.values[i++] = v;
   for (double v : u.gainTorso) s.values[i++] = v;
   s.values[i++] = u.gainThigh;
   s.values[i++] = u.gainNeck;
+  for (const auto* a : {&u.slope, &u.lastX, &u.lastY, &u.lastWant})
+    for (double v : *a) s.values[i++] = v;
+  s.values[i++] = u.hasLast ? 1.0 : 0.0;
   return s;
+}
+
+// Whether a state can start a fit of this preset.
+bool usable(const BodyFitState* s, BodyPreset preset) {
+  if (!s || !s->valid || s->preset != preset) return false;
+  for (double v : s->values)
+    if (!std::isfinite(v)) return false;
+  return true;
 }
 
 // The unknowns to start from: the given state when it is usable for this preset, else the neutral start.
 FitUnknowns unpack(const BodyFitState* s, BodyPreset preset) {
   FitUnknowns u;
-  if (!s || !s->valid || s->preset != preset) return u;
-  for (double v : s->values)
-    if (!std::isfinite(v)) return u;
+  if (!usable(s, preset)) return u;
   size_t i = 0;
   for (double& v : u.corr.torso) v = s->values[i++];
   for (double* v : {&u.corr.thigh, &u.corr.neck, &u.corr.shoulderX, &u.corr.armScale, &u.corr.crotchShift})
@@ -459,36 +485,58 @@ FitUnknowns unpack(const BodyFitState* s, BodyPreset preset) {
   for (double& v : u.gainTorso) v = s->values[i++];
   u.gainThigh = s->values[i++];
   u.gainNeck = s->values[i++];
+  for (auto* a : {&u.slope, &u.lastX, &u.lastY, &u.lastWant})
+    for (double& v : *a) v = s->values[i++];
+  u.hasLast = s->values[i++] != 0.0;
   return u;
 }
 
-// Stage A: correct the implicit shape until its girths at the key levels hit the targets times the gains.
+Landmarks carryLandmarks(const Landmarks& templateLandmarks, const Eigen::MatrixX3d& P, const Eigen::MatrixX3i& F) {
+  Landmarks out = templateLandmarks;
+  for (const std::string& name : landmarkNames()) {
+    Landmark& l = landmarkByName(out, name);
+    l.position = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 3; ++k) l.position += l.point.bary(k) * P.row(F(l.point.face, k)).transpose();
+  }
+  return out;
+}
+
+// Stage A: correct the implicit shape until its girths at the key levels hit the targets times the gains (each
+// within kImplicitTolerance, or `iterations` corrections).
+constexpr double kImplicitTolerance = 2e-4;
+constexpr int kGirthRays = 90; // the implicit girths only steer the fit (the mesh is measured), so 90 rays do
 ShapeParams calibrateImplicit(const BodyMeasurements& m, ShapeCorrection& c, const std::array<double, 7>& gainTorso,
                               double gainThigh, double gainNeck, int iterations) {
   ShapeParams s = makeShape(m, c);
   for (int it = 0; it < iterations; ++it) {
+    double worst = 0;
+    // factor that brings girth g to `want`, remembering the worst relative miss
+    auto factor = [&worst](double want, double g) {
+      if (!(g > 0)) return 1.0;
+      worst = std::max(worst, std::abs(want / g - 1.0));
+      return want / g;
+    };
     std::array<double, 7> ky = torsoKeyHeights(s);
+    ShapeCorrection next = c;
     for (size_t i = 0; i < 7; ++i) {
       const auto& key = s.seg[PTorso].keys[i];
-      double g = implicitGirth(s, Eigen::Vector3d(0, ky[i], key.off), 120);
-      if (g > 0) c.torso[i] *= s.torsoTargets[i] * gainTorso[i] / g;
+      next.torso[i] *= factor(s.torsoTargets[i] * gainTorso[i],
+                              implicitGirth(s, Eigen::Vector3d(0, ky[i], key.off), kGirthRays, kTorsoOnly));
     }
     {
       const Segment& th = s.seg[PThigh];
       double y = m.inseam + c.crotchShift - 4.0;
       double t = (th.A.y() - y) / (th.A.y() - th.B.y());
-      Eigen::Vector3d ctr = th.A + t * (th.B - th.A);
-      double g = implicitGirth(s, ctr, 120);
-      if (g > 0) c.thigh *= m.thigh * gainThigh / g;
+      next.thigh *= factor(m.thigh * gainThigh, implicitGirth(s, th.A + t * (th.B - th.A), kGirthRays, kLegs));
     }
     {
       const Segment& nk = s.seg[PNeck];
       double y = 0.855 * m.height;
       double t = (y - nk.A.y()) / (nk.B.y() - nk.A.y());
-      Eigen::Vector3d ctr = nk.A + t * (nk.B - nk.A);
-      double g = implicitGirth(s, ctr, 120);
-      if (g > 0) c.neck *= m.neck * gainNeck / g;
+      next.neck *= factor(m.neck * gainNeck, implicitGirth(s, nk.A + t * (nk.B - nk.A), kGirthRays, kTrunk));
     }
+    if (worst < kImplicitTolerance) break; // s (made from c) is already there
+    c = next;
     s = makeShape(m, c);
   }
   return s;
@@ -496,43 +544,115 @@ ShapeParams calibrateImplicit(const BodyMeasurements& m, ShapeCorrection& c, con
 
 // Stages A and B: the shape whose measured body hits the request.
 Fit fitMeasurements(const BodyGenerator::Impl& I, const BodyMeasurements& m, int passes, const BodyFitState* start) {
-  FitUnknowns u = unpack(start, m.preset);
+  const BodyFitState& fallback = I.presetStart[static_cast<size_t>(m.preset)];
+  FitUnknowns u = unpack(usable(start, m.preset) ? start : &fallback, m.preset);
   ShapeCorrection& corr = u.corr;
   std::array<double, 7>& gt = u.gainTorso;
   double& gThigh = u.gainThigh;
   double& gNeck = u.gainNeck;
+  // The measurements the fit controls, each by one unknown (logarithm of a gain or scale, or a shift in cm).
+  struct Control {
+    double BodyMeasurements::*field;
+    bool logScale;
+    double nominalSlope, tolerance, maxStep; // tolerance: relative for log-scale ones, cm for the others
+    std::function<double()> unknown;
+    std::function<void(double)> apply;
+    double step = 0;
+  };
+  auto logGain = [](double& g) {
+    return std::pair<std::function<double()>, std::function<void(double)>>([&g] { return std::log(g); },
+                                                                           [&g](double d) { g *= std::exp(d); });
+  };
+  const double kGirthTol = 0.005, kLengthTol = 0.5, kMaxLog = std::log(1.25), kMaxShift = 6.0;
+  std::vector<Control> controls;
+  {
+    // chest: the three upper torso keys together
+    controls.push_back({&BodyMeasurements::chest, true, 1.0, kGirthTol, kMaxLog, [&gt] { return std::log(gt[4]); },
+                        [&gt](double d) {
+                          for (int i : {3, 4, 5}) gt[static_cast<size_t>(i)] *= std::exp(d);
+                        }});
+    auto add = [&](double BodyMeasurements::*f, double& g) {
+      auto [get, set] = logGain(g);
+      controls.push_back({f, true, 1.0, kGirthTol, kMaxLog, get, set});
+    };
+    add(&BodyMeasurements::waist, gt[2]);
+    add(&BodyMeasurements::hip, gt[1]);
+    add(&BodyMeasurements::thigh, gThigh);
+    add(&BodyMeasurements::neck, gNeck);
+    auto [ga, sa] = logGain(corr.armScale);
+    controls.push_back({&BodyMeasurements::armLength, true, 1.0, kLengthTol / m.armLength, kMaxLog, ga, sa});
+    controls.push_back({&BodyMeasurements::shoulderWidth, false, 2.0, kLengthTol, kMaxShift,
+                        [&corr] { return corr.shoulderX; }, [&corr](double d) { corr.shoulderX += d; }});
+    controls.push_back({&BodyMeasurements::inseam, false, 1.0, kLengthTol, kMaxShift,
+                        [&corr] { return corr.crotchShift; }, [&corr](double d) { corr.crotchShift += d; }});
+  }
+  // A start that was centred on other targets: the measured value goes as got ~ slope (unknown + want / nominal),
+  // so a target moved by dw needs the unknown moved by dw (1 / slope - 1 / nominal) besides what the targets
+  // themselves do.
+  if (u.hasLast)
+    for (size_t ki = 0; ki < controls.size(); ++ki) {
+      Control& k = controls[ki];
+      const double want = k.logScale ? std::log(m.*(k.field)) : m.*(k.field);
+      const double sl = u.slope[ki];
+      if (sl > k.nominalSlope / 3 && sl < 3 * k.nominalSlope)
+        k.apply(std::clamp((want - u.lastWant[ki]) * (1.0 / sl - 1.0 / k.nominalSlope), -k.maxStep, k.maxStep));
+    }
   Fit fit;
   for (int pass = 0; pass <= passes; ++pass) {
     ShapeCorrection c = corr;
     fit.shape = calibrateImplicit(m, c, gt, gThigh, gNeck, 5);
     corr = c;
     fit.positions = I.mapPositions(fit.shape);
-    MeshArrays arr{&fit.positions, &I.faces, &I.adjacency};
-    fit.landmarks = findLandmarks(arr, fit.shape.skeleton);
+    const HeightIndex heights = heightIndex(fit.positions, I.faces);
+    MeshArrays arr{&fit.positions, &I.faces, &I.adjacency, &heights};
+    fit.landmarks = carryLandmarks(I.landmarks, fit.positions, I.faces);
     fit.measured = measureCanonical(arr, fit.landmarks, fit.shape.skeleton);
     const BodyMeasurements& r = fit.measured;
-    auto ok = [](double want, double got, double tol) { return std::abs(got - want) <= tol * want; };
-    bool good = ok(m.chest, r.chest, 0.005) && ok(m.waist, r.waist, 0.005) && ok(m.hip, r.hip, 0.005) &&
-                ok(m.thigh, r.thigh, 0.005) && ok(m.neck, r.neck, 0.005) &&
-                std::abs(r.shoulderWidth - m.shoulderWidth) < 0.3 && std::abs(r.armLength - m.armLength) < 0.3 &&
-                std::abs(r.inseam - m.inseam) < 0.3;
+    // Each measurement has one unknown; update it by a secant step (slope from the last two passes, or the last
+    // one the start's fit found, within a factor 3 of the nominal slope, else the nominal one). Girths and the
+    // arm length work in logarithms.
+    bool good = true;
+    for (size_t ki = 0; ki < controls.size(); ++ki) {
+      Control& k = controls[ki];
+      const double want = k.logScale ? std::log(m.*(k.field)) : m.*(k.field);
+      const double gotRaw = r.*(k.field);
+      if (k.logScale && !(gotRaw > 0)) {
+        good = false;
+        continue;
+      }
+      const double got = k.logScale ? std::log(gotRaw) : gotRaw;
+      const double miss = k.logScale ? std::abs(gotRaw / m.*(k.field) - 1.0) : std::abs(gotRaw - m.*(k.field));
+      if (miss > k.tolerance) good = false;
+      auto plausible = [&k](double v) { return v > k.nominalSlope / 3 && v < 3 * k.nominalSlope; };
+      double& slope = u.slope[ki]; // carried over from the request the start came from, if any
+      if (!plausible(slope)) slope = k.nominalSlope;
+      if (u.hasLast) {
+        // secant through the last pass (of this request or of the one the start came from)
+        const double dx = (k.unknown() - u.lastX[ki]) + (want - u.lastWant[ki]) / k.nominalSlope;
+        if (std::abs(dx) > 1e-6) {
+          // averaged with the slope so far: single secants of nearby requests carry the measurement's noise
+          const double sec = (got - u.lastY[ki]) / dx;
+          if (plausible(sec)) slope = 0.5 * (slope + sec);
+        }
+      }
+      u.lastX[ki] = k.unknown();
+      u.lastY[ki] = got;
+      u.lastWant[ki] = want;
+      k.step = std::clamp((want - got) / slope, -k.maxStep, k.maxStep);
+    }
+    // Take the step even when done: the state handed back is where the fit of a nearby request (the next
+    // slider position) should start, centred on the target rather than at the edge of the tolerance.
+    u.hasLast = true;
+    for (Control& k : controls) k.apply(k.step);
     fit.state = pack(u, m.preset);
     if (good || pass == passes) break;
-    auto ratio = [](double want, double got) { return got > 0 ? std::clamp(want / got, 0.8, 1.25) : 1.0; };
-    auto shift = [](double d) { return std::clamp(d, -6.0, 6.0); };
-    const double rc = ratio(m.chest, r.chest);
-    gt[3] *= rc;
-    gt[4] *= rc;
-    gt[5] *= rc;
-    gt[2] *= ratio(m.waist, r.waist);
-    gt[1] *= ratio(m.hip, r.hip);
-    gThigh *= ratio(m.thigh, r.thigh);
-    gNeck *= ratio(m.neck, r.neck);
-    corr.shoulderX += shift(0.5 * (m.shoulderWidth - r.shoulderWidth));
-    corr.armScale *= ratio(m.armLength, r.armLength);
-    corr.crotchShift += shift(m.inseam - r.inseam);
   }
   return fit;
+}
+
+void fitPresets(BodyGenerator::Impl& I, int passes) {
+  for (BodyPreset p : {BodyPreset::Female, BodyPreset::Male})
+    I.presetStart[static_cast<size_t>(p)] = fitMeasurements(I, presetMeasurements(p), 2 * passes, nullptr).state;
 }
 
 } // namespace
@@ -552,7 +672,7 @@ GeneratedBody BodyGenerator::generate(const BodyMeasurements& m, const BodyFitSt
   const Impl& I = *impl_;
   Fit fit = fitMeasurements(I, m, options_.girthPasses, start);
   std::string name = presetName(m.preset) + "_" + std::to_string(static_cast<int>(std::lround(m.height)));
-  GeneratedBody out{Body(fit.positions, I.faces, name), Anatomy{}, m, fit.measured, fit.state};
+  GeneratedBody out{I.body->withPositions(fit.positions, name), Anatomy{}, m, fit.measured, fit.state};
   Anatomy& a = out.anatomy;
   a.up = Eigen::Vector3d::UnitY();
   a.front = Eigen::Vector3d::UnitZ();

@@ -32,7 +32,7 @@ struct BodyGeneratorOptions {
 struct BodyFitState {
   bool valid = false;
   BodyPreset preset = BodyPreset::Male;
-  std::array<double, 21> values{};
+  std::array<double, 54> values{};
 };
 
 struct GeneratedBody {

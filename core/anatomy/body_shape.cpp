@@ -98,7 +98,14 @@ double segField(const Segment& g, const Eigen::Vector3d& p) {
   double b = v >= 0 ? k.bPos : k.bNeg;
   double c = tr < 0 ? g.capA : g.capB;
   double ru = std::abs(u) / k.a, rv = std::abs(v) / b;
-  double rxy = std::pow(std::pow(ru, k.p) + std::pow(rv, k.p), 1.0 / k.p);
+  double rxy;
+  if (k.p == 2.0) {
+    rxy = std::sqrt(ru * ru + rv * rv);
+  } else {
+    // (ru^p + rv^p)^(1/p) = hi (1 + (lo/hi)^p)^(1/p): one exp/log pair less than three pows
+    const double hi = std::max(ru, rv), lo = std::min(ru, rv);
+    rxy = hi > 0 ? hi * std::pow(1.0 + std::pow(lo / hi, k.p), 1.0 / k.p) : 0.0;
+  }
   double rho = std::sqrt(rxy * rxy + (w / c) * (w / c));
   double r = std::sqrt(u * u + v * v + w * w);
   double rmin = std::min({k.a, b, c});
@@ -112,17 +119,10 @@ double primField(const ShapeParams& s, int prim, const Eigen::Vector3d& p) {
   return segField(s.seg[static_cast<size_t>(prim)], p);
 }
 
-double bodyField(const ShapeParams& s, const Eigen::Vector3d& p0) {
+double bodyField(const ShapeParams& s, const Eigen::Vector3d& p0, int parts) {
   Eigen::Vector3d pn(std::abs(p0.x()), p0.y(), p0.z()); // near (left) side
   Eigen::Vector3d pf(-pn.x(), pn.y(), pn.z());          // the far (right) limbs seen as left ones
   auto F = [&](int prim, const Eigen::Vector3d& p) { return segField(s.seg[static_cast<size_t>(prim)], p); };
-  double trunk = F(PTorso, pn);
-  trunk = smin(trunk, F(PBust, pn), 3.0);
-  trunk = smin(trunk, F(PBust, pf), 3.0);
-  trunk = smin(trunk, F(PGirdle, pn), 4.0);
-  trunk = smin(trunk, F(PGirdle, pf), 4.0);
-  trunk = smin(trunk, F(PNeck, pn), 4.0);
-  trunk = smin(trunk, F(PHead, pn), 3.0);
   auto arm = [&](const Eigen::Vector3d& p) {
     double a = smin(F(PDeltoid, p), F(PUpperArm, p), 3.0);
     a = smin(a, F(PForearm, p), 2.5);
@@ -132,10 +132,24 @@ double bodyField(const ShapeParams& s, const Eigen::Vector3d& p0) {
     double l = smin(F(PThigh, p), F(PShin, p), 3.0);
     return smin(l, F(PFoot, p), 2.0);
   };
-  double f = smin(trunk, arm(pn), 3.0);
-  f = smin(f, arm(pf), 3.0);
-  f = smin(f, leg(pn), 3.0);
-  f = smin(f, leg(pf), 3.0);
+  if (parts == kLegs) return smin(leg(pn), leg(pf), 3.0);
+  double trunk = F(PTorso, pn);
+  trunk = smin(trunk, F(PBust, pn), 3.0);
+  trunk = smin(trunk, F(PBust, pf), 3.0);
+  if (parts & kTorsoOnly) return trunk;
+  trunk = smin(trunk, F(PGirdle, pn), 4.0);
+  trunk = smin(trunk, F(PGirdle, pf), 4.0);
+  trunk = smin(trunk, F(PNeck, pn), 4.0);
+  trunk = smin(trunk, F(PHead, pn), 3.0);
+  double f = trunk;
+  if (parts & kArms) {
+    f = smin(f, arm(pn), 3.0);
+    f = smin(f, arm(pf), 3.0);
+  }
+  if (parts & kLegs) {
+    f = smin(f, leg(pn), 3.0);
+    f = smin(f, leg(pf), 3.0);
+  }
   return f;
 }
 
@@ -159,6 +173,27 @@ Eigen::Vector3d projectToSurface(const ShapeParams& s, Eigen::Vector3d p, int it
     if (g2 < 1e-12) break;
     Eigen::Vector3d step = f * g / g2;
     double n = step.norm();
+    if (n > 2.0) step *= 2.0 / n;
+    p -= step;
+  }
+  return p;
+}
+
+Eigen::Vector3d projectToSurfaceFast(const ShapeParams& s, Eigen::Vector3d p, double tolerance, int iterations) {
+  const double h = 0.01;
+  for (int it = 0; it < iterations; ++it) {
+    const double f = bodyField(s, p);
+    if (std::abs(f) < tolerance) break;
+    Eigen::Vector3d g;
+    for (int i = 0; i < 3; ++i) {
+      Eigen::Vector3d a = p;
+      a[i] += h;
+      g[i] = (bodyField(s, a) - f) / h;
+    }
+    const double g2 = g.squaredNorm();
+    if (g2 < 1e-12) break;
+    Eigen::Vector3d step = f * g / g2;
+    const double n = step.norm();
     if (n > 2.0) step *= 2.0 / n;
     p -= step;
   }
@@ -396,33 +431,46 @@ ShapeParams makeShape(const BodyMeasurements& m, const ShapeCorrection& c) {
   return s;
 }
 
-double implicitGirth(const ShapeParams& s, const Eigen::Vector3d& centre, int rays) {
+double implicitGirth(const ShapeParams& s, const Eigen::Vector3d& centre, int rays, int parts) {
   std::vector<Eigen::Vector3d> pts;
   pts.reserve(static_cast<size_t>(rays));
   for (int i = 0; i < rays; ++i) {
     double a = 2 * M_PI * i / rays;
     Eigen::Vector3d d(std::cos(a), 0, std::sin(a));
-    double lo = 0, hi = 0;
-    double step = 0.5;
-    double r = 0;
+    // March out to the first exit. Inside, -field is about the distance to the boundary along a ray from the
+    // section centre, so the step follows it (90 %, at least 2.5 mm so gaps wider than that are not jumped).
+    double lo = 0, flo = bodyField(s, centre, parts), hi = 0, fhi = 0;
     bool found = false;
-    while (r < 80) {
-      double f = bodyField(s, centre + (r + step) * d);
+    for (double r = 0; r < 80;) {
+      const double f = r == 0 ? flo : bodyField(s, centre + r * d, parts);
       if (f > 0) {
-        lo = r;
-        hi = r + step;
+        hi = r;
+        fhi = f;
         found = true;
         break;
       }
-      r += step;
+      lo = r;
+      flo = f;
+      r += std::clamp(-0.9 * f, 0.25, 4.0);
     }
-    if (!found) continue;
-    for (int it = 0; it < 25; ++it) {
-      double mid = 0.5 * (lo + hi);
-      if (bodyField(s, centre + mid * d) > 0)
-        hi = mid;
-      else
-        lo = mid;
+    if (!found || flo > 0) continue;
+    // Illinois regula falsi on [lo, hi] (field < 0 at lo, > 0 at hi) to 1e-5 cm.
+    int side = 0;
+    for (int it = 0; it < 30 && hi - lo > 1e-5; ++it) {
+      const double r = (lo * fhi - hi * flo) / (fhi - flo);
+      const double f = bodyField(s, centre + r * d, parts);
+      if (f > 0) {
+        hi = r;
+        fhi = f;
+        if (side == 1) flo *= 0.5;
+        side = 1;
+      } else {
+        lo = r;
+        flo = f;
+        if (side == -1) fhi *= 0.5;
+        side = -1;
+      }
+      if (f == 0) lo = hi = r;
     }
     pts.push_back(centre + 0.5 * (lo + hi) * d);
   }

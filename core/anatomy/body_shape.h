@@ -79,17 +79,25 @@ ShapeParams makeShape(const BodyMeasurements& m, const ShapeCorrection& c);
 std::array<double, 7> torsoKeyHeights(const ShapeParams& s);
 
 // Signed distance-like function (negative inside) of the whole body; exactly mirror-symmetric in x.
-double bodyField(const ShapeParams& s, const Eigen::Vector3d& p);
+// `parts` (kTrunk | kArms | kLegs) leaves parts out: the girth fit measures the torso's, neck's and legs' own
+// sections, which must not jump (or run away) when an arm, leg or the shoulder girdle starts touching them. kLegs
+// alone is both legs; kTorsoOnly is the torso with the bust; any other combination includes the trunk (torso,
+// bust, shoulder girdle, neck, head).
+enum BodyParts : int { kTrunk = 1, kArms = 2, kLegs = 4, kAllParts = 7, kTorsoOnly = 8 };
+double bodyField(const ShapeParams& s, const Eigen::Vector3d& p, int parts = kAllParts);
 // Field of one primitive (left version) at p.
 double primField(const ShapeParams& s, int prim, const Eigen::Vector3d& p);
 Eigen::Vector3d fieldGradient(const ShapeParams& s, const Eigen::Vector3d& p, double h = 0.02);
 // Newton steps onto the zero set.
 Eigen::Vector3d projectToSurface(const ShapeParams& s, Eigen::Vector3d p, int iterations = 3);
+// The same with forward differences (4 field evaluations a step instead of 7), stopping once |field| < tolerance:
+// for moving an already-close point (generate()); the template build keeps projectToSurface.
+Eigen::Vector3d projectToSurfaceFast(const ShapeParams& s, Eigen::Vector3d p, double tolerance, int iterations = 4);
 
 SegmentCoords segmentCoords(const Segment& g, const Eigen::Vector3d& p);
 Eigen::Vector3d segmentPoint(const Segment& g, const SegmentCoords& c);
 
 // Tape girth of the implicit body's horizontal section at height y around centre (x, z) (first exit along rays).
-double implicitGirth(const ShapeParams& s, const Eigen::Vector3d& centre, int rays = 180);
+double implicitGirth(const ShapeParams& s, const Eigen::Vector3d& centre, int rays = 180, int parts = kAllParts);
 
 } // namespace stylevo::anatomy_detail

@@ -69,13 +69,60 @@ Eigen::Vector3d baryPos(const Eigen::MatrixX3d& P, const Eigen::MatrixX3i& F, in
 
 } // namespace
 
+HeightIndex heightIndex(const Eigen::MatrixX3d& P, const Eigen::MatrixX3i& F, double bin) {
+  HeightIndex h;
+  h.bin = bin;
+  if (P.rows() == 0 || F.rows() == 0) {
+    h.start.assign(2, 0);
+    return h;
+  }
+  h.y0 = P.col(1).minCoeff() - bin;
+  const int bins = static_cast<int>(std::floor((P.col(1).maxCoeff() - h.y0) / bin)) + 2;
+  auto range = [&](int f) {
+    double lo = P(F(f, 0), 1), hi = lo;
+    for (int k = 1; k < 3; ++k) {
+      lo = std::min(lo, P(F(f, k), 1));
+      hi = std::max(hi, P(F(f, k), 1));
+    }
+    return std::pair<int, int>(static_cast<int>(std::floor((lo - h.y0) / bin)),
+                               static_cast<int>(std::floor((hi - h.y0) / bin)));
+  };
+  h.start.assign(static_cast<size_t>(bins) + 1, 0);
+  for (int f = 0; f < F.rows(); ++f) {
+    auto [b0, b1] = range(f);
+    for (int b = b0; b <= b1; ++b) h.start[static_cast<size_t>(b) + 1]++;
+  }
+  for (int b = 0; b < bins; ++b) h.start[static_cast<size_t>(b) + 1] += h.start[static_cast<size_t>(b)];
+  h.faces.resize(static_cast<size_t>(h.start.back()));
+  std::vector<int> fill(h.start.begin(), h.start.end() - 1);
+  for (int f = 0; f < F.rows(); ++f) {
+    auto [b0, b1] = range(f);
+    for (int b = b0; b <= b1; ++b) h.faces[static_cast<size_t>(fill[static_cast<size_t>(b)]++)] = f;
+  }
+  return h;
+}
+
 std::vector<SliceLoop> slice(const MeshArrays& m, const Eigen::Vector3d& n, double c) {
   const auto& P = *m.positions;
   const auto& F = *m.faces;
   const auto& A = *m.adjacency;
   const int nf = static_cast<int>(F.rows());
   std::vector<double> sd(static_cast<size_t>(P.rows()));
-  for (int i = 0; i < P.rows(); ++i) sd[static_cast<size_t>(i)] = P.row(i).dot(n) - c;
+  // Faces that can cross the plane. With a height index and a horizontal plane, only the faces of c's bin: every
+  // face a loop walks through crosses the plane, so it is among them, and only their vertices need a distance.
+  std::vector<int> candidates;
+  const bool indexed = m.heights && n == Eigen::Vector3d::UnitY();
+  if (indexed) {
+    const HeightIndex& h = *m.heights;
+    const long b = static_cast<long>(std::floor((c - h.y0) / h.bin));
+    if (b >= 0 && b + 1 < static_cast<long>(h.start.size()))
+      candidates.assign(h.faces.begin() + h.start[static_cast<size_t>(b)],
+                        h.faces.begin() + h.start[static_cast<size_t>(b) + 1]);
+    for (int f : candidates)
+      for (int k = 0; k < 3; ++k) sd[static_cast<size_t>(F(f, k))] = P(F(f, k), 1) - c;
+  } else {
+    for (int i = 0; i < P.rows(); ++i) sd[static_cast<size_t>(i)] = P.row(i).dot(n) - c;
+  }
   std::vector<char> visited(static_cast<size_t>(nf), 0);
   std::vector<SliceLoop> loops;
   auto crossedEdges = [&](int f, int out[2]) {
@@ -87,7 +134,9 @@ std::vector<SliceLoop> slice(const MeshArrays& m, const Eigen::Vector3d& n, doub
       }
     return cnt;
   };
-  for (int f0 = 0; f0 < nf; ++f0) {
+  const int numStarts = indexed ? static_cast<int>(candidates.size()) : nf;
+  for (int si = 0; si < numStarts; ++si) {
+    const int f0 = indexed ? candidates[static_cast<size_t>(si)] : si;
     if (visited[static_cast<size_t>(f0)]) continue;
     int e[2];
     if (crossedEdges(f0, e) != 2) continue;

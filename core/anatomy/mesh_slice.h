@@ -10,10 +10,19 @@
 
 namespace stylevo::anatomy_detail {
 
+// Faces by height, for slicing one mesh by many horizontal planes (the generator's measurements and landmarks):
+// bin b holds, in increasing order, every face whose y-range meets [y0 + b * bin, y0 + (b + 1) * bin].
+struct HeightIndex {
+  double y0 = 0, bin = 1;
+  std::vector<int> start, faces; // CSR: faces of bin b are faces[start[b] .. start[b+1])
+};
+HeightIndex heightIndex(const Eigen::MatrixX3d& positions, const Eigen::MatrixX3i& faces, double bin = 1.0);
+
 struct MeshArrays {
   const Eigen::MatrixX3d* positions = nullptr;
   const Eigen::MatrixX3i* faces = nullptr;
   const Eigen::MatrixX3i* adjacency = nullptr; // face across edge k (edge k: corner k -> k+1), -1 on the boundary
+  const HeightIndex* heights = nullptr;        // optional, for these positions: speeds up slices with n = +Y
 };
 
 // Face adjacency of a triangle mesh (edge k of face f runs faces(f,k) -> faces(f,(k+1)%3)).

@@ -41,6 +41,10 @@ public:
   Body(Body&&) = default;
   Body& operator=(Body&&) = default;
   Body copy() const { return Body(positions_, faces_, name_); }
+  // The same mesh with other vertex positions (#V x 3, same faces): shares nothing with this body but reuses its
+  // connectivity (half-edge mesh, adjacency, the operators' sparsity) and recomputes only the geometry, several
+  // times faster than constructing. Throws InputError(name, ...) for a wrong row count or NaN/inf.
+  Body withPositions(Eigen::MatrixX3d positions, std::string name) const;
 
   const std::string& name() const { return name_; }
   int numVertices() const { return static_cast<int>(positions_.rows()); }
@@ -86,7 +90,11 @@ public:
   const Eigen::VectorXi& vertexFace() const { return vertexFace_; }
 
 private:
+  Body() = default;
   void build();
+  // Fingerprint geometry hash, normals, areas, edge length and the operators; with `reuse` the operators already
+  // have this connectivity's sparsity (from a body with the same faces) and only their values are recomputed.
+  void buildGeometry(bool reuse);
 
   std::string name_;
   Eigen::MatrixX3d positions_;

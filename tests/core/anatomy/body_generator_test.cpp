@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -233,6 +234,63 @@ TEST(BodyGenerator, PositionsFastPathMatchesGenerate) {
   GeneratedBody g = BodyGenerator::shared().generate(m);
   EXPECT_EQ((p - g.body.positions()).cwiseAbs().maxCoeff(), 0.0);
   EXPECT_EQ(p.rows(), BodyGenerator::shared().numVertices());
+}
+
+// A slider drag: each request starts from the previous fit. Every step meets the tolerances, moves the body a
+// little and smoothly (no vertex jumps), and the measured value follows the slider monotonically.
+TEST(BodyGenerator, DraggedSliderMovesTheBodySmoothly) {
+  const BodyGenerator& g = BodyGenerator::shared();
+  for (BodyPreset preset : {BodyPreset::Female, BodyPreset::Male}) {
+    SCOPED_TRACE(presetName(preset));
+    BodyMeasurements m = presetMeasurements(preset);
+    BodyPreview prev = g.preview(m);
+    ASSERT_TRUE(prev.fit.valid);
+    std::vector<double> stepMax;
+    for (int step = 0; step < 12; ++step) {
+      m.chest += 0.5;
+      BodyPreview p = g.preview(m, &prev.fit);
+      expectMeasured(m, p.measured, "chest " + std::to_string(m.chest));
+      EXPECT_NEAR(p.measured.chest, m.chest, 0.006 * m.chest);
+      EXPECT_GT(p.measured.chest, prev.measured.chest);
+      stepMax.push_back((p.positions - prev.positions).rowwise().norm().maxCoeff());
+      prev = std::move(p);
+    }
+    // 0.5 cm of chest girth is 0.08 cm of radius: no vertex moves more than several millimetres per step (the arm-torso
+    // junction slides most), and no step is far larger than the typical one (a jump would be).
+    std::vector<double> sorted = stepMax;
+    std::sort(sorted.begin(), sorted.end());
+    const double median = sorted[sorted.size() / 2];
+    for (double d : stepMax) {
+      EXPECT_LT(d, 0.8);
+      EXPECT_LT(d, 4.0 * median + 0.05);
+    }
+  }
+}
+
+TEST(BodyGenerator, WarmStartMeetsTheSameTolerancesAsAColdOne) {
+  const BodyGenerator& g = BodyGenerator::shared();
+  BodyMeasurements a = presetMeasurements(BodyPreset::Male);
+  BodyMeasurements b = a;
+  b.waist += 6;
+  b.hip += 4;
+  b.height += 5;
+  b.inseam += 3;
+  const GeneratedBody fromA = g.generate(a);
+  const GeneratedBody warm = g.generate(b, &fromA.fit);
+  const GeneratedBody cold = g.generate(b);
+  expectMeasured(b, warm.measured, "warm");
+  expectMeasured(b, measureBody(warm.body, warm.anatomy), "warm, measured again");
+  EXPECT_TRUE(warm.body.fingerprint().sameConnectivity(cold.body.fingerprint()));
+  // two fits of the same request agree to a few millimetres
+  EXPECT_LT((warm.body.positions() - cold.body.positions()).rowwise().norm().maxCoeff(), 0.5);
+  // the preview path makes the same positions as generate for the same start
+  EXPECT_EQ((g.preview(b, &fromA.fit).positions - warm.body.positions()).cwiseAbs().maxCoeff(), 0.0);
+  // a state of the other preset, or an invalid one, is ignored (the request starts from its preset)
+  BodyMeasurements f = presetMeasurements(BodyPreset::Female);
+  EXPECT_EQ((g.preview(f, &fromA.fit).positions - g.preview(f).positions).cwiseAbs().maxCoeff(), 0.0);
+  BodyFitState broken = fromA.fit;
+  broken.values[3] = std::nan("");
+  EXPECT_EQ((g.preview(a, &broken).positions - g.preview(a).positions).cwiseAbs().maxCoeff(), 0.0);
 }
 
 TEST(AnatomyReport, JsonHasMeasurementsLandmarksAndRegionAreas) {

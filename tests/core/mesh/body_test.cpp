@@ -75,3 +75,51 @@ TEST(Body, RejectsBadArrays) {
     EXPECT_NE(std::string(e.what()).find("nan.obj"), std::string::npos);
   }
 }
+
+namespace {
+double maxAbsDiff(const SparseMatrix& a, const SparseMatrix& b) {
+  return SparseMatrix(a - b).coeffs().cwiseAbs().maxCoeff();
+}
+} // namespace
+
+TEST(Body, WithPositionsEqualsAFreshlyBuiltBody) {
+  const Body src = makeIcosphere(10.0, 3);
+  // An anisotropic, position-dependent deformation (not a similarity).
+  Eigen::MatrixX3d q = src.positions();
+  for (int i = 0; i < q.rows(); ++i) {
+    const Eigen::Vector3d p = q.row(i).transpose();
+    q.row(i) << 1.7 * p.x() + 0.02 * p.y() * p.y(), 0.6 * p.y(), p.z() + 0.01 * p.x() * p.y();
+  }
+  const Body fresh(q, src.faces(), "fresh");
+  const Body moved = src.withPositions(q, "moved");
+  EXPECT_EQ(moved.name(), "moved");
+  EXPECT_EQ(moved.positions(), q);
+  EXPECT_TRUE(moved.fingerprint().sameConnectivity(fresh.fingerprint()));
+  EXPECT_EQ(moved.fingerprint().geometryHash, fresh.fingerprint().geometryHash);
+  EXPECT_NE(moved.fingerprint().geometryHash, src.fingerprint().geometryHash);
+  EXPECT_LT((moved.faceNormals() - fresh.faceNormals()).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((moved.vertexAreas() - fresh.vertexAreas()).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_NEAR(moved.meanEdgeLength(), fresh.meanEdgeLength(), 1e-12);
+  EXPECT_LT(maxAbsDiff(moved.cotanLaplacian(), fresh.cotanLaplacian()), 1e-12);
+  EXPECT_LT(maxAbsDiff(moved.gradient(), fresh.gradient()), 1e-12);
+  EXPECT_LT(maxAbsDiff(moved.divergence(), fresh.divergence()), 1e-12);
+  EXPECT_LT(maxAbsDiff(moved.lumpedMass(), fresh.lumpedMass()), 1e-12);
+  EXPECT_EQ(moved.faceAdjacency(), fresh.faceAdjacency());
+  // the half-edge mesh carries the new points
+  EXPECT_NEAR(moved.mesh().point(TriMesh::VertexHandle(5))[0], q(5, 0), 1e-12);
+}
+
+TEST(Body, WithPositionsKeepsBoundaryDataAndRejectsBadPositions) {
+  const Body g = makeGrid(5, 4, 1.0);
+  Eigen::MatrixX3d q = g.positions();
+  q.col(2) = 0.3 * q.col(0).cwiseProduct(q.col(1));
+  const Body moved = g.withPositions(q, "bent grid");
+  const Body fresh(q, g.faces(), "fresh");
+  EXPECT_TRUE(moved.hasBoundary());
+  EXPECT_EQ(moved.boundaryVertices(), fresh.boundaryVertices());
+  EXPECT_LT(maxAbsDiff(moved.cotanLaplacian(), fresh.cotanLaplacian()), 1e-12);
+  Eigen::MatrixX3d nan = q;
+  nan(3, 1) = std::nan("");
+  EXPECT_THROW(g.withPositions(nan, "nan body"), InputError);
+  EXPECT_THROW(g.withPositions(q.topRows(q.rows() - 1), "short body"), InputError);
+}
