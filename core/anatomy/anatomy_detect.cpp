@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace stylevo {
 
@@ -93,26 +94,49 @@ void detectFrame(const Body& body, const AnatomyOptions& opt, Anatomy& a) {
   if (opt.up) {
     up = opt.up->normalized();
   } else {
-    // the longest bounding-box axis (a standing body is taller than its arm span in an A-pose; a T-pose body
-    // should pass options.up)
-    Eigen::Vector3d ext = P.colwise().maxCoeff() - P.colwise().minCoeff();
+    // The longest bounding-box axis: a standing body is taller than its arm span in an A-pose, but a T-pose span
+    // is about the height, often longer. Among the axes within 20 % of the longest the up axis is the one whose
+    // ends differ (two legs at the bottom, one head at the top; along a T-pose span a hand at either end): the
+    // longest unless its ends look alike and another's do not.
+    const Eigen::Vector3d pmin = P.colwise().minCoeff().transpose(), pmax = P.colwise().maxCoeff().transpose();
+    const Eigen::Vector3d ext = pmax - pmin;
+    // slice components at 6, 10 and 14 % of the extent from the low and the high end along axis k
+    auto endPieces = [&](int k, int& low, int& high) {
+      Eigen::Vector3d u = Eigen::Vector3d::Zero();
+      u[k] = 1.0;
+      low = high = 0;
+      for (double f : {0.06, 0.10, 0.14}) {
+        low += componentsAt(P, F, A, u, pmin[k] + f * ext[k]);
+        high += componentsAt(P, F, A, u, pmax[k] - f * ext[k]);
+      }
+    };
     int ax;
     ext.maxCoeff(&ax);
+    int bottom = 0, top = 0;
+    endPieces(ax, bottom, top);
+    if (bottom == top) {
+      std::string rivals;
+      for (int k = 0; k < 3; ++k) {
+        if (k == ax || ext[k] < 0.8 * ext[ax]) continue;
+        int b = 0, t = 0;
+        endPieces(k, b, t);
+        if (b != t) {
+          ax = k;
+          bottom = b;
+          top = t;
+          rivals.clear();
+          break;
+        }
+        rivals += "XYZ"[k];
+      }
+      if (!rivals.empty())
+        throw Error(std::string("orientation: the body's ") + "XYZ"[ax] + " and " + rivals +
+                    " extents are within 20 % and none has distinct ends (two legs at one, the head at the other; " +
+                    "pass AnatomyOptions::up)");
+    }
     up = Eigen::Vector3d::Zero();
     up[ax] = 1.0;
     // the end with two components (the legs) is the bottom
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (int i = 0; i < P.rows(); ++i) {
-      double h = P.row(i).dot(up);
-      lo = std::min(lo, h);
-      hi = std::max(hi, h);
-    }
-    const double H = hi - lo;
-    int bottom = 0, top = 0;
-    for (double f : {0.06, 0.10, 0.14}) {
-      bottom += componentsAt(P, F, A, up, lo + f * H);
-      top += componentsAt(P, F, A, up, hi - f * H);
-    }
     if (top > bottom) up = -up;
   }
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
@@ -316,8 +340,19 @@ Skeleton estimateSkeleton(const MeshArrays& m) {
     // shoulder joint: on the arm axis (through the wrist) 7 % of the height above the armpit
     const double yJs = yArm[side] + 0.05 * H;
     Eigen::Vector3d js = wrist + (yJs - wrist.y()) / std::min(d.y(), -0.05) * d;
-    if (d.y() > -0.05) js = wrist - (L * 0.75) * d; // T-pose: the axis is horizontal
     js.z() = c.z();
+    if (d.y() > -0.05) {
+      // T-pose: the axis is horizontal; the joint in depth from the arm's root (the hand may reach forward)
+      js = wrist - (L * 0.75) * d;
+      double zr = 0;
+      int nr = 0;
+      for (auto& p : pts)
+        if ((p - c).dot(d) - t0 < 0.25 * L) {
+          zr += p.z();
+          ++nr;
+        }
+      js.z() = nr > 0 ? zr / nr : c.z();
+    }
     Eigen::Vector3d el = js + 0.55 * (wrist - js);
     if (side == 0) {
       k.leftShoulder = js;
@@ -347,6 +382,57 @@ Skeleton estimateSkeleton(const MeshArrays& m) {
     if (!hd || i.perimeter > hd->perimeter) hd = &i;
   k.head = hd ? hd->centroid : Eigen::Vector3d(x0, 0.93 * H, z0);
   return k;
+}
+
+// Whether an arm is raised well above an A-pose (a T-pose): its upper arm more than 65 degrees from hanging down.
+bool armRaised(const Eigen::Vector3d& shoulder, const Eigen::Vector3d& elbow) {
+  Eigen::Vector3d d = elbow - shoulder;
+  d.z() = 0;
+  return d.norm() > 0 && d.normalized().y() > -std::cos(65.0 * M_PI / 180.0);
+}
+
+// The armpit apex of a raised arm. The arm-torso gap in the coronal plane through the shoulder joint is then a
+// corner opening down and out, its top side (the arm's underside) nearly level, so its highest point slides out
+// along the arm; the apex is the corner: the gap contour point furthest along the bisector of the torso side
+// (up) and the arm's underside (towards the torso). Same contour and gap as findLandmarks.
+Landmark raisedArmpit(const MeshArrays& m, const Skeleton& sk, int side) {
+  const double sagX = 0.5 * (sk.leftHip.x() + sk.rightHip.x());
+  const Eigen::Vector3d js = side == 0 ? sk.leftShoulder : sk.rightShoulder;
+  const Eigen::Vector3d el = side == 0 ? sk.leftElbow : sk.rightElbow;
+  const double sx = side == 0 ? 1.0 : -1.0;
+  const char* name = side == 0 ? "left_armpit" : "right_armpit";
+  const Eigen::Vector3d kZ = Eigen::Vector3d::UnitZ();
+  std::vector<SliceLoop> cor = slice(m, kZ, js.z());
+  const int ci = loopAround(cor, kZ, Eigen::Vector3d(sagX, sk.chest.y(), js.z()));
+  if (ci < 0) throw Error(std::string(name) + ": the coronal plane through the shoulders does not cut the body");
+  const SliceLoop& C = cor[static_cast<size_t>(ci)];
+  const double jx = sx * (js.x() - sagX);
+  Eigen::Vector3d ad = el - js;
+  ad.z() = 0;
+  ad.normalize();
+  Eigen::Vector3d medial(sx * ad.y(), -sx * ad.x(), 0); // the arm axis turned towards the torso and down
+  if (medial.y() > 0) medial = -medial;
+  // in (outward, up) coordinates: up, plus the arm's underside running in towards the torso
+  const Eigen::Vector2d bis = (Eigen::Vector2d(0, 1) + Eigen::Vector2d(-sx * ad.x(), -ad.y())).normalized();
+  size_t best = 0;
+  double bv = -std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < C.points.size(); ++i) {
+    const auto& p = C.points[i];
+    const double x = sx * (p.x() - sagX);
+    if (x < 0.3 * jx || p.y() < sk.chest.y() - 15.0 || p.y() > js.y() - 2.0) continue;
+    if ((p - js).dot(medial) < 0.5) continue; // the outer arm contour
+    const double v = bis.dot(Eigen::Vector2d(x, p.y()));
+    if (v > bv) {
+      bv = v;
+      best = i;
+    }
+  }
+  if (!std::isfinite(bv))
+    throw Error(std::string(name) + ": no arm-torso gap under the raised arm (arms not apart from the torso?)");
+  Landmark l;
+  l.position = C.points[best];
+  l.point = C.where[best];
+  return l;
 }
 
 } // namespace
@@ -426,6 +512,9 @@ Anatomy detectAnatomy(const Body& body, const AnatomyOptions& options) {
     L = transformLandmarks(*options.landmarks, [&](const Eigen::Vector3d& p) { return f.toCanonical(p); });
   } else {
     L = findLandmarks(m, sk);
+    // a raised arm (T-pose): the highest point of the gap is out along the arm's underside; take the corner
+    if (armRaised(sk.leftShoulder, sk.leftElbow)) L.leftArmpit = raisedArmpit(m, sk, 0);
+    if (armRaised(sk.rightShoulder, sk.rightElbow)) L.rightArmpit = raisedArmpit(m, sk, 1);
   }
   auto back = [&](const Eigen::Vector3d& q) { return f.toBody(q); };
   a.landmarks = transformLandmarks(L, back);

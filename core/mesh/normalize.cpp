@@ -52,6 +52,50 @@ double slabMean(const Eigen::MatrixX3d& p, int up, int axis, double lo, double h
   return n ? sum / n : NAN;
 }
 
+// Connected pieces of the surface crossing the band [lo, hi] along `axis`: the faces with a corner in the band,
+// joined through shared corners.
+int bandPieces(const Eigen::MatrixX3d& p, const Eigen::MatrixX3i& faces, int axis, double lo, double hi) {
+  std::vector<int> parent(static_cast<size_t>(p.rows()), -1); // -1: not in the band
+  auto find = [&](int v) {
+    while (parent[static_cast<size_t>(v)] != v) {
+      parent[static_cast<size_t>(v)] = parent[static_cast<size_t>(parent[static_cast<size_t>(v)])];
+      v = parent[static_cast<size_t>(v)];
+    }
+    return v;
+  };
+  for (Eigen::Index f = 0; f < faces.rows(); ++f) {
+    bool in = false;
+    for (int k = 0; k < 3; ++k) {
+      const double h = p(faces(f, k), axis);
+      in = in || (h >= lo && h <= hi);
+    }
+    if (!in) continue;
+    for (int k = 0; k < 3; ++k)
+      if (parent[static_cast<size_t>(faces(f, k))] < 0) parent[static_cast<size_t>(faces(f, k))] = faces(f, k);
+    const int a = find(faces(f, 0));
+    for (int k = 1; k < 3; ++k) {
+      const int b = find(faces(f, k));
+      if (b != a) parent[static_cast<size_t>(b)] = a;
+    }
+  }
+  int n = 0;
+  for (size_t v = 0; v < parent.size(); ++v) n += parent[v] == static_cast<int>(v);
+  return n;
+}
+
+// Whether the two ends of the body along `axis` differ: the pieces crossing thin bands at 4, 7 and 10 % of the
+// extent from either end (two feet against one head along the height; one hand against the other along a T-pose
+// arm span).
+bool endsDiffer(const Eigen::MatrixX3d& p, const Eigen::MatrixX3i& faces, int axis, double lo, double hi) {
+  const double E = hi - lo;
+  int low = 0, high = 0;
+  for (double f : {0.04, 0.07, 0.10}) {
+    low += bandPieces(p, faces, axis, lo + (f - 0.01) * E, lo + (f + 0.01) * E);
+    high += bandPieces(p, faces, axis, hi - (f + 0.01) * E, hi - (f - 0.01) * E);
+  }
+  return low != high;
+}
+
 struct UnitRange {
   Units unit;
   double lo, hi; // adult height in this unit
@@ -125,6 +169,25 @@ NormalizeResult normalizeBody(Eigen::MatrixX3d& positions, const Eigen::MatrixX3
   if (options.detectUp) {
     int up = 1;
     ext.maxCoeff(&up);
+    // A T-pose arm span is about the height, often longer: among the axes within 20 % of the longest, the up
+    // axis is the one whose ends differ (legs at one end, the head at the other); the longest unless it looks
+    // the same at both ends and another does not.
+    if (faces.rows() > 0 && !endsDiffer(positions, faces, up, lo[up], hi[up])) {
+      std::string rivals;
+      int pick = -1;
+      for (int k = 0; k < 3; ++k) {
+        if (k == up || ext[k] < 0.8 * ext[up]) continue;
+        rivals += "XYZ"[k];
+        if (pick < 0 && endsDiffer(positions, faces, k, lo[k], hi[k])) pick = k;
+      }
+      if (pick >= 0) {
+        up = pick;
+      } else if (!rivals.empty()) {
+        res.warnings.push_back(std::string("up axis: the ") + "XYZ"[up] + " and " + rivals +
+                               " extents are within 20 % and none has distinct ends (legs, head); took the longest, " +
+                               "XYZ"[up]);
+      }
+    }
     const double H = ext[up];
     // Sign: feet spread wider than the head.
     double sign = 0;

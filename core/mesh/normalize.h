@@ -7,10 +7,13 @@
 // overlap, so the extent along the up axis picks the unit. A mesh whose height fits no unit (a test sphere, a
 // hand) is kept as it is (taken as centimetres) with a warning.
 //
-// Up axis: the longest bounding-box extent. Its sign: the bottom slab (feet, two of them, pointing forward)
-// spreads wider than the top slab (the head); when the slabs do not tell (ratio within 25 %), the area centroid,
-// which sits above mid-height on a human, decides; when neither does, the file's sign is kept.
-// Front: the toes. The lowest slab's centroid lies ahead of the shins' centroid along the shorter horizontal
+// Up axis: the longest bounding-box extent, unless another extent is within 20 % of it (a T-pose arm span is about
+// the height, often longer) and the longest looks the same at both ends while that one does not: the pieces of
+// surface crossing thin bands near either end are counted (two legs against one head along the height; a hand
+// against a hand along the span). When no axis tells, the longest is kept with a warning. Its sign: the bottom slab
+// (feet, two of them, pointing forward) spreads wider than the top slab (the head); when the slabs do not tell (ratio
+// within 25 %), the area centroid, which sits above mid-height on a human, decides; when neither does, the file's sign
+// is kept. Front: the toes. The lowest slab's centroid lies ahead of the shins' centroid along the shorter horizontal
 // axis; when the offset is under 1 % of the height the front is left as it is (for anatomy to decide).
 #include <Eigen/Dense>
 
