@@ -96,43 +96,49 @@ void detectFrame(const Body& body, const AnatomyOptions& opt, Anatomy& a) {
   } else {
     // The longest bounding-box axis: a standing body is taller than its arm span in an A-pose, but a T-pose span
     // is about the height, often longer. Among the axes within 20 % of the longest the up axis is the one whose
-    // ends differ (two legs at the bottom, one head at the top; along a T-pose span a hand at either end): the
-    // longest unless its ends look alike and another's do not.
+    // ends differ: slices at 6 to 30 % of the extent from either end cut two legs at the bottom but the head,
+    // neck or trunk at the top, while along a T-pose span they cut an arm at either end. Ears, fingers or a
+    // raised arm change a count at one level or two; distinct ends differ at half the levels or more. The
+    // longest axis unless its ends are not distinct and another's are.
     const Eigen::Vector3d pmin = P.colwise().minCoeff().transpose(), pmax = P.colwise().maxCoeff().transpose();
     const Eigen::Vector3d ext = pmax - pmin;
-    // slice components at 6, 10 and 14 % of the extent from the low and the high end along axis k
-    auto endPieces = [&](int k, int& low, int& high) {
+    auto levelsDiffering = [&](int k) {
       Eigen::Vector3d u = Eigen::Vector3d::Zero();
       u[k] = 1.0;
-      low = high = 0;
-      for (double f : {0.06, 0.10, 0.14}) {
-        low += componentsAt(P, F, A, u, pmin[k] + f * ext[k]);
-        high += componentsAt(P, F, A, u, pmax[k] - f * ext[k]);
-      }
+      int n = 0;
+      for (double f : {0.06, 0.10, 0.14, 0.20, 0.25, 0.30})
+        n += componentsAt(P, F, A, u, pmin[k] + f * ext[k]) != componentsAt(P, F, A, u, pmax[k] - f * ext[k]);
+      return n;
     };
     int ax;
     ext.maxCoeff(&ax);
-    int bottom = 0, top = 0;
-    endPieces(ax, bottom, top);
-    if (bottom == top) {
+    if (levelsDiffering(ax) < 3) {
       std::string rivals;
+      int pick = -1, best = 2;
       for (int k = 0; k < 3; ++k) {
         if (k == ax || ext[k] < 0.8 * ext[ax]) continue;
-        int b = 0, t = 0;
-        endPieces(k, b, t);
-        if (b != t) {
-          ax = k;
-          bottom = b;
-          top = t;
-          rivals.clear();
-          break;
-        }
         rivals += "XYZ"[k];
+        const int n = levelsDiffering(k);
+        if (n > best) {
+          best = n;
+          pick = k;
+        }
       }
-      if (!rivals.empty())
+      if (pick >= 0)
+        ax = pick;
+      else if (!rivals.empty())
         throw Error(std::string("orientation: the body's ") + "XYZ"[ax] + " and " + rivals +
                     " extents are within 20 % and none has distinct ends (two legs at one, the head at the other; " +
                     "pass AnatomyOptions::up)");
+    }
+    int bottom = 0, top = 0;
+    {
+      Eigen::Vector3d u = Eigen::Vector3d::Zero();
+      u[ax] = 1.0;
+      for (double f : {0.06, 0.10, 0.14}) {
+        bottom += componentsAt(P, F, A, u, pmin[ax] + f * ext[ax]);
+        top += componentsAt(P, F, A, u, pmax[ax] - f * ext[ax]);
+      }
     }
     up = Eigen::Vector3d::Zero();
     up[ax] = 1.0;

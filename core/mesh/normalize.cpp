@@ -83,17 +83,16 @@ int bandPieces(const Eigen::MatrixX3d& p, const Eigen::MatrixX3i& faces, int axi
   return n;
 }
 
-// Whether the two ends of the body along `axis` differ: the pieces crossing thin bands at 4, 7 and 10 % of the
-// extent from either end (two feet against one head along the height; one hand against the other along a T-pose
-// arm span).
-bool endsDiffer(const Eigen::MatrixX3d& p, const Eigen::MatrixX3i& faces, int axis, double lo, double hi) {
+// At how many of six levels (6 to 30 % of the extent from either end) the pieces crossing thin bands differ
+// between the two ends along `axis`: two legs against the head, neck or trunk along the height; an arm against an
+// arm along a T-pose span. Ears, fingers or a raised arm change a count at a level or two.
+int levelsDiffering(const Eigen::MatrixX3d& p, const Eigen::MatrixX3i& faces, int axis, double lo, double hi) {
   const double E = hi - lo;
-  int low = 0, high = 0;
-  for (double f : {0.04, 0.07, 0.10}) {
-    low += bandPieces(p, faces, axis, lo + (f - 0.01) * E, lo + (f + 0.01) * E);
-    high += bandPieces(p, faces, axis, hi - (f + 0.01) * E, hi - (f - 0.01) * E);
-  }
-  return low != high;
+  int n = 0;
+  for (double f : {0.06, 0.10, 0.14, 0.20, 0.25, 0.30})
+    n += bandPieces(p, faces, axis, lo + (f - 0.01) * E, lo + (f + 0.01) * E) !=
+         bandPieces(p, faces, axis, hi - (f + 0.01) * E, hi - (f - 0.01) * E);
+  return n;
 }
 
 struct UnitRange {
@@ -170,15 +169,19 @@ NormalizeResult normalizeBody(Eigen::MatrixX3d& positions, const Eigen::MatrixX3
     int up = 1;
     ext.maxCoeff(&up);
     // A T-pose arm span is about the height, often longer: among the axes within 20 % of the longest, the up
-    // axis is the one whose ends differ (legs at one end, the head at the other); the longest unless it looks
-    // the same at both ends and another does not.
-    if (faces.rows() > 0 && !endsDiffer(positions, faces, up, lo[up], hi[up])) {
+    // axis is the one whose ends differ (legs at one end, the head at the other) at half the levels or more; the
+    // longest unless its ends do not and another's do.
+    if (faces.rows() > 0 && levelsDiffering(positions, faces, up, lo[up], hi[up]) < 3) {
       std::string rivals;
-      int pick = -1;
+      int pick = -1, best = 2;
       for (int k = 0; k < 3; ++k) {
         if (k == up || ext[k] < 0.8 * ext[up]) continue;
         rivals += "XYZ"[k];
-        if (pick < 0 && endsDiffer(positions, faces, k, lo[k], hi[k])) pick = k;
+        const int n = levelsDiffering(positions, faces, k, lo[k], hi[k]);
+        if (n > best) {
+          best = n;
+          pick = k;
+        }
       }
       if (pick >= 0) {
         up = pick;
