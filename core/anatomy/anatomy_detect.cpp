@@ -441,6 +441,38 @@ Landmark raisedArmpit(const MeshArrays& m, const Skeleton& sk, int side) {
   return l;
 }
 
+// The shoulder point (acromion) of a raised arm. The top contour then runs from the neck out along the arm
+// without the A-pose's turn down at the shoulder, so the point is taken on the top contour of the same coronal
+// section straight above the armpit apex (the highest crossing of the vertical through it, below the neck base).
+Landmark raisedShoulder(const MeshArrays& m, const Skeleton& sk, const Landmark& armpit, double neckBaseY, int side) {
+  const double sagX = 0.5 * (sk.leftHip.x() + sk.rightHip.x());
+  const Eigen::Vector3d js = side == 0 ? sk.leftShoulder : sk.rightShoulder;
+  const char* name = side == 0 ? "left_shoulder" : "right_shoulder";
+  const Eigen::Vector3d kZ = Eigen::Vector3d::UnitZ();
+  std::vector<SliceLoop> cor = slice(m, kZ, js.z());
+  const int ci = loopAround(cor, kZ, Eigen::Vector3d(sagX, sk.chest.y(), js.z()));
+  if (ci < 0) throw Error(std::string(name) + ": the coronal plane through the shoulders does not cut the body");
+  const SliceLoop& C = cor[static_cast<size_t>(ci)];
+  const double x = armpit.position.x();
+  Landmark l;
+  double bestY = -std::numeric_limits<double>::infinity();
+  const size_t n = C.points.size();
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d& a0 = C.points[i];
+    const Eigen::Vector3d& a1 = C.points[(i + 1) % n];
+    if ((a0.x() - x) * (a1.x() - x) > 0 || a0.x() == a1.x()) continue;
+    const Eigen::Vector3d p = a0 + (x - a0.x()) / (a1.x() - a0.x()) * (a1 - a0);
+    if (p.y() < armpit.position.y() + 2.0 || p.y() > neckBaseY + 1.0 || p.y() <= bestY) continue;
+    bestY = p.y();
+    l.position = p;
+    l.point = SurfacePoint(C.faces[i], baryOf(*m.positions, *m.faces, C.faces[i], p));
+  }
+  if (!std::isfinite(bestY))
+    throw Error(std::string(name) + ": no top contour above the armpit (height " + std::to_string(armpit.position.y()) +
+                ") below the neck base (height " + std::to_string(neckBaseY) + ")");
+  return l;
+}
+
 } // namespace
 
 void completeAnatomy(const Body& body, Anatomy& a, int icpIterations) {
@@ -518,9 +550,16 @@ Anatomy detectAnatomy(const Body& body, const AnatomyOptions& options) {
     L = transformLandmarks(*options.landmarks, [&](const Eigen::Vector3d& p) { return f.toCanonical(p); });
   } else {
     L = findLandmarks(m, sk);
-    // a raised arm (T-pose): the highest point of the gap is out along the arm's underside; take the corner
-    if (armRaised(sk.leftShoulder, sk.leftElbow)) L.leftArmpit = raisedArmpit(m, sk, 0);
-    if (armRaised(sk.rightShoulder, sk.rightElbow)) L.rightArmpit = raisedArmpit(m, sk, 1);
+    // a raised arm (T-pose): the highest point of the gap is out along the arm's underside; take the corner,
+    // and the shoulder point above it (the top contour does not turn down at the shoulder)
+    if (armRaised(sk.leftShoulder, sk.leftElbow)) {
+      L.leftArmpit = raisedArmpit(m, sk, 0);
+      L.leftShoulder = raisedShoulder(m, sk, L.leftArmpit, L.neckBase.position.y(), 0);
+    }
+    if (armRaised(sk.rightShoulder, sk.rightElbow)) {
+      L.rightArmpit = raisedArmpit(m, sk, 1);
+      L.rightShoulder = raisedShoulder(m, sk, L.rightArmpit, L.neckBase.position.y(), 1);
+    }
   }
   auto back = [&](const Eigen::Vector3d& q) { return f.toBody(q); };
   a.landmarks = transformLandmarks(L, back);

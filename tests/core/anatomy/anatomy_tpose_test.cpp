@@ -9,6 +9,8 @@
 #include "core/anatomy/garment_domain.h"
 #include "core/mesh/mesh_loader.h"
 #include "core/mesh/normalize.h"
+#include "core/mesh/primitives.h"
+#include "core/util/error.h"
 #include "support/bodies.h"
 #include "support/meshes.h"
 
@@ -80,14 +82,13 @@ std::vector<double> distanceFromArmRoot(const Body& b, const std::vector<Region>
 // horizontal, and stretched along that axis by `stretch`. The weight ramps smoothly (smoothstep) from 0 at the
 // arm's boundary with the torso to 1 at `ramp` cm (along the surface) into the arm, arm vertices only; the angle
 // (not the position) is blended, so the arm keeps its girth while the armpit stretches open.
-TPoseBody makeTPose(const DefaultBody& src, double stretch, double ramp = 12.0) {
-  const Body& b = src.body;
-  const auto& reg = src.anatomy.vertexRegion;
+TPoseBody makeTPose(const Body& b, const Anatomy& anatomy, double stretch, double ramp = 12.0) {
+  const auto& reg = anatomy.vertexRegion;
   Eigen::MatrixX3d P = b.positions();
   for (int side = 0; side < 2; ++side) {
     const bool left = side == 0;
-    const Eigen::Vector3d js = left ? src.anatomy.skeleton.leftShoulder : src.anatomy.skeleton.rightShoulder;
-    const Eigen::Vector3d wr = left ? src.anatomy.skeleton.leftWrist : src.anatomy.skeleton.rightWrist;
+    const Eigen::Vector3d js = left ? anatomy.skeleton.leftShoulder : anatomy.skeleton.rightShoulder;
+    const Eigen::Vector3d wr = left ? anatomy.skeleton.leftWrist : anatomy.skeleton.rightWrist;
     const Eigen::Vector3d d = (wr - js).normalized();
     // angle lifting the axis to horizontal: counter-clockwise (seen from the front) for the left arm
     const double lift = std::atan2(-d.y(), std::abs(d.x())) * (left ? 1.0 : -1.0);
@@ -102,7 +103,7 @@ TPoseBody makeTPose(const DefaultBody& src, double stretch, double ramp = 12.0) 
       P.row(v) = (js + Eigen::AngleAxisd(w * lift, Eigen::Vector3d::UnitZ()) * q).transpose();
     }
   }
-  TPoseBody t{b.withPositions(P, "tpose"), src.anatomy.landmarks, stretch};
+  TPoseBody t{b.withPositions(P, "tpose"), anatomy.landmarks, stretch};
   for (const auto& n : landmarkNames()) {
     Landmark& l = landmarkByName(t.landmarks, n);
     l.position = t.body.position(l.point);
@@ -245,7 +246,7 @@ const TPoseBody& tposeBody(BodyPreset preset) {
   // stretch the arms until the span exceeds the height by 3 %
   double stretch = 1.0;
   for (int it = 0; it < 4; ++it) {
-    TPoseBody t = makeTPose(src, stretch);
+    TPoseBody t = makeTPose(src.body, src.anatomy, stretch);
     const Eigen::Vector3d ext = t.body.bboxMax() - t.body.bboxMin();
     if (ext.x() > 1.03 * ext.y()) {
       slot = std::make_unique<TPoseBody>(std::move(t));
@@ -255,7 +256,7 @@ const TPoseBody& tposeBody(BodyPreset preset) {
     const double arm = (src.anatomy.skeleton.leftHandTip - js).norm();
     stretch += (1.03 * ext.y() - ext.x()) / (2.0 * arm) + 0.005;
   }
-  slot = std::make_unique<TPoseBody>(makeTPose(src, stretch));
+  slot = std::make_unique<TPoseBody>(makeTPose(src.body, src.anatomy, stretch));
   return *slot;
 }
 
@@ -315,17 +316,17 @@ TEST_P(AnatomyTPose, ReposedObjComesBack) {
   EXPECT_GT(dirToOriginal(nr, a.up).dot(Eigen::Vector3d::UnitY()), 0.99);
   EXPECT_GT(dirToOriginal(nr, a.front).dot(Eigen::Vector3d::UnitZ()), 0.99);
   EXPECT_GT(dirToOriginal(nr, a.left).dot(Eigen::Vector3d::UnitX()), 0.99);
-  // landmarks near the generated ones carried along by the pose. The torso landmarks (crotch, neck, ankles) do
-  // not move and keep the A-pose tolerances (3 cm; wrists and ankles 4 cm: the narrowest limb section when
-  // detected, the joint plane when generated). The armpit apex and the shoulder point sit in the stretched skin
-  // at the arm root, where "highest point of the gap" and "where the top contour turns down" are defined
-  // differently by the raised arm: 4 cm.
+  // landmarks near the generated ones carried along by the pose (the arm-root landmarks sit where the weight is
+  // 0, so they stay; the wrists rotate with the arm). Tolerances as for the A-pose round trip: 3 cm, the
+  // landmarks' placement noise on a ~1 cm mesh plus a slice or two; wrists and ankles 4 cm, as they are the
+  // narrowest limb section when detected but the joint plane when generated. The armpit apex and the shoulder
+  // point of a raised arm are found differently (the gap's corner, the top contour above it) and keep 3 cm.
   for (const auto& n : landmarkNames()) {
     Eigen::Vector3d got = toOriginal(nr, landmarkByName(a.landmarks, n).position);
     Eigen::Vector3d want = landmarkByName(t.landmarks, n).position;
     const bool limb = n.find("wrist") != std::string::npos || n.find("ankle") != std::string::npos;
-    const bool root = n.find("armpit") != std::string::npos || n.find("shoulder") != std::string::npos;
-    const double tol = limb || root ? 4.0 : 3.0;
+    const double tol = limb ? 4.0 : 3.0;
+    std::printf("%s %.2f cm\n", n.c_str(), (got - want).norm());
     EXPECT_LT((got - want).norm(), tol) << n << " detected at " << got.transpose() << ", posed generated at "
                                         << want.transpose();
   }
@@ -373,6 +374,77 @@ TEST_P(AnatomyTPose, ReposedObjComesBack) {
   }
   std::printf("full suit area %.0f cm2, posed generated garment regions %.0f cm2\n", d.surface.totalArea(), areaWant);
   EXPECT_NEAR(d.surface.totalArea(), areaWant, 0.05 * areaWant);
+}
+
+// The shared real body (not generated; skipped when absent) raised to a T-pose by the same skinning driven by
+// its own detected A-pose anatomy, written Z up in metres. Its A-pose landmarks are detections themselves and
+// its mesh is not symmetric, so only what does not depend on them is checked: orientation without options.up,
+// a standing body's landmark order, the trunk measurements below the arms and the full suit's loops.
+TEST(AnatomyTPoseReal, SharedRealBodyRaised) {
+  const std::string real = test::sharedBodyPath();
+  if (real.empty()) GTEST_SKIP() << "../shared/bodies is absent";
+  LoadedBody aPose = loadBody(real);
+  Anatomy a0 = detectAnatomy(aPose.body);
+  TPoseBody t = makeTPose(aPose.body, a0, 1.0);
+  const Eigen::Vector3d ext = t.body.bboxMax() - t.body.bboxMin();
+  std::printf("real body raised: height %.1f cm, arm span %.1f cm\n", ext.y(), ext.x());
+  EXPECT_GT(ext.x(), ext.y());
+  const std::string path = test::outputPath("tpose_real.obj");
+  const std::vector<int> perm = shuffled(t.body.numVertices());
+  writeReposedObj(t.body, perm, path);
+  LoadedBody loaded = loadBody(path);
+  const NormalizeResult& nr = loaded.report.normalization;
+  EXPECT_EQ(nr.upAxis, "+Z");
+  EXPECT_EQ(nr.frontAxis, "-Y");
+  Anatomy a = detectAnatomy(loaded.body);
+  EXPECT_GT(dirToOriginal(nr, a.up).dot(Eigen::Vector3d::UnitY()), 0.99);
+  EXPECT_GT(dirToOriginal(nr, a.front).dot(Eigen::Vector3d::UnitZ()), 0.99);
+  auto y = [&](const Landmark& l) { return toOriginal(nr, l.position).y(); };
+  const Landmarks& L = a.landmarks;
+  for (int side = 0; side < 2; ++side) {
+    const Landmark& ap = side == 0 ? L.leftArmpit : L.rightArmpit;
+    const Landmark& sp = side == 0 ? L.leftShoulder : L.rightShoulder;
+    const Landmark& wr = side == 0 ? L.leftWrist : L.rightWrist;
+    EXPECT_LT(y(L.crotch), y(ap));
+    EXPECT_LT(y(ap), y(sp));
+    EXPECT_LT(y(sp), y(L.neckBase) + 1.0);
+    EXPECT_GT(std::abs(toOriginal(nr, wr.position).x()), 60.0); // out at the end of the raised arm
+  }
+  EXPECT_NEAR(a.shoulderWidth, a0.shoulderWidth, 6.0);
+  BodyMeasurements got = measureBody(loaded.body, a), want = measureBody(aPose.body, a0);
+  std::printf("height %.1f/%.1f chest %.1f/%.1f waist %.1f/%.1f hip %.1f/%.1f cm, D_s %.1f/%.1f (T-pose/A-pose)\n",
+              got.height, want.height, got.chest, want.chest, got.waist, want.waist, got.hip, want.hip, a.shoulderWidth,
+              a0.shoulderWidth);
+  EXPECT_NEAR(got.height, want.height, 0.5);
+  EXPECT_NEAR(got.waist, want.waist, 0.03 * want.waist);
+  EXPECT_NEAR(got.hip, want.hip, 0.03 * want.hip);
+  int same2 = 0;
+  const int nv = loaded.body.numVertices();
+  for (int v = 0; v < nv; ++v)
+    same2 += level2(a.vertexRegion[static_cast<size_t>(v)]) ==
+             level2(a0.vertexRegion[static_cast<size_t>(perm[static_cast<size_t>(v)])]);
+  std::printf("regions agreeing at level 2: %.2f %%\n", 100.0 * same2 / nv);
+  EXPECT_GT(same2, 0.93 * nv);
+  GarmentDomain d = makeGarmentDomain(loaded.body, a, GarmentKind::FullSuit);
+  EXPECT_EQ(countBoundaryLoops(d.surface), 5);
+}
+
+// A shape with no distinct ends along extents within 20 % of each other (a ball): the loader keeps the longest
+// with a warning, detection says it cannot orient the body.
+TEST(AnatomyTPoseAmbiguity, NoDistinctEndsIsReported) {
+  Body ball = makeSphere(20.0, 2.0);
+  Eigen::MatrixX3d P = ball.positions();
+  NormalizeResult nr = normalizeBody(P, ball.faces());
+  bool warned = false;
+  for (const auto& w : nr.warnings) warned = warned || w.find("up axis") != std::string::npos;
+  EXPECT_TRUE(warned);
+  try {
+    detectAnatomy(ball);
+    FAIL() << "expected Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("orientation"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("AnatomyOptions::up"), std::string::npos) << e.what();
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Presets, AnatomyTPose, ::testing::Values(BodyPreset::Male, BodyPreset::Female),
