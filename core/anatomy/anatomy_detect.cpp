@@ -112,24 +112,23 @@ void detectFrame(const Body& body, const AnatomyOptions& opt, Anatomy& a) {
     };
     int ax;
     ext.maxCoeff(&ax);
-    if (levelsDiffering(ax) < 3) {
-      std::string rivals;
+    std::string rivals;
+    for (int k = 0; k < 3; ++k)
+      if (k != ax && ext[k] >= 0.8 * ext[ax]) rivals += "XYZ"[k];
+    if (!rivals.empty() && levelsDiffering(ax) < 3) {
       int pick = -1, best = 2;
-      for (int k = 0; k < 3; ++k) {
-        if (k == ax || ext[k] < 0.8 * ext[ax]) continue;
-        rivals += "XYZ"[k];
-        const int n = levelsDiffering(k);
+      for (char c : rivals) {
+        const int k = c - 'X', n = levelsDiffering(k);
         if (n > best) {
           best = n;
           pick = k;
         }
       }
-      if (pick >= 0)
-        ax = pick;
-      else if (!rivals.empty())
+      if (pick < 0)
         throw Error(std::string("orientation: the body's ") + "XYZ"[ax] + " and " + rivals +
                     " extents are within 20 % and none has distinct ends (two legs at one, the head at the other; " +
                     "pass AnatomyOptions::up)");
+      ax = pick;
     }
     int bottom = 0, top = 0;
     {

@@ -171,25 +171,24 @@ NormalizeResult normalizeBody(Eigen::MatrixX3d& positions, const Eigen::MatrixX3
     // A T-pose arm span is about the height, often longer: among the axes within 20 % of the longest, the up
     // axis is the one whose ends differ (legs at one end, the head at the other) at half the levels or more; the
     // longest unless its ends do not and another's do.
-    if (faces.rows() > 0 && levelsDiffering(positions, faces, up, lo[up], hi[up]) < 3) {
-      std::string rivals;
+    std::string rivals;
+    for (int k = 0; k < 3; ++k)
+      if (k != up && ext[k] >= 0.8 * ext[up]) rivals += "XYZ"[k];
+    if (!rivals.empty() && faces.rows() > 0 && levelsDiffering(positions, faces, up, lo[up], hi[up]) < 3) {
       int pick = -1, best = 2;
-      for (int k = 0; k < 3; ++k) {
-        if (k == up || ext[k] < 0.8 * ext[up]) continue;
-        rivals += "XYZ"[k];
-        const int n = levelsDiffering(positions, faces, k, lo[k], hi[k]);
+      for (char c : rivals) {
+        const int k = c - 'X', n = levelsDiffering(positions, faces, k, lo[k], hi[k]);
         if (n > best) {
           best = n;
           pick = k;
         }
       }
-      if (pick >= 0) {
+      if (pick >= 0)
         up = pick;
-      } else if (!rivals.empty()) {
+      else
         res.warnings.push_back(std::string("up axis: the ") + "XYZ"[up] + " and " + rivals +
                                " extents are within 20 % and none has distinct ends (legs, head); took the longest, " +
                                "XYZ"[up]);
-      }
     }
     const double H = ext[up];
     // Sign: feet spread wider than the head.

@@ -8,12 +8,14 @@
 // hand) is kept as it is (taken as centimetres) with a warning.
 //
 // Up axis: the longest bounding-box extent, unless another extent is within 20 % of it (a T-pose arm span is about
-// the height, often longer) and the longest looks the same at both ends while that one does not: the pieces of
-// surface crossing thin bands near either end are counted (two legs against one head along the height; a hand
-// against a hand along the span). When no axis tells, the longest is kept with a warning. Its sign: the bottom slab
-// (feet, two of them, pointing forward) spreads wider than the top slab (the head); when the slabs do not tell (ratio
-// within 25 %), the area centroid, which sits above mid-height on a human, decides; when neither does, the file's sign
-// is kept. Front: the toes. The lowest slab's centroid lies ahead of the shins' centroid along the shorter horizontal
+// the height, often longer). Then the ends are compared: the pieces of surface crossing thin bands at 6, 10, 14,
+// 20, 25 and 30 % of the extent from either end (two legs against the head, neck or trunk along the height; an arm
+// against an arm along the span; ears or fingers change a level or two). The longest stays unless its ends differ
+// at fewer than half the levels and another's differ at half or more; else the longest is kept with a warning.
+// Its sign: the bottom slab (feet, two of them, pointing forward) spreads wider than the top slab (the head); when
+// the slabs do not tell (ratio within 25 %), the area centroid, which sits above mid-height on a human, decides;
+// when neither does, the file's sign is kept.
+// Front: the toes. The lowest slab's centroid lies ahead of the shins' centroid along the shorter horizontal
 // axis; when the offset is under 1 % of the height the front is left as it is (for anatomy to decide).
 #include <Eigen/Dense>
 
