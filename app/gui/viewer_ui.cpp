@@ -122,8 +122,17 @@ void Viewer::drawBodyPanel() {
         std::snprintf(format, sizeof(format), "%%.1f cm  (measured %.1f)", measured->*(s.field));
       else
         std::snprintf(format, sizeof(format), "%%.1f cm");
+      // Limits: the slider's own, narrowed to what the generator accepts with the other measurements kept
+      // (several ranges are relative: waist to chest, chest to height, ...), so a drag never leaves them.
+      float lo = s.lo, hi = s.hi;
+      const MeasurementRange range = supportedRange(m, s.field);
+      if (range.lo <= range.hi) {
+        lo = std::max(lo, float(range.lo + 0.01));
+        hi = std::min(hi, float(range.hi - 0.01));
+        if (lo > hi) lo = hi = float(0.5 * (range.lo + range.hi));
+      }
       ImGui::SetNextItemWidth(-130);
-      if (ImGui::SliderFloat(s.label, &v, s.lo, s.hi, format)) {
+      if (ImGui::SliderFloat(s.label, &v, lo, hi, format, ImGuiSliderFlags_AlwaysClamp)) {
         m.*(s.field) = v;
         onMeasurementsEdited();
       }

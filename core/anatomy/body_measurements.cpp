@@ -65,4 +65,37 @@ void validateMeasurements(const BodyMeasurements& m) {
   check("inseam", m.inseam, 0.40 * h, 0.50 * h);
 }
 
+MeasurementRange supportedRange(const BodyMeasurements& m, double BodyMeasurements::*field) {
+  auto valid = [&](double v) {
+    BodyMeasurements t = m;
+    t.*field = v;
+    try {
+      validateMeasurements(t);
+      return true;
+    } catch (const Error&) {
+      return false;
+    }
+  };
+  // Every bound is within [0, 2 * 215] cm; find a valid value by scanning, then each end by bisection.
+  constexpr double kMax = 430.0, kTol = 1e-3;
+  double inside = m.*field;
+  if (!valid(inside)) {
+    inside = -1;
+    for (double v = 0.5; v <= kMax; v += 0.5)
+      if (valid(v)) {
+        inside = v;
+        break;
+      }
+    if (inside < 0) return MeasurementRange{1.0, 0.0};
+  }
+  auto edge = [&](double in, double out) {
+    while (std::abs(out - in) > kTol) {
+      const double mid = 0.5 * (in + out);
+      (valid(mid) ? in : out) = mid;
+    }
+    return in;
+  };
+  return MeasurementRange{edge(inside, 0.0), edge(inside, kMax)};
+}
+
 } // namespace stylevo

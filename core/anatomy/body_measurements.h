@@ -38,7 +38,15 @@ std::string presetName(BodyPreset preset);
 BodyPreset parsePreset(const std::string& text);
 
 // Throws Error naming the measurement when a value is out of the range the generator supports
-// (e.g. waist larger than 1.6 x chest, height outside 120..220 cm).
+// (e.g. waist larger than 1.15 x chest, height outside 130..215 cm; several ranges depend on other values).
 void validateMeasurements(const BodyMeasurements& m);
+
+// The values `field` can take with every other measurement of m kept (validateMeasurements passes for all of
+// them): for slider limits. Every constraint is linear in each measurement, so this is one interval. When m
+// itself is invalid in another measurement the interval is empty (lo > hi).
+struct MeasurementRange {
+  double lo = 0, hi = 0;
+};
+MeasurementRange supportedRange(const BodyMeasurements& m, double BodyMeasurements::*field);
 
 } // namespace stylevo
