@@ -4,6 +4,7 @@
 #include "core/anatomy/body_shape.h"
 #include "core/anatomy/cut_loops.h"
 #include "core/anatomy/mesh_slice.h"
+#include "core/anatomy/template_quality.h"
 #include "core/util/error.h"
 
 #include <algorithm>
@@ -372,6 +373,14 @@ BodyGenerator::BodyGenerator(BodyGeneratorOptions options) : options_(options), 
   for (const auto& c : cuts)
     I.cutLoops[static_cast<size_t>(c.name)] =
         insertCutLoop(cm, c.plane, c.anchor, 0.3 * options_.edgeLength, true, cutName(c.name));
+  if (options_.improveTemplate) { // slivers of the loop insertion and the surface nets (template_quality.h)
+    TemplateMesh tm{cm.positions, cm.faces, I.cutLoops, std::vector<Eigen::Vector4d>(kCutCount)};
+    for (const auto& c : cuts) tm.planes[static_cast<size_t>(c.name)] = c.plane;
+    improveTemplateQuality(tm, s, TemplateQualityOptions{options_.edgeLength});
+    cm.positions = std::move(tm.positions);
+    cm.faces = std::move(tm.faces);
+    I.cutLoops = std::move(tm.loops);
+  }
   I.templatePositions = cm.positionMatrix();
   I.faces = cm.faceMatrix();
   I.mirror = mirrorByPosition(I.templatePositions);
@@ -404,6 +413,9 @@ const BodyGenerator& BodyGenerator::shared() {
 
 const Eigen::MatrixX3i& BodyGenerator::faces() const {
   return impl_->faces;
+}
+const Eigen::MatrixX3d& BodyGenerator::templatePositions() const {
+  return impl_->templatePositions;
 }
 int BodyGenerator::numVertices() const {
   return static_cast<int>(impl_->templatePositions.rows());

@@ -23,6 +23,7 @@ struct BodyGeneratorOptions {
   double edgeLength = 1.0; // target template edge length, cm (grid spacing of the polygonisation)
   int relaxIterations = 5; // tangential relaxation passes of the template
   int girthPasses = 6;     // girth correction passes in generate()
+  bool improveTemplate = true; // collapses, flips and smoothing after the cut loops (template_quality.h)
 };
 
 // Where the girth fit of one request ended. Handing it to the next request (the next position of a dragged
@@ -70,6 +71,8 @@ public:
   Eigen::MatrixX3d positions(const BodyMeasurements& m) const;
 
   const Eigen::MatrixX3i& faces() const;
+  // #V x 3, cm: the template itself (the reference male shape the cut loops were cut on; no fit applied).
+  const Eigen::MatrixX3d& templatePositions() const;
   int numVertices() const;
   const std::vector<Region>& vertexRegion() const; // template labels (same for every size)
   const std::vector<int>& mirrorVertex() const;    // exact mirror vertex of each vertex
