@@ -1,13 +1,13 @@
+// Template quality (template_quality.h). Standard local remeshing moves (e.g. Botsch & Kobbelt 2004, "A remeshing
+// approach to multiresolution modeling": collapse, flip, tangential relaxation), each done on an element and its
+// mirror image at once so that the template stays exactly mirror-symmetric, with the cut loops as constraints.
 #include "core/anatomy/template_quality.h"
 
 #include "core/util/error.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -97,7 +97,6 @@ public:
     for (int r = 0; r < o_.rounds; ++r) {
       collapsePass();
       flipPass();
-
       for (int i = 0; i < o_.smoothIterations; ++i) smoothPass();
       flipPass();
     }
@@ -458,7 +457,7 @@ private:
     return angleAt(pc, pa, pb) + angleAt(pd, pb, pa) > kPi + 1e-6;
   }
 
-  bool flipAllowed(int a, int b, int f1, int f2, int c, int d) const {
+  bool flipAllowed(int a, int b, int c, int d) const {
     if (isLoopEdge(a, b) || c == d || isEdge(c, d)) return false;
     if (vf_[static_cast<size_t>(a)].size() <= 3 || vf_[static_cast<size_t>(b)].size() <= 3) return false;
     const int l = loopOf(c);
@@ -471,8 +470,6 @@ private:
     if (after < std::min(before - 0.05, 0.8)) return false;
     const Vec3 avg = n1.normalized() + n2.normalized();
     if (cosBetween(m1, avg) < 0.5 || cosBetween(m2, avg) < 0.5) return false;
-    (void)f1;
-    (void)f2;
     return true;
   }
 
@@ -497,7 +494,7 @@ private:
   bool tryFlip(int a, int b) {
     int f1, f2, c, d;
     if (!edgeFaces(a, b, f1, f2, c, d)) return false;
-    if (!flipWanted(a, b, c, d) || !flipAllowed(a, b, f1, f2, c, d)) return false;
+    if (!flipWanted(a, b, c, d) || !flipAllowed(a, b, c, d)) return false;
     const int ma = mirror_[static_cast<size_t>(a)], mb = mirror_[static_cast<size_t>(b)];
     doFlip(a, b, f1, f2, c, d);
     if (edgeKey(ma, mb) == edgeKey(a, b)) {
@@ -510,7 +507,7 @@ private:
     int g1, g2, e1, e2;
     const int mc = mirror_[static_cast<size_t>(c)], md = mirror_[static_cast<size_t>(d)];
     if (edgeFaces(ma, mb, g1, g2, e1, e2) && g1 != f1 && g1 != f2 && g2 != f1 && g2 != f2 &&
-        ((e1 == md && e2 == mc) || (e1 == mc && e2 == md)) && flipAllowed(ma, mb, g1, g2, e1, e2)) {
+        ((e1 == md && e2 == mc) || (e1 == mc && e2 == md)) && flipAllowed(ma, mb, e1, e2)) {
       doFlip(ma, mb, g1, g2, e1, e2);
       return true;
     }
@@ -571,9 +568,29 @@ private:
     const size_t nv = P_.size();
     std::vector<Vec3> Q = P_;
     std::vector<char> movedV(nv, 0);
+    // only around faces short of the goal (the relaxed surface nets are fine elsewhere): their vertices and the
+    // vertices' neighbours
+    std::vector<char> bad(nv, 0), active(nv, 0);
+    for (size_t f = 0; f < F_.size(); ++f) {
+      if (!fAlive_[f]) continue;
+      const auto& t = F_[f];
+      const Vec3 &p0 = P_[static_cast<size_t>(t[0])], &p1 = P_[static_cast<size_t>(t[1])],
+                 &p2 = P_[static_cast<size_t>(t[2])];
+      if (minAngle(p0, p1, p2) < o_.smoothBelowDeg * kDeg || maxAngle(p0, p1, p2) > o_.smoothAboveDeg * kDeg)
+        for (int v : t) {
+          bad[static_cast<size_t>(v)] = 1;
+          bad[static_cast<size_t>(mirror_[static_cast<size_t>(v)])] = 1;
+        }
+    }
+    for (size_t f = 0; f < F_.size(); ++f) {
+      if (!fAlive_[f]) continue;
+      const auto& t = F_[f];
+      if (bad[static_cast<size_t>(t[0])] || bad[static_cast<size_t>(t[1])] || bad[static_cast<size_t>(t[2])])
+        for (int v : t) active[static_cast<size_t>(std::min(v, mirror_[static_cast<size_t>(v)]))] = 1;
+    }
     for (size_t vi = 0; vi < nv; ++vi) {
       const int v = static_cast<int>(vi);
-      if (!vAlive_[vi] || mirror_[vi] < v) continue; // the mirror vertex is the canonical one
+      if (!vAlive_[vi] || !active[vi] || mirror_[vi] < v) continue; // the mirror vertex is the canonical one
       const int l = loopOf(v);
       const bool onMid = mid(v);
       if (l == -2 || (l >= 0 && onMid)) continue;
@@ -727,8 +744,8 @@ MeshQuality measureMeshQuality(const Eigen::MatrixX3d& P, const Eigen::MatrixX3i
   q.shareBelow20 = F.rows() ? static_cast<double>(below20) / F.rows() : 0;
   q.meanEdge = edgeCount ? edgeSum / edgeCount : 0;
   q.minCotanSum = 1e300;
-  for (const auto& [e, s] : cot) {
-    (void)e;
+  for (const auto& entry : cot) {
+    const double s = entry.second;
     q.minCotanSum = std::min(q.minCotanSum, s);
     if (s < 0) ++q.negativeCotanEdges;
   }
@@ -737,31 +754,7 @@ MeshQuality measureMeshQuality(const Eigen::MatrixX3d& P, const Eigen::MatrixX3i
 
 void improveTemplateQuality(TemplateMesh& m, const ShapeParams& shape, const TemplateQualityOptions& options) {
   if (m.planes.size() != m.loops.size()) throw Error("template quality: one plane per loop is needed");
-  auto toMat = [](const TemplateMesh& t, Eigen::MatrixX3d& P, Eigen::MatrixX3i& F) {
-    P.resize(static_cast<int>(t.positions.size()), 3);
-    for (size_t i = 0; i < t.positions.size(); ++i) P.row(static_cast<int>(i)) = t.positions[i].transpose();
-    F.resize(static_cast<int>(t.faces.size()), 3);
-    for (size_t i = 0; i < t.faces.size(); ++i)
-      F.row(static_cast<int>(i)) << t.faces[i][0], t.faces[i][1], t.faces[i][2];
-  };
-  const bool dbg = std::getenv("STYLEVO_TQ_DEBUG") != nullptr;
-  auto report = [&](const char* what) {
-    if (!dbg) return;
-    Eigen::MatrixX3d P;
-    Eigen::MatrixX3i F;
-    toMat(m, P, F);
-    MeshQuality q = measureMeshQuality(P, F);
-    std::fprintf(stderr, "TQ %s: V %d F %d ang %.3f..%.3f <10 %.3f%% <20 %.3f%% negcot %d (%.2f) edge %.4f/%.3f/%.3f\n",
-                 what, q.vertices, q.faces, q.minAngle, q.maxAngle, 100 * q.shareBelow10, 100 * q.shareBelow20,
-                 q.negativeCotanEdges, q.minCotanSum, q.minEdge, q.meanEdge, q.maxEdge);
-  };
-  report("before");
-  auto t0 = std::chrono::steady_clock::now();
   TemplateImprover(m, shape, options).run();
-  if (dbg)
-    std::fprintf(stderr, "TQ time %.3f s\n",
-                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  report("after");
 }
 
 } // namespace stylevo::anatomy_detail

@@ -136,6 +136,10 @@ TEST(TemplateQuality, GeneratedBodies) {
     const DefaultBody& b = test::testBody(p, s);
     const MeshQuality q = measureMeshQuality(b.body.positions(), b.body.faces());
     print(presetName(p) + " size " + std::to_string(static_cast<int>(s)), q);
+    // measured (generate() maps the vertices through the skeleton, which distorts the upper back and armpits):
+    // about 1 % of the faces below 10 degrees and 2 to 3 % negative cotan edges
+    EXPECT_LT(q.shareBelow10, 0.015);
+    EXPECT_LT(q.negativeCotanEdges, 0.04 * 1.5 * q.faces);
   }
 }
 
