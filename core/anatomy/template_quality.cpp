@@ -81,17 +81,6 @@ public:
     for (size_t l = 0; l < m.loops.size(); ++l) loopSize_[l] = static_cast<int>(m.loops[l].size());
   }
 
-  int asymmetricEdges() const {
-    int n = 0;
-    for (size_t f = 0; f < F_.size(); ++f) {
-      if (!fAlive_[f]) continue;
-      for (int e = 0; e < 3; ++e) {
-        int a = F_[f][e], b = F_[f][(e + 1) % 3];
-        if (!isEdge(mirror_[a], mirror_[b])) ++n;
-      }
-    }
-    return n;
-  }
   void run() {
     symmetrizeConnectivity();
     for (int r = 0; r < o_.rounds; ++r) {
@@ -138,6 +127,18 @@ private:
     }
   }
 
+  // Edges whose mirror image is not an edge.
+  int asymmetricEdges() const {
+    int n = 0;
+    for (size_t f = 0; f < F_.size(); ++f) {
+      if (!fAlive_[f]) continue;
+      for (int e = 0; e < 3; ++e) {
+        const int a = F_[f][static_cast<size_t>(e)], b = F_[f][static_cast<size_t>((e + 1) % 3)];
+        if (!isEdge(mirror_[static_cast<size_t>(a)], mirror_[static_cast<size_t>(b)])) ++n;
+      }
+    }
+    return n;
+  }
   bool mid(int v) const { return mirror_[static_cast<size_t>(v)] == v; }
   int loopOf(int v) const { return loopOf_[static_cast<size_t>(v)]; }
   bool isLoopEdge(int a, int b) const { return loopEdges_.count(edgeKey(a, b)) > 0; }

@@ -180,7 +180,6 @@ public:
   SurfacePolyline solve(std::vector<int> strip) {
     const double h = body_.meanEdgeLength();
     std::vector<bool> noReroute(body_.numVertices(), false);
-    std::vector<int> reroutes(body_.numVertices(), 0);
     const int maxIterations = 20 * static_cast<int>(strip.size()) + 200;
     bool laidOut = false; // portals_ and path_ are those of the current strip
     for (int iter = 0; iter < maxIterations; ++iter) {
@@ -203,9 +202,7 @@ public:
         }
       }
       if (worst < 0) break;
-      // A vertex the path keeps being re-routed around (back and forth) is left as it is after a few tries.
-      const int v = path_[worst].vertex;
-      if (!reroute(strip, path_[worst]) || ++reroutes[v] >= 3) noReroute[v] = true;
+      if (!reroute(strip, path_[worst])) noReroute[path_[worst].vertex] = true;
       laidOut = false;
     }
     if (!laidOut) { // the last iteration re-routed: lay the final strip out (segments() reads portals_ and path_)
