@@ -19,7 +19,7 @@ namespace stylevo::anatomy_detail {
 struct TemplateQualityOptions {
   double edgeLength = 1.0;     // target edge length, cm
   double collapseBelow = 0.45; // collapse edges shorter than this times edgeLength
-  int rounds = 2;              // collapse + flip + smooth rounds
+  int rounds = 3;              // collapse + flip + smooth rounds
   int smoothIterations = 4;    // tangential smoothing passes per round
   // smoothing moves only the vertices near faces with an angle below / above these, degrees
   double smoothBelowDeg = 35, smoothAboveDeg = 100;
