@@ -2,7 +2,8 @@
 // skinned about the shoulder joints, arms stretched a little so that the arm span exceeds the height), written
 // re-posed (Z up, metres, shuffled vertex order) as OBJ, loaded with loadBody and detected without options.up.
 // The up axis must not be taken from the arm span; landmarks, regions, the mirror map, measurements and the
-// full-suit domain must come back.
+// full-suit domain must come back. Also the shared real body raised the same way (skipped when absent), and a
+// shape whose ends tell no up axis (a warning from the loader, an error naming the orientation from detection).
 #include "core/anatomy/anatomy.h"
 #include "core/anatomy/anatomy_report.h"
 #include "core/anatomy/body_measurements.h"
@@ -19,10 +20,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <memory>
 #include <queue>
 #include <random>
 #include <set>
+#include <string>
 #include <unordered_map>
+#include <vector>
 
 namespace stylevo {
 namespace {
@@ -361,6 +366,13 @@ TEST_P(AnatomyTPose, ReposedObjComesBack) {
   EXPECT_NEAR(got.chest, want.chest, 0.02 * want.chest);
   EXPECT_NEAR(got.waist, want.waist, 0.02 * want.waist);
   EXPECT_NEAR(got.hip, want.hip, 0.02 * want.hip);
+  // arm length (shoulder point to wrist): the posed generated landmarks', within the wrists' 4 cm less the
+  // part across the arm (the wrists come back about 2 cm up the arm from the joint plane, as in the A-pose)
+  const Landmarks& tl = t.landmarks;
+  const double armWant = 0.5 * ((tl.leftShoulder.position - tl.leftWrist.position).norm() +
+                                (tl.rightShoulder.position - tl.rightWrist.position).norm());
+  std::printf("arm length %.1f cm, posed generated landmarks %.1f cm\n", got.armLength, armWant);
+  EXPECT_NEAR(got.armLength, armWant, 3.0);
   // the full suit: cut through faces along the detected planes, neck + 2 wrists + 2 ankles
   GarmentDomain d = makeGarmentDomain(loaded.body, a, GarmentKind::FullSuit);
   EXPECT_EQ(countBoundaryLoops(d.surface), 5);
