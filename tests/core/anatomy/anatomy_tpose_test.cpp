@@ -337,7 +337,8 @@ TEST_P(AnatomyTPose, ReposedObjComesBack) {
   }
   const double dsWant = (t.landmarks.leftShoulder.position - t.landmarks.rightShoulder.position).norm();
   EXPECT_NEAR(a.shoulderWidth, dsWant, 3.0);
-  // regions: level 2 mostly (the arm root boundary may shift by a few cm in the stretched skin)
+  // regions: level 2 nearly everywhere, level 3 mostly, as for the A-pose (measured 98 % and 96-97 %; the arm
+  // root boundary may shift by a few cm in the stretched skin)
   int same2 = 0, same3 = 0;
   const int nv = loaded.body.numVertices();
   for (int v = 0; v < nv; ++v) {
@@ -348,7 +349,7 @@ TEST_P(AnatomyTPose, ReposedObjComesBack) {
   }
   std::printf("regions agreeing: level 2 %.2f %%, level 3 %.2f %%\n", 100.0 * same2 / nv, 100.0 * same3 / nv);
   EXPECT_GT(same2, 0.95 * nv);
-  EXPECT_GT(same3, 0.85 * nv);
+  EXPECT_GT(same3, 0.90 * nv);
   // the sagittal plane is x = 0 of the original; the mirror map sends p to (-x, y, z)
   EXPECT_GT(dirToOriginal(nr, a.sagittalPlane.head<3>()).dot(Eigen::Vector3d::UnitX()), 0.999);
   double worst = 0;
