@@ -57,7 +57,11 @@ struct BodyGenerator::Impl {
   // Where a request without a usable start begins: the converged fit of its preset's own measurements.
   std::array<BodyFitState, 2> presetStart;
 
+  std::vector<char> onCutLoop; // per vertex
+
   Eigen::MatrixX3d mapPositions(const ShapeParams& s) const;
+  // Spreads out the triangles the mapping squeezed (in deep creases like the armpit of a large body).
+  void repairSlivers(Eigen::MatrixX3d& P, const ShapeParams& s) const;
 };
 
 namespace {
@@ -346,7 +350,68 @@ Eigen::MatrixX3d BodyGenerator::Impl::mapPositions(const ShapeParams& s) const {
   }
   for (int v = 0; v < P.rows(); ++v)
     if (templatePositions(v, 0) < 0) P.row(v) = mirrorX(P.row(mirror[static_cast<size_t>(v)]).transpose()).transpose();
+  repairSlivers(P, s);
   return P;
+}
+
+void BodyGenerator::Impl::repairSlivers(Eigen::MatrixX3d& P, const ShapeParams& s) const {
+  const int nv = static_cast<int>(P.rows());
+  constexpr double kMinAngle = 20.0, kMaxAngle = 120.0;
+  const double cosMin = std::cos(kMinAngle * M_PI / 180.0), cosMax = std::cos(kMaxAngle * M_PI / 180.0);
+  auto poorFaces = [&](std::vector<char>& mark) {
+    int n = 0;
+    for (int f = 0; f < faces.rows(); ++f) {
+      bool poor = false;
+      for (int k = 0; k < 3 && !poor; ++k) {
+        const Eigen::Vector3d o = P.row(faces(f, k)).transpose();
+        const Eigen::Vector3d u = (P.row(faces(f, (k + 1) % 3)).transpose() - o).normalized();
+        const Eigen::Vector3d w = (P.row(faces(f, (k + 2) % 3)).transpose() - o).normalized();
+        const double c = u.dot(w);
+        poor = !(c < cosMin) || c < cosMax;
+      }
+      if (!poor) continue;
+      ++n;
+      for (int k = 0; k < 3; ++k) mark[static_cast<size_t>(faces(f, k))] = 1;
+    }
+    return n;
+  };
+  std::vector<char> mark(static_cast<size_t>(nv), 0);
+  if (poorFaces(mark) == 0) return;
+  // the canonical vertices of poor faces and two rings around them, off the cut loops (those stay as mapped)
+  std::vector<char> grown = mark;
+  for (int ring = 0; ring < 2; ++ring) {
+    const std::vector<char> seed = grown;
+    for (int v = 0; v < nv; ++v)
+      if (seed[static_cast<size_t>(v)])
+        for (int e = graph.start[static_cast<size_t>(v)]; e < graph.start[static_cast<size_t>(v) + 1]; ++e)
+          grown[static_cast<size_t>(graph.adj[static_cast<size_t>(e)])] = 1;
+  }
+  std::vector<int> active;
+  for (int v = 0; v < nv; ++v)
+    if (grown[static_cast<size_t>(v)] && templatePositions(v, 0) >= 0 && !onCutLoop[static_cast<size_t>(v)])
+      active.push_back(v);
+  // Jacobi rounds of umbrella smoothing, projected back onto the implicit surface
+  std::vector<Eigen::Vector3d> next(active.size());
+  for (int it = 0; it < 12; ++it) {
+    for (size_t i = 0; i < active.size(); ++i) {
+      const int v = active[i];
+      Eigen::Vector3d c = Eigen::Vector3d::Zero();
+      int n = 0;
+      for (int e = graph.start[static_cast<size_t>(v)]; e < graph.start[static_cast<size_t>(v) + 1]; ++e, ++n)
+        c += P.row(graph.adj[static_cast<size_t>(e)]).transpose();
+      const Eigen::Vector3d p = P.row(v).transpose();
+      // the projection takes out the normal part of the move
+      Eigen::Vector3d q = projectToSurfaceFast(s, p + 0.5 * (c / std::max(n, 1) - p), 1e-4);
+      if (mirror[static_cast<size_t>(v)] == v) q.x() = 0.0;
+      next[i] = q;
+    }
+    for (size_t i = 0; i < active.size(); ++i) {
+      const int v = active[i];
+      P.row(v) = next[i].transpose();
+      const int w = mirror[static_cast<size_t>(v)];
+      if (w != v) P.row(w) = mirrorX(next[i]).transpose();
+    }
+  }
 }
 
 namespace {
@@ -414,6 +479,9 @@ BodyGenerator::BodyGenerator(BodyGeneratorOptions options) : options_(options), 
       I.canonical.push_back(v);
       I.attach.push_back(attachmentsOf(s, I.templatePositions.row(v).transpose()));
     }
+  I.onCutLoop.assign(static_cast<size_t>(I.templatePositions.rows()), 0);
+  for (const auto& loop : I.cutLoops)
+    for (int v : loop) I.onCutLoop[static_cast<size_t>(v)] = 1;
   I.body = std::make_unique<Body>(I.templatePositions, I.faces, "template");
   fitPresets(I, options_.girthPasses);
 }

@@ -136,10 +136,13 @@ TEST(TemplateQuality, GeneratedBodies) {
     const DefaultBody& b = test::testBody(p, s);
     const MeshQuality q = measureMeshQuality(b.body.positions(), b.body.faces());
     print(presetName(p) + " size " + std::to_string(static_cast<int>(s)), q);
-    // measured (generate() maps the vertices through the skeleton, which distorts the upper back and armpits):
-    // about 1 % of the faces below 10 degrees and 2 to 3 % negative cotan edges
-    EXPECT_LT(q.shareBelow10, 0.015);
-    EXPECT_LT(q.negativeCotanEdges, 0.04 * 1.5 * q.faces);
+    // measured: generate() squeezes a few triangles in the armpit crease of the large body, which its sliver
+    // repair spreads out again (min angle 4.8 deg there, 6-30 deg elsewhere), and stretches some anisotropically
+    // (0.1-0.5 % of the edges get a mildly negative cotan weight)
+    EXPECT_GT(q.minAngle, 3.0);
+    EXPECT_LT(q.maxAngle, 165.0);
+    EXPECT_LT(q.shareBelow10, 0.001);
+    EXPECT_LT(q.negativeCotanEdges, 0.01 * 1.5 * q.faces);
   }
 }
 
