@@ -335,10 +335,32 @@ Skeleton estimateSkeleton(const MeshArrays& m) {
       bc[static_cast<size_t>(b)] += p;
       bn[static_cast<size_t>(b)]++;
     }
+    auto narrowest = [&](int b0, int b1) {
+      int w = -1;
+      for (int b = std::max(b0, 0); b <= b1 && b < nb; ++b)
+        if (bn[static_cast<size_t>(b)] > 0 && (w < 0 || rmax[static_cast<size_t>(b)] < rmax[static_cast<size_t>(w)]))
+          w = b;
+      return w;
+    };
     int wb = -1;
-    for (int b = static_cast<int>(0.70 * L); b <= static_cast<int>(0.94 * L) && b < nb; ++b)
-      if (bn[static_cast<size_t>(b)] > 0 && (wb < 0 || rmax[static_cast<size_t>(b)] < rmax[static_cast<size_t>(wb)]))
-        wb = b;
+    if (d.y() > -std::cos(65.0 * M_PI / 180.0)) {
+      // a raised arm reaches from the shoulder top, so 70-94 % of it can end in the hand's tapering tip: the
+      // wrist is the narrowest section between 60 % of the arm and the hand's widest (the palm, in the last 20 %)
+      int palm = -1;
+      for (int b = static_cast<int>(0.80 * L); b < nb; ++b)
+        if (bn[static_cast<size_t>(b)] > 0 &&
+            (palm < 0 || rmax[static_cast<size_t>(b)] > rmax[static_cast<size_t>(palm)]))
+          palm = b;
+      if (palm >= 0) wb = narrowest(static_cast<int>(0.60 * L), palm - 1);
+      // the forearm tapers to the wrist slowly: of the sections within 2 mm of the narrowest, the one nearest the hand
+      for (int b = palm - 1; wb >= 0 && b > wb; --b)
+        if (bn[static_cast<size_t>(b)] > 0 && rmax[static_cast<size_t>(b)] < rmax[static_cast<size_t>(wb)] + 0.2) {
+          wb = b;
+          break;
+        }
+    } else {
+      wb = narrowest(static_cast<int>(0.70 * L), static_cast<int>(0.94 * L));
+    }
     if (wb < 0) throw Error(std::string(wname) + ": no narrowing of the arm before the hand");
     Eigen::Vector3d wrist = bc[static_cast<size_t>(wb)] / bn[static_cast<size_t>(wb)];
     Eigen::Vector3d tip = c + t1 * d;
