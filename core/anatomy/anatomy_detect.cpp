@@ -130,19 +130,27 @@ void detectFrame(const Body& body, const AnatomyOptions& opt, Anatomy& a) {
                     "pass AnatomyOptions::up)");
       ax = pick;
     }
-    int bottom = 0, top = 0;
+    // The end with two components (the legs) is the bottom: the end with more levels cut into exactly two
+    // pieces (6 to 30 % in: shins, knees, thighs; the top has the head, neck, trunk, and arms apart from it);
+    // on a tie, the end with fewer pieces at 6, 10 and 14 %.
+    int bottom = 0, top = 0, bottomTwo = 0, topTwo = 0;
     {
       Eigen::Vector3d u = Eigen::Vector3d::Zero();
       u[ax] = 1.0;
-      for (double f : {0.06, 0.10, 0.14}) {
-        bottom += componentsAt(P, F, A, u, pmin[ax] + f * ext[ax]);
-        top += componentsAt(P, F, A, u, pmax[ax] - f * ext[ax]);
+      for (double f : {0.06, 0.10, 0.14, 0.20, 0.25, 0.30}) {
+        const int b = componentsAt(P, F, A, u, pmin[ax] + f * ext[ax]);
+        const int t = componentsAt(P, F, A, u, pmax[ax] - f * ext[ax]);
+        bottomTwo += b == 2;
+        topTwo += t == 2;
+        if (f < 0.15) {
+          bottom += b;
+          top += t;
+        }
       }
     }
     up = Eigen::Vector3d::Zero();
     up[ax] = 1.0;
-    // the end with two components (the legs) is the bottom
-    if (top > bottom) up = -up;
+    if (topTwo > bottomTwo || (topTwo == bottomTwo && top > bottom)) up = -up;
   }
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (int i = 0; i < P.rows(); ++i) {

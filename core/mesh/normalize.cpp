@@ -191,12 +191,22 @@ NormalizeResult normalizeBody(Eigen::MatrixX3d& positions, const Eigen::MatrixX3
                                "XYZ"[up]);
     }
     const double H = ext[up];
-    // Sign: feet spread wider than the head.
+    // Sign: the legs, two pieces at 6 to 30 % from the bottom (the top has the head, neck and trunk, arms apart
+    // from it), when that is clear; else the feet spread wider than the head (which raised hands defeat).
     double sign = 0;
+    if (faces.rows() > 0) {
+      int lowTwo = 0, highTwo = 0;
+      for (double f : {0.06, 0.10, 0.14, 0.20, 0.25, 0.30}) {
+        lowTwo += bandPieces(positions, faces, up, lo[up] + (f - 0.01) * H, lo[up] + (f + 0.01) * H) == 2;
+        highTwo += bandPieces(positions, faces, up, hi[up] - (f + 0.01) * H, hi[up] - (f - 0.01) * H) == 2;
+      }
+      if (lowTwo >= highTwo + 3) sign = 1;
+      if (highTwo >= lowTwo + 3) sign = -1;
+    }
     const double bottom = slabSpread(positions, up, lo[up], lo[up] + 0.08 * H);
     const double top = slabSpread(positions, up, hi[up] - 0.08 * H, hi[up]);
-    if (bottom > 1.25 * top) sign = 1;
-    if (top > 1.25 * bottom) sign = -1;
+    if (sign == 0 && bottom > 1.25 * top) sign = 1;
+    if (sign == 0 && top > 1.25 * bottom) sign = -1;
     if (sign == 0 && faces.rows() > 0) {
       // Area centroid above mid-height.
       double area = 0, moment = 0;

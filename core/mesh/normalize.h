@@ -12,9 +12,10 @@
 // 20, 25 and 30 % of the extent from either end (two legs against the head, neck or trunk along the height; an arm
 // against an arm along the span; ears or fingers change a level or two). The longest stays unless its ends differ
 // at fewer than half the levels and another's differ at half or more; else the longest is kept with a warning.
-// Its sign: the bottom slab (feet, two of them, pointing forward) spreads wider than the top slab (the head); when
-// the slabs do not tell (ratio within 25 %), the area centroid, which sits above mid-height on a human, decides;
-// when neither does, the file's sign is kept.
+// Its sign: the bottom is the end whose bands at those six levels are cut into exactly two pieces (the legs) at
+// three levels more than the other end's; when that is not clear, the bottom slab (feet, two of them, pointing
+// forward) spreads wider than the top slab (the head); when the slabs do not tell (ratio within 25 %), the area
+// centroid, which sits above mid-height on a human, decides; when none does, the file's sign is kept.
 // Front: the toes. The lowest slab's centroid lies ahead of the shins' centroid along the shorter horizontal
 // axis; when the offset is under 1 % of the height the front is left as it is (for anatomy to decide).
 #include <Eigen/Dense>
