@@ -1,0 +1,63 @@
+// Heat-method distances on the generated default body (the template moved by generate()) against the lengths of
+// traced shortest paths: the template's triangle quality is what keeps the two in agreement.
+#include "core/anatomy/body_generator.h"
+#include "core/geodesic/heat_geodesics.h"
+#include "core/mesh/surface_path.h"
+#include "support/bodies.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <random>
+
+namespace stylevo {
+namespace {
+
+struct Agreement {
+  double mean = 0, worst = 0;
+  int pairs = 0;
+};
+
+Agreement heatVersusPaths(const Body& body, unsigned seed) {
+  const HeatGeodesicSolver solver(body);
+  const SurfacePathTracer tracer(body);
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> vertex(0, body.numVertices() - 1);
+  Agreement a;
+  double sum = 0;
+  for (int s = 0; s < 3; ++s) {
+    const int src = vertex(rng);
+    const Eigen::VectorXd d = solver.distance({body.vertexPoint(src)});
+    EXPECT_TRUE(d.allFinite());
+    for (int i = 0; i < 40; ++i) {
+      const int t = vertex(rng);
+      const SurfacePolyline p = tracer.shortestPath(body.vertexPoint(src), body.vertexPoint(t));
+      if (p.empty()) continue;
+      const double len = polylineLength(body, p);
+      if (len < 5.0) continue;
+      const double rel = std::abs(d(t) - len) / len;
+      a.worst = std::max(a.worst, rel);
+      sum += rel;
+      ++a.pairs;
+    }
+  }
+  a.mean = a.pairs ? sum / a.pairs : 0;
+  return a;
+}
+
+TEST(DefaultBodyGeodesics, HeatDistancesAgreeWithShortestPaths) {
+  const DefaultBody& b = test::defaultBody();
+  for (const Body* body : {&b.body, &b.domain.surface}) {
+    const Agreement a = heatVersusPaths(*body, 3);
+    std::printf("%s (%d vertices): heat vs traced path over %d pairs: mean rel %.4f, max rel %.4f\n",
+                body->name().c_str(), body->numVertices(), a.pairs, a.mean, a.worst);
+    EXPECT_GT(a.pairs, 60);
+    // measured: body 0.65 % mean / 1.85 % worst, its domain 0.60 % / 2.27 % (the template before its quality pass:
+    // 0.91 % / 4.25 % and 0.88 % / 2.66 %; a scan remeshed to 1 cm: 0.7 % / 4.2 %)
+    EXPECT_LT(a.mean, 0.01);
+    EXPECT_LT(a.worst, 0.04);
+  }
+}
+
+} // namespace
+} // namespace stylevo
