@@ -59,5 +59,34 @@ TEST(DefaultBodyGeodesics, HeatDistancesAgreeWithShortestPaths) {
   }
 }
 
+// Shortest paths between random vertices of generated bodies of other sizes keep the path invariants (every
+// segment inside its face, consecutive segments joined, ends at the requested points, no shorter than the chord).
+// (The stale-layout bug fixed in surface_path.cpp does not show on random vertex pairs; the default-streamline
+// test on the large male caught it.)
+TEST(DefaultBodyGeodesics, ShortestPathsOnGeneratedBodiesAreWellFormed) {
+  for (auto [p, s] :
+       {std::pair{BodyPreset::Male, test::BodySize::Large}, std::pair{BodyPreset::Female, test::BodySize::Small}}) {
+    const Body& body = test::testBody(p, s).body;
+    const SurfacePathTracer tracer(body);
+    std::mt19937 rng(11);
+    std::uniform_int_distribution<int> vertex(0, body.numVertices() - 1);
+    for (int i = 0; i < 150; ++i) {
+      const SurfacePoint a = body.vertexPoint(vertex(rng)), b = body.vertexPoint(vertex(rng));
+      const SurfacePolyline path = tracer.shortestPath(a, b);
+      ASSERT_FALSE(path.empty());
+      for (size_t k = 0; k < path.size(); ++k) {
+        for (const Eigen::Vector3d& bc : {path[k].a, path[k].b}) {
+          ASSERT_GE(bc.minCoeff(), 0.0) << "path " << i << " segment " << k;
+          ASSERT_NEAR(bc.sum(), 1.0, 1e-9) << "path " << i << " segment " << k;
+        }
+        if (k > 0) ASSERT_LT((body.position(path[k - 1].end()) - body.position(path[k].start())).norm(), 1e-6);
+      }
+      EXPECT_LT((body.position(path.front().start()) - body.position(a)).norm(), 1e-6);
+      EXPECT_LT((body.position(path.back().end()) - body.position(b)).norm(), 1e-6);
+      EXPECT_GE(polylineLength(body, path), (body.position(a) - body.position(b)).norm() - 1e-9);
+    }
+  }
+}
+
 } // namespace
 } // namespace stylevo
