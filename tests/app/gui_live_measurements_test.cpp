@@ -5,6 +5,7 @@
 // design are still drawn, moved onto the wider chest.
 #include "support/cli_run.h"
 #include "support/meshes.h"
+#include "support/png_image.h"
 
 #include <gtest/gtest.h>
 
@@ -18,28 +19,12 @@
 #include <sys/wait.h>
 #include <vector>
 
-#define STB_IMAGE_IMPLEMENTATION
-#include <stb/stb_image.h>
-
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Image {
-  int width = 0, height = 0;
-  std::vector<unsigned char> rgb;
-  const unsigned char* at(int x, int y) const { return &rgb[(static_cast<size_t>(y) * width + x) * 3]; }
-};
-
-Image loadPng(const std::string& path) {
-  Image img;
-  int channels = 0;
-  unsigned char* data = stbi_load(path.c_str(), &img.width, &img.height, &channels, 3);
-  if (!data) return img;
-  img.rgb.assign(data, data + static_cast<size_t>(img.width) * img.height * 3);
-  stbi_image_free(data);
-  return img;
-}
+using stylevo::test::Image;
+using stylevo::test::loadPng;
 
 struct Shot {
   int exitCode = -1;
