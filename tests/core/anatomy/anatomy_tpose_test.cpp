@@ -14,6 +14,7 @@
 #include "core/util/error.h"
 #include "support/bodies.h"
 #include "support/meshes.h"
+#include "support/reposed_obj.h"
 
 #include <gtest/gtest.h>
 
@@ -204,33 +205,11 @@ double sharpestFold(const Body& b, const std::vector<Eigen::Vector3d>& centres, 
   return worst;
 }
 
-// ---- writing re-posed (as in anatomy_detect_test): Z up, metres, shuffled vertex order
-
-Eigen::Vector3d repose(const Eigen::Vector3d& p) {
-  return Eigen::Vector3d(p.x(), -p.z(), p.y()) / 100.0;
-}
-
+// ---- writing re-posed (support/reposed_obj.h): Z up, metres, shuffled vertex order
+using test::repose;
+using test::writeReposedObj;
 std::vector<int> shuffled(int n) {
-  std::vector<int> perm(static_cast<size_t>(n));
-  for (int i = 0; i < n; ++i) perm[static_cast<size_t>(i)] = i;
-  std::mt19937 rng(777);
-  std::shuffle(perm.begin(), perm.end(), rng);
-  return perm; // new index -> old index
-}
-
-void writeReposedObj(const Body& b, const std::vector<int>& perm, const std::string& path) {
-  std::vector<int> inv(perm.size());
-  for (size_t i = 0; i < perm.size(); ++i) inv[static_cast<size_t>(perm[i])] = static_cast<int>(i);
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  ASSERT_NE(f, nullptr);
-  for (int i : perm) {
-    Eigen::Vector3d p = repose(b.positions().row(i).transpose());
-    std::fprintf(f, "v %.17g %.17g %.17g\n", p.x(), p.y(), p.z());
-  }
-  for (int t = 0; t < b.numFaces(); ++t)
-    std::fprintf(f, "f %d %d %d\n", inv[static_cast<size_t>(b.faces()(t, 0))] + 1,
-                 inv[static_cast<size_t>(b.faces()(t, 1))] + 1, inv[static_cast<size_t>(b.faces()(t, 2))] + 1);
-  std::fclose(f);
+  return test::shuffled(n, 777);
 }
 
 // The original (canonical cm) coordinates of a loaded position / direction.
