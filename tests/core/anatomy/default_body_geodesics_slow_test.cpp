@@ -79,7 +79,9 @@ TEST(DefaultBodyGeodesics, ShortestPathsOnGeneratedBodiesAreWellFormed) {
           ASSERT_GE(bc.minCoeff(), 0.0) << "path " << i << " segment " << k;
           ASSERT_NEAR(bc.sum(), 1.0, 1e-9) << "path " << i << " segment " << k;
         }
-        if (k > 0) ASSERT_LT((body.position(path[k - 1].end()) - body.position(path[k].start())).norm(), 1e-6);
+        if (k > 0) {
+          ASSERT_LT((body.position(path[k - 1].end()) - body.position(path[k].start())).norm(), 1e-6);
+        }
       }
       EXPECT_LT((body.position(path.front().start()) - body.position(a)).norm(), 1e-6);
       EXPECT_LT((body.position(path.back().end()) - body.position(b)).norm(), 1e-6);
