@@ -276,7 +276,8 @@ void Viewer::startWorkspace(const BodySource& source) {
   }
   bodySource_ = source;
   workspaceStatus_ = source.kind == BodySource::Kind::File ? "Loading " + source.path + " ..." : "Generating body ...";
-  workspaceJob_ = std::async(std::launch::async, [source] { return Workspace::build(source); });
+  workspaceJob_ =
+      std::async(std::launch::async, [source, previous = workspace_] { return Workspace::build(source, previous); });
 }
 
 void Viewer::onWorkspaceReady(std::shared_ptr<const Workspace> ws) {

@@ -14,7 +14,7 @@
 
 namespace stylevo::gui {
 
-std::shared_ptr<const Workspace> Workspace::build(const BodySource& source) {
+std::shared_ptr<const Workspace> Workspace::build(const BodySource& source, std::shared_ptr<const Workspace> previous) {
   using Clock = std::chrono::steady_clock;
   auto t0 = Clock::now();
   auto lap = [&t0](const char* what) {
@@ -65,7 +65,11 @@ std::shared_ptr<const Workspace> Workspace::build(const BodySource& source) {
   ws->tracer_ = std::make_unique<SurfacePathTracer>(surface);
   ws->solver_ = std::make_unique<DirectionFieldSolver>(surface);
   ws->timings_.push_back(lap("bvh + field factorisation"));
-  if (source.computeOcclusion) {
+  if (source.computeOcclusion && previous && !previous->occlusion_.empty() &&
+      previous->body().fingerprint().sameConnectivity(ws->body_->fingerprint())) {
+    ws->occlusion_ = previous->occlusion_;
+    ws->timings_.push_back(lap("ambient occlusion (kept from the previous body)"));
+  } else if (source.computeOcclusion) {
     if (ws->domain_) {
       FaceBvh bodyBvh(*ws->body_);
       ws->occlusion_ = vertexOcclusion(*ws->body_, bodyBvh);

@@ -35,7 +35,11 @@ public:
   // Builds everything; throws stylevo::Error (InputError for files) when the body itself cannot be made. A
   // failure to make the anatomy or domain is not fatal: the work surface is then the whole body and
   // domainError() says why.
-  static std::shared_ptr<const Workspace> build(const BodySource& source);
+  // `previous` (may be null): the workspace this one replaces; when its body has the same connectivity (a
+  // generated body at other measurements) its ambient occlusion is reused instead of recomputed (~1 s): the
+  // occlusion of a body changes little with its measurements.
+  static std::shared_ptr<const Workspace> build(const BodySource& source,
+                                                std::shared_ptr<const Workspace> previous = nullptr);
 
   Workspace(const Workspace&) = delete;
   Workspace& operator=(const Workspace&) = delete;
