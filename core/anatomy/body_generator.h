@@ -20,9 +20,9 @@
 namespace stylevo {
 
 struct BodyGeneratorOptions {
-  double edgeLength = 1.0; // target template edge length, cm (grid spacing of the polygonisation)
-  int relaxIterations = 5; // tangential relaxation passes of the template
-  int girthPasses = 6;     // girth correction passes in generate()
+  double edgeLength = 1.0;     // target template edge length, cm (grid spacing of the polygonisation)
+  int relaxIterations = 5;     // tangential relaxation passes of the template
+  int girthPasses = 6;         // girth correction passes in generate()
   bool improveTemplate = true; // collapses, flips and smoothing after the cut loops (template_quality.h)
 };
 
