@@ -527,22 +527,29 @@ struct FitUnknowns {
   // Per control, from the last pass of the request this state comes from: the secant slope (0: none yet), and the
   // unknown, the measured value and the target of that pass (logarithms for log-scale controls).
   std::array<double, 8> slope{}, lastX{}, lastY{}, lastWant{};
-  bool hasLast = false;
+  double hasLast = 0; // 1 once a pass has run (a double so the state is one array of numbers)
 };
 
-BodyFitState pack(const FitUnknowns& u, BodyPreset preset) {
+// The one layout of the unknowns in BodyFitState::values: fn(double&) on each, in order.
+template <class Unknowns, class Fn>
+void forEachUnknown(Unknowns& u, Fn fn) {
+  for (auto& v : u.corr.torso) fn(v);
+  for (auto* v : {&u.corr.thigh, &u.corr.neck, &u.corr.shoulderX, &u.corr.armScale, &u.corr.crotchShift}) fn(*v);
+  for (auto& v : u.gainTorso) fn(v);
+  fn(u.gainThigh);
+  fn(u.gainNeck);
+  for (auto* a : {&u.slope, &u.lastX, &u.lastY, &u.lastWant})
+    for (auto& v : *a) fn(v);
+  fn(u.hasLast);
+}
+
+BodyFitState pack(FitUnknowns u, BodyPreset preset) {
   BodyFitState s;
   s.valid = true;
   s.preset = preset;
   size_t i = 0;
-  for (double v : u.corr.torso) s.values[i++] = v;
-  for (double v : {u.corr.thigh, u.corr.neck, u.corr.shoulderX, u.corr.armScale, u.corr.crotchShift}) s.values[i++] = v;
-  for (double v : u.gainTorso) s.values[i++] = v;
-  s.values[i++] = u.gainThigh;
-  s.values[i++] = u.gainNeck;
-  for (const auto* a : {&u.slope, &u.lastX, &u.lastY, &u.lastWant})
-    for (double v : *a) s.values[i++] = v;
-  s.values[i++] = u.hasLast ? 1.0 : 0.0;
+  forEachUnknown(u, [&](double& v) { s.values.at(i++) = v; });
+  if (i != s.values.size()) throw Error("body generator: the fit state layout has " + std::to_string(i) + " values");
   return s;
 }
 
@@ -559,15 +566,7 @@ FitUnknowns unpack(const BodyFitState* s, BodyPreset preset) {
   FitUnknowns u;
   if (!usable(s, preset)) return u;
   size_t i = 0;
-  for (double& v : u.corr.torso) v = s->values[i++];
-  for (double* v : {&u.corr.thigh, &u.corr.neck, &u.corr.shoulderX, &u.corr.armScale, &u.corr.crotchShift})
-    *v = s->values[i++];
-  for (double& v : u.gainTorso) v = s->values[i++];
-  u.gainThigh = s->values[i++];
-  u.gainNeck = s->values[i++];
-  for (auto* a : {&u.slope, &u.lastX, &u.lastY, &u.lastWant})
-    for (double& v : *a) v = s->values[i++];
-  u.hasLast = s->values[i++] != 0.0;
+  forEachUnknown(u, [&](double& v) { v = s->values.at(i++); });
   return u;
 }
 
@@ -638,6 +637,8 @@ Fit fitMeasurements(const BodyGenerator::Impl& I, const BodyMeasurements& m, int
     std::function<double()> unknown;
     std::function<void(double)> apply;
     double step = 0;
+    double target(const BodyMeasurements& want) const { return logScale ? std::log(want.*field) : want.*field; }
+    bool plausible(double slope) const { return slope > nominalSlope / 3 && slope < 3 * nominalSlope; }
   };
   auto logGain = [](double& g) {
     return std::pair<std::function<double()>, std::function<void(double)>>([&g] { return std::log(g); },
@@ -669,13 +670,12 @@ Fit fitMeasurements(const BodyGenerator::Impl& I, const BodyMeasurements& m, int
   // A start that was centred on other targets: the measured value goes as got ~ slope (unknown + want / nominal),
   // so a target moved by dw needs the unknown moved by dw (1 / slope - 1 / nominal) besides what the targets
   // themselves do.
-  if (u.hasLast)
+  if (u.hasLast != 0)
     for (size_t ki = 0; ki < controls.size(); ++ki) {
-      Control& k = controls[ki];
-      const double want = k.logScale ? std::log(m.*(k.field)) : m.*(k.field);
+      const Control& k = controls[ki];
       const double sl = u.slope[ki];
-      if (sl > k.nominalSlope / 3 && sl < 3 * k.nominalSlope)
-        k.apply(std::clamp((want - u.lastWant[ki]) * (1.0 / sl - 1.0 / k.nominalSlope), -k.maxStep, k.maxStep));
+      if (k.plausible(sl))
+        k.apply(std::clamp((k.target(m) - u.lastWant[ki]) * (1.0 / sl - 1.0 / k.nominalSlope), -k.maxStep, k.maxStep));
     }
   Fit fit;
   for (int pass = 0; pass <= passes; ++pass) {
@@ -694,7 +694,7 @@ Fit fitMeasurements(const BodyGenerator::Impl& I, const BodyMeasurements& m, int
     bool good = true;
     for (size_t ki = 0; ki < controls.size(); ++ki) {
       Control& k = controls[ki];
-      const double want = k.logScale ? std::log(m.*(k.field)) : m.*(k.field);
+      const double want = k.target(m);
       const double gotRaw = r.*(k.field);
       if (k.logScale && !(gotRaw > 0)) {
         good = false;
@@ -703,16 +703,15 @@ Fit fitMeasurements(const BodyGenerator::Impl& I, const BodyMeasurements& m, int
       const double got = k.logScale ? std::log(gotRaw) : gotRaw;
       const double miss = k.logScale ? std::abs(gotRaw / m.*(k.field) - 1.0) : std::abs(gotRaw - m.*(k.field));
       if (miss > k.tolerance) good = false;
-      auto plausible = [&k](double v) { return v > k.nominalSlope / 3 && v < 3 * k.nominalSlope; };
       double& slope = u.slope[ki]; // carried over from the request the start came from, if any
-      if (!plausible(slope)) slope = k.nominalSlope;
-      if (u.hasLast) {
+      if (!k.plausible(slope)) slope = k.nominalSlope;
+      if (u.hasLast != 0) {
         // secant through the last pass (of this request or of the one the start came from)
         const double dx = (k.unknown() - u.lastX[ki]) + (want - u.lastWant[ki]) / k.nominalSlope;
         if (std::abs(dx) > 1e-6) {
           // averaged with the slope so far: single secants of nearby requests carry the measurement's noise
           const double sec = (got - u.lastY[ki]) / dx;
-          if (plausible(sec)) slope = 0.5 * (slope + sec);
+          if (k.plausible(sec)) slope = 0.5 * (slope + sec);
         }
       }
       u.lastX[ki] = k.unknown();
@@ -722,7 +721,7 @@ Fit fitMeasurements(const BodyGenerator::Impl& I, const BodyMeasurements& m, int
     }
     // Take the step even when done: the state handed back is where the fit of a nearby request (the next
     // slider position) should start, centred on the target rather than at the edge of the tolerance.
-    u.hasLast = true;
+    u.hasLast = 1;
     for (Control& k : controls) k.apply(k.step);
     fit.state = pack(u, m.preset);
     if (good || pass == passes) break;

@@ -164,31 +164,25 @@ Eigen::Vector3d fieldGradient(const ShapeParams& s, const Eigen::Vector3d& p, do
   return g;
 }
 
-Eigen::Vector3d projectToSurface(const ShapeParams& s, Eigen::Vector3d p, int iterations) {
-  for (int it = 0; it < iterations; ++it) {
-    double f = bodyField(s, p);
-    if (std::abs(f) < 1e-6) break;
-    Eigen::Vector3d g = fieldGradient(s, p);
-    double g2 = g.squaredNorm();
-    if (g2 < 1e-12) break;
-    Eigen::Vector3d step = f * g / g2;
-    double n = step.norm();
-    if (n > 2.0) step *= 2.0 / n;
-    p -= step;
-  }
-  return p;
-}
+namespace {
 
-Eigen::Vector3d projectToSurfaceFast(const ShapeParams& s, Eigen::Vector3d p, double tolerance, int iterations) {
-  const double h = 0.01;
+// Newton steps onto the zero set (each at most 2 cm) until |field| < tolerance. The gradient by central
+// differences (h = 0.02), or by forward ones (h = 0.01) reusing the field value: 4 evaluations a step, not 7.
+Eigen::Vector3d newtonProject(const ShapeParams& s, Eigen::Vector3d p, double tolerance, int iterations,
+                              bool forwardDifferences) {
   for (int it = 0; it < iterations; ++it) {
     const double f = bodyField(s, p);
     if (std::abs(f) < tolerance) break;
     Eigen::Vector3d g;
-    for (int i = 0; i < 3; ++i) {
-      Eigen::Vector3d a = p;
-      a[i] += h;
-      g[i] = (bodyField(s, a) - f) / h;
+    if (forwardDifferences) {
+      const double h = 0.01;
+      for (int i = 0; i < 3; ++i) {
+        Eigen::Vector3d a = p;
+        a[i] += h;
+        g[i] = (bodyField(s, a) - f) / h;
+      }
+    } else {
+      g = fieldGradient(s, p);
     }
     const double g2 = g.squaredNorm();
     if (g2 < 1e-12) break;
@@ -198,6 +192,16 @@ Eigen::Vector3d projectToSurfaceFast(const ShapeParams& s, Eigen::Vector3d p, do
     p -= step;
   }
   return p;
+}
+
+} // namespace
+
+Eigen::Vector3d projectToSurface(const ShapeParams& s, Eigen::Vector3d p, int iterations) {
+  return newtonProject(s, p, 1e-6, iterations, false);
+}
+
+Eigen::Vector3d projectToSurfaceFast(const ShapeParams& s, Eigen::Vector3d p, double tolerance, int iterations) {
+  return newtonProject(s, p, tolerance, iterations, true);
 }
 
 std::array<double, 7> torsoKeyHeights(const ShapeParams& s) {
