@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <utility>
 
 namespace stylevo::test {
@@ -49,6 +50,30 @@ inline const DefaultBody& testBody(BodyPreset preset = BodyPreset::Male, BodySiz
   auto& slot = cache[{static_cast<int>(preset), static_cast<int>(size)}];
   if (!slot) slot = std::make_unique<DefaultBody>(makeBody(testMeasurements(preset, size)));
   return *slot;
+}
+
+// Vertices of each region of `regions` (per vertex of `body`), and for each the size of the piece connected to
+// its first vertex through edges inside the region (equal to the region's size when it is connected).
+inline std::map<Region, std::pair<size_t, size_t>> regionConnectivity(const Body& body,
+                                                                      const std::vector<Region>& regions) {
+  std::vector<std::vector<int>> nb(static_cast<size_t>(body.numVertices()));
+  for (int f = 0; f < body.numFaces(); ++f)
+    for (int k = 0; k < 3; ++k) nb[static_cast<size_t>(body.faces()(f, k))].push_back(body.faces()(f, (k + 1) % 3));
+  std::map<Region, std::vector<int>> members;
+  for (int v = 0; v < body.numVertices(); ++v) members[regions[static_cast<size_t>(v)]].push_back(v);
+  std::map<Region, std::pair<size_t, size_t>> out; // region -> (vertices, connected to the first)
+  for (auto& [r, vs] : members) {
+    std::set<int> in(vs.begin(), vs.end()), seen{vs.front()};
+    std::vector<int> q{vs.front()};
+    for (size_t h = 0; h < q.size(); ++h)
+      for (int w : nb[static_cast<size_t>(q[h])])
+        if (in.count(w) && !seen.count(w)) {
+          seen.insert(w);
+          q.push_back(w);
+        }
+    out[r] = {vs.size(), seen.size()};
+  }
+  return out;
 }
 
 } // namespace stylevo::test

@@ -160,25 +160,10 @@ TEST(BodyGenerator, MirrorMapsLeftArmToRightArm) {
 
 TEST(BodyGenerator, EveryRegionIsPresentAndConnected) {
   const DefaultBody& d = test::defaultBody();
-  const Body& b = d.body;
-  std::map<Region, std::vector<int>> members;
-  for (int v = 0; v < b.numVertices(); ++v) members[d.anatomy.vertexRegion[static_cast<size_t>(v)]].push_back(v);
-  EXPECT_EQ(members.size(), static_cast<size_t>(kRegionCount));
+  const auto regions = test::regionConnectivity(d.body, d.anatomy.vertexRegion);
+  EXPECT_EQ(regions.size(), static_cast<size_t>(kRegionCount));
   // connectivity through edges inside the region
-  std::vector<std::vector<int>> nb(static_cast<size_t>(b.numVertices()));
-  for (int f = 0; f < b.numFaces(); ++f)
-    for (int k = 0; k < 3; ++k) nb[static_cast<size_t>(b.faces()(f, k))].push_back(b.faces()(f, (k + 1) % 3));
-  for (auto& [r, vs] : members) {
-    std::set<int> in(vs.begin(), vs.end()), seen{vs.front()};
-    std::vector<int> q{vs.front()};
-    for (size_t h = 0; h < q.size(); ++h)
-      for (int w : nb[static_cast<size_t>(q[h])])
-        if (in.count(w) && !seen.count(w)) {
-          seen.insert(w);
-          q.push_back(w);
-        }
-    EXPECT_EQ(seen.size(), vs.size()) << regionName(r) << " is not connected";
-  }
+  for (auto& [r, sizes] : regions) EXPECT_EQ(sizes.second, sizes.first) << regionName(r) << " is not connected";
 }
 
 TEST(BodyGenerator, LandmarksSitWhereTheyShould) {

@@ -13,23 +13,9 @@ namespace stylevo {
 namespace {
 
 void expectConnectedRegions(const GarmentDomain& d) {
-  const Body& s = d.surface;
-  std::vector<std::vector<int>> nb(static_cast<size_t>(s.numVertices()));
-  for (int f = 0; f < s.numFaces(); ++f)
-    for (int k = 0; k < 3; ++k) nb[static_cast<size_t>(s.faces()(f, k))].push_back(s.faces()(f, (k + 1) % 3));
-  std::map<Region, std::vector<int>> members;
-  for (int v = 0; v < s.numVertices(); ++v) members[d.anatomy.vertexRegion[static_cast<size_t>(v)]].push_back(v);
-  for (auto& [r, vs] : members) {
+  for (auto& [r, sizes] : test::regionConnectivity(d.surface, d.anatomy.vertexRegion)) {
     EXPECT_FALSE(outsideGarment(r)) << regionName(r) << " inside " << garmentKindName(d.kind);
-    std::set<int> in(vs.begin(), vs.end()), seen{vs.front()};
-    std::vector<int> q{vs.front()};
-    for (size_t h = 0; h < q.size(); ++h)
-      for (int w : nb[static_cast<size_t>(q[h])])
-        if (in.count(w) && !seen.count(w)) {
-          seen.insert(w);
-          q.push_back(w);
-        }
-    EXPECT_EQ(seen.size(), vs.size()) << regionName(r) << " is not connected in " << garmentKindName(d.kind);
+    EXPECT_EQ(sizes.second, sizes.first) << regionName(r) << " is not connected in " << garmentKindName(d.kind);
   }
 }
 
