@@ -44,14 +44,17 @@ BodyPreset parsePreset(const std::string& text) {
   throw Error("body preset '" + text + "': expected 'female' or 'male'");
 }
 
-void validateMeasurements(const BodyMeasurements& m) {
-  auto check = [](const char* name, double v, double lo, double hi) {
-    if (!std::isfinite(v) || v < lo || v > hi) {
-      std::ostringstream s;
-      s << "body measurements: " << name << " = " << v << " cm is outside the supported range [" << lo << ", " << hi
-        << "]";
-      throw Error(s.str());
-    }
+namespace {
+
+// The first measurement outside its range, as the message validateMeasurements throws; empty when all are in.
+std::string firstViolation(const BodyMeasurements& m) {
+  std::string fault;
+  auto check = [&fault](const char* name, double v, double lo, double hi) {
+    if (!fault.empty() || (std::isfinite(v) && v >= lo && v <= hi)) return;
+    std::ostringstream s;
+    s << "body measurements: " << name << " = " << v << " cm is outside the supported range [" << lo << ", " << hi
+      << "]";
+    fault = s.str();
   };
   check("height", m.height, 130.0, 215.0);
   const double h = m.height;
@@ -63,18 +66,21 @@ void validateMeasurements(const BodyMeasurements& m) {
   check("shoulder width", m.shoulderWidth, 0.18 * h, 0.27 * h);
   check("arm length", m.armLength, 0.27 * h, 0.37 * h);
   check("inseam", m.inseam, 0.40 * h, 0.50 * h);
+  return fault;
+}
+
+} // namespace
+
+void validateMeasurements(const BodyMeasurements& m) {
+  const std::string fault = firstViolation(m);
+  if (!fault.empty()) throw Error(fault);
 }
 
 MeasurementRange supportedRange(const BodyMeasurements& m, double BodyMeasurements::*field) {
-  auto valid = [&](double v) {
+  auto valid = [&](double v) { // called ~40 times a slider a frame: no exceptions
     BodyMeasurements t = m;
     t.*field = v;
-    try {
-      validateMeasurements(t);
-      return true;
-    } catch (const Error&) {
-      return false;
-    }
+    return firstViolation(t).empty();
   };
   // Every bound is within [0, 2 * 215] cm; find a valid value by scanning, then each end by bisection.
   constexpr double kMax = 430.0, kTol = 1e-3;
