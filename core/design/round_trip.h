@@ -22,6 +22,8 @@ public:
   // Panels of a network through its design field.
   PanelSet panels(const CurveNetwork& curves) const { return computePanels(body_, toField(curves)); }
   const Body& body() const { return body_; }
+  const HeatGeodesicSolver& heatSolver() const { return solver_; }
+  const FieldToCurves& fieldToCurves() const { return fieldToCurves_; }
 
 private:
   const Body& body_;
