@@ -10,41 +10,52 @@
 
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 namespace {
 
 using stylevo::cli::Args;
 
-void usage() {
-  std::cout << "usage: stylevo-cli body generate [--preset female|male] [--height CM] [--chest CM] [--waist CM]\n"
-               "         [--hip CM] [--thigh CM] [--neck CM] [--shoulder-width CM] [--arm-length CM] [--inseam CM]\n"
-               "         [-o body.obj] [--domain full_suit|shorty|rash_guard|leggings --domain-out domain.obj]\n"
-               "         [--landmarks landmarks.json] [--json]\n"
-               "Measurements default to the preset's (male: 175 cm, female: 165 cm). Girths are tape girths (cm);\n"
-               "see core/anatomy/body_measurements.h for where each is measured.\n";
-}
-
 int cmdBodyGenerate(const Args& args) {
-  if (stylevo::cli::hasFlag(args, "--help") || stylevo::cli::hasFlag(args, "-h")) {
-    usage();
-    return 0;
-  }
   using namespace stylevo;
-  BodyMeasurements m = presetMeasurements(parsePreset(cli::option(args, "--preset", "male")));
-  m.height = cli::optionDouble(args, "--height", m.height);
-  m.chest = cli::optionDouble(args, "--chest", m.chest);
-  m.waist = cli::optionDouble(args, "--waist", m.waist);
-  m.hip = cli::optionDouble(args, "--hip", m.hip);
-  m.thigh = cli::optionDouble(args, "--thigh", m.thigh);
-  m.neck = cli::optionDouble(args, "--neck", m.neck);
-  m.shoulderWidth = cli::optionDouble(args, "--shoulder-width", m.shoulderWidth);
-  m.armLength = cli::optionDouble(args, "--arm-length", m.armLength);
-  m.inseam = cli::optionDouble(args, "--inseam", m.inseam);
-  const std::string out = cli::option(args, "-o", cli::option(args, "--output", ""));
-  const std::string domainOut = cli::option(args, "--domain-out", "");
-  const GarmentKind kind = parseGarmentKind(cli::option(args, "--domain", "full_suit"));
-  const std::string landmarksOut = cli::option(args, "--landmarks", "");
+  auto app = cli::makeParser("body generate", "Generates a measured body from a preset and measurements. "
+                                              "Measurements default to the preset's (male: 175 cm, female: 165 cm); "
+                                              "girths are tape girths (cm), see core/anatomy/body_measurements.h.");
+  std::string preset = "male", out, domainOut, domainName = "full_suit", landmarksOut;
+  bool json = false;
+  struct Flag {
+    const char* name;
+    double BodyMeasurements::*member;
+  };
+  const Flag flags[] = {{"--height", &BodyMeasurements::height},
+                        {"--chest", &BodyMeasurements::chest},
+                        {"--waist", &BodyMeasurements::waist},
+                        {"--hip", &BodyMeasurements::hip},
+                        {"--thigh", &BodyMeasurements::thigh},
+                        {"--neck", &BodyMeasurements::neck},
+                        {"--shoulder-width", &BodyMeasurements::shoulderWidth},
+                        {"--arm-length", &BodyMeasurements::armLength},
+                        {"--inseam", &BodyMeasurements::inseam}};
+  std::vector<std::pair<double BodyMeasurements::*, double>> overrides;
+  app->add_option("--preset", preset, "female or male")
+      ->check(CLI::IsMember({"male", "female"}))
+      ->capture_default_str();
+  for (const Flag& f : flags)
+    app->add_option_function<double>(
+           f.name, [&overrides, m = f.member](double v) { overrides.emplace_back(m, v); }, "cm")
+        ->check(CLI::PositiveNumber);
+  app->add_option("-o,--output", out, "write the body as OBJ");
+  app->add_option("--domain", domainName, "garment domain for --domain-out: full_suit, shorty, rash_guard, leggings")
+      ->check(CLI::IsMember({"full_suit", "shorty", "rash_guard", "leggings"}))
+      ->capture_default_str();
+  app->add_option("--domain-out", domainOut, "write the garment domain as OBJ");
+  app->add_option("--landmarks", landmarksOut, "write the landmarks JSON");
+  app->add_flag("--json", json, "print JSON");
+  if (const int rc = cli::parse(*app, args); rc >= 0) return rc;
+  BodyMeasurements m = presetMeasurements(parsePreset(preset));
+  for (const auto& [member, value] : overrides) m.*member = value;
+  const GarmentKind kind = parseGarmentKind(domainName);
 
   GeneratedBody g = BodyGenerator::shared().generate(m);
   if (!out.empty()) saveObj(g.body, out);
@@ -65,7 +76,7 @@ int cmdBodyGenerate(const Args& args) {
                       {"shoulder_width", m.shoulderWidth, r.shoulderWidth},
                       {"arm_length", m.armLength, r.armLength},
                       {"inseam", m.inseam, r.inseam}};
-  if (cli::hasFlag(args, "--json")) {
+  if (json) {
     nlohmann::json j;
     j["preset"] = presetName(m.preset);
     j["vertices"] = g.body.numVertices();

@@ -115,12 +115,12 @@ void printAnatomy(std::ostream& os, const stylevo::Body& body, const AnatomyResu
     os << "anatomy: not detected: " << a.error << "\n";
 }
 
-int defaultBodyInfo(const stylevo::cli::Args& args) {
+int defaultBodyInfo(bool json) {
   const stylevo::DefaultBody d = stylevo::makeDefaultBody();
   const stylevo::Body& b = d.body;
   const Eigen::Vector3d lo = b.bboxMin(), hi = b.bboxMax();
   const int loops = stylevo::countBoundaryLoops(d.domain.surface);
-  if (stylevo::cli::hasFlag(args, "--json")) {
+  if (json) {
     nlohmann::json j;
     j["source"] = "default";
     j["preset"] = stylevo::presetName(d.measurements.preset);
@@ -158,33 +158,37 @@ int defaultBodyInfo(const stylevo::cli::Args& args) {
 
 int cmdBodyInfo(const stylevo::cli::Args& args) {
   using namespace stylevo::cli;
-  if (hasFlag(args, "--help")) {
-    std::cout << "usage: stylevo-cli body info FILE|--default [--json] [--group NAME] [--remesh CM] [--units U]\n"
-                 "                              [--landmarks FILE] [--no-anatomy]\n"
-                 "  --default     the built-in default body (generated from the male preset)\n"
-                 "  --json        print the report as JSON\n"
-                 "  --group NAME  OBJ group to load (default: the largest sensible one)\n"
-                 "  --remesh CM   remesh isotropically to this edge length in cm\n"
-                 "  --units U     file unit: auto (default), none, m, dm, cm, mm, in\n"
-                 "  --landmarks FILE  landmarks JSON to use instead of detecting them\n"
-                 "  --no-anatomy  skip landmark detection\n";
-    return 0;
+  auto app = makeParser("body info", "Loads a body mesh (or generates the default body) and reports counts, units, "
+                                     "axes, bounding box, height, components, boundary loops and what was fixed, then "
+                                     "its anatomy (landmarks, region areas, D_s).");
+  std::string file, group, units = "auto", landmarks;
+  double remesh = 0.0;
+  bool useDefault = false, json = false, noAnatomy = false;
+  app->add_option("FILE", file, "body mesh (OBJ, PLY, STL, OFF, glTF, GLB)");
+  app->add_flag("--default", useDefault, "the built-in default body (generated from the male preset)");
+  app->add_flag("--json", json, "print the report as JSON");
+  app->add_option("--group", group, "OBJ group to load (default: the largest sensible one)");
+  app->add_option("--remesh", remesh, "remesh isotropically to this edge length in cm")->check(CLI::NonNegativeNumber);
+  app->add_option("--units", units, "file unit: auto, none, m, dm, cm, mm, in")->capture_default_str();
+  app->add_option("--landmarks", landmarks, "landmarks JSON to use instead of detecting them");
+  app->add_flag("--no-anatomy", noAnatomy, "skip landmark detection");
+  if (const int rc = parse(*app, args); rc >= 0) return rc;
+  if (useDefault) {
+    if (!file.empty()) throw stylevo::Error("body info takes either FILE or --default, not both");
+    return defaultBodyInfo(json);
   }
-  if (hasFlag(args, "--default")) return defaultBodyInfo(args);
-  const auto files = positionals(args, {"--group", "--remesh", "--units", "--landmarks"});
-  if (files.size() != 1) throw stylevo::Error("body info expects one FILE (see --help)");
+  if (file.empty()) throw stylevo::Error("body info expects one FILE or --default (see --help)");
   stylevo::LoadOptions opt;
-  opt.group = option(args, "--group");
-  opt.remeshEdge = optionDouble(args, "--remesh", 0.0);
-  if (opt.remeshEdge < 0) throw stylevo::Error("option --remesh expects a positive edge length in cm");
-  opt.units = stylevo::parseUnits(option(args, "--units", "auto"));
+  opt.group = group;
+  opt.remeshEdge = remesh;
+  opt.units = stylevo::parseUnits(units);
+  const std::vector<std::string> files{file};
   const stylevo::LoadedBody loaded = stylevo::loadBody(files[0], opt);
-  const bool json = hasFlag(args, "--json");
-  if (hasFlag(args, "--no-anatomy")) {
+  if (noAnatomy) {
     printBodyInfo(std::cout, loaded.body, loaded.report, json);
     return 0;
   }
-  const AnatomyResult anatomy = findAnatomy(loaded.body, option(args, "--landmarks"));
+  const AnatomyResult anatomy = findAnatomy(loaded.body, landmarks);
   if (json) {
     nlohmann::json j = loaded.report.toJson();
     j["name"] = loaded.body.name();

@@ -1,11 +1,10 @@
-// stylevo-cli convert [--roundtrips N] [--every K] [-o OUT] DESIGN: converts a design's curves to its design field
-// and back N times (paper Fig. 7) on the default body's full-suit domain (the design's body fingerprint must
-// match) and reports the drift from the original curves. The last line is
+// stylevo-cli convert [--roundtrips N] [--every K] [-o OUT] DESIGN [body options]: converts a design's curves to its
+// design field and back N times (paper Fig. 7) on the work surface (the design's body fingerprint must match) and
+// reports the drift from the original curves. The last line is
 //   drift after N round trips: mean X cm, max Y cm; panels A -> B
 // -o writes the design after the last round trip (curves and field).
 #include "app/cli/commands.h"
 
-#include "core/anatomy/body_generator.h"
 #include "core/design/design_io.h"
 #include "core/design/round_trip.h"
 #include "core/util/error.h"
@@ -18,21 +17,27 @@ namespace {
 using namespace stylevo;
 
 int cmdConvert(const cli::Args& args) {
-  const auto files = cli::positionals(args, {"--roundtrips", "--every", "-o"});
-  if (files.size() != 1) throw Error("usage: stylevo-cli convert [--roundtrips N] [--every K] [-o OUT] DESIGN");
-  const int rounds = cli::optionInt(args, "--roundtrips", 1);
-  if (rounds < 1) throw Error("--roundtrips must be at least 1");
-  const int every = cli::optionInt(args, "--every", rounds >= 10 ? 10 : 1);
-  const std::string out = cli::option(args, "-o");
+  auto app = cli::makeParser("convert", "Round-trips a design's curves through its design field (paper Fig. 7) and "
+                                        "reports the drift from the original curves.");
+  std::string file, out;
+  int rounds = 1, every = 0;
+  cli::SurfaceArgs surfaceArgs;
+  app->add_option("DESIGN", file, "design file")->required();
+  app->add_option("--roundtrips", rounds, "number of round trips")->check(CLI::PositiveNumber)->capture_default_str();
+  app->add_option("--every", every, "print every K-th round (default: 10 for 10 or more rounds, else 1)")
+      ->check(CLI::PositiveNumber);
+  app->add_option("-o,--output", out, "write the design after the last round trip (curves and field)");
+  cli::addSurfaceOptions(*app, surfaceArgs);
+  if (const int rc = cli::parse(*app, args); rc >= 0) return rc;
+  if (every == 0) every = rounds >= 10 ? 10 : 1;
 
-  const DefaultBody body = makeDefaultBody();
-  const Body& surface = body.domain.surface;
-  Design design = readDesign(files[0], surface);
-  if (design.curves.empty()) throw InputError(files[0], "the design has no curves");
-  const DesignConverter converter(surface);
-  std::printf("design %s: %d curves, %d junctions, %.1f cm of curves on %s\n", files[0].c_str(),
-              design.curves.numCurves(), design.curves.numJunctions(), design.curves.totalLength(surface),
-              surface.name().c_str());
+  const auto ws = cli::buildSurface(surfaceArgs);
+  const Body& surface = ws->surface();
+  Design design = readDesign(file, surface);
+  if (design.curves.empty()) throw InputError(file, "the design has no curves");
+  const DesignConverter& converter = ws->converter();
+  std::printf("design %s: %d curves, %d junctions, %.1f cm of curves on %s\n", file.c_str(), design.curves.numCurves(),
+              design.curves.numJunctions(), design.curves.totalLength(surface), surface.name().c_str());
   const RoundTripResult r = runRoundTrips(converter, design.curves, rounds, [&](const RoundTripStep& s) {
     if (s.round == 1 || s.round % every == 0 || s.round == rounds)
       std::printf("round %d: drift mean %.3f cm, max %.3f cm; %d junctions, %d panels; curves->field %.0f ms, "

@@ -75,41 +75,50 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 }
 
 int cmdField(const cli::Args& args) {
-  if (cli::hasFlag(args, "--help")) {
-    std::cout
-        << "usage: stylevo-cli field [--strokes FILE] [-o field.json] [--obj streamlines.obj]\n"
-           "                         [--save-strokes FILE] [--separation CM] [--formulation guidance|constrained]\n"
-           "Interpolates strokes (default: the default streamlines) into the direction field on the default\n"
-           "body's full-suit domain; writes the field (JSON) and the traced streamlines (OBJ polylines).\n";
-    return 0;
-  }
-  const std::string strokesPath = cli::option(args, "--strokes");
-  const std::string outPath = cli::option(args, "-o");
-  const std::string objPath = cli::option(args, "--obj");
-  const std::string savePath = cli::option(args, "--save-strokes");
-  const std::string strokesObjPath = cli::option(args, "--strokes-obj");
+  auto app = cli::makeParser("field", "Interpolates strokes (default: the default streamlines) into the direction "
+                                      "field on the body's garment domain; writes the field (JSON) and the traced "
+                                      "streamlines (OBJ polylines).");
+  std::string strokesPath, outPath, objPath, savePath, strokesObjPath, form = "guidance";
+  bool rebuild = false;
   TraceOptions trace;
-  trace.separation = cli::optionDouble(args, "--separation", trace.separation);
   FieldOptions fieldOptions;
-  fieldOptions.guidanceToleranceDegrees = cli::optionDouble(args, "--tolerance", fieldOptions.guidanceToleranceDegrees);
-  fieldOptions.maxGuidanceIterations = cli::optionInt(args, "--max-iterations", fieldOptions.maxGuidanceIterations);
-  fieldOptions.smoothnessLength = cli::optionDouble(args, "--smoothness", fieldOptions.smoothnessLength);
-  const std::string form = cli::option(args, "--formulation", "guidance");
-  if (form == "constrained")
-    fieldOptions.formulation = FieldFormulation::Constrained;
-  else if (form != "guidance")
-    throw Error("field: --formulation must be guidance or constrained, got '" + form + "'");
+  cli::SurfaceArgs surfaceArgs;
+  app->add_option("--strokes", strokesPath, "strokes file (default: the default streamlines)");
+  app->add_option("-o,--output", outPath, "write the field as JSON");
+  app->add_option("--obj", objPath, "write the traced streamlines as OBJ polylines");
+  app->add_option("--save-strokes", savePath, "write the strokes used as a streamlines file");
+  app->add_option("--strokes-obj", strokesObjPath, "write the strokes as OBJ polylines");
+  app->add_flag("--rebuild", rebuild, "make the default streamlines from the landmarks instead of the stored asset");
+  app->add_option("--separation", trace.separation, "streamline separation (cm)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app->add_option("--formulation", form, "guidance or constrained")
+      ->check(CLI::IsMember({"guidance", "constrained"}))
+      ->capture_default_str();
+  app->add_option("--tolerance", fieldOptions.guidanceToleranceDegrees, "guidance tolerance (degrees)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app->add_option("--max-iterations", fieldOptions.maxGuidanceIterations, "guidance CG iterations")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app->add_option("--smoothness", fieldOptions.smoothnessLength, "smoothness length (cm)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cli::addSurfaceOptions(*app, surfaceArgs);
+  if (const int rc = cli::parse(*app, args); rc >= 0) return rc;
+  if (form == "constrained") fieldOptions.formulation = FieldFormulation::Constrained;
 
   auto t0 = std::chrono::steady_clock::now();
-  const DefaultBody def = makeDefaultBody();
-  const Body& surface = def.domain.surface;
+  const auto ws = cli::buildSurface(surfaceArgs);
+  const GarmentDomain& domain = ws->requireDomain();
+  const Body& surface = ws->surface();
   std::cerr << "body: " << surface.name() << ", " << surface.numVertices() << " vertices, " << surface.numFaces()
             << " faces (" << msSince(t0) << " ms)\n";
   t0 = std::chrono::steady_clock::now();
   // --rebuild: the default streamlines from this body's landmarks, ignoring the stored asset (to regenerate it).
-  const StrokeSet strokes = !strokesPath.empty()              ? readStrokes(strokesPath, surface)
-                            : cli::hasFlag(args, "--rebuild") ? defaultStreamlines(def.domain)
-                                                              : loadDefaultStreamlines(def.domain);
+  const StrokeSet strokes = !strokesPath.empty() ? readStrokes(strokesPath, surface)
+                            : rebuild            ? defaultStreamlines(domain)
+                                                 : ws->defaultStrokes();
   std::cerr << "strokes: " << strokes.strokes.size() << (strokesPath.empty() ? " (default streamlines)" : "") << " ("
             << msSince(t0) << " ms)\n";
   if (!savePath.empty()) writeStrokes(savePath, surface, strokes);

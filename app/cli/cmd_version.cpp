@@ -5,7 +5,9 @@
 
 namespace {
 
-int cmdVersion(const stylevo::cli::Args&) {
+int cmdVersion(const stylevo::cli::Args& args) {
+  auto app = stylevo::cli::makeParser("version", "Prints the program version.");
+  if (const int rc = stylevo::cli::parse(*app, args); rc >= 0) return rc;
   std::cout << "stylevo 0.1\n";
   return 0;
 }

@@ -3,68 +3,10 @@
 
 #include "core/util/error.h"
 
-#include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <functional>
 #include <iostream>
 #include <map>
-
-namespace stylevo::cli {
-
-std::map<std::string, Command>& commandRegistry() {
-  static std::map<std::string, Command> registry;
-  return registry;
-}
-
-bool hasFlag(const Args& args, const std::string& flag) {
-  for (const auto& a : args)
-    if (a == flag) return true;
-  return false;
-}
-
-std::string option(const Args& args, const std::string& name, const std::string& fallback) {
-  for (size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == name) {
-      if (i + 1 >= args.size()) throw Error("option " + name + " needs a value");
-      return args[i + 1];
-    }
-  }
-  return fallback;
-}
-
-double optionDouble(const Args& args, const std::string& name, double fallback) {
-  const std::string v = option(args, name);
-  if (v.empty()) return fallback;
-  char* end = nullptr;
-  const double d = std::strtod(v.c_str(), &end);
-  if (end == v.c_str() || *end != '\0' || !std::isfinite(d))
-    throw Error("option " + name + " expects a number, got '" + v + "'");
-  return d;
-}
-
-int optionInt(const Args& args, const std::string& name, int fallback) {
-  const double d = optionDouble(args, name, fallback);
-  if (d != static_cast<int>(d)) throw Error("option " + name + " expects an integer");
-  return static_cast<int>(d);
-}
-
-std::vector<std::string> positionals(const Args& args, const std::vector<std::string>& valueFlags) {
-  std::vector<std::string> out;
-  for (size_t i = 0; i < args.size(); ++i) {
-    bool takesValue = false;
-    for (const auto& f : valueFlags) takesValue = takesValue || args[i] == f;
-    if (takesValue) {
-      ++i;
-      continue;
-    }
-    if (args[i].size() > 1 && args[i][0] == '-' && args[i][1] == '-') continue;
-    out.push_back(args[i]);
-  }
-  return out;
-}
-
-} // namespace stylevo::cli
 
 namespace {
 

@@ -102,8 +102,6 @@ std::shared_ptr<const WorkSurface> WorkSurface::build(const BodySource& source) 
   ws->tracer_ = std::make_unique<SurfacePathTracer>(surface);
   ws->converter_ = std::make_unique<DesignConverter>(surface);
   lap("bvh + paths + design converter");
-  ws->fieldSolver_ = std::make_unique<DirectionFieldSolver>(surface);
-  lap("direction field factorisation");
   return ws;
 }
 

@@ -93,7 +93,8 @@ public:
   // Both conversions (§3.3) with the design-field heat options (designFieldHeatOptions()).
   const DesignConverter& converter() const { return *converter_; }
   const HeatGeodesicSolver& heatSolver() const { return converter_->heatSolver(); }
-  const DirectionFieldSolver& fieldSolver() const { return *fieldSolver_; }
+  // Factored on first use (~0.1-0.3 s), once; commands that never solve a field do not pay for it.
+  const DirectionFieldSolver& fieldSolver() const;
 
   // The direction field of a stroke set on surface().
   DirectionField solveField(const StrokeSet& strokes) const;
@@ -136,7 +137,8 @@ private:
   std::unique_ptr<FaceBvh> bvh_;
   std::unique_ptr<SurfacePathTracer> tracer_;
   std::unique_ptr<DesignConverter> converter_;
-  std::unique_ptr<DirectionFieldSolver> fieldSolver_;
+  mutable std::once_flag fieldSolverOnce_;
+  mutable std::unique_ptr<DirectionFieldSolver> fieldSolver_;
 
   mutable std::once_flag operatorDataOnce_;
   mutable SparseMatrix biLaplacian_;

@@ -145,3 +145,37 @@ TEST(CliPipeline, FieldWritesFieldAndStreamlines) {
   while (std::getline(o, line)) polylines += line.rfind("l ", 0) == 0;
   EXPECT_GT(polylines, 20) << "traced streamlines as OBJ polylines";
 }
+
+TEST(CliPipeline, UnknownOrMisspeltFlagsAreUsageErrors) {
+  const std::string design = kAssets + "/designs/side_seams.json";
+  for (const std::string& cmd :
+       std::vector<std::string>{"convert --roundtrip 100 \"" + design + "\"", "score --streamline x \"" + design + "\"",
+                                "panels --jsn \"" + design + "\"", "body info --default --jason", "version --now",
+                                "exemplars --out /tmp/x", "field --rebuilt"}) {
+    const CliRun r = runCli(cmd);
+    EXPECT_EQ(r.exitCode, 2) << cmd << ": " << r.out;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd << ": " << r.out;
+  }
+  const CliRun missing = runCli("convert --roundtrips");
+  EXPECT_EQ(missing.exitCode, 2) << missing.out;
+  const CliRun help = runCli("convert --help");
+  EXPECT_EQ(help.exitCode, 0) << help.out;
+  EXPECT_NE(help.out.find("--roundtrips"), std::string::npos) << help.out;
+  EXPECT_NE(help.out.find("--preset"), std::string::npos) << "every body command takes the body options";
+}
+
+TEST(CliPipeline, ScoreOnAnotherGeneratedBodyUsesItsOwnSurface) {
+  // The generated bodies share one connectivity, so a design of the default body scores on the female preset too,
+  // with its own field and sagittal plane.
+  const std::string design = kAssets + "/designs/side_seams.json";
+  const CliRun male = runCli("score \"" + design + "\"");
+  const CliRun female = runCli("score --preset female --garment full_suit \"" + design + "\"");
+  ASSERT_EQ(male.exitCode, 0) << male.out;
+  ASSERT_EQ(female.exitCode, 0) << female.out;
+  const double lm = parseJson(male.out)["total_length_cm"].get<double>();
+  const double lf = parseJson(female.out)["total_length_cm"].get<double>();
+  EXPECT_LT(lf, lm) << "the female preset (165 cm) is smaller than the male one (175 cm)";
+  const CliRun clash = runCli("score --body x.obj --preset female \"" + design + "\"");
+  EXPECT_EQ(clash.exitCode, 1) << clash.out;
+  EXPECT_NE(clash.out.find("--body"), std::string::npos) << clash.out;
+}
