@@ -110,8 +110,13 @@ const GarmentDomain& WorkSurface::requireDomain() const {
   return *domain_;
 }
 
+const DirectionFieldSolver& WorkSurface::fieldSolver() const {
+  std::call_once(fieldSolverOnce_, [&] { fieldSolver_ = std::make_unique<DirectionFieldSolver>(surface()); });
+  return *fieldSolver_;
+}
+
 DirectionField WorkSurface::solveField(const StrokeSet& strokes) const {
-  return fieldSolver_->solve(strokes);
+  return fieldSolver().solve(strokes);
 }
 
 StrokeSet WorkSurface::defaultStrokes() const {
