@@ -8,6 +8,8 @@
 // by an active set) fills the undefined vertices; d_C = (1 - w) d_A + w d_B, regularised; a result with more than
 // maxPanels panels is rejected.
 #include "core/design/design.h"
+#include "core/evolve/bounded_biharmonic.h"
+#include "core/evolve/crossover_support.h"
 #include "core/evolve/operator_result.h"
 #include "core/evolve/rng.h"
 #include "core/evolve/stop_token.h"
@@ -21,6 +23,13 @@ struct CrossoverOptions {
   int maxPanels = 50;            // §3.1 step 1: results with more panels are discarded
   double unselectedWeight = 0.5; // w on regions neither part selected
   bool splitArms = false; // level 2 with each arm and leg its own part (RegionGroup) instead of the paper's three
+  // Level 3: probability of taking a part whole ("no further decomposition"); otherwise a random portion of its
+  // regions (mirror pairs kept together when both sides are one part) and the rest of the part left unselected.
+  double wholePartProbability = 0.5;
+  // When set (built once per surface, shared), the bounded biharmonic problem is solved on its coarse domain and
+  // interpolated back; when null, on the full domain with ws.biLaplacian() (exact, several times slower).
+  std::shared_ptr<const CrossoverSupport> support;
+  BoundedBiharmonicOptions biharmonic; // bounds 0..1
 };
 
 // A fixed selection instead of a random one (tests, the CLI's --parts): level-3 regions taken from A (w = 0) and from
@@ -29,6 +38,38 @@ struct CrossoverSelection {
   std::vector<Region> fromA, fromB;
   double bufferWidth = 0.0; // cm; 0 = random in [bufferMin, bufferMax]
 };
+
+// Where each level-3 region's confidence comes from, and the buffer width of the part it belongs to.
+enum class CrossoverSource : signed char { None = -1, A = 0, B = 1, Unselected = 2 };
+struct CrossoverPlan {
+  std::vector<CrossoverSource> source; // kRegionCount; None for regions without a vertex on the domain
+  std::vector<double> bufferWidth;     // kRegionCount, cm
+  int k = 0;                           // level-2 parts taken from A (random plans)
+  std::string description;             // e.g. "crossover(k=1, parts=upper_body, rest=arms+legs[left_thigh], ...)"
+};
+
+// The random choices of a crossover (paper §4.1): k of the level-2 parts present on the domain from A, the rest from
+// B, a level-3 portion or the whole of each, one buffer width per part.
+CrossoverPlan drawCrossoverPlan(const WorkSurface& ws, Rng& rng, const CrossoverOptions& options = {});
+// A fixed selection (buffers still drawn from rng unless selection.bufferWidth > 0).
+CrossoverPlan crossoverPlan(const WorkSurface& ws, const CrossoverSelection& selection, Rng& rng,
+                            const CrossoverOptions& options = {});
+// #V of ws.surface(): the vertices left undefined, i.e. within their part's buffer width of a boundary between
+// regions of different sources (WorkSurface::distanceToSelectionBoundary).
+std::vector<bool> crossoverBuffers(const WorkSurface& ws, const CrossoverPlan& plan);
+// The prescribed confidence of a defined vertex of region r: 0 (A), 1 (B), unselectedWeight.
+double crossoverPrescribed(const CrossoverPlan& plan, Region r, const CrossoverOptions& options);
+
+struct CrossoverWeights {
+  Eigen::VectorXd w;  // #V of ws.surface(), in [0, 1]
+  int unknowns = 0;   // undefined vertices of the system solved (the coarse one with options.support)
+  int iterations = 0; // active-set solves
+  bool converged = false;
+};
+// The bounded biharmonic fill of the undefined vertices (options.support: on the coarse domain, then interpolated to
+// the undefined vertices; defined vertices keep their prescribed value exactly).
+CrossoverWeights crossoverWeights(const WorkSurface& ws, const CrossoverPlan& plan, const std::vector<bool>& undefined,
+                                  const CrossoverOptions& options = {});
 
 // Throws Error for designs of another surface; returns a rejection (no design) for: no undefined vertices, an empty
 // result, too many panels. Checks stop between stages (throws Cancelled).
