@@ -6,6 +6,7 @@
 // (Mutation, symmetrisation and the engine add their sections below.)
 #include "core/design/design_io.h"
 #include "core/design/panels.h"
+#include "core/evolve/close_network.h"
 #include "core/evolve/crossover.h"
 #include "core/evolve/regularize.h"
 
@@ -105,20 +106,30 @@ void BM_Crossover_Blend(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(f.blend(w.w));
 }
 
+// regularize() and, when the child has curves with a free end, their removal and the rebuilt field (as the operator
+// does). Counters: the two conversions (ms), the share of children with open curves, the curve length removed (cm).
 void BM_Crossover_Regularise(benchmark::State& state) {
   Fixture& f = fixture();
   std::vector<DesignField> fields;
   for (size_t k = 0; k < f.plans.size(); ++k)
     fields.push_back(f.blend(crossoverWeights(*f.ws, f.plans[k], f.buffers[k], f.options(true)).w));
   size_t i = 0;
-  double toCurves = 0.0, toField = 0.0;
+  double toCurves = 0.0, toField = 0.0, open = 0.0, removed = 0.0;
   for (auto _ : state) {
-    const Regularized r = regularize(*f.ws, fields[i++ % fields.size()]);
+    Regularized r = regularize(*f.ws, fields[i++ % fields.size()]);
     toCurves += r.toCurvesSeconds;
     toField += r.toFieldSeconds;
+    if (r.curves.numTerminals() > 0) {
+      const ClosedNetwork c = removeOpenCurves(f.ws->surface(), r.curves);
+      benchmark::DoNotOptimize(f.ws->converter().toField(c.curves));
+      open += 1.0;
+      removed += c.removedLength;
+    }
   }
   state.counters["toCurves_ms"] = 1000.0 * toCurves / static_cast<double>(i);
   state.counters["toField_ms"] = 1000.0 * toField / static_cast<double>(i);
+  state.counters["open_share"] = open / static_cast<double>(i);
+  state.counters["removed_cm"] = removed / static_cast<double>(i);
 }
 
 // The whole operator with random plans (seeds 0, 1, ...); counters: the mean of each stage (ms) and the share of

@@ -1,5 +1,6 @@
 #include "core/evolve/crossover.h"
 
+#include "core/evolve/close_network.h"
 #include "core/evolve/regularize.h"
 #include "core/geodesic/heat_geodesics.h"
 #include "core/util/error.h"
@@ -163,6 +164,20 @@ OperatorResult runCrossover(const WorkSurface& ws, const Design& a, const Design
   stop.throwIfStopped();
 
   Regularized r = regularize(ws, dc);
+  if (!r.curves.empty() && r.curves.numTerminals() > 0) {
+    if (!options.closeNetwork) {
+      res.panels = r.panels.count();
+      res.rejection = "open network (" + std::to_string(r.curves.numTerminals()) + " free curve ends)";
+      stage("regularise");
+      return res;
+    }
+    ClosedNetwork closed = removeOpenCurves(ws.surface(), r.curves, ws.converter().fieldToCurves().options().graph);
+    r.curves = std::move(closed.curves);
+    if (!r.curves.empty()) {
+      r.field = ws.converter().toField(r.curves);
+      r.panels = computePanels(ws.surface(), r.field);
+    }
+  }
   stage("regularise");
   res.panels = r.panels.count();
   if (r.curves.empty()) {

@@ -30,6 +30,10 @@ struct CrossoverOptions {
   // interpolated back; when null, on the full domain with ws.biLaplacian() (exact, several times slower).
   std::shared_ptr<const CrossoverSupport> support;
   BoundedBiharmonicOptions biharmonic; // bounds 0..1
+  // The regularised child's curves with a free end (bands ending inside a panel where the blend fades one parent
+  // into the other) are removed and the field rebuilt, so every child is a closed network (removeOpenCurves);
+  // false: such a child is rejected ("open network").
+  bool closeNetwork = true;
 };
 
 // A fixed selection instead of a random one (tests, the CLI's --parts): level-3 regions taken from A (w = 0) and from

@@ -84,7 +84,9 @@ TEST(BoundedBiharmonic, MonotoneAlongTheAxisBetweenTwoCapsOfASphere) {
   EXPECT_LT(worst, 1e-6) << "w decreases along the axis";
   // Near the equator w is about one half (the problem is symmetric under z -> -z, w -> 1 - w).
   for (int v = 0; v < n; ++v) {
-    if (std::abs(sphere.positions()(v, 2)) < 0.05 * R) EXPECT_NEAR(r.w[v], 0.5, 0.05);
+    if (std::abs(sphere.positions()(v, 2)) < 0.05 * R) {
+      EXPECT_NEAR(r.w[v], 0.5, 0.05);
+    }
   }
 }
 
@@ -178,7 +180,9 @@ TEST(BoundedBiharmonic, CrossoverBuffersOnTheDefaultDomain) {
     EXPECT_GE(w.w.minCoeff(), -1e-9);
     EXPECT_LE(w.w.maxCoeff(), 1.0 + 1e-9);
     for (int v = 0; v < n; ++v) {
-      if (!undefined[static_cast<size_t>(v)]) ASSERT_EQ(w.w[v], values[v]) << "vertex " << v;
+      if (!undefined[static_cast<size_t>(v)]) {
+        ASSERT_EQ(w.w[v], values[v]) << "vertex " << v;
+      }
     }
   }
 }
