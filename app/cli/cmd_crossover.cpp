@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 namespace {
 
@@ -88,6 +89,20 @@ int cmdCrossover(const cli::Args& args) {
     return 2;
   }
 
+  // A fixed selection is checked before the body is built.
+  std::optional<CrossoverSelection> selection;
+  if (!parts.empty()) {
+    const size_t slash = parts.find('/');
+    if (slash == std::string::npos) {
+      std::cerr << "crossover: --parts expects A_LIST/B_LIST, got '" << parts << "'\n";
+      return 2;
+    }
+    selection.emplace();
+    selection->fromA = parseRegionList(parts.substr(0, slash));
+    selection->fromB = parseRegionList(parts.substr(slash + 1));
+    selection->bufferWidth = buffer;
+  }
+
   const std::shared_ptr<const WorkSurface> ws = WorkSurface::build(BodySource::defaultBody());
   const Body& surface = ws->surface();
   const Design a = readDesign(fileA, surface), b = readDesign(fileB, surface);
@@ -96,17 +111,11 @@ int cmdCrossover(const cli::Args& args) {
   if (!fine) options.support = std::make_shared<const CrossoverSupport>(*ws);
   Rng rng(seed);
   OperatorResult r;
-  if (parts.empty()) {
+  if (!selection) {
     if (buffer > 0.0) options.bufferMin = options.bufferMax = buffer;
     r = crossover(*ws, a, b, rng, options);
   } else {
-    const size_t slash = parts.find('/');
-    if (slash == std::string::npos) throw Error("crossover: --parts expects A_LIST/B_LIST, got '" + parts + "'");
-    CrossoverSelection sel;
-    sel.fromA = parseRegionList(parts.substr(0, slash));
-    sel.fromB = parseRegionList(parts.substr(slash + 1));
-    sel.bufferWidth = buffer;
-    r = crossover(*ws, a, b, sel, rng, options);
+    r = crossover(*ws, a, b, *selection, rng, options);
   }
 
   const DirectionField field = ws->solveField(ws->defaultStrokes());
