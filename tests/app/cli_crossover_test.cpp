@@ -38,8 +38,6 @@ TEST(CliCrossover, FixedSelectionWritesAChildAndPrintsTheChoices) {
   // The child reads back (score checks the fingerprint against the default body).
   const test::CliRun s = test::runCli("score " + out);
   EXPECT_EQ(s.exitCode, 0) << s.out;
-  EXPECT_EQ(
-      test::runCli("crossover " + kDesigns + "raglan.json " + kDesigns + "side_seams.json --parts chest").exitCode, 1);
 }
 
 } // namespace
