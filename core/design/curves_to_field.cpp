@@ -15,12 +15,15 @@ DesignField scaleDesignField(const Body& body, const Eigen::VectorXd& distance, 
   DesignField d = distance.cwiseMax(0.0).array() - delta;
   Eigen::VectorXi comp;
   const int n = positiveComponents(body, d, comp);
+  // A surface component that holds no curve has distance +inf (the heat solve never reaches it): it is one panel at
+  // dMax, and the finite peak of a component ignores such vertices (inf * dMax / inf would be NaN).
   std::vector<double> peak(n, 0.0);
   for (int v = 0; v < d.size(); ++v)
-    if (comp[v] >= 0) peak[comp[v]] = std::max(peak[comp[v]], d[v]);
+    if (comp[v] >= 0 && std::isfinite(d[v])) peak[comp[v]] = std::max(peak[comp[v]], d[v]);
   for (int v = 0; v < d.size(); ++v) {
     if (comp[v] >= 0)
-      d[v] *= options.dMax / peak[comp[v]]; // peak > 0: the component has d[v] > 0
+      d[v] = std::isfinite(d[v]) ? d[v] * options.dMax / peak[comp[v]] // peak > 0: the component has d[v] > 0
+                                 : options.dMax;
     else if (d[v] < 0.0)
       d[v] *= options.dMin / delta;
     // d[v] == 0 exactly (g == deltaD) stays 0: on the band's edge.

@@ -60,6 +60,10 @@ FitnessReport evaluateFitness(const Body& body, const DirectionField& field, con
   if (field.numFaces() != body.numFaces())
     throw Error("evaluateFitness: field has " + std::to_string(field.numFaces()) + " faces, body " + body.name() +
                 " has " + std::to_string(body.numFaces()));
+  // An empty stroke set gives a field of confidences 0 everywhere (DirectionFieldSolver::solve): there is nothing to
+  // score against, and the frames' first edges it holds as directions would give an arbitrary number.
+  if (field.magnitudes.size() == body.numFaces() && body.numFaces() > 0 && !(field.magnitudes.maxCoeff() > 0.0))
+    throw Error("evaluateFitness: the direction field has no strokes (every confidence is 0)");
   const int m = options.bins;
   const Eigen::Vector4d plane = options.sagittalPlane.value_or(Eigen::Vector4d(1, 0, 0, 0));
   const Eigen::Vector3d pn = plane.head<3>();
@@ -76,7 +80,12 @@ FitnessReport evaluateFitness(const Body& body, const DirectionField& field, con
       const Eigen::Vector3d l = b - a;
       const double len = l.norm();
       if (!(len > 0.0)) continue;
-      const double e = segmentAngleScore(l, field.direction(seg.face));
+      const Eigen::Vector3d s = field.direction(seg.face);
+      // A zero or NaN direction has no angle: refuse instead of scoring the segment as aligned (bin 0).
+      if (!s.allFinite() || !(s.norm() > 0.0))
+        throw Error("evaluateFitness: the direction field has no direction in face " + std::to_string(seg.face) +
+                    " (curve " + std::to_string(c) + ")");
+      const double e = segmentAngleScore(l, s);
       all.add(e, len, m);
       lc += len;
       ec += len * e;

@@ -17,6 +17,11 @@ struct SymmetrizeOptions {
   SymmetrySide keep = SymmetrySide::Better; // the half copied onto the other (Better: higher F by Eq. 2)
 };
 
+// The mirror step alone (before regularisation): d on the kept half (and on the plane) unchanged, every vertex of the
+// other half set to d at its mirror (the mirror vertex when the map is vertex-exact, else interpolated at the mirrored
+// surface point). Throws Error when the field or the map does not match the surface.
+DesignField mirrorHalf(const WorkSurface& ws, const DesignField& d, bool keepLeft);
+
 // field: the streamline direction field (to score the halves). Checks stop between stages (throws Cancelled).
 OperatorResult symmetrize(const WorkSurface& ws, const Design& design, const DirectionField& field,
                           const SymmetrizeOptions& options = {}, const StopToken& stop = {});
