@@ -4,6 +4,7 @@ set -euo pipefail
 packages=(build-essential cmake pkg-config ccache
   libeigen3-dev libopenmesh-dev libtinygltf-dev nlohmann-json3-dev
   libglfw3-dev libglm-dev libimgui-dev libstb-dev libgl-dev libgl1-mesa-dri
+  libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth)
 missing=()
