@@ -70,6 +70,9 @@ void addSurfaceOptions(CLI::App& app, SurfaceArgs& a) {
   app.add_option("--remesh", a.remesh, "remesh the loaded mesh isotropically to this edge length (cm)")
       ->group(group)
       ->check(CLI::NonNegativeNumber);
+  app.add_flag("--keep-mesh", a.keepMesh,
+               "keep the loaded mesh as it is (default: remesh to 1 cm when its mean edge is outside 0.7-1.4 cm)")
+      ->group(group);
   app.add_option("--landmarks", a.landmarks, "landmarks JSON for a loaded body, instead of detecting them")
       ->group(group);
   app.add_option("--preset", a.preset, "generated body preset: male or female")
@@ -100,10 +103,11 @@ BodySource bodySource(const SurfaceArgs& a) {
     s.load.group = a.group;
     s.load.remeshEdge = a.remesh;
     s.landmarksPath = a.landmarks;
+    s.keepMesh = a.keepMesh;
     return s;
   }
-  if (!a.group.empty() || a.remesh > 0.0 || !a.landmarks.empty() || a.units != "auto")
-    throw Error("--units, --group, --remesh and --landmarks apply to a --body mesh file only");
+  if (!a.group.empty() || a.remesh > 0.0 || !a.landmarks.empty() || a.units != "auto" || a.keepMesh)
+    throw Error("--units, --group, --remesh, --keep-mesh and --landmarks apply to a --body mesh file only");
   s.kind = BodySource::Kind::Generated;
   s.measurements = presetMeasurements(a.preset.empty() ? BodyPreset::Male : parsePreset(a.preset));
   for (const MeasurementFlag& m : kMeasurementFlags) {

@@ -117,12 +117,25 @@ LoadedBody loadBody(const std::string& path, const LoadOptions& options) {
 
   const std::string name = std::filesystem::path(path).filename().string();
   Body body(std::move(clean.positions), std::move(clean.faces), name);
-  if (options.remeshEdge > 0) {
+  double remeshEdge = options.remeshEdge;
+  if (remeshEdge <= 0 && options.remeshToWorkScale) {
+    const double mean = body.meanEdgeLength();
+    if (mean < options.workEdgeMin || mean > options.workEdgeMax) {
+      remeshEdge = options.workEdge;
+      char text[200];
+      std::snprintf(text, sizeof(text),
+                    "remeshed from a %.2f cm mean edge to %.2f cm, the design field's band scale (keep the mesh as "
+                    "it is with --keep-mesh)",
+                    mean, remeshEdge);
+      report.warnings.emplace_back(text);
+    }
+  }
+  if (remeshEdge > 0) {
     RemeshOptions ro;
-    ro.targetEdge = options.remeshEdge;
+    ro.targetEdge = remeshEdge;
     body = remesh(body, ro);
     report.remeshed = true;
-    report.remeshEdge = options.remeshEdge;
+    report.remeshEdge = remeshEdge;
   }
   report.vertices = body.numVertices();
   report.faces = body.numFaces();

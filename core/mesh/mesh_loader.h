@@ -19,10 +19,17 @@
 namespace stylevo {
 
 struct LoadOptions {
-  std::string group;           // OBJ group to load; "" = the largest sensible one (see loadBody)
-  Units units = Units::Auto;   // file unit; Auto detects it from the height
-  bool normalize = true;       // scale to centimetres and rotate to Y up; false keeps the file's coordinates
-  double remeshEdge = 0.0;     // target edge length in cm for isotropic remeshing; 0 keeps the mesh
+  std::string group;         // OBJ group to load; "" = the largest sensible one (see loadBody)
+  Units units = Units::Auto; // file unit; Auto detects it from the height
+  bool normalize = true;     // scale to centimetres and rotate to Y up; false keeps the file's coordinates
+  double remeshEdge = 0.0;   // target edge length in cm for isotropic remeshing; 0 keeps the mesh
+  // Remesh to workEdge when remeshEdge is 0 and the mean edge lies outside [workEdgeMin, workEdgeMax] cm: the design
+  // field's band is 1 cm wide (paper §3.3, delta_d), so the conversions need triangles at that scale. Off by default
+  // here (the loader tests read meshes as they are); the work surface turns it on unless the user keeps the mesh.
+  bool remeshToWorkScale = false;
+  double workEdge = 1.0;
+  double workEdgeMin = 0.7;
+  double workEdgeMax = 1.4;
   size_t maxFaces = 5'000'000; // larger inputs are refused ("too large")
   CleanupOptions cleanup;
 };

@@ -74,7 +74,9 @@ std::shared_ptr<const WorkSurface> WorkSurface::build(const BodySource& source) 
     break;
   }
   case BodySource::Kind::File: {
-    LoadedBody loaded = loadBody(source.path, source.load);
+    LoadOptions load = source.load;
+    load.remeshToWorkScale = !source.keepMesh;
+    LoadedBody loaded = loadBody(source.path, load);
     ws->body_ = std::make_unique<Body>(std::move(loaded.body));
     for (const std::string& w : loaded.report.warnings) ws->notes_.push_back(w);
     ws->loadReport_ = std::move(loaded.report);

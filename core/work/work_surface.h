@@ -41,6 +41,9 @@ struct BodySource {
   std::string path;          // File
   LoadOptions load;          // File: group, units, remeshing
   std::string landmarksPath; // File: landmarks JSON used instead of detection ("" = detect)
+  // File: keep the mesh's triangles as they are; otherwise a mesh whose mean edge is outside 0.7-1.4 cm is remeshed
+  // to 1 cm (LoadOptions::remeshToWorkScale) and the load report says so.
+  bool keepMesh = false;
   GarmentKind garment = GarmentKind::FullSuit; // domain to cut (Generated and File)
 
   // The default body: the male preset, full suit.

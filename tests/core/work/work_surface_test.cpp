@@ -2,6 +2,8 @@
 #include "core/work/work_surface.h"
 
 #include "core/design/design_io.h"
+#include "core/mesh/mesh_loader.h"
+#include "core/mesh/primitives.h"
 #include "core/util/error.h"
 
 #include <gtest/gtest.h>
@@ -106,6 +108,31 @@ TEST(WorkSurface, MissingMeshFileIsAnInputErrorNamingIt) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/body.obj"), std::string::npos) << e.what();
   }
+}
+
+} // namespace
+} // namespace stylevo
+
+namespace stylevo {
+namespace {
+
+TEST(WorkSurface, CoarseMeshesAreRemeshedToTheBandScaleUnlessKept) {
+  // A 5 cm mesh: triangles five times wider than the design field's 1 cm band.
+  const std::string path = std::string(STYLEVO_TEST_OUTPUT_DIR) + "/coarse_sphere.obj";
+  saveObj(makeSphere(30.0, 5.0), path);
+  BodySource source = BodySource::file(path);
+  source.load.units = Units::Centimetre;
+  const auto remeshed = WorkSurface::build(source);
+  EXPECT_NEAR(remeshed->body().meanEdgeLength(), 1.0, 0.2);
+  ASSERT_TRUE(remeshed->loadReport().has_value());
+  EXPECT_TRUE(remeshed->loadReport()->remeshed);
+  bool said = false;
+  for (const std::string& w : remeshed->notes()) said = said || w.find("remeshed from") != std::string::npos;
+  EXPECT_TRUE(said) << "the report says the mesh was remeshed";
+  source.keepMesh = true;
+  const auto kept = WorkSurface::build(source);
+  EXPECT_GT(kept->body().meanEdgeLength(), 3.0);
+  EXPECT_FALSE(kept->loadReport()->remeshed);
 }
 
 } // namespace
