@@ -1,5 +1,6 @@
-// stylevo-cli crossover A B --seed S -o C.json [--parts A_LIST/B_LIST] [--buffer CM] [--split-arms] [--fine]:
-// the crossover operator (paper §4.1) of two designs on the default body's garment domain. Prints what was chosen,
+// stylevo-cli crossover A B --seed S -o C.json [--parts A_LIST/B_LIST] [--buffer CM] [--split-arms] [--fine]
+// [--streamlines FILE] [body options]: the crossover operator (paper §4.1) of two designs on the work surface (the
+// default body's garment domain unless body options say otherwise). Prints what was chosen,
 // F (Eq. 2, against the default streamlines) and panels of A, B and the child, and the time of each stage; writes
 // the child to -o. A rejected child (no buffers, empty, more than 50 panels) is reported with exit code 3 and no
 // file. Unknown options are errors (exit code 2).
@@ -12,9 +13,8 @@
 
 #include "core/design/design_io.h"
 #include "core/evolve/crossover.h"
+#include "core/streamlines/strokes_io.h"
 #include "core/util/error.h"
-
-#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <cstdio>
@@ -60,30 +60,24 @@ std::vector<Region> parseRegionList(const std::string& list) {
 }
 
 int cmdCrossover(const cli::Args& args) {
-  CLI::App app("the crossover operator (paper §4.1) of two designs on the default body's garment domain",
-               "stylevo-cli crossover");
-  std::string fileA, fileB, out, parts;
+  auto app = cli::makeParser("crossover", "The crossover operator (paper §4.1) of two designs on the work surface: "
+                                          "prints the choices, F and panels of the parents and the child.");
+  std::string fileA, fileB, out, parts, streamlines;
   std::uint64_t seed = 0;
   double buffer = 0.0;
   bool splitArms = false, fine = false;
-  app.add_option("A", fileA, "first parent design (w = 0)")->required();
-  app.add_option("B", fileB, "second parent design (w = 1)")->required();
-  app.add_option("--seed", seed, "random seed (default 0)");
-  app.add_option("-o,--output", out, "write the child design here");
-  app.add_option("--parts", parts, "fixed selection A_LIST/B_LIST, e.g. upper_body/legs or chest+arms/legs");
-  app.add_option("--buffer", buffer, "buffer width in cm (default: random in [5, 15] per part)");
-  app.add_flag("--split-arms", splitArms, "level 2 with each arm and leg its own part");
-  app.add_flag("--fine", fine, "solve the bounded biharmonic problem on the full domain (slower)");
-  std::vector<std::string> reversed(args.rbegin(), args.rend());
-  try {
-    app.parse(reversed);
-  } catch (const CLI::CallForHelp&) {
-    std::cout << app.help();
-    return 0;
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "crossover: " << e.what() << " (see stylevo-cli crossover --help)\n";
-    return 2;
-  }
+  cli::SurfaceArgs surfaceArgs;
+  app->add_option("A", fileA, "first parent design (w = 0)")->required();
+  app->add_option("B", fileB, "second parent design (w = 1)")->required();
+  app->add_option("--seed", seed, "random seed (default 0)");
+  app->add_option("-o,--output", out, "write the child design here");
+  app->add_option("--parts", parts, "fixed selection A_LIST/B_LIST, e.g. upper_body/legs or chest+arms/legs");
+  app->add_option("--buffer", buffer, "buffer width in cm (default: random in [5, 15] per part)");
+  app->add_flag("--split-arms", splitArms, "level 2 with each arm and leg its own part");
+  app->add_flag("--fine", fine, "solve the bounded biharmonic problem on the full domain (slower)");
+  app->add_option("--streamlines", streamlines, "streamlines file for F (default: the default streamlines)");
+  cli::addSurfaceOptions(*app, surfaceArgs);
+  if (const int rc = cli::parse(*app, args); rc >= 0) return rc;
   if (buffer < 0.0) {
     std::cerr << "crossover: --buffer must be positive\n";
     return 2;
@@ -103,7 +97,7 @@ int cmdCrossover(const cli::Args& args) {
     selection->bufferWidth = buffer;
   }
 
-  const std::shared_ptr<const WorkSurface> ws = WorkSurface::build(BodySource::defaultBody());
+  const std::shared_ptr<const WorkSurface> ws = cli::buildSurface(surfaceArgs);
   const Body& surface = ws->surface();
   const Design a = readDesign(fileA, surface), b = readDesign(fileB, surface);
   CrossoverOptions options;
@@ -118,7 +112,8 @@ int cmdCrossover(const cli::Args& args) {
     r = crossover(*ws, a, b, *selection, rng, options);
   }
 
-  const DirectionField field = ws->solveField(ws->defaultStrokes());
+  const DirectionField field =
+      ws->solveField(streamlines.empty() ? ws->defaultStrokes() : readStrokes(streamlines, surface));
   auto report = [&](const char* label, const std::string& file, const CurveNetwork& curves, int panels) {
     std::printf("%s %s: F %.4f, %d panels, %d curves, %.1f cm of curves\n", label, file.c_str(),
                 ws->score(field, curves).F, panels, curves.numCurves(), curves.totalLength(surface));
