@@ -18,6 +18,7 @@ struct CrossoverSupportOptions {
   int remeshIterations = 5;
 };
 
+// Holds a reference to its work surface, which must outlive it (keep both alive together, e.g. in the engine).
 class CrossoverSupport {
 public:
   // Throws Error when the work surface has no domain.
