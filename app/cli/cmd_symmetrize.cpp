@@ -21,38 +21,24 @@ namespace {
 
 using namespace stylevo;
 
-// CLI11 on the arguments after the command name: --help prints the usage (exit 0); an unknown flag or a bad value
-// prints the error and the usage (exit 2).
-// Returns nullopt when parsing succeeded, else the exit code to return.
-std::optional<int> parseWithCli11(CLI::App& app, const cli::Args& args) {
-  std::vector<std::string> reversed(args.rbegin(), args.rend()); // CLI11 takes the arguments in reverse order
-  try {
-    app.parse(reversed);
-  } catch (const CLI::CallForHelp&) {
-    std::cout << app.help();
-    return 0;
-  } catch (const CLI::ParseError& e) {
-    std::cerr << app.get_name() << ": " << e.what() << "\n" << app.help();
-    return 2;
-  }
-  return std::nullopt;
-}
-
 int cmdSymmetrize(const cli::Args& args) {
-  CLI::App app("Symmetrisation (paper §4.3) of a design on the default body: the better half copied onto the other.",
-               "stylevo-cli symmetrize");
+  const auto parser =
+      cli::makeParser("symmetrize", "Symmetrisation (paper §4.3) of a design: the better half copied onto the other.");
+  CLI::App& app = *parser;
   std::string input, output, streamlines, keep = "better";
-  app.add_option("design", input, "design file (JSON) on the default body")->required();
+  app.add_option("design", input, "design file (JSON) on the body")->required();
   app.add_option("-o,--output", output, "where to write the symmetrised design")->required();
   app.add_option("--streamlines", streamlines, "strokes file (default: the default streamlines)");
   app.add_option("--keep", keep, "the half copied onto the other")
       ->check(CLI::IsMember({"better", "left", "right"}))
       ->capture_default_str();
-  if (const auto code = parseWithCli11(app, args)) return *code;
+  cli::SurfaceArgs surfaceArgs;
+  cli::addSurfaceOptions(app, surfaceArgs);
+  if (const int code = cli::parse(app, args); code >= 0) return code;
   SymmetrizeOptions options;
   options.keep = keep == "left" ? SymmetrySide::Left : keep == "right" ? SymmetrySide::Right : SymmetrySide::Better;
 
-  const auto ws = WorkSurface::build(BodySource::defaultBody());
+  const auto ws = cli::buildSurface(surfaceArgs);
   const Body& surface = ws->surface();
   const Design design = readDesign(input, surface);
   const StrokeSet strokes = streamlines.empty() ? ws->defaultStrokes() : readStrokes(streamlines, surface);
