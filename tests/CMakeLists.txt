@@ -1,7 +1,8 @@
 # Every tests/**/*_test.cpp is its own GoogleTest executable, registered with ctest.
 # tests/core/<module>/x_test.cpp links stylevo_core_<module> (and what it builds on); tests/app/* link everything
 # and may run the executables. Files named *_slow_test.cpp get the ctest label "slow", the others "unit";
-# gui_*_test.cpp get "gui" and run only when the app is built.
+# gui_*_test.cpp get "gui" and run only when the app is built. Each TEST is its own ctest entry, except in the modules
+# whose tests share a heavy fixture (below).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 file(GLOB_RECURSE STYLEVO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
@@ -42,5 +43,13 @@ foreach(src ${STYLEVO_TEST_SOURCES})
       add_dependencies(${name} stylevo)
     endif()
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 120)
+  if(rel MATCHES "^core/(evolve|work|pattern)/")
+    # These executables share one work surface (the default body, its domain and factorisations, several seconds to
+    # build) between their tests: one ctest entry per executable builds it once, where one per TEST would build it
+    # for every test.
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES LABELS "${labels}")
+  else()
+    gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 120)
+  endif()
 endforeach()
