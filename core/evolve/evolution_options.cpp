@@ -43,9 +43,8 @@ void validateOptions(const EvolutionOptions& o) {
   checkRange("mutation_rate", o.mutationRate, 0.0, 1.0);
   checkRange("symmetrize_rate", o.symmetrizeRate, 0.0, 1.0);
   checkRange("best_fraction", o.bestFraction, 0.0, 1.0);
-  checkRange("exemplars_kept", o.exemplarsKept, 0, o.population - 1);
-  if (o.scheme == SelectionScheme::General && o.population - o.exemplarsKept < 1)
-    throw Error("evolution option population must exceed exemplars_kept for the general scheme");
+  // The general scheme keeps exemplarsKept of S^0 and fills at least one bin.
+  checkRange("exemplars_kept", o.exemplarsKept, 0, o.scheme == SelectionScheme::General ? o.population - 1 : 1000);
   checkRange("crossover_attempts", o.crossoverAttempts, 1, 1000);
   checkRange("favourite_weight", o.favouriteWeight, 0.0, 1e6);
   checkRange("threads", o.threads, 0, 1024);
