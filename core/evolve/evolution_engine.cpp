@@ -170,7 +170,8 @@ std::vector<Member> EvolutionEngine::resolveFavourites(const Steering& steering)
     for (auto g = all.rbegin(); g != all.rend() && !found; ++g) {
       const int i = (*g)->find(id);
       if (i < 0) continue;
-      out.push_back(Member{&(*g)->designs[static_cast<size_t>(i)], (*g)->panels[static_cast<size_t>(i)]});
+      out.push_back(Member{&(*g)->designs[static_cast<size_t>(i)], &(*g)->files[static_cast<size_t>(i)],
+                           (*g)->panels[static_cast<size_t>(i)]});
       found = true;
     }
     if (!found) throw Error("cannot mark '" + id + "' as a favourite: no published design has that id");

@@ -61,10 +61,11 @@ struct GenerationTiming {
 };
 
 struct Generation {
-  int index = 0;               // g (0 = the exemplars)
-  std::vector<Design> designs; // S^g: name = id, fitness set, field set, lineage filled
-  std::vector<int> panels;     // per design
-  std::vector<Origin> origins; // per design
+  int index = 0;                  // g (0 = the exemplars)
+  std::vector<Design> designs;    // S^g: name = id, fitness set, field set, lineage filled
+  std::vector<std::string> files; // per design: its file text (design_io.h format), what the session writes
+  std::vector<int> panels;        // per design
+  std::vector<Origin> origins;    // per design
   GenerationStats stats;
   std::vector<Candidate> candidates; // the 5n offspring of this generation (empty for generation 0)
   EvolutionOptions options;          // the options it was made with

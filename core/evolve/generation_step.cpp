@@ -37,6 +37,7 @@ void addStages(const OperatorResult& r, double& bucket, double& regularization) 
 struct Slot {
   Candidate candidate;
   std::optional<Design> design;
+  std::string file;
   GenerationTiming timing;
 };
 
@@ -65,8 +66,17 @@ void StepProgress::reset(int g, int offspring) {
   setStage(StepStage::Offspring);
 }
 
-Design canonicalDesign(const Design& design, const Body& surface) {
-  return designFromJson(designToJson(design, surface), surface, design.name.empty() ? "design" : design.name);
+FiledDesign fileDesign(const Design& design, const WorkSurface& ws, const DirectionField& field) {
+  nlohmann::json j = designToJson(design, ws.surface());
+  j["fitness"] = nullptr;
+  FiledDesign out;
+  // JSON numbers keep every double exactly (dump writes round-trip digits), so reading the object is reading the file.
+  out.design = designFromJson(j, ws.surface(), design.name.empty() ? "design" : design.name);
+  const double f = ws.score(field, out.design.curves).F;
+  out.design.fitness = f;
+  j["fitness"] = f;
+  out.file = j.dump(1) + "\n";
+  return out;
 }
 
 Generation exemplarGeneration(const WorkSurface& ws, const DirectionField& field, std::vector<Design> exemplars,
@@ -81,10 +91,10 @@ Generation exemplarGeneration(const WorkSurface& ws, const DirectionField& field
     if (d.curves.empty()) throw Error("exemplar '" + d.name + "' has no curves");
     d.field = ws.fieldOf(d);
     d.lineage = Lineage{};
-    d.fitness = ws.score(field, d.curves).F;
-    Design c = canonicalDesign(d, ws.surface());
-    g.panels.push_back(computePanels(ws.surface(), *c.field).count());
-    g.designs.push_back(std::move(c));
+    FiledDesign c = fileDesign(d, ws, field);
+    g.panels.push_back(computePanels(ws.surface(), *c.design.field).count());
+    g.designs.push_back(std::move(c.design));
+    g.files.push_back(std::move(c.file));
     g.origins.push_back(Origin::Exemplar);
   }
   if (g.designs.size() < 2) throw Error("evolution needs at least two exemplars");
@@ -188,11 +198,11 @@ Generation makeGeneration(const StepInput& in, const EvolutionOperators& ops, Wo
       d->lineage.generation = g;
       d->fitness.reset();
       try {
-        Design canon = canonicalDesign(*d, ws.surface());
-        canon.fitness = ws.score(*in.field, canon.curves).F;
-        c.fitness = *canon.fitness;
+        FiledDesign filed = fileDesign(*d, ws, *in.field);
+        c.fitness = *filed.design.fitness;
         c.produced = true;
-        slot.design = std::move(canon);
+        slot.design = std::move(filed.design);
+        slot.file = std::move(filed.file);
       } catch (const InputError& e) {
         c.rejections.push_back(std::string("not a valid design: ") + e.what());
       }
@@ -213,6 +223,7 @@ Generation makeGeneration(const StepInput& in, const EvolutionOperators& ops, Wo
   for (const Member& m : in.favourites) {
     if (in.steering.isBanned(m.design->name) || out.find(m.design->name) >= 0) continue;
     out.designs.push_back(*m.design);
+    out.files.push_back(*m.file);
     out.panels.push_back(m.panels);
     out.origins.push_back(Origin::Favourite);
   }
@@ -226,8 +237,7 @@ Generation makeGeneration(const StepInput& in, const EvolutionOperators& ops, Wo
     }
   Rng sel = offspringRng(in.seed, g, kGenerationDraw, kSelectionStream);
   std::vector<int> chosen;
-  std::vector<const Design*> fromExemplars;
-  std::vector<int> exemplarPanels;
+  std::vector<size_t> fromExemplars;
   if (in.options.scheme == SelectionScheme::Optimal) {
     chosen = selectOptimal(fitness, slotsLeft, in.options.bestFraction, sel);
   } else {
@@ -237,20 +247,20 @@ Generation makeGeneration(const StepInput& in, const EvolutionOperators& ops, Wo
     const int keep = std::min({in.options.exemplarsKept, slotsLeft, static_cast<int>(available.size())});
     chosen = selectFromBins(fitness, slotsLeft - keep, sel);
     for (int e : drawDistinct(static_cast<int>(available.size()), keep, sel)) {
-      const size_t idx = static_cast<size_t>(available[static_cast<size_t>(e)]);
-      fromExemplars.push_back(&in.exemplars->designs[idx]);
-      exemplarPanels.push_back(in.exemplars->panels[idx]);
+      fromExemplars.push_back(static_cast<size_t>(available[static_cast<size_t>(e)]));
     }
   }
   for (int c : chosen) {
     Slot& s = slots[static_cast<size_t>(produced[static_cast<size_t>(c)])];
     out.designs.push_back(std::move(*s.design));
+    out.files.push_back(std::move(s.file));
     out.panels.push_back(s.candidate.panels);
     out.origins.push_back(Origin::Offspring);
   }
-  for (size_t e = 0; e < fromExemplars.size(); ++e) {
-    out.designs.push_back(*fromExemplars[e]);
-    out.panels.push_back(exemplarPanels[e]);
+  for (size_t e : fromExemplars) {
+    out.designs.push_back(in.exemplars->designs[e]);
+    out.files.push_back(in.exemplars->files[e]);
+    out.panels.push_back(in.exemplars->panels[e]);
     out.origins.push_back(Origin::Exemplar);
   }
   if (out.designs.empty())

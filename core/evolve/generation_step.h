@@ -8,8 +8,8 @@
 // Randomness: offspring k draws its pairs and its operators' choices from offspringRng(seed, g, k, 0); the mutation
 // and symmetrisation sets come from offspringRng(seed, g, -1, 1), the selection from offspringRng(seed, g, -1, 2).
 // Offspring run in parallel on a WorkerPool, each writing its own slot, so S^g is the same on any thread count.
-// Every design of S^g is canonical (canonicalDesign): exactly what reading its file back gives, so a resumed run
-// continues from the same bits as an uninterrupted one.
+// Every design of S^g is exactly what reading its file (Generation::files) back gives, so a resumed run continues
+// from the same bits as an uninterrupted one (fileDesign).
 #include "core/evolve/evolution_operators.h"
 #include "core/evolve/generation.h"
 #include "core/evolve/stop_token.h"
@@ -38,6 +38,7 @@ struct StepProgress {
 // A design of an earlier generation with its panel count (for favourites carried over).
 struct Member {
   const Design* design = nullptr;
+  const std::string* file = nullptr; // its file text (Generation::files)
   int panels = 0;
 };
 
@@ -62,8 +63,13 @@ Generation makeGeneration(const StepInput& input, const EvolutionOperators& oper
 Generation exemplarGeneration(const WorkSurface& ws, const DirectionField& field, std::vector<Design> exemplars,
                               const EvolutionOptions& options = {});
 
-// The design as reading its file (design_io.h) back gives it: curves through their JSON form (junction graph rebuilt),
-// field and fitness exact (JSON doubles round-trip).
-Design canonicalDesign(const Design& design, const Body& surface);
+// A design as its file gives it back: file = its text in the design_io format with the fitness (Eq. 2, against field)
+// filled, design = that text read back. Reading a design file does not always return the very same network (the
+// junction graph is rebuilt, barycentrics renormalised), so the engine keeps both and writes `file` unchanged.
+struct FiledDesign {
+  Design design;
+  std::string file;
+};
+FiledDesign fileDesign(const Design& design, const WorkSurface& ws, const DirectionField& field);
 
 } // namespace stylevo

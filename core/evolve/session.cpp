@@ -193,8 +193,13 @@ std::string designFile(const std::string& id) {
 }
 
 void writeGenerationFolder(const std::string& folder, const WorkSurface& ws, const Generation& g) {
+  // A folder without its index is what a killed run left of the generation in flight: its files are dropped.
+  std::error_code ec;
+  if (fs::exists(folder, ec) && !fs::exists(join(folder, "generation.json"), ec)) fs::remove_all(folder, ec);
   fs::create_directories(folder);
-  for (const Design& d : g.designs) writeDesign(join(folder, designFile(d.name)), d, ws.surface());
+  (void)ws;
+  for (size_t i = 0; i < g.designs.size(); ++i)
+    writeFileAtomically(join(folder, designFile(g.designs[i].name)), g.files[i]);
   writeFileAtomically(join(folder, "generation.json"), generationIndexToJson(g).dump(1) + "\n");
 }
 
@@ -217,7 +222,18 @@ std::shared_ptr<const Generation> readGenerationFolder(const std::string& folder
       const std::string file = e.at("file").get<std::string>();
       if (file != designFile(id)) throw InputError(indexPath, "design '" + id + "' has an unexpected file name");
       const std::string path = join(folder, file);
-      Design d = readDesign(path, ws.surface());
+      std::ifstream in(path, std::ios::binary);
+      if (!in) throw InputError(path, "cannot open the file (missing?)");
+      std::stringstream text;
+      text << in.rdbuf();
+      json dj;
+      try {
+        dj = json::parse(text.str());
+      } catch (const json::exception& e) {
+        throw InputError(path, std::string("not valid JSON: ") + e.what());
+      }
+      Design d = designFromJson(dj, ws.surface(), path);
+      g->files.push_back(text.str());
       if (d.name != id) throw InputError(path, "names design '" + d.name + "', the index says '" + id + "'");
       if (!d.fitness || *d.fitness != e.at("fitness").get<double>())
         throw InputError(path, "fitness differs from " + indexPath);

@@ -176,7 +176,7 @@ inline EngineSetup engineSetup(const OperatorFactory& ops, int population, int e
 // Every design of a generation as its file text, and the generation index: equal iff the files would be equal.
 inline std::string generationText(const Generation& g) {
   std::ostringstream s;
-  for (const Design& d : g.designs) s << designToJson(d, engineSurface()->surface()).dump() << "\n";
+  for (const std::string& f : g.files) s << f;
   return s.str();
 }
 

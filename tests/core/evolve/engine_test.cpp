@@ -122,7 +122,8 @@ TEST(EvolutionEngine, FavouritesSurviveAndBannedDesignsAreNeverParents) {
   in.options.offspringFactor = 15; // 60 pairs
   in.steering.favourites = {"zip_line"};
   in.steering.bans = {"side_seams", "raglan"};
-  in.favourites = {Member{&s0.designs[static_cast<size_t>(s0.find("zip_line"))], s0.panels[8]}};
+  const size_t zip = static_cast<size_t>(s0.find("zip_line"));
+  in.favourites = {Member{&s0.designs[zip], &s0.files[zip], s0.panels[zip]}};
   WorkerPool pool(2);
   const Generation g = makeGeneration(in, ops(in.options), pool);
   ASSERT_EQ(g.designs.size(), 4u);
