@@ -229,8 +229,8 @@ std::shared_ptr<const Generation> readGenerationFolder(const std::string& folder
       json dj;
       try {
         dj = json::parse(text.str());
-      } catch (const json::exception& e) {
-        throw InputError(path, std::string("not valid JSON: ") + e.what());
+      } catch (const json::exception& err) {
+        throw InputError(path, std::string("not valid JSON: ") + err.what());
       }
       Design d = designFromJson(dj, ws.surface(), path);
       g->files.push_back(text.str());
