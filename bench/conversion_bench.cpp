@@ -1,9 +1,14 @@
 // Conversion benchmark (paper Fig. 7): for each exemplar on the default body's full-suit domain, the time of
 // one curves -> field and one field -> curves conversion, and (as counters) the drift of the curves from the
 // original after 1, 10 and 100 round trips (mean and max distance, cm) and the panel counts.
+// BM_Regularise: one field -> curves -> field (what every offspring goes through), with the per-stage thread CPU
+// times as counters (ms): band cut, decimation, chordal axis, snaps (boundary snaps + junction relocation),
+// projection (smoothing, resampling, closest points), paths, cleanup (junction graph, spurs, fragments); then
+// heat (the heat-method distance), near (exact distance near the curves + crossed-edge fix), scale.
 #include "core/anatomy/body_generator.h"
 #include "core/design/exemplars.h"
 #include "core/design/round_trip.h"
+#include "core/util/cpu_timer.h"
 
 #include <benchmark/benchmark.h>
 
@@ -37,6 +42,52 @@ void BM_FieldToCurves(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(f.converter.toCurves(field));
 }
 
+void BM_Regularise(benchmark::State& state) {
+  Fixture& f = fixture();
+  const Design& d = f.designs[state.range(0)];
+  state.SetLabel(d.name);
+  const DesignField field = f.converter.toField(d.curves);
+  const HeatGeodesicSolver solver(f.body.domain.surface, designFieldHeatOptions());
+  const FieldToCurves toCurves(f.body.domain.surface);
+  FieldToCurvesStats::Seconds sum;
+  double heat = 0.0, near = 0.0, scale = 0.0, cpu = 0.0;
+  for (auto _ : state) {
+    const double c0 = threadCpuSeconds();
+    const FieldToCurvesResult r = toCurves.convert(field);
+    const auto& s = r.stats.seconds;
+    sum.band += s.band;
+    sum.decimation += s.decimation;
+    sum.axis += s.axis;
+    sum.snaps += s.snaps;
+    sum.projection += s.projection;
+    sum.paths += s.paths;
+    sum.cleanup += s.cleanup;
+    // curvesToField's steps one by one (as curvesToField runs them; the crossed-edge fix counts as near).
+    CpuLap lap;
+    const SurfacePolyline segments = r.curves.allSegments();
+    Eigen::VectorXd g = solver.distance(segments);
+    heat += lap.lap();
+    correctNearCurves(f.body.domain.surface, segments, CurvesToFieldOptions{}.nearRadius, g);
+    near += lap.lap();
+    benchmark::DoNotOptimize(scaleDesignField(f.body.domain.surface, g));
+    scale += lap.lap();
+    cpu += threadCpuSeconds() - c0;
+  }
+  const double n = static_cast<double>(state.iterations());
+  auto ms = [&](double seconds) { return 1e3 * seconds / n; };
+  state.counters["band"] = ms(sum.band);
+  state.counters["decim"] = ms(sum.decimation);
+  state.counters["axis"] = ms(sum.axis);
+  state.counters["snaps"] = ms(sum.snaps);
+  state.counters["proj"] = ms(sum.projection);
+  state.counters["paths"] = ms(sum.paths);
+  state.counters["clean"] = ms(sum.cleanup);
+  state.counters["heat"] = ms(heat);
+  state.counters["near"] = ms(near);
+  state.counters["scale"] = ms(scale);
+  state.counters["cpu"] = ms(cpu);
+}
+
 // One iteration = 100 round trips; drift after 1, 10 and 100 as counters (cm), panels before and after.
 void BM_RoundTripDrift(benchmark::State& state) {
   Fixture& f = fixture();
@@ -62,4 +113,5 @@ void BM_RoundTripDrift(benchmark::State& state) {
 
 BENCHMARK(BM_CurvesToField)->DenseRange(0, 9)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FieldToCurves)->DenseRange(0, 9)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Regularise)->DenseRange(0, 9)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RoundTripDrift)->DenseRange(0, 9)->Iterations(1)->Unit(benchmark::kSecond);

@@ -1,9 +1,5 @@
 #include "core/design/band_mesh.h"
 
-#include <OpenMesh/Tools/Decimater/DecimaterT.hh>
-#include <OpenMesh/Tools/Decimater/ModNormalFlippingT.hh>
-#include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -134,44 +130,128 @@ int countInterior(const TriMesh& mesh) {
 
 } // namespace
 
+namespace {
+
+Eigen::Vector3d faceNormalWith(const TriMesh& mesh, TriMesh::FaceHandle fh, VH moved, const Eigen::Vector3d& to) {
+  std::array<Eigen::Vector3d, 3> p;
+  int k = 0;
+  for (auto vh : mesh.fv_range(fh)) p[k++] = vh == moved ? to : toEigen(mesh.point(vh));
+  return (p[1] - p[0]).cross(p[2] - p[0]);
+}
+
+// Collapses interior vertex v into one of its neighbours: the nearest one for which the collapse is topologically
+// legal and turns no remaining face by more than the allowed deviation (nor makes it degenerate). Boundary
+// neighbours are preferred (each collapse then removes v for good). Returns whether v went.
+bool collapseInterior(TriMesh& mesh, VH v, double minCos) {
+  const Eigen::Vector3d pv = toEigen(mesh.point(v));
+  std::array<std::pair<double, TriMesh::HalfedgeHandle>, 32> cand;
+  int nc = 0;
+  for (auto h : mesh.voh_range(v)) {
+    if (nc == static_cast<int>(cand.size())) break;
+    const VH w = mesh.to_vertex_handle(h);
+    const double d = (toEigen(mesh.point(w)) - pv).squaredNorm();
+    cand[nc++] = {mesh.is_boundary(w) ? d : d + 1e30, h}; // boundary targets first
+  }
+  std::sort(cand.begin(), cand.begin() + nc, [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (int i = 0; i < nc; ++i) {
+    const auto h = cand[i].second;
+    if (!mesh.is_collapse_ok(h)) continue;
+    const VH w = mesh.to_vertex_handle(h);
+    const Eigen::Vector3d pw = toEigen(mesh.point(w));
+    bool ok = true;
+    for (auto fh : mesh.vf_range(v)) {
+      bool hasW = false;
+      for (auto u : mesh.fv_range(fh)) hasW |= u == w;
+      if (hasW) continue; // removed by the collapse
+      const Eigen::Vector3d n0 = faceNormalWith(mesh, fh, v, pv), n1 = faceNormalWith(mesh, fh, v, pw);
+      const double l0 = n0.norm(), l1 = n1.norm();
+      if (!(l1 > 1e-12 * std::max(l0, 1e-30)) || n0.dot(n1) < minCos * l0 * l1) {
+        ok = false;
+        break;
+      }
+    }
+    if (!ok) continue;
+    mesh.collapse(h);
+    return true;
+  }
+  return false;
+}
+
+// A vertex no collapse can remove (its fan is not star-shaped from any neighbour): edges of its fan are flipped
+// away (each flip keeps both new faces facing like the old pair) until its valence is 3, where removing it leaves
+// one triangle. Returns whether v went.
+bool flipOutInterior(TriMesh& mesh, VH v, double minCos) {
+  for (int guard = 0; guard < 64; ++guard) {
+    if (collapseInterior(mesh, v, minCos)) return true;
+    if (mesh.valence(v) <= 3) return false;
+    bool flipped = false;
+    for (auto h : mesh.voh_range(v)) {
+      const auto eh = mesh.edge_handle(h);
+      if (!mesh.is_flip_ok(eh)) continue;
+      const auto o = mesh.opposite_halfedge_handle(h);
+      const Eigen::Vector3d a = toEigen(mesh.point(v)), b = toEigen(mesh.point(mesh.to_vertex_handle(h)));
+      const Eigen::Vector3d c = toEigen(mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h))));
+      const Eigen::Vector3d d = toEigen(mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(o))));
+      // Faces (a, b, c) and (b, a, d) become (a, d, c) and (b, c, d).
+      const Eigen::Vector3d n0 = (b - a).cross(c - a), n1 = (a - b).cross(d - b);
+      const Eigen::Vector3d m0 = (d - a).cross(c - a), m1 = (c - b).cross(d - b);
+      const Eigen::Vector3d nOld = n0.normalized() + n1.normalized();
+      auto agrees = [&](const Eigen::Vector3d& m) {
+        const double l = m.norm();
+        return l > 1e-12 * (n0.norm() + n1.norm()) && m.dot(nOld) >= minCos * l * nOld.norm();
+      };
+      if (!agrees(m0) || !agrees(m1)) continue;
+      mesh.flip(eh);
+      flipped = true;
+      break;
+    }
+    if (!flipped) return false;
+  }
+  return false;
+}
+
+} // namespace
+
 DecimationStats decimateBand(TriMesh& mesh, double maxNormalDeviationDeg) {
   DecimationStats stats;
-  size_t nBoundary = 0;
   for (auto vh : mesh.vertices()) {
     if (mesh.is_isolated(vh)) {
       mesh.delete_vertex(vh, false);
       continue;
     }
-    const bool b = mesh.is_boundary(vh);
-    mesh.status(vh).set_locked(b);
-    if (b)
-      ++nBoundary;
-    else
-      ++stats.interiorBefore;
+    if (!mesh.is_boundary(vh)) ++stats.interiorBefore;
   }
-  mesh.garbage_collection();
-  stats.interiorAfter = stats.interiorBefore;
-  // Rounds of decimation and Delaunay flips: a flip often makes a blocked collapse legal again.
+  // Greedy halfedge collapses of the interior vertices (the boundary, the zero contour, stays as it is): no
+  // quadrics and no priority queue, since nothing of the interior survives and the Delaunay flips afterwards
+  // decide the triangulation. Work is a few valence-sized checks per interior vertex. Rounds of collapses and
+  // Delaunay flips: a flip often makes a blocked collapse legal again.
+  const double minCos = std::cos(maxNormalDeviationDeg * M_PI / 180.0);
+  std::vector<VH> interior;
+  for (auto vh : mesh.vertices())
+    if (!mesh.status(vh).deleted() && !mesh.is_boundary(vh)) interior.push_back(vh);
   for (int round = 0; round < 6; ++round) {
-    if (stats.interiorAfter > 0) {
-      mesh.update_face_normals();
-      using Decimater = OpenMesh::Decimater::DecimaterT<TriMesh>;
-      Decimater decimater(mesh);
-      OpenMesh::Decimater::ModQuadricT<TriMesh>::Handle quadric;
-      OpenMesh::Decimater::ModNormalFlippingT<TriMesh>::Handle flipping;
-      decimater.add(quadric);
-      decimater.add(flipping);
-      decimater.module(quadric).unset_max_err();
-      decimater.module(flipping).set_max_normal_deviation(maxNormalDeviationDeg);
-      decimater.initialize();
-      decimater.decimate_to(nBoundary);
-      mesh.garbage_collection();
-      stats.interiorAfter = countInterior(mesh);
+    for (int pass = 0; pass < 4 && !interior.empty(); ++pass) {
+      std::vector<VH> left;
+      for (VH v : interior)
+        if (!mesh.status(v).deleted() && !collapseInterior(mesh, v, minCos)) left.push_back(v);
+      const bool progress = left.size() < interior.size();
+      interior = std::move(left);
+      if (!progress) break;
     }
     const int flips = delaunayFlips(mesh);
     stats.flips += flips;
-    if (stats.interiorAfter == 0 || flips == 0) break;
+    if (interior.empty()) break;
+    if (flips == 0 || round == 4) {
+      std::vector<VH> left;
+      for (VH v : interior)
+        if (!mesh.status(v).deleted() && !flipOutInterior(mesh, v, minCos)) left.push_back(v);
+      interior = std::move(left);
+      stats.flips += delaunayFlips(mesh);
+      break;
+    }
   }
+  mesh.garbage_collection();
+  stats.interiorAfter = countInterior(mesh);
   return stats;
 }
 

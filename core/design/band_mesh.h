@@ -5,7 +5,8 @@
 //    point per crossed edge, shared by the two faces of that edge); the negative parts (a triangle, or a quad
 //    split along its shorter diagonal) form an OpenMesh TriMesh whose boundary is the exact zero contour (plus
 //    any stretch of the domain boundary the band touches).
-// 2. decimateBand: OpenMesh DecimaterT (ModQuadricT + ModNormalFlippingT), boundary vertices locked, until only
+// 2. decimateBand: greedy halfedge collapses of the interior vertices (nearest legal neighbour, boundary ones
+//    first; no face turned by more than maxNormalDeviationDeg), boundary vertices kept, until only
 //    boundary vertices remain (interior vertices that cannot go are left); then Delaunay edge flips, which make
 //    the chordal axis follow the band's middle.
 // 3. chordalAxis: triangles classified by their boundary EDGES: T (two), S (one), J (none). Chains of S

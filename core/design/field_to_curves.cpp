@@ -2,6 +2,7 @@
 
 #include "core/mesh/bvh.h"
 #include "core/mesh/surface_path.h"
+#include "core/util/cpu_timer.h"
 #include "core/util/error.h"
 
 #include <Eigen/Eigenvalues>
@@ -238,12 +239,15 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
   if (!field.allFinite()) throw Error("field to curves: the design field contains NaN or infinity");
   FieldToCurvesResult result;
   auto& st = result.stats;
+  CpuLap lap;
 
   BandMesh band = buildBandMesh(body_, field);
+  st.seconds.band = lap.lap();
   st.bandVertices = static_cast<int>(band.mesh.n_vertices());
   st.bandFaces = static_cast<int>(band.mesh.n_faces());
   if (st.bandFaces == 0) return result;
   st.decimation = decimateBand(band.mesh, options_.maxNormalDeviationDeg);
+  st.seconds.decimation = lap.lap();
   const ChordalAxis axis = chordalAxis(band.mesh, options_.axis);
   st.terminalTriangles = axis.terminalTriangles;
   st.sleeveTriangles = axis.sleeveTriangles;
@@ -258,6 +262,7 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
       ++degree[c.startNode];
       ++degree[c.endNode];
     }
+  st.seconds.axis = lap.lap();
 
   // Terminals near the domain boundary run onto it.
   auto closestBoundary = [&](const Eigen::Vector3d& q, double& dist) {
@@ -429,9 +434,11 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
 
   if (options_.junctionReach > options_.junctionTrim)
     relocateJunctions(curves, degree, options_.junctionTrim, options_.junctionReach);
+  st.seconds.snaps = lap.lap();
 
   std::vector<SurfacePolyline> polylines;
   for (auto& c : curves) {
+    CpuLap curveLap;
     smooth(c, options_.smoothingIterations, options_.smoothingWeight);
     resample(c, options_.resampleSpacing);
     std::vector<SurfacePoint> sp(c.points.size());
@@ -443,6 +450,7 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
       }
     }
     if (c.closed() && sp.size() > 1) sp.back() = sp.front();
+    st.seconds.projection += curveLap.lap();
     // Join consecutive points by surface paths. A path much longer than its chord is a detour (a point
     // projected across a fold, e.g. the armpit): the point is skipped and the next one tried instead.
     SurfacePolyline line;
@@ -487,7 +495,9 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
       if (j >= sp.size()) break;
     }
     if (!line.empty()) polylines.push_back(std::move(line));
+    st.seconds.paths += curveLap.lap();
   }
+  lap.lap();
 
   CurveNetwork net = CurveNetwork::fromPolylines(body_, polylines, options_.graph);
   // Spurs left on the projected network (a terminal curve shorter than spurLength hanging off a junction,
@@ -601,6 +611,7 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
     kept.push_back(c.segments);
   }
   result.curves = dropped ? CurveNetwork::fromPolylines(body_, kept, options_.graph) : std::move(net);
+  st.seconds.cleanup = lap.lap();
   return result;
 }
 

@@ -37,6 +37,13 @@ struct FieldToCurvesStats {
   int terminalTriangles = 0, sleeveTriangles = 0, junctionTriangles = 0;
   int prunedBranches = 0, mergedJunctions = 0, droppedFragments = 0, boundarySnaps = 0, failedPaths = 0,
       skippedPoints = 0;
+  // Wall time of each stage (s): band cut, decimation (with Delaunay flips), chordal axis, boundary snaps and
+  // junction relocation, smoothing + resampling + projection to the body, surface paths, junction graph and
+  // network clean-up (spurs, bubbles, forks, fragments).
+  struct Seconds {
+    double band = 0, decimation = 0, axis = 0, snaps = 0, projection = 0, paths = 0, cleanup = 0;
+    double total() const { return band + decimation + axis + snaps + projection + paths + cleanup; }
+  } seconds;
 };
 
 struct FieldToCurvesResult {
