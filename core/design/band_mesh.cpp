@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <map>
+#include <limits>
 #include <numeric>
 
 namespace stylevo {
@@ -15,9 +15,11 @@ Eigen::Vector3d toEigen(const TriMesh::Point& p) {
   return Eigen::Vector3d(p[0], p[1], p[2]);
 }
 
-double angleAt(const Eigen::Vector3d& apex, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+// Cotangent of the angle at apex in the triangle (apex, a, b).
+double cotAt(const Eigen::Vector3d& apex, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   const Eigen::Vector3d u = a - apex, v = b - apex;
-  return std::atan2(u.cross(v).norm(), u.dot(v));
+  const double s = u.cross(v).norm();
+  return s > 0.0 ? u.dot(v) / s : -std::numeric_limits<double>::infinity();
 }
 
 } // namespace
@@ -28,7 +30,8 @@ BandMesh buildBandMesh(const Body& body, const DesignField& field) {
   const int nv = body.numVertices();
   auto negative = [&](int v) { return field[v] < 0.0; };
   std::vector<int> vertexIndex(nv, -1);
-  std::map<std::pair<int, int>, int> crossingIndex;
+  std::vector<int> crossingIndex(3 * static_cast<size_t>(body.numFaces()), -1); // by (face, edge)
+  const auto& adj = body.faceAdjacency();
 
   auto addPoint = [&](const Eigen::Vector3d& p, const SurfacePoint& sp) {
     band.mesh.add_vertex(TriMesh::Point(p.x(), p.y(), p.z()));
@@ -46,9 +49,7 @@ BandMesh buildBandMesh(const Body& body, const DesignField& field) {
   };
   auto crossing = [&](int f, int k) {
     const int a = F(f, k), b = F(f, (k + 1) % 3);
-    const auto key = std::minmax(a, b);
-    auto it = crossingIndex.find(key);
-    if (it != crossingIndex.end()) return it->second;
+    if (crossingIndex[3 * f + k] >= 0) return crossingIndex[3 * f + k];
     // t along a -> b; clamped away from the corners so no band triangle degenerates.
     const double t = std::clamp(field[a] / (field[a] - field[b]), 1e-3, 1.0 - 1e-3);
     Eigen::Vector3d bary = Eigen::Vector3d::Zero();
@@ -56,7 +57,10 @@ BandMesh buildBandMesh(const Body& body, const DesignField& field) {
     bary[(k + 1) % 3] = t;
     const Eigen::Vector3d p = (1.0 - t) * body.positions().row(a).transpose() + t * body.positions().row(b).transpose();
     const int idx = addPoint(p, SurfacePoint(f, bary));
-    crossingIndex[key] = idx;
+    crossingIndex[3 * f + k] = idx;
+    if (const int g = adj(f, k); g >= 0) // the same crossing for the face across the edge
+      for (int j = 0; j < 3; ++j)
+        if (F(g, j) == b && F(g, (j + 1) % 3) == a) crossingIndex[3 * g + j] = idx;
     return idx;
   };
 
@@ -106,7 +110,8 @@ int delaunayFlips(TriMesh& mesh) {
       const Eigen::Vector3d b = toEigen(mesh.point(mesh.to_vertex_handle(h0)));
       const Eigen::Vector3d c = toEigen(mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h0))));
       const Eigen::Vector3d d = toEigen(mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h1))));
-      if (angleAt(c, a, b) + angleAt(d, b, a) <= M_PI + 1e-9) continue;
+      // Opposite angles summing to more than pi: their cotangents sum below 0.
+      if (cotAt(c, a, b) + cotAt(d, b, a) >= -1e-9) continue;
       if (!mesh.is_flip_ok(eh)) continue;
       // Before: (a, b, c) and (b, a, d); after: (a, d, c) and (b, c, d).
       const Eigen::Vector3d nOld = (b - a).cross(c - a) + (a - b).cross(d - b);
@@ -284,7 +289,7 @@ AxisMesh axisMesh(const TriMesh& mesh) {
   m.oppEdge.assign(m.tri.size(), {-1, -1, -1});
   m.type.assign(m.tri.size(), 0);
   // Halfedge -> (face, k).
-  std::map<int, std::pair<int, int>> halfedgeSlot;
+  std::vector<std::pair<int, int>> halfedgeSlot(mesh.n_halfedges(), {-1, -1});
   for (auto fh : mesh.faces()) {
     const int f = faceIndex[fh.idx()];
     if (f < 0) continue;
@@ -304,10 +309,10 @@ AxisMesh axisMesh(const TriMesh& mesh) {
     for (auto h : mesh.fh_range(fh)) {
       if (k >= 3) break;
       const auto oh = mesh.opposite_halfedge_handle(h);
-      auto it = halfedgeSlot.find(oh.idx());
-      if (!mesh.is_boundary(oh) && it != halfedgeSlot.end()) {
-        m.oppFace[f][k] = it->second.first;
-        m.oppEdge[f][k] = it->second.second;
+      const auto& slot = halfedgeSlot[oh.idx()];
+      if (!mesh.is_boundary(oh) && slot.first >= 0) {
+        m.oppFace[f][k] = slot.first;
+        m.oppEdge[f][k] = slot.second;
       } else {
         ++m.type[f];
       }

@@ -44,40 +44,66 @@ void correctNearCurves(const Body& body, const SurfacePolyline& segments, double
   auto key = [](const Eigen::Vector3i& c) {
     return (static_cast<std::int64_t>(c.x() + 100000) * 200003 + (c.y() + 100000)) * 200003 + (c.z() + 100000);
   };
+  // Every segment is listed in the cells its box touches and in their neighbours, so a vertex finds all the
+  // segments within radius of it in its own cell: one look-up per vertex, and vertices in no listed cell (most of
+  // the body) cost only that look-up.
   std::unordered_map<std::int64_t, std::vector<int>> grid;
+  grid.reserve(64 * segments.size());
   std::vector<Eigen::Vector3d> A(segments.size()), B(segments.size());
   for (size_t i = 0; i < segments.size(); ++i) {
     A[i] = body.position(segments[i].start());
     B[i] = body.position(segments[i].end());
     const Eigen::Vector3i lo = cellOf(A[i].cwiseMin(B[i])), hi = cellOf(A[i].cwiseMax(B[i]));
-    for (int x = lo.x(); x <= hi.x(); ++x)
-      for (int y = lo.y(); y <= hi.y(); ++y)
-        for (int z = lo.z(); z <= hi.z(); ++z) grid[key(Eigen::Vector3i(x, y, z))].push_back(static_cast<int>(i));
+    for (int x = lo.x() - 1; x <= hi.x() + 1; ++x)
+      for (int y = lo.y() - 1; y <= hi.y() + 1; ++y)
+        for (int z = lo.z() - 1; z <= hi.z() + 1; ++z)
+          grid[key(Eigen::Vector3i(x, y, z))].push_back(static_cast<int>(i));
   }
-  // Vertex normals: area-weighted face normals.
-  Eigen::MatrixX3d vn = Eigen::MatrixX3d::Zero(body.numVertices(), 3);
-  for (int f = 0; f < body.numFaces(); ++f)
-    for (int k = 0; k < 3; ++k) vn.row(body.faces()(f, k)) += body.faceAreas()[f] * body.faceNormals().row(f);
+  const auto& FN = body.faceNormals();
+  // Per segment: the start, direction, 1 / squared length, midpoint and half length (a bounding sphere for a cheap
+  // rejection), and its face's normal.
+  struct Seg {
+    Eigen::Vector3d a, ab, mid, n;
+    double invL2, reach2;
+  };
+  std::vector<Seg> segs(segments.size());
+  for (size_t i = 0; i < segments.size(); ++i) {
+    Seg& q = segs[i];
+    q.a = A[i];
+    q.ab = B[i] - A[i];
+    const double l2 = q.ab.squaredNorm();
+    q.invL2 = l2 > 0.0 ? 1.0 / l2 : 0.0;
+    q.mid = 0.5 * (A[i] + B[i]);
+    const double reach = radius + 0.5 * std::sqrt(l2);
+    q.reach2 = reach * reach;
+    q.n = FN.row(segments[i].face).transpose();
+  }
+  // Vertex normals: area-weighted face normals (only the vertices near a curve use them).
+  std::vector<Eigen::Vector3d> vn(body.numVertices(), Eigen::Vector3d::Zero());
+  for (int f = 0; f < body.numFaces(); ++f) {
+    const Eigen::Vector3d an = body.faceAreas()[f] * FN.row(f).transpose();
+    for (int k = 0; k < 3; ++k) vn[body.faces()(f, k)] += an;
+  }
+  const double r2 = radius * radius;
   for (int v = 0; v < body.numVertices(); ++v) {
     const Eigen::Vector3d p = body.positions().row(v).transpose();
-    const Eigen::Vector3d n = vn.row(v).normalized().transpose();
-    const Eigen::Vector3i c = cellOf(p);
-    double best = g[v];
-    for (int x = c.x() - 1; x <= c.x() + 1; ++x)
-      for (int y = c.y() - 1; y <= c.y() + 1; ++y)
-        for (int z = c.z() - 1; z <= c.z() + 1; ++z) {
-          auto it = grid.find(key(Eigen::Vector3i(x, y, z)));
-          if (it == grid.end()) continue;
-          for (int i : it->second) {
-            if (body.faceNormals().row(segments[i].face).dot(n) < 0.5) continue; // the other side of a crease
-            const Eigen::Vector3d ab = B[i] - A[i];
-            const double l2 = ab.squaredNorm();
-            const double t = l2 > 0.0 ? std::clamp((p - A[i]).dot(ab) / l2, 0.0, 1.0) : 0.0;
-            const double d = (A[i] + t * ab - p).norm();
-            if (d < radius) best = std::min(best, d);
-          }
-        }
-    g[v] = best;
+    const auto it = grid.find(key(cellOf(p)));
+    if (it == grid.end()) continue;
+    const Eigen::Vector3d n = vn[v].normalized();
+    double best2 = std::min(r2, g[v] * g[v]);
+    bool found = false;
+    for (int i : it->second) {
+      const Seg& q = segs[i];
+      if ((p - q.mid).squaredNorm() >= q.reach2) continue;
+      if (q.n.dot(n) < 0.5) continue; // the other side of a crease
+      const double t = std::clamp((p - q.a).dot(q.ab) * q.invL2, 0.0, 1.0);
+      const double d2 = (q.a + t * q.ab - p).squaredNorm();
+      if (d2 < best2) {
+        best2 = d2;
+        found = true;
+      }
+    }
+    if (found) g[v] = std::sqrt(best2);
   }
   // The corners of every face a segment runs through get their exact distance to it whatever their normal:
   // inside one face the straight distance is the surface distance. In a sharp fold (the front of the armpit on

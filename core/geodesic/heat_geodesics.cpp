@@ -16,7 +16,6 @@
 #include <numeric>
 #include <string>
 #include <thread>
-#include <unordered_map>
 
 namespace stylevo {
 
@@ -30,6 +29,7 @@ struct HeatGeodesicSolver::Factors {
   std::vector<int> component; // #V connected component of each vertex
   std::vector<double> componentArea;
   int numComponents = 0;
+  std::vector<int> vertexFaceStart, vertexFaces; // faces around each vertex (CSR)
 };
 
 namespace {
@@ -183,15 +183,15 @@ Eigen::Vector3d closestOnSegment(const Eigen::Vector3d& x, const SourceElement& 
 
 // Mean over face f of the unit vector pointing away from the nearest of its source elements (the gradient of the
 // distance to them), by the centroid rule on an n x n subdivision of the face.
-Eigen::Vector3d meanDirectionAway(const Body& body, int f, const std::vector<SourceElement>& elements, int n) {
+Eigen::Vector3d meanDirectionAway(const Body& body, int f, const SourceElement* elements, int numElements, int n) {
   const Eigen::Vector3d c0 = body.corner(f, 0), c1 = body.corner(f, 1), c2 = body.corner(f, 2);
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   auto sample = [&](double i, double j) { // sub-triangle centroid at lattice coordinates (i, j) / n
     const Eigen::Vector3d x = c0 + (i / n) * (c1 - c0) + (j / n) * (c2 - c0);
     Eigen::Vector3d best = Eigen::Vector3d::Zero();
     double bestDist = std::numeric_limits<double>::infinity();
-    for (const SourceElement& e : elements) {
-      const Eigen::Vector3d d = x - closestOnSegment(x, e);
+    for (int i = 0; i < numElements; ++i) {
+      const Eigen::Vector3d d = x - closestOnSegment(x, elements[i]);
       const double l = d.norm();
       if (l < bestDist) {
         bestDist = l;
@@ -252,6 +252,17 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Body& body, HeatGeodesicOptions opt
     }
     fac.component[i] = rootComponent[r];
     fac.componentArea[fac.component[i]] += body.vertexAreas()(i);
+  }
+
+  fac.vertexFaceStart.assign(nv + 1, 0);
+  for (int f = 0; f < body.numFaces(); ++f)
+    for (int k = 0; k < 3; ++k) ++fac.vertexFaceStart[body.faces()(f, k) + 1];
+  for (int i = 0; i < nv; ++i) fac.vertexFaceStart[i + 1] += fac.vertexFaceStart[i];
+  fac.vertexFaces.resize(fac.vertexFaceStart[nv]);
+  {
+    std::vector<int> fill(fac.vertexFaceStart.begin(), fac.vertexFaceStart.end() - 1);
+    for (int f = 0; f < body.numFaces(); ++f)
+      for (int k = 0; k < 3; ++k) fac.vertexFaces[fill[body.faces()(f, k)]++] = f;
   }
 
   const SparseMatrix heatLaplacian = options.intrinsicDelaunay ? intrinsicDelaunayLaplacian(body, &intrinsicFlips_)
@@ -359,22 +370,18 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<SurfacePoint>& po
   if (points.empty() && segments.empty())
     throw Error(body.name() + ": geodesic distance query without any source point or segment");
 
-  // Source elements (a point is a segment with a == b) by the faces they lie in, and the heat they deposit: a point's
-  // mass is pointWeight(), a segment's its length.
-  std::unordered_map<int, std::vector<SourceElement>> byFace;
-  std::vector<int> sourceFaces;
-  auto addElement = [&](int f, const SourceElement& e) {
-    auto& list = byFace[f];
-    if (list.empty()) sourceFaces.push_back(f);
-    list.push_back(e);
-  };
+  // Source elements (a point is a segment with a == b) with the faces they lie in, and the heat they deposit: a
+  // point's mass is pointWeight(), a segment's its length. Flat arrays sorted by face (no per-face containers), so
+  // the per-source work is a few arithmetic operations and the query stays at its back-substitutions.
+  std::vector<std::pair<int, SourceElement>> elements;
+  elements.reserve(points.size() + segments.size());
   Eigen::VectorXd u0 = Eigen::VectorXd::Zero(nv);
   const double w = pointWeight();
   const double tinyLength = 1e-9 * body.meanEdgeLength();
   auto addPoint = [&](const SurfacePoint& p) {
     for (int k = 0; k < 3; ++k) u0(body.faces()(p.face, k)) += w * p.bary(k);
     const Eigen::Vector3d x = body.position(p);
-    addElement(p.face, {x, x});
+    elements.push_back({p.face, {x, x}});
     // A point on a vertex or an edge also lies in the faces around it.
     int zeros = 0, nonzero = -1;
     for (int k = 0; k < 3; ++k) {
@@ -384,14 +391,14 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<SurfacePoint>& po
         nonzero = k;
     }
     if (zeros == 2) {
-      const TriMesh::VertexHandle vh(body.faces()(p.face, nonzero));
-      for (auto fh : body.mesh().vf_range(vh))
-        if (fh.idx() != p.face) addElement(fh.idx(), {x, x});
+      const int v = body.faces()(p.face, nonzero);
+      for (int i = fac.vertexFaceStart[v]; i < fac.vertexFaceStart[v + 1]; ++i)
+        if (fac.vertexFaces[i] != p.face) elements.push_back({fac.vertexFaces[i], {x, x}});
     } else if (zeros == 1) {
       for (int k = 0; k < 3; ++k) {
         // Edge k (corners k, k+1) holds the point when the opposite corner's coordinate is ~0.
         if (p.bary((k + 2) % 3) < 1e-9 && body.faceAdjacency()(p.face, k) >= 0)
-          addElement(body.faceAdjacency()(p.face, k), {x, x});
+          elements.push_back({body.faceAdjacency()(p.face, k), {x, x}});
       }
     }
   };
@@ -410,10 +417,23 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<SurfacePoint>& po
       continue;
     }
     for (int k = 0; k < 3; ++k) u0(body.faces()(s.face, k)) += len * 0.5 * (s.a(k) + s.b(k));
-    addElement(s.face, {pa, pb});
+    elements.push_back({s.face, {pa, pb}});
   }
   if (!(u0.cwiseAbs().sum() > 0.0))
     throw Error(body.name() + ": geodesic sources deposit no heat (barycentric coordinates all zero?)");
+  std::stable_sort(elements.begin(), elements.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<SourceElement> sorted(elements.size());
+  std::vector<int> sourceFaces, sourceStart; // faces holding sources; their elements sorted[start[i], start[i+1])
+  std::vector<int> faceSource(nf, -1);       // index into sourceFaces, or -1
+  for (size_t i = 0; i < elements.size(); ++i) {
+    sorted[i] = elements[i].second;
+    if (i == 0 || elements[i].first != elements[i - 1].first) {
+      faceSource[elements[i].first] = static_cast<int>(sourceFaces.size());
+      sourceFaces.push_back(elements[i].first);
+      sourceStart.push_back(static_cast<int>(i));
+    }
+  }
+  sourceStart.push_back(static_cast<int>(elements.size()));
 
   // 1. Heat.
   Eigen::VectorXd u = fac.heat.solve(u0);
@@ -431,7 +451,9 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<SurfacePoint>& po
     else
       x.segment<3>(3 * f).setZero();
   }
-  for (int f : sourceFaces) x.segment<3>(3 * f) = meanDirectionAway(body, f, byFace[f], 8);
+  for (size_t i = 0; i < sourceFaces.size(); ++i)
+    x.segment<3>(3 * sourceFaces[i]) =
+        meanDirectionAway(body, sourceFaces[i], sorted.data() + sourceStart[i], sourceStart[i + 1] - sourceStart[i], 8);
 
   // 3. Poisson.
   const Eigen::VectorXd div = body.divergence() * x;
@@ -439,42 +461,36 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<SurfacePoint>& po
 
   // 4. Shift per component. The corners of the source faces and of the ring of faces around them (sharing a vertex
   // with one) have a known distance, to the sources of the source faces they touch (a geodesic that short is
-  // straight): the constant is the mean of phi minus that distance over them.
-  std::unordered_map<int, std::vector<int>> ringSources; // ring face -> the source faces it touches
-  std::vector<int> ringFaces;
-  for (int f : sourceFaces) {
-    for (int k = 0; k < 3; ++k) {
-      for (auto fh : body.mesh().vf_range(TriMesh::VertexHandle(body.faces()(f, k)))) {
-        const int g = fh.idx();
-        if (byFace.count(g)) continue;
-        auto& list = ringSources[g];
-        if (list.empty()) ringFaces.push_back(g);
-        if (std::find(list.begin(), list.end(), f) == list.end()) list.push_back(f);
-      }
-    }
-  }
-  std::unordered_map<int, std::vector<SourceElement>> ring;
-  for (int g : ringFaces) {
-    auto& list = ring[g];
-    for (int f : ringSources[g]) list.insert(list.end(), byFace[f].begin(), byFace[f].end());
-  }
-  std::vector<double> offset(fac.numComponents, 0.0);
-  std::vector<int> count(fac.numComponents, 0);
-  std::unordered_map<int, double> cornerDistance;
-  auto addCorners = [&](int f, const std::vector<SourceElement>& elements) {
+  // straight): the constant is the mean of phi minus that distance over them. Every (source face, ring face) pair
+  // is visited through the vertices they share, possibly more than once: the minimum does not mind.
+  std::vector<double> known(nv, std::numeric_limits<double>::infinity());
+  std::vector<int> touched;
+  auto addCorners = [&](int f, int source) {
     for (int k = 0; k < 3; ++k) {
       const int v = body.faces()(f, k);
       const Eigen::Vector3d c = body.positions().row(v).transpose();
-      double best = std::numeric_limits<double>::infinity();
-      for (const SourceElement& e : elements) best = std::min(best, (c - closestOnSegment(c, e)).norm());
-      auto [it, inserted] = cornerDistance.emplace(v, best);
-      if (!inserted) it->second = std::min(it->second, best);
+      double best = known[v];
+      if (best == std::numeric_limits<double>::infinity()) touched.push_back(v);
+      for (int e = sourceStart[source]; e < sourceStart[source + 1]; ++e)
+        best = std::min(best, (c - closestOnSegment(c, sorted[e])).norm());
+      known[v] = best;
     }
   };
-  for (int f : sourceFaces) addCorners(f, byFace[f]);
-  for (int f : ringFaces) addCorners(f, ring[f]);
-  for (const auto& [v, dist] : cornerDistance) {
-    offset[fac.component[v]] += phi(v) - dist;
+  for (size_t i = 0; i < sourceFaces.size(); ++i) {
+    const int f = sourceFaces[i];
+    addCorners(f, static_cast<int>(i));
+    for (int k = 0; k < 3; ++k) {
+      const int v = body.faces()(f, k);
+      for (int j = fac.vertexFaceStart[v]; j < fac.vertexFaceStart[v + 1]; ++j) {
+        const int g = fac.vertexFaces[j];
+        if (faceSource[g] < 0) addCorners(g, static_cast<int>(i));
+      }
+    }
+  }
+  std::vector<double> offset(fac.numComponents, 0.0);
+  std::vector<int> count(fac.numComponents, 0);
+  for (int v : touched) {
+    offset[fac.component[v]] += phi(v) - known[v];
     ++count[fac.component[v]];
   }
   for (int i = 0; i < nv; ++i) {
