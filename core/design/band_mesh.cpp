@@ -100,28 +100,44 @@ namespace {
 // Delaunay flips: an interior edge whose opposite angles sum to more than pi is flipped when the flip keeps
 // both triangles facing the same way as before. Returns the number of flips.
 int delaunayFlips(TriMesh& mesh) {
+  // A work list of edges to test: all at first, then the four outer edges of every flipped pair.
+  std::vector<TriMesh::EdgeHandle> queue;
+  std::vector<char> queued(mesh.n_edges(), 0);
+  for (auto eh : mesh.edges()) {
+    queue.push_back(eh);
+    queued[eh.idx()] = 1;
+  }
+  std::reverse(queue.begin(), queue.end()); // pop_back then visits edges in index order
   int total = 0;
-  for (int pass = 0; pass < 20; ++pass) {
-    int flips = 0;
-    for (auto eh : mesh.edges()) {
-      if (mesh.is_boundary(eh)) continue;
-      const auto h0 = mesh.halfedge_handle(eh, 0), h1 = mesh.halfedge_handle(eh, 1);
-      const Eigen::Vector3d a = toEigen(mesh.point(mesh.from_vertex_handle(h0)));
-      const Eigen::Vector3d b = toEigen(mesh.point(mesh.to_vertex_handle(h0)));
-      const Eigen::Vector3d c = toEigen(mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h0))));
-      const Eigen::Vector3d d = toEigen(mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h1))));
-      // Opposite angles summing to more than pi: their cotangents sum below 0.
-      if (cotAt(c, a, b) + cotAt(d, b, a) >= -1e-9) continue;
-      if (!mesh.is_flip_ok(eh)) continue;
-      // Before: (a, b, c) and (b, a, d); after: (a, d, c) and (b, c, d).
-      const Eigen::Vector3d nOld = (b - a).cross(c - a) + (a - b).cross(d - b);
-      const Eigen::Vector3d n1 = (d - a).cross(c - a), n2 = (c - b).cross(d - b);
-      if (n1.dot(nOld) <= 0.0 || n2.dot(nOld) <= 0.0) continue;
-      mesh.flip(eh);
-      ++flips;
+  const size_t maxFlips = 20 * mesh.n_edges();
+  while (!queue.empty() && static_cast<size_t>(total) < maxFlips) {
+    const auto eh = queue.back();
+    queue.pop_back();
+    queued[eh.idx()] = 0;
+    if (mesh.status(eh).deleted() || mesh.is_boundary(eh)) continue;
+    const auto h0 = mesh.halfedge_handle(eh, 0), h1 = mesh.halfedge_handle(eh, 1);
+    const Eigen::Vector3d a = toEigen(mesh.point(mesh.from_vertex_handle(h0)));
+    const Eigen::Vector3d b = toEigen(mesh.point(mesh.to_vertex_handle(h0)));
+    const Eigen::Vector3d c = toEigen(mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h0))));
+    const Eigen::Vector3d d = toEigen(mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h1))));
+    // Opposite angles summing to more than pi: their cotangents sum below 0.
+    if (cotAt(c, a, b) + cotAt(d, b, a) >= -1e-9) continue;
+    if (!mesh.is_flip_ok(eh)) continue;
+    // Before: (a, b, c) and (b, a, d); after: (a, d, c) and (b, c, d).
+    const Eigen::Vector3d nOld = (b - a).cross(c - a) + (a - b).cross(d - b);
+    const Eigen::Vector3d n1 = (d - a).cross(c - a), n2 = (c - b).cross(d - b);
+    if (n1.dot(nOld) <= 0.0 || n2.dot(nOld) <= 0.0) continue;
+    const std::array<TriMesh::HalfedgeHandle, 4> outer = {mesh.next_halfedge_handle(h0), mesh.prev_halfedge_handle(h0),
+                                                          mesh.next_halfedge_handle(h1), mesh.prev_halfedge_handle(h1)};
+    mesh.flip(eh);
+    ++total;
+    for (const auto h : outer) {
+      const auto e = mesh.edge_handle(h);
+      if (!queued[e.idx()]) {
+        queued[e.idx()] = 1;
+        queue.push_back(e);
+      }
     }
-    total += flips;
-    if (flips == 0) break;
   }
   return total;
 }
@@ -136,13 +152,6 @@ int countInterior(const TriMesh& mesh) {
 } // namespace
 
 namespace {
-
-Eigen::Vector3d faceNormalWith(const TriMesh& mesh, TriMesh::FaceHandle fh, VH moved, const Eigen::Vector3d& to) {
-  std::array<Eigen::Vector3d, 3> p;
-  int k = 0;
-  for (auto vh : mesh.fv_range(fh)) p[k++] = vh == moved ? to : toEigen(mesh.point(vh));
-  return (p[1] - p[0]).cross(p[2] - p[0]);
-}
 
 // Collapses interior vertex v into one of its neighbours: the nearest one for which the collapse is topologically
 // legal and turns no remaining face by more than the allowed deviation (nor makes it degenerate). Boundary
@@ -164,11 +173,13 @@ bool collapseInterior(TriMesh& mesh, VH v, double minCos) {
     const VH w = mesh.to_vertex_handle(h);
     const Eigen::Vector3d pw = toEigen(mesh.point(w));
     bool ok = true;
-    for (auto fh : mesh.vf_range(v)) {
-      bool hasW = false;
-      for (auto u : mesh.fv_range(fh)) hasW |= u == w;
-      if (hasW) continue; // removed by the collapse
-      const Eigen::Vector3d n0 = faceNormalWith(mesh, fh, v, pv), n1 = faceNormalWith(mesh, fh, v, pw);
+    for (auto o : mesh.voh_range(v)) { // face (v, a, b) of every outgoing halfedge v -> a
+      if (mesh.is_boundary(o)) continue;
+      const auto n = mesh.next_halfedge_handle(o);
+      const VH va = mesh.to_vertex_handle(o), vb = mesh.to_vertex_handle(n);
+      if (va == w || vb == w) continue; // removed by the collapse
+      const Eigen::Vector3d pa = toEigen(mesh.point(va)), pb = toEigen(mesh.point(vb));
+      const Eigen::Vector3d n0 = (pa - pv).cross(pb - pv), n1 = (pa - pw).cross(pb - pw);
       const double l0 = n0.norm(), l1 = n1.norm();
       if (!(l1 > 1e-12 * std::max(l0, 1e-30)) || n0.dot(n1) < minCos * l0 * l1) {
         ok = false;
