@@ -168,6 +168,65 @@ void relocateJunctions(std::vector<AxisCurve>& curves, const std::vector<int>& d
   }
 }
 
+double axisLength(const AxisCurve& c) {
+  double len = 0.0;
+  for (size_t i = 1; i < c.points.size(); ++i) len += (c.points[i] - c.points[i - 1]).norm();
+  return len;
+}
+
+// Two junctions joined by an axis curve shorter than maxLength are one X junction whose band triangles spread
+// apart (two bands crossing at a shallow angle overlap over up to 2 deltaD / sin(angle / 2)): the link goes, the
+// other curves end at its middle (relocateJunctions then moves them to where their branches meet). Shortest
+// links first. Returns the number of merges.
+int mergeShortLinks(std::vector<AxisCurve>& curves, std::vector<int>& degree, double maxLength) {
+  int merges = 0;
+  while (true) {
+    int best = -1;
+    double bestLength = maxLength;
+    for (int i = 0; i < static_cast<int>(curves.size()); ++i) {
+      const AxisCurve& c = curves[i];
+      if (c.closed() || c.startNode == c.endNode || degree[c.startNode] < 3 || degree[c.endNode] < 3) continue;
+      const double len = axisLength(c);
+      if (len < bestLength) {
+        bestLength = len;
+        best = i;
+      }
+    }
+    if (best < 0) return merges;
+    const int a = curves[best].startNode, b = curves[best].endNode;
+    const AxisCurve& link = curves[best];
+    // The link's middle (by arc length).
+    Eigen::Vector3d mid = link.points.back();
+    double s = 0.0;
+    for (size_t i = 1; i < link.points.size(); ++i) {
+      const double seg = (link.points[i] - link.points[i - 1]).norm();
+      if (s + seg >= 0.5 * bestLength) {
+        const double t = seg > 0.0 ? std::clamp((0.5 * bestLength - s) / seg, 0.0, 1.0) : 0.0;
+        mid = link.points[i - 1] + t * (link.points[i] - link.points[i - 1]);
+        break;
+      }
+      s += seg;
+    }
+    curves.erase(curves.begin() + best);
+    degree[a] += degree[b] - 2;
+    degree[b] = 0;
+    for (AxisCurve& c : curves) {
+      if (c.closed()) continue;
+      if (c.startNode == b) c.startNode = a;
+      if (c.endNode == b) c.endNode = a;
+      if (c.startNode == a) {
+        c.points.front() = mid;
+        c.exact.front() = std::nullopt;
+      }
+      if (c.endNode == a) {
+        c.points.back() = mid;
+        c.exact.back() = std::nullopt;
+      }
+    }
+    ++merges;
+  }
+}
+
 void smooth(AxisCurve& c, int iterations, double w) {
   auto& p = c.points;
   const bool closed = c.closed() && p.size() > 3 && (p.front() - p.back()).norm() < 1e-9;
@@ -432,6 +491,7 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
     }
   }
 
+  if (options_.xJunctionLength > 0.0) st.mergedLinks = mergeShortLinks(curves, degree, options_.xJunctionLength);
   if (options_.junctionReach > options_.junctionTrim)
     relocateJunctions(curves, degree, options_.junctionTrim, options_.junctionReach);
   st.seconds.snaps = lap.lap();

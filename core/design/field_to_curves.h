@@ -25,9 +25,13 @@ struct FieldToCurvesOptions {
   double spurLength = 8.0;             // cm: terminal curves shorter than this hanging off a junction are removed
   double junctionTrim = 1.0;           // cm: junctions move to the intersection of lines fitted to their branches
   double junctionReach = 4.0;          //     between trim and reach from them (reach <= trim: keep centroids)
-  int smoothingIterations = 3;         // Laplacian passes over the axis points before projection
-  double smoothingWeight = 0.5;        // step of each pass, in (0, 1]
-  double resampleSpacing = 0.5;        // cm: resample the smoothed axis at this spacing (0 keeps its points)
+  // cm: two junctions joined by an axis curve shorter than this are one X junction (bands crossing at a shallow
+  // angle spread their junction triangles up to ~4.3 cm apart on the exemplars; the shortest junction-to-junction
+  // curve a design keeps is ~6 cm). 0: no merging.
+  double xJunctionLength = 5.0;
+  int smoothingIterations = 3;  // Laplacian passes over the axis points before projection
+  double smoothingWeight = 0.5; // step of each pass, in (0, 1]
+  double resampleSpacing = 0.5; // cm: resample the smoothed axis at this spacing (0 keeps its points)
   JunctionGraphOptions graph;
 };
 
@@ -35,8 +39,8 @@ struct FieldToCurvesStats {
   int bandVertices = 0, bandFaces = 0;
   DecimationStats decimation;
   int terminalTriangles = 0, sleeveTriangles = 0, junctionTriangles = 0;
-  int prunedBranches = 0, mergedJunctions = 0, droppedFragments = 0, boundarySnaps = 0, failedPaths = 0,
-      skippedPoints = 0;
+  int prunedBranches = 0, mergedJunctions = 0, mergedLinks = 0, droppedFragments = 0, boundarySnaps = 0,
+      failedPaths = 0, skippedPoints = 0;
   // Wall time of each stage (s): band cut, decimation (with Delaunay flips), chordal axis, boundary snaps and
   // junction relocation, smoothing + resampling + projection to the body, surface paths, junction graph and
   // network clean-up (spurs, bubbles, forks, fragments).
