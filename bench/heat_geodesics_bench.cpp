@@ -1,8 +1,10 @@
 // Heat-method geodesic distance: precompute (factorisations) and query cost on icospheres of 10k / 40k / 160k
 // vertices and on the default generated body (closed) and its full-suit garment domain (open: the heat step is
 // solved twice, Neumann and Dirichlet), alongside one back-substitution pair (heat + Poisson) of the same factors:
-// the floor a query can approach. Run in Release: build/<dir>/bench/heat_geodesics_bench
+// the floor a query can approach; point queries from 1, 20, 200 and 1000 random face points, and an exemplar's curve
+// segments on the domain. Run in Release: build/<dir>/bench/heat_geodesics_bench
 #include "core/anatomy/body_generator.h"
+#include "core/design/exemplars.h"
 #include "core/geodesic/heat_geodesics.h"
 #include "core/mesh/primitives.h"
 
@@ -165,6 +167,82 @@ void BM_BackSubstitutionPair(benchmark::State& state) {
   setLabel(state, *s.body);
 }
 
+// N random face points (the same for every run: seeded) as sources on the default body (subject 3), next to
+// BM_BackSubstitutionPair/subject:3: the query's cost over its floor is the per-source work.
+void BM_QueryRandomPoints(benchmark::State& state) {
+  std::string why;
+  Subject* sp = subject(3, &why);
+  if (!sp) {
+    state.SkipWithError(("default body unavailable: " + why).c_str());
+    return;
+  }
+  const Body& body = *sp->body;
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> face(0, body.numFaces() - 1);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<SurfacePoint> src;
+  for (int i = 0; i < state.range(0); ++i) {
+    double a = u(rng), b = u(rng);
+    if (a + b > 1.0) {
+      a = 1.0 - a;
+      b = 1.0 - b;
+    }
+    src.emplace_back(face(rng), Eigen::Vector3d(1.0 - a - b, a, b));
+  }
+  for (auto _ : state) {
+    Eigen::VectorXd d = sp->solver->distance(src);
+    benchmark::DoNotOptimize(d.data());
+  }
+  state.counters["sources"] = static_cast<double>(src.size());
+}
+
+// An exemplar's curve segments (raglan, about 1000) on the default body's garment domain with the design-field
+// options (Neumann heat step only: one heat and one Poisson back-substitution), next to that solver's pair.
+struct DesignSubject {
+  std::unique_ptr<HeatGeodesicSolver> solver;
+  SurfacePolyline segments;
+};
+DesignSubject* designSubject(std::string* why) {
+  static std::unique_ptr<DesignSubject> s;
+  if (s) return s.get();
+  const DefaultBody* def = defaultBody(why);
+  if (!def) return nullptr;
+  s = std::make_unique<DesignSubject>();
+  HeatGeodesicOptions o;
+  o.averageBoundaryConditions = false;
+  s->solver = std::make_unique<HeatGeodesicSolver>(def->domain.surface, o);
+  s->segments = makeExemplar(def->domain, "raglan").curves.allSegments();
+  return s.get();
+}
+
+void BM_QueryExemplarSegments(benchmark::State& state) {
+  std::string why;
+  DesignSubject* s = designSubject(&why);
+  if (!s) {
+    state.SkipWithError(("default body unavailable: " + why).c_str());
+    return;
+  }
+  for (auto _ : state) {
+    Eigen::VectorXd d = s->solver->distance(s->segments);
+    benchmark::DoNotOptimize(d.data());
+  }
+  state.counters["segments"] = static_cast<double>(s->segments.size());
+}
+
+void BM_ExemplarBackSubstitutionPair(benchmark::State& state) {
+  std::string why;
+  DesignSubject* s = designSubject(&why);
+  if (!s) {
+    state.SkipWithError(("default body unavailable: " + why).c_str());
+    return;
+  }
+  Eigen::VectorXd rhs = Eigen::VectorXd::Ones(s->solver->body().numVertices());
+  for (auto _ : state) {
+    Eigen::VectorXd phi = s->solver->solvePoisson(s->solver->solveHeat(rhs));
+    benchmark::DoNotOptimize(phi.data());
+  }
+}
+
 void subjects(benchmark::internal::Benchmark* b) {
   for (int i = 0; i <= 4; ++i) b->Arg(i);
   b->ArgName("subject"); // 0,1,2: icosphere s=5,6,7; 3: default body; 4: its garment domain
@@ -178,3 +256,6 @@ BENCHMARK(BM_PrecomputeOneThread)->Apply(subjects);
 BENCHMARK(BM_QueryPoint)->Apply(subjects);
 BENCHMARK(BM_QueryCurve)->Apply(subjects);
 BENCHMARK(BM_BackSubstitutionPair)->Apply(subjects);
+BENCHMARK(BM_QueryRandomPoints)->Arg(1)->Arg(20)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_QueryExemplarSegments)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ExemplarBackSubstitutionPair)->Unit(benchmark::kMillisecond);

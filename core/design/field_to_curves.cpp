@@ -467,7 +467,7 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
         // the terminal's distance from the middle) go, so the curve runs straight into the middle. Left in, the
         // kink skews the next band's flat end towards that corner and the middle creeps along the cuff.
         const double tm = (pos - (end == 0 ? c.points.front() : c.points.back())).norm();
-        const double trimRadius = 2.5 * tm;
+        const double trimRadius = std::max(options_.flatEndTrim * tm, options_.flatEndTrimMin);
         if (end == 0) {
           std::reverse(c.points.begin(), c.points.end());
           std::reverse(c.exact.begin(), c.exact.end());

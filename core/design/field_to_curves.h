@@ -21,10 +21,16 @@ struct FieldToCurvesOptions {
   ChordalAxisOptions axis;             // pruning (minSleeve = 3) and X merging (1 cm ~ deltaD)
   double maxNormalDeviationDeg = 90.0; // decimater's normal-flip guard
   double boundarySnapDistance = 2.0;   // cm: a terminal this close to the domain boundary is extended onto it
-  double minFragmentLength = 5.0;      // cm: free curves and closed loops shorter than this are noise
-  double spurLength = 8.0;             // cm: terminal curves shorter than this hanging off a junction are removed
-  double junctionTrim = 1.0;           // cm: junctions move to the intersection of lines fitted to their branches
-  double junctionReach = 4.0;          //     between trim and reach from them (reach <= trim: keep centroids)
+  // A terminal snapped to the middle of a band's flat end at the boundary first loses its axis points within
+  // max(flatEndTrim x its distance to that middle, flatEndTrimMin) of it: the axis bends towards the corner of the
+  // flat end where it stops, over about a band width. The floor makes the result insensitive to the factor (the
+  // factor alone passed only in 2.25-3; with the floor 0-4 give the same curves within noise, see the tests).
+  double flatEndTrim = 2.5;
+  double flatEndTrimMin = 3.0;    // cm
+  double minFragmentLength = 5.0; // cm: free curves and closed loops shorter than this are noise
+  double spurLength = 8.0;        // cm: terminal curves shorter than this hanging off a junction are removed
+  double junctionTrim = 1.0;      // cm: junctions move to the intersection of lines fitted to their branches
+  double junctionReach = 4.0;     //     between trim and reach from them (reach <= trim: keep centroids)
   // cm: two junctions joined by an axis curve shorter than this are one X junction (bands crossing at a shallow
   // angle spread their junction triangles up to ~4.3 cm apart on the exemplars; the shortest junction-to-junction
   // curve a design keeps is ~6 cm). 0: no merging.
