@@ -43,6 +43,14 @@ public:
   //   unit-density line then match at distance 20 sqrt(t) (see the .cpp), so mixing points and curves gives the
   //   distance to their union rather than favouring either kind.
   // A segment shorter than 1e-9 mean edge lengths counts as a point at its start.
+  // Cost: the heat and Poisson back-substitutions (three on open bodies when averaging boundary conditions), a
+  // gradient and a divergence product, plus per source face 64 exact-direction samples and the exact distances of
+  // the corners of its face ring: O(1) each, on flat arrays sorted by face (no hash maps). Measured on the default
+  // body (34k vertices, same run, heavily loaded machine, CPU ms): one pair 6-8, 1 source 7.4, 20 sources 7.7,
+  // 200 sources 8.5, 1000 sources 12.0 (before: 7.8 / 8.0 / 9.9 / 20.7); the per-source work left (~4 us, mostly
+  // cache misses on the face ring of a random source) buys: a zero set at the exact curve inside its faces instead
+  // of at the nearest vertices, and an additive constant that gives the near-source vertices their straight
+  // distances (the heat step alone is off by a few mm to cm there: at junctions, in creases, at the boundary).
   // Throws Error when there is no source or a source is not a valid point of this body. Const and thread-safe.
   Eigen::VectorXd distance(const std::vector<SurfacePoint>& points, const SurfacePolyline& segments = {}) const;
   Eigen::VectorXd distance(const SurfacePolyline& segments) const { return distance({}, segments); }
