@@ -190,8 +190,8 @@ Eigen::Vector3d meanDirectionAway(const Body& body, int f, const SourceElement* 
     const Eigen::Vector3d x = c0 + (i / n) * (c1 - c0) + (j / n) * (c2 - c0);
     Eigen::Vector3d best = Eigen::Vector3d::Zero();
     double bestDist = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < numElements; ++i) {
-      const Eigen::Vector3d d = x - closestOnSegment(x, elements[i]);
+    for (int e = 0; e < numElements; ++e) {
+      const Eigen::Vector3d d = x - closestOnSegment(x, elements[e]);
       const double l = d.norm();
       if (l < bestDist) {
         bestDist = l;
