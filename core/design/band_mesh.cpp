@@ -1,13 +1,9 @@
 #include "core/design/band_mesh.h"
 
-#include <OpenMesh/Tools/Decimater/DecimaterT.hh>
-#include <OpenMesh/Tools/Decimater/ModNormalFlippingT.hh>
-#include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <map>
+#include <limits>
 #include <numeric>
 
 namespace stylevo {
@@ -19,9 +15,11 @@ Eigen::Vector3d toEigen(const TriMesh::Point& p) {
   return Eigen::Vector3d(p[0], p[1], p[2]);
 }
 
-double angleAt(const Eigen::Vector3d& apex, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+// Cotangent of the angle at apex in the triangle (apex, a, b).
+double cotAt(const Eigen::Vector3d& apex, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   const Eigen::Vector3d u = a - apex, v = b - apex;
-  return std::atan2(u.cross(v).norm(), u.dot(v));
+  const double s = u.cross(v).norm();
+  return s > 0.0 ? u.dot(v) / s : -std::numeric_limits<double>::infinity();
 }
 
 } // namespace
@@ -32,7 +30,8 @@ BandMesh buildBandMesh(const Body& body, const DesignField& field) {
   const int nv = body.numVertices();
   auto negative = [&](int v) { return field[v] < 0.0; };
   std::vector<int> vertexIndex(nv, -1);
-  std::map<std::pair<int, int>, int> crossingIndex;
+  std::vector<int> crossingIndex(3 * static_cast<size_t>(body.numFaces()), -1); // by (face, edge)
+  const auto& adj = body.faceAdjacency();
 
   auto addPoint = [&](const Eigen::Vector3d& p, const SurfacePoint& sp) {
     band.mesh.add_vertex(TriMesh::Point(p.x(), p.y(), p.z()));
@@ -50,9 +49,7 @@ BandMesh buildBandMesh(const Body& body, const DesignField& field) {
   };
   auto crossing = [&](int f, int k) {
     const int a = F(f, k), b = F(f, (k + 1) % 3);
-    const auto key = std::minmax(a, b);
-    auto it = crossingIndex.find(key);
-    if (it != crossingIndex.end()) return it->second;
+    if (crossingIndex[3 * f + k] >= 0) return crossingIndex[3 * f + k];
     // t along a -> b; clamped away from the corners so no band triangle degenerates.
     const double t = std::clamp(field[a] / (field[a] - field[b]), 1e-3, 1.0 - 1e-3);
     Eigen::Vector3d bary = Eigen::Vector3d::Zero();
@@ -60,7 +57,10 @@ BandMesh buildBandMesh(const Body& body, const DesignField& field) {
     bary[(k + 1) % 3] = t;
     const Eigen::Vector3d p = (1.0 - t) * body.positions().row(a).transpose() + t * body.positions().row(b).transpose();
     const int idx = addPoint(p, SurfacePoint(f, bary));
-    crossingIndex[key] = idx;
+    crossingIndex[3 * f + k] = idx;
+    if (const int g = adj(f, k); g >= 0) // the same crossing for the face across the edge
+      for (int j = 0; j < 3; ++j)
+        if (F(g, j) == b && F(g, (j + 1) % 3) == a) crossingIndex[3 * g + j] = idx;
     return idx;
   };
 
@@ -100,27 +100,44 @@ namespace {
 // Delaunay flips: an interior edge whose opposite angles sum to more than pi is flipped when the flip keeps
 // both triangles facing the same way as before. Returns the number of flips.
 int delaunayFlips(TriMesh& mesh) {
+  // A work list of edges to test: all at first, then the four outer edges of every flipped pair.
+  std::vector<TriMesh::EdgeHandle> queue;
+  std::vector<char> queued(mesh.n_edges(), 0);
+  for (auto eh : mesh.edges()) {
+    queue.push_back(eh);
+    queued[eh.idx()] = 1;
+  }
+  std::reverse(queue.begin(), queue.end()); // pop_back then visits edges in index order
   int total = 0;
-  for (int pass = 0; pass < 20; ++pass) {
-    int flips = 0;
-    for (auto eh : mesh.edges()) {
-      if (mesh.is_boundary(eh)) continue;
-      const auto h0 = mesh.halfedge_handle(eh, 0), h1 = mesh.halfedge_handle(eh, 1);
-      const Eigen::Vector3d a = toEigen(mesh.point(mesh.from_vertex_handle(h0)));
-      const Eigen::Vector3d b = toEigen(mesh.point(mesh.to_vertex_handle(h0)));
-      const Eigen::Vector3d c = toEigen(mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h0))));
-      const Eigen::Vector3d d = toEigen(mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h1))));
-      if (angleAt(c, a, b) + angleAt(d, b, a) <= M_PI + 1e-9) continue;
-      if (!mesh.is_flip_ok(eh)) continue;
-      // Before: (a, b, c) and (b, a, d); after: (a, d, c) and (b, c, d).
-      const Eigen::Vector3d nOld = (b - a).cross(c - a) + (a - b).cross(d - b);
-      const Eigen::Vector3d n1 = (d - a).cross(c - a), n2 = (c - b).cross(d - b);
-      if (n1.dot(nOld) <= 0.0 || n2.dot(nOld) <= 0.0) continue;
-      mesh.flip(eh);
-      ++flips;
+  const size_t maxFlips = 20 * mesh.n_edges();
+  while (!queue.empty() && static_cast<size_t>(total) < maxFlips) {
+    const auto eh = queue.back();
+    queue.pop_back();
+    queued[eh.idx()] = 0;
+    if (mesh.status(eh).deleted() || mesh.is_boundary(eh)) continue;
+    const auto h0 = mesh.halfedge_handle(eh, 0), h1 = mesh.halfedge_handle(eh, 1);
+    const Eigen::Vector3d a = toEigen(mesh.point(mesh.from_vertex_handle(h0)));
+    const Eigen::Vector3d b = toEigen(mesh.point(mesh.to_vertex_handle(h0)));
+    const Eigen::Vector3d c = toEigen(mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h0))));
+    const Eigen::Vector3d d = toEigen(mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h1))));
+    // Opposite angles summing to more than pi: their cotangents sum below 0.
+    if (cotAt(c, a, b) + cotAt(d, b, a) >= -1e-9) continue;
+    if (!mesh.is_flip_ok(eh)) continue;
+    // Before: (a, b, c) and (b, a, d); after: (a, d, c) and (b, c, d).
+    const Eigen::Vector3d nOld = (b - a).cross(c - a) + (a - b).cross(d - b);
+    const Eigen::Vector3d n1 = (d - a).cross(c - a), n2 = (c - b).cross(d - b);
+    if (n1.dot(nOld) <= 0.0 || n2.dot(nOld) <= 0.0) continue;
+    const std::array<TriMesh::HalfedgeHandle, 4> outer = {mesh.next_halfedge_handle(h0), mesh.prev_halfedge_handle(h0),
+                                                          mesh.next_halfedge_handle(h1), mesh.prev_halfedge_handle(h1)};
+    mesh.flip(eh);
+    ++total;
+    for (const auto h : outer) {
+      const auto e = mesh.edge_handle(h);
+      if (!queued[e.idx()]) {
+        queued[e.idx()] = 1;
+        queue.push_back(e);
+      }
     }
-    total += flips;
-    if (flips == 0) break;
   }
   return total;
 }
@@ -134,44 +151,123 @@ int countInterior(const TriMesh& mesh) {
 
 } // namespace
 
+namespace {
+
+// Collapses interior vertex v into one of its neighbours: the nearest one for which the collapse is topologically
+// legal and turns no remaining face by more than the allowed deviation (nor makes it degenerate). Boundary
+// neighbours are preferred (each collapse then removes v for good). Returns whether v went.
+bool collapseInterior(TriMesh& mesh, VH v, double minCos) {
+  const Eigen::Vector3d pv = toEigen(mesh.point(v));
+  std::array<std::pair<double, TriMesh::HalfedgeHandle>, 32> cand;
+  int nc = 0;
+  for (auto h : mesh.voh_range(v)) {
+    if (nc == static_cast<int>(cand.size())) break;
+    const VH w = mesh.to_vertex_handle(h);
+    const double d = (toEigen(mesh.point(w)) - pv).squaredNorm();
+    cand[nc++] = {mesh.is_boundary(w) ? d : d + 1e30, h}; // boundary targets first
+  }
+  std::sort(cand.begin(), cand.begin() + nc, [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (int i = 0; i < nc; ++i) {
+    const auto h = cand[i].second;
+    if (!mesh.is_collapse_ok(h)) continue;
+    const VH w = mesh.to_vertex_handle(h);
+    const Eigen::Vector3d pw = toEigen(mesh.point(w));
+    bool ok = true;
+    for (auto o : mesh.voh_range(v)) { // face (v, a, b) of every outgoing halfedge v -> a
+      if (mesh.is_boundary(o)) continue;
+      const auto n = mesh.next_halfedge_handle(o);
+      const VH va = mesh.to_vertex_handle(o), vb = mesh.to_vertex_handle(n);
+      if (va == w || vb == w) continue; // removed by the collapse
+      const Eigen::Vector3d pa = toEigen(mesh.point(va)), pb = toEigen(mesh.point(vb));
+      const Eigen::Vector3d n0 = (pa - pv).cross(pb - pv), n1 = (pa - pw).cross(pb - pw);
+      const double l0 = n0.norm(), l1 = n1.norm();
+      if (!(l1 > 1e-12 * std::max(l0, 1e-30)) || n0.dot(n1) < minCos * l0 * l1) {
+        ok = false;
+        break;
+      }
+    }
+    if (!ok) continue;
+    mesh.collapse(h);
+    return true;
+  }
+  return false;
+}
+
+// A vertex no collapse can remove (its fan is not star-shaped from any neighbour): edges of its fan are flipped
+// away (each flip keeps both new faces facing like the old pair) until its valence is 3, where removing it leaves
+// one triangle. Returns whether v went.
+bool flipOutInterior(TriMesh& mesh, VH v, double minCos) {
+  for (int guard = 0; guard < 64; ++guard) {
+    if (collapseInterior(mesh, v, minCos)) return true;
+    if (mesh.valence(v) <= 3) return false;
+    bool flipped = false;
+    for (auto h : mesh.voh_range(v)) {
+      const auto eh = mesh.edge_handle(h);
+      if (!mesh.is_flip_ok(eh)) continue;
+      const auto o = mesh.opposite_halfedge_handle(h);
+      const Eigen::Vector3d a = toEigen(mesh.point(v)), b = toEigen(mesh.point(mesh.to_vertex_handle(h)));
+      const Eigen::Vector3d c = toEigen(mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h))));
+      const Eigen::Vector3d d = toEigen(mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(o))));
+      // Faces (a, b, c) and (b, a, d) become (a, d, c) and (b, c, d).
+      const Eigen::Vector3d n0 = (b - a).cross(c - a), n1 = (a - b).cross(d - b);
+      const Eigen::Vector3d m0 = (d - a).cross(c - a), m1 = (c - b).cross(d - b);
+      const Eigen::Vector3d nOld = n0.normalized() + n1.normalized();
+      auto agrees = [&](const Eigen::Vector3d& m) {
+        const double l = m.norm();
+        return l > 1e-12 * (n0.norm() + n1.norm()) && m.dot(nOld) >= minCos * l * nOld.norm();
+      };
+      if (!agrees(m0) || !agrees(m1)) continue;
+      mesh.flip(eh);
+      flipped = true;
+      break;
+    }
+    if (!flipped) return false;
+  }
+  return false;
+}
+
+} // namespace
+
 DecimationStats decimateBand(TriMesh& mesh, double maxNormalDeviationDeg) {
   DecimationStats stats;
-  size_t nBoundary = 0;
   for (auto vh : mesh.vertices()) {
     if (mesh.is_isolated(vh)) {
       mesh.delete_vertex(vh, false);
       continue;
     }
-    const bool b = mesh.is_boundary(vh);
-    mesh.status(vh).set_locked(b);
-    if (b)
-      ++nBoundary;
-    else
-      ++stats.interiorBefore;
+    if (!mesh.is_boundary(vh)) ++stats.interiorBefore;
   }
-  mesh.garbage_collection();
-  stats.interiorAfter = stats.interiorBefore;
-  // Rounds of decimation and Delaunay flips: a flip often makes a blocked collapse legal again.
+  // Greedy halfedge collapses of the interior vertices (the boundary, the zero contour, stays as it is): no
+  // quadrics and no priority queue, since nothing of the interior survives and the Delaunay flips afterwards
+  // decide the triangulation. Work is a few valence-sized checks per interior vertex. Rounds of collapses and
+  // Delaunay flips: a flip often makes a blocked collapse legal again.
+  const double minCos = std::cos(maxNormalDeviationDeg * M_PI / 180.0);
+  std::vector<VH> interior;
+  for (auto vh : mesh.vertices())
+    if (!mesh.status(vh).deleted() && !mesh.is_boundary(vh)) interior.push_back(vh);
   for (int round = 0; round < 6; ++round) {
-    if (stats.interiorAfter > 0) {
-      mesh.update_face_normals();
-      using Decimater = OpenMesh::Decimater::DecimaterT<TriMesh>;
-      Decimater decimater(mesh);
-      OpenMesh::Decimater::ModQuadricT<TriMesh>::Handle quadric;
-      OpenMesh::Decimater::ModNormalFlippingT<TriMesh>::Handle flipping;
-      decimater.add(quadric);
-      decimater.add(flipping);
-      decimater.module(quadric).unset_max_err();
-      decimater.module(flipping).set_max_normal_deviation(maxNormalDeviationDeg);
-      decimater.initialize();
-      decimater.decimate_to(nBoundary);
-      mesh.garbage_collection();
-      stats.interiorAfter = countInterior(mesh);
+    for (int pass = 0; pass < 4 && !interior.empty(); ++pass) {
+      std::vector<VH> left;
+      for (VH v : interior)
+        if (!mesh.status(v).deleted() && !collapseInterior(mesh, v, minCos)) left.push_back(v);
+      const bool progress = left.size() < interior.size();
+      interior = std::move(left);
+      if (!progress) break;
     }
     const int flips = delaunayFlips(mesh);
     stats.flips += flips;
-    if (stats.interiorAfter == 0 || flips == 0) break;
+    if (interior.empty()) break;
+    if (flips == 0 || round == 4) {
+      std::vector<VH> left;
+      for (VH v : interior)
+        if (!mesh.status(v).deleted() && !flipOutInterior(mesh, v, minCos)) left.push_back(v);
+      interior = std::move(left);
+      stats.flips += delaunayFlips(mesh);
+      break;
+    }
   }
+  mesh.garbage_collection();
+  stats.interiorAfter = countInterior(mesh);
   return stats;
 }
 
@@ -204,7 +300,7 @@ AxisMesh axisMesh(const TriMesh& mesh) {
   m.oppEdge.assign(m.tri.size(), {-1, -1, -1});
   m.type.assign(m.tri.size(), 0);
   // Halfedge -> (face, k).
-  std::map<int, std::pair<int, int>> halfedgeSlot;
+  std::vector<std::pair<int, int>> halfedgeSlot(mesh.n_halfedges(), {-1, -1});
   for (auto fh : mesh.faces()) {
     const int f = faceIndex[fh.idx()];
     if (f < 0) continue;
@@ -224,10 +320,10 @@ AxisMesh axisMesh(const TriMesh& mesh) {
     for (auto h : mesh.fh_range(fh)) {
       if (k >= 3) break;
       const auto oh = mesh.opposite_halfedge_handle(h);
-      auto it = halfedgeSlot.find(oh.idx());
-      if (!mesh.is_boundary(oh) && it != halfedgeSlot.end()) {
-        m.oppFace[f][k] = it->second.first;
-        m.oppEdge[f][k] = it->second.second;
+      const auto& slot = halfedgeSlot[oh.idx()];
+      if (!mesh.is_boundary(oh) && slot.first >= 0) {
+        m.oppFace[f][k] = slot.first;
+        m.oppEdge[f][k] = slot.second;
       } else {
         ++m.type[f];
       }

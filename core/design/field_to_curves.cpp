@@ -2,6 +2,7 @@
 
 #include "core/mesh/bvh.h"
 #include "core/mesh/surface_path.h"
+#include "core/util/cpu_timer.h"
 #include "core/util/error.h"
 
 #include <Eigen/Eigenvalues>
@@ -167,6 +168,65 @@ void relocateJunctions(std::vector<AxisCurve>& curves, const std::vector<int>& d
   }
 }
 
+double axisLength(const AxisCurve& c) {
+  double len = 0.0;
+  for (size_t i = 1; i < c.points.size(); ++i) len += (c.points[i] - c.points[i - 1]).norm();
+  return len;
+}
+
+// Two junctions joined by an axis curve shorter than maxLength are one X junction whose band triangles spread
+// apart (two bands crossing at a shallow angle overlap over up to 2 deltaD / sin(angle / 2)): the link goes, the
+// other curves end at its middle (relocateJunctions then moves them to where their branches meet). Shortest
+// links first. Returns the number of merges.
+int mergeShortLinks(std::vector<AxisCurve>& curves, std::vector<int>& degree, double maxLength) {
+  int merges = 0;
+  while (true) {
+    int best = -1;
+    double bestLength = maxLength;
+    for (int i = 0; i < static_cast<int>(curves.size()); ++i) {
+      const AxisCurve& c = curves[i];
+      if (c.closed() || c.startNode == c.endNode || degree[c.startNode] < 3 || degree[c.endNode] < 3) continue;
+      const double len = axisLength(c);
+      if (len < bestLength) {
+        bestLength = len;
+        best = i;
+      }
+    }
+    if (best < 0) return merges;
+    const int a = curves[best].startNode, b = curves[best].endNode;
+    const AxisCurve& link = curves[best];
+    // The link's middle (by arc length).
+    Eigen::Vector3d mid = link.points.back();
+    double s = 0.0;
+    for (size_t i = 1; i < link.points.size(); ++i) {
+      const double seg = (link.points[i] - link.points[i - 1]).norm();
+      if (s + seg >= 0.5 * bestLength) {
+        const double t = seg > 0.0 ? std::clamp((0.5 * bestLength - s) / seg, 0.0, 1.0) : 0.0;
+        mid = link.points[i - 1] + t * (link.points[i] - link.points[i - 1]);
+        break;
+      }
+      s += seg;
+    }
+    curves.erase(curves.begin() + best);
+    degree[a] += degree[b] - 2;
+    degree[b] = 0;
+    for (AxisCurve& c : curves) {
+      if (c.closed()) continue;
+      if (c.startNode == b) c.startNode = a;
+      if (c.endNode == b) c.endNode = a;
+      if (c.startNode == a) {
+        c.points.front() = mid;
+        c.exact.front() = std::nullopt;
+      }
+      if (c.endNode == a) {
+        c.points.back() = mid;
+        c.exact.back() = std::nullopt;
+      }
+    }
+    ++merges;
+  }
+}
+
 void smooth(AxisCurve& c, int iterations, double w) {
   auto& p = c.points;
   const bool closed = c.closed() && p.size() > 3 && (p.front() - p.back()).norm() < 1e-9;
@@ -238,12 +298,15 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
   if (!field.allFinite()) throw Error("field to curves: the design field contains NaN or infinity");
   FieldToCurvesResult result;
   auto& st = result.stats;
+  CpuLap lap;
 
   BandMesh band = buildBandMesh(body_, field);
+  st.seconds.band = lap.lap();
   st.bandVertices = static_cast<int>(band.mesh.n_vertices());
   st.bandFaces = static_cast<int>(band.mesh.n_faces());
   if (st.bandFaces == 0) return result;
   st.decimation = decimateBand(band.mesh, options_.maxNormalDeviationDeg);
+  st.seconds.decimation = lap.lap();
   const ChordalAxis axis = chordalAxis(band.mesh, options_.axis);
   st.terminalTriangles = axis.terminalTriangles;
   st.sleeveTriangles = axis.sleeveTriangles;
@@ -258,6 +321,7 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
       ++degree[c.startNode];
       ++degree[c.endNode];
     }
+  st.seconds.axis = lap.lap();
 
   // Terminals near the domain boundary run onto it.
   auto closestBoundary = [&](const Eigen::Vector3d& q, double& dist) {
@@ -403,7 +467,7 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
         // the terminal's distance from the middle) go, so the curve runs straight into the middle. Left in, the
         // kink skews the next band's flat end towards that corner and the middle creeps along the cuff.
         const double tm = (pos - (end == 0 ? c.points.front() : c.points.back())).norm();
-        const double trimRadius = 2.5 * tm;
+        const double trimRadius = std::max(options_.flatEndTrim * tm, options_.flatEndTrimMin);
         if (end == 0) {
           std::reverse(c.points.begin(), c.points.end());
           std::reverse(c.exact.begin(), c.exact.end());
@@ -427,11 +491,14 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
     }
   }
 
+  if (options_.xJunctionLength > 0.0) st.mergedLinks = mergeShortLinks(curves, degree, options_.xJunctionLength);
   if (options_.junctionReach > options_.junctionTrim)
     relocateJunctions(curves, degree, options_.junctionTrim, options_.junctionReach);
+  st.seconds.snaps = lap.lap();
 
   std::vector<SurfacePolyline> polylines;
   for (auto& c : curves) {
+    CpuLap curveLap;
     smooth(c, options_.smoothingIterations, options_.smoothingWeight);
     resample(c, options_.resampleSpacing);
     std::vector<SurfacePoint> sp(c.points.size());
@@ -443,6 +510,7 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
       }
     }
     if (c.closed() && sp.size() > 1) sp.back() = sp.front();
+    st.seconds.projection += curveLap.lap();
     // Join consecutive points by surface paths. A path much longer than its chord is a detour (a point
     // projected across a fold, e.g. the armpit): the point is skipped and the next one tried instead.
     SurfacePolyline line;
@@ -487,7 +555,9 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
       if (j >= sp.size()) break;
     }
     if (!line.empty()) polylines.push_back(std::move(line));
+    st.seconds.paths += curveLap.lap();
   }
+  lap.lap();
 
   CurveNetwork net = CurveNetwork::fromPolylines(body_, polylines, options_.graph);
   // Spurs left on the projected network (a terminal curve shorter than spurLength hanging off a junction,
@@ -601,6 +671,7 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
     kept.push_back(c.segments);
   }
   result.curves = dropped ? CurveNetwork::fromPolylines(body_, kept, options_.graph) : std::move(net);
+  st.seconds.cleanup = lap.lap();
   return result;
 }
 
