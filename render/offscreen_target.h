@@ -1,6 +1,7 @@
 #pragma once
-// A multisampled offscreen framebuffer (colour + depth) that resolves into a single-sampled one for reading
-// pixels back. Used for headless screenshots and tests; needs a current GL context.
+// A multisampled offscreen framebuffer (colour + depth) that resolves into a single-sampled colour texture: read
+// back for headless screenshots and tests, or shown directly with ImGui::Image (thumbnails). Needs a current GL
+// context.
 #include "render/camera.h"
 #include "render/gl.h"
 
@@ -23,6 +24,11 @@ public:
   int height() const { return height_; }
   // Resolves the samples and returns width*height RGBA bytes, rows top to bottom (image order).
   std::vector<std::uint8_t> readRgba() const;
+  // Resolves the samples into texture() (call after drawing, before showing it).
+  void resolve() const;
+  // The resolved colour as a GL_TEXTURE_2D (RGBA8, rows bottom to top as GL draws them: show it with ImGui::Image
+  // and uv0 = (0, 1), uv1 = (1, 0)).
+  GLuint texture() const { return color_; }
 
 private:
   int width_, height_, samples_;

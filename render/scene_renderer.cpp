@@ -8,9 +8,7 @@ namespace stylevo::render {
 
 namespace {
 
-constexpr glm::vec4 kDefaultSkin{0.83f, 0.71f, 0.63f, 1.0f};
-constexpr int kSurfaceFloats = 12; // position 3, normal 3, colour 4, scalar 1, occlusion 1
-constexpr int kLineFloats = 8;     // position 3, colour 4, width 1
+constexpr int kSurfaceFloats = 7; // position 3, normal 3, occlusion 1 (colour and scalar come from a SurfacePaint)
 
 // Saves and restores the GL state the renderer changes, so it composes with ImGui and the app.
 class GlStateGuard {
@@ -77,7 +75,6 @@ SceneRenderer::SceneRenderer() {
 }
 
 SceneRenderer::~SceneRenderer() {
-  clearLineLayers();
   glDeleteVertexArrays(1, &emptyVao_);
   glDeleteVertexArrays(1, &surfaceVao_);
   glDeleteBuffers(1, &surfaceVbo_);
@@ -89,10 +86,9 @@ SceneRenderer::~SceneRenderer() {
 
 void SceneRenderer::setSurface(const SurfaceGeometry& geometry) {
   geometry_ = geometry;
-  cornerColors_.clear();
-  scalars_.clear();
+  paint_.setCornerColors({});
+  paint_.setCornerScalars({});
   occlusion_.clear();
-  hasScalars_ = false;
   triangleCount_ = static_cast<GLsizei>(geometry_.triangles.size());
   updateBounds();
   surfaceDirty_ = true;
@@ -118,14 +114,13 @@ void SceneRenderer::updateBounds() {
 }
 
 void SceneRenderer::setSurfaceColors(const std::vector<glm::vec4>& cornerColors) {
-  cornerColors_ = cornerColors.size() == geometry_.triangles.size() * 3 ? cornerColors : std::vector<glm::vec4>{};
-  surfaceDirty_ = true;
+  paint_.setCornerColors(cornerColors.size() == geometry_.triangles.size() * 3 ? cornerColors
+                                                                               : std::vector<glm::vec4>{});
 }
 
 void SceneRenderer::setSurfaceScalars(const std::vector<float>& vertexScalars) {
-  hasScalars_ = vertexScalars.size() == geometry_.positions.size() && !vertexScalars.empty();
-  scalars_ = hasScalars_ ? vertexScalars : std::vector<float>{};
-  surfaceDirty_ = true;
+  const bool ok = vertexScalars.size() == geometry_.positions.size() && !vertexScalars.empty();
+  paint_.setCornerScalars(ok ? cornerValues(geometry_.triangles, vertexScalars) : std::vector<float>{});
 }
 
 void SceneRenderer::setSurfaceOcclusion(const std::vector<float>& vertexOcclusion) {
@@ -141,10 +136,8 @@ void SceneRenderer::uploadSurface() {
       const unsigned v = geometry_.triangles[f][k];
       const glm::vec3& p = geometry_.positions[v];
       const glm::vec3& n = geometry_.normals[v];
-      const glm::vec4& c = cornerColors_.empty() ? kDefaultSkin : cornerColors_[3 * f + k];
-      const float s = hasScalars_ ? scalars_[v] : 1.0f;
       const float o = occlusion_.empty() ? 1.0f : occlusion_[v];
-      data.insert(data.end(), {p.x, p.y, p.z, n.x, n.y, n.z, c.r, c.g, c.b, c.a, s, o});
+      data.insert(data.end(), {p.x, p.y, p.z, n.x, n.y, n.z, o});
     }
   }
   glBindVertexArray(surfaceVao_);
@@ -152,54 +145,9 @@ void SceneRenderer::uploadSurface() {
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_DYNAMIC_DRAW);
   attribute(0, 3, kSurfaceFloats, 0);
   attribute(1, 3, kSurfaceFloats, 3);
-  attribute(2, 4, kSurfaceFloats, 6);
-  attribute(3, 1, kSurfaceFloats, 10);
-  attribute(4, 1, kSurfaceFloats, 11);
+  attribute(4, 1, kSurfaceFloats, 6);
   glBindVertexArray(0);
   surfaceDirty_ = false;
-}
-
-void SceneRenderer::setLineLayer(const std::string& name, const std::vector<Polyline>& lines) {
-  std::vector<float> data;
-  for (const Polyline& line : lines) {
-    const glm::vec4& c = line.color;
-    auto push = [&](const glm::vec3& p) { data.insert(data.end(), {p.x, p.y, p.z, c.r, c.g, c.b, c.a, line.width}); };
-    if (line.points.size() == 1) { // a dot: a zero-length segment draws as a disc
-      push(line.points[0]);
-      push(line.points[0]);
-    }
-    for (size_t i = 0; i + 1 < line.points.size(); ++i) {
-      push(line.points[i]);
-      push(line.points[i + 1]);
-    }
-  }
-  LineBuffer& buffer = lineLayers_[name];
-  if (!buffer.vao) {
-    glGenVertexArrays(1, &buffer.vao);
-    glGenBuffers(1, &buffer.vbo);
-  }
-  GLint previousVao = 0;
-  glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &previousVao);
-  glBindVertexArray(buffer.vao);
-  glBindBuffer(GL_ARRAY_BUFFER, buffer.vbo);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_DYNAMIC_DRAW);
-  attribute(0, 3, kLineFloats, 0);
-  attribute(1, 4, kLineFloats, 3);
-  attribute(2, 1, kLineFloats, 7);
-  glBindVertexArray(static_cast<GLuint>(previousVao));
-  buffer.vertexCount = static_cast<GLsizei>(data.size() / kLineFloats);
-}
-
-void SceneRenderer::removeLineLayer(const std::string& name) {
-  auto it = lineLayers_.find(name);
-  if (it == lineLayers_.end()) return;
-  glDeleteVertexArrays(1, &it->second.vao);
-  glDeleteBuffers(1, &it->second.vbo);
-  lineLayers_.erase(it);
-}
-
-void SceneRenderer::clearLineLayers() {
-  while (!lineLayers_.empty()) removeLineLayer(lineLayers_.begin()->first);
 }
 
 void SceneRenderer::ensureShadowMap() {
@@ -224,8 +172,10 @@ void SceneRenderer::ensureShadowMap() {
   glReadBuffer(GL_NONE);
 }
 
-void SceneRenderer::draw(const OrbitCamera& camera, const Viewport& viewport, const RenderOptions& options) {
+void SceneRenderer::draw(const OrbitCamera& camera, const Viewport& viewport, const RenderOptions& options,
+                         SurfacePaint* paint) {
   GlStateGuard guard;
+  SurfacePaint& p = paint ? *paint : paint_;
   GLint targetFbo = 0;
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &targetFbo);
   if (surfaceDirty_) uploadSurface();
@@ -258,10 +208,10 @@ void SceneRenderer::draw(const OrbitCamera& camera, const Viewport& viewport, co
   const glm::mat4 view = camera.view();
   const glm::mat4 proj = camera.projection(viewport.aspect());
   if (triangleCount_ > 0) {
-    drawSurface(view, proj, shadows ? lightViewProj : glm::mat4(0.0f), camera, keyDir, options);
+    drawSurface(view, proj, shadows ? lightViewProj : glm::mat4(0.0f), camera, keyDir, options, p);
     if (options.ground) drawGround(proj * view, shadows ? lightViewProj : glm::mat4(0.0f), camera, options);
   }
-  drawLines(view, proj, viewport, options);
+  drawLines(view, proj, viewport, options, p);
 }
 
 void SceneRenderer::drawBackground(const RenderOptions& options) {
@@ -294,7 +244,8 @@ void SceneRenderer::drawShadowPass(const glm::mat4& lightViewProj) {
 }
 
 void SceneRenderer::drawSurface(const glm::mat4& view, const glm::mat4& proj, const glm::mat4& lightViewProj,
-                                const OrbitCamera& camera, const glm::vec3& keyDir, const RenderOptions& options) {
+                                const OrbitCamera& camera, const glm::vec3& keyDir, const RenderOptions& options,
+                                SurfacePaint& paint) {
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDisable(GL_BLEND);
@@ -313,7 +264,9 @@ void SceneRenderer::drawSurface(const glm::mat4& view, const glm::mat4& proj, co
   surface_->set("uShadowTexel", 1.0f / float(shadowSize_));
   surface_->set("uWireframe", options.wireframe ? 1 : 0);
   surface_->set("uWireColor", options.wireColor);
-  surface_->set("uContour", options.contour && hasScalars_ ? 1 : 0);
+  glBindVertexArray(surfaceVao_);
+  const bool scalars = paint.bindSurfaceAttributes(static_cast<size_t>(triangleCount_) * 3);
+  surface_->set("uContour", options.contour && scalars ? 1 : 0);
   surface_->set("uContourWidth", options.contourWidth);
   surface_->set("uContourColor", options.contourColor);
   surface_->set("uShadowMap", 0);
@@ -359,8 +312,8 @@ void SceneRenderer::drawGround(const glm::mat4& viewProj, const glm::mat4& light
 }
 
 void SceneRenderer::drawLines(const glm::mat4& view, const glm::mat4& proj, const Viewport& viewport,
-                              const RenderOptions& options) {
-  if (lineLayers_.empty()) return;
+                              const RenderOptions& options, SurfacePaint& paint) {
+  if (!paint.hasLines()) return;
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
   glEnable(GL_BLEND);
@@ -375,16 +328,7 @@ void SceneRenderer::drawLines(const glm::mat4& view, const glm::mat4& proj, cons
   // into neighbouring segments. Draw order decides among lines: per layer an outline pass, then the colour pass,
   // layers in name order, so later layers (strokes) lie on top of earlier ones (streamlines).
   glDepthMask(GL_FALSE);
-  int layer = 0;
-  for (const auto& [name, buffer] : lineLayers_) {
-    if (buffer.vertexCount == 0) continue;
-    lines_->set("uEyeOffset", options.lineEyeOffset + 0.05f * float(layer++));
-    glBindVertexArray(buffer.vao);
-    lines_->set("uOutline", 1);
-    glDrawArrays(GL_LINES, 0, buffer.vertexCount);
-    lines_->set("uOutline", 0);
-    glDrawArrays(GL_LINES, 0, buffer.vertexCount);
-  }
+  paint.drawLines(*lines_, options.lineEyeOffset);
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
   glDepthFunc(GL_LESS);

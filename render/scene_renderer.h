@@ -4,11 +4,16 @@
 // per-vertex scalar, and layers of thick anti-aliased polylines (screen-space quads from a geometry shader,
 // pulled towards the eye so they sit on the surface without z-fighting).
 //
+// The body geometry (positions, normals, occlusion) is uploaded once; what a design paints on it (corner colours,
+// contour scalars, line layers) is a SurfacePaint: the renderer's own default one (setSurfaceColors, setLineLayer,
+// ...) or any other passed to draw(), e.g. one per thumbnail of a population.
+//
 // The renderer draws into whatever framebuffer is bound (the window, or an OffscreenTarget for screenshots),
 // inside the given viewport. It needs a current OpenGL 3.3 core context and must stay on that thread.
 #include "render/camera.h"
 #include "render/gl.h"
 #include "render/shader_program.h"
+#include "render/surface_paint.h"
 
 #include <glm/glm.hpp>
 #include <map>
@@ -23,13 +28,6 @@ struct SurfaceGeometry {
   std::vector<glm::vec3> positions;  // #V
   std::vector<glm::vec3> normals;    // #V, unit
   std::vector<glm::uvec3> triangles; // #F, counter-clockwise seen from outside
-};
-
-// One polyline of a line layer. Colours are sRGB with straight alpha; width in pixels.
-struct Polyline {
-  std::vector<glm::vec3> points;
-  glm::vec4 color{0.1f, 0.1f, 0.1f, 1.0f};
-  float width = 3.0f;
 };
 
 struct RenderOptions {
@@ -54,7 +52,7 @@ public:
   SceneRenderer(const SceneRenderer&) = delete;
   SceneRenderer& operator=(const SceneRenderer&) = delete;
 
-  // Replaces the surface; resets colours to the default skin tone and clears the scalars.
+  // Replaces the surface; resets the default paint's colours to the skin tone and clears its scalars.
   void setSurface(const SurfaceGeometry& geometry);
   // Moves the vertices of the current surface (same vertex count, same triangles), keeping colours, scalars and
   // occlusion. Returns false and changes nothing when the counts do not match.
@@ -63,25 +61,27 @@ public:
   glm::vec3 boundsMin() const { return boundsMin_; }
   glm::vec3 boundsMax() const { return boundsMax_; }
 
-  // Per-corner sRGB colours (3 per triangle, in triangle order); empty restores the default tone.
+  int cornerCount() const { return triangleCount_ * 3; }
+  const SurfaceGeometry& geometry() const { return geometry_; }
+
+  // The default paint. Per-corner sRGB colours (3 per triangle, in triangle order); empty restores the default tone.
   void setSurfaceColors(const std::vector<glm::vec4>& cornerColors);
   // Per-vertex scalars for the contour; empty disables it.
   void setSurfaceScalars(const std::vector<float>& vertexScalars);
+  SurfacePaint& defaultPaint() { return paint_; }
   // Per-vertex ambient occlusion in [0, 1] (1 = open); empty means fully open.
   void setSurfaceOcclusion(const std::vector<float>& vertexOcclusion);
 
-  // Named polyline layers, drawn in name order after the surface.
-  void setLineLayer(const std::string& name, const std::vector<Polyline>& lines);
-  void removeLineLayer(const std::string& name);
-  void clearLineLayers();
+  // Named polyline layers of the default paint, drawn in name order after the surface.
+  void setLineLayer(const std::string& name, const std::vector<Polyline>& lines) { paint_.setLineLayer(name, lines); }
+  void removeLineLayer(const std::string& name) { paint_.removeLineLayer(name); }
+  void clearLineLayers() { paint_.clearLineLayers(); }
 
-  void draw(const OrbitCamera& camera, const Viewport& viewport, const RenderOptions& options);
+  // Draws the body with `paint` (the default paint when null).
+  void draw(const OrbitCamera& camera, const Viewport& viewport, const RenderOptions& options,
+            SurfacePaint* paint = nullptr);
 
 private:
-  struct LineBuffer {
-    GLuint vao = 0, vbo = 0;
-    GLsizei vertexCount = 0;
-  };
   void uploadSurface();
   void updateBounds();
   void ensureShadowMap();
@@ -90,8 +90,10 @@ private:
   void drawGround(const glm::mat4& viewProj, const glm::mat4& lightViewProj, const OrbitCamera& camera,
                   const RenderOptions& options);
   void drawSurface(const glm::mat4& view, const glm::mat4& proj, const glm::mat4& lightViewProj,
-                   const OrbitCamera& camera, const glm::vec3& keyDir, const RenderOptions& options);
-  void drawLines(const glm::mat4& view, const glm::mat4& proj, const Viewport& viewport, const RenderOptions& options);
+                   const OrbitCamera& camera, const glm::vec3& keyDir, const RenderOptions& options,
+                   SurfacePaint& paint);
+  void drawLines(const glm::mat4& view, const glm::mat4& proj, const Viewport& viewport, const RenderOptions& options,
+                 SurfacePaint& paint);
 
   std::unique_ptr<ShaderProgram> background_, surface_, depth_, ground_, lines_;
   GLuint emptyVao_ = 0;
@@ -103,12 +105,9 @@ private:
   glm::vec3 boundsMin_{-1.0f}, boundsMax_{1.0f};
 
   SurfaceGeometry geometry_;
-  std::vector<glm::vec4> cornerColors_;
-  std::vector<float> scalars_;
   std::vector<float> occlusion_;
-  bool hasScalars_ = false;
   bool surfaceDirty_ = false;
-  std::map<std::string, LineBuffer> lineLayers_;
+  SurfacePaint paint_;
 };
 
 } // namespace stylevo::render

@@ -1,6 +1,5 @@
 // StrokeHistory (app/gui/stroke_history.h): undo / redo of whole stroke sets, selection, revisions.
-// The app's sources are not a library target, so this test compiles the one GL-free source it needs directly.
-#include "app/gui/stroke_history.cpp"
+#include "app/gui/stroke_history.h"
 
 #include <gtest/gtest.h>
 

@@ -1,0 +1,342 @@
+#include "app/gui/app_state.h"
+
+#include "core/streamlines/default_streamlines.h"
+#include "core/streamlines/strokes_io.h"
+#include "core/util/error.h"
+
+#include <chrono>
+#include <iostream>
+
+namespace stylevo::gui {
+
+namespace {
+
+// The template's positions for `m` (warm-started from `start`) and the display of `ws` posed on them.
+PreviewResult previewBody(std::shared_ptr<const Workspace> ws, BodyMeasurements m, BodyFitState start) {
+  const auto t0 = std::chrono::steady_clock::now();
+  PreviewResult r;
+  r.workspace = ws;
+  r.requested = m;
+  r.preview = BodyGenerator::shared().preview(m, start.valid ? &start : nullptr);
+  if (ws && ws->source().kind == BodySource::Kind::Generated &&
+      ws->body().numVertices() == static_cast<int>(r.preview.positions.rows()))
+    r.pose = poseDisplayMesh(*ws, r.preview.positions);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+} // namespace
+
+bool sameMeasurements(const BodyMeasurements& a, const BodyMeasurements& b) {
+  return a.preset == b.preset && a.height == b.height && a.chest == b.chest && a.waist == b.waist && a.hip == b.hip &&
+         a.thigh == b.thigh && a.neck == b.neck && a.shoulderWidth == b.shoulderWidth && a.armLength == b.armLength &&
+         a.inseam == b.inseam;
+}
+
+AppState::AppState(const AppOptions& options)
+    : options_(options), jobs_([this](const std::string& text) { message(text, true); }) {
+  garment = parseGarmentKind(options_.garment);
+}
+
+void AppState::message(const std::string& text, bool error) {
+  status.text = text;
+  status.error = error;
+  status.time = std::chrono::steady_clock::now();
+  (error ? std::cerr : std::cout) << (error ? "error: " : "") << text << "\n";
+}
+
+// ---------------------------------------------------------------------------------------------------------- body
+
+void AppState::startWorkspace(const BodySource& source) {
+  bodySource = source;
+  const std::string label =
+      source.kind == BodySource::Kind::File ? "Loading " + source.path + " ..." : "Generating body ...";
+  jobs_.submit("body", label, [this, source]() -> JobScheduler::Work {
+    // A rebuild at the measurements the workspace already has (the sliders came back) has nothing to do.
+    if (workspace && source.kind == BodySource::Kind::Generated &&
+        workspace->source().kind == BodySource::Kind::Generated && workspace->source().garment == source.garment &&
+        sameMeasurements(workspace->source().measurements, source.measurements))
+      return {};
+    return [this, source, previous = workspace](const CancelToken& token) -> JobScheduler::Apply {
+      std::shared_ptr<const Workspace> ws = Workspace::build(source, previous);
+      if (token.cancelled()) return {};
+      return [this, ws] { onWorkspaceReady(ws); };
+    };
+  });
+}
+
+void AppState::onWorkspaceReady(std::shared_ptr<const Workspace> ws) {
+  // Strokes and designs carry over only to a surface with the same connectivity.
+  const bool sameSurface =
+      workspace && workspace->surface().fingerprint().sameConnectivity(ws->surface().fingerprint());
+  // A generated body rebuilt at other measurements keeps the camera where the designer left it.
+  const bool resized = sameSurface && workspace->source().kind == BodySource::Kind::Generated &&
+                       ws->source().kind == BodySource::Kind::Generated;
+  workspace = std::move(ws);
+  displayMesh = buildDisplayMesh(*workspace);
+  workspaceSurface = render::meshPose(workspace->surface());
+  if (!lastFit.valid && workspace->fit().valid) lastFit = workspace->fit();
+  // A preview newer than this body (the sliders moved on while it was built) stays shown, posed on the new body.
+  if (shownPreview) {
+    const bool newer = liveMeasurements() &&
+                       !sameMeasurements(shownPreview->requested, workspace->source().measurements) &&
+                       !sameMeasurements(bodySource.measurements, workspace->source().measurements) &&
+                       shownPreview->preview.positions.rows() == workspace->body().numVertices();
+    if (newer) {
+      shownPreview->workspace = workspace;
+      shownPreview->pose = poseDisplayMesh(*workspace, shownPreview->preview.positions);
+    } else {
+      shownPreview.reset();
+    }
+  }
+  if (liveMeasurements() && !sameMeasurements(bodySource.measurements, shownRequest())) requestPreview();
+  if (!sameSurface) {
+    strokes.reset();
+    field.reset();
+    design.reset();
+    fitness.reset();
+    jobs_.cancel("design");
+    jobs_.cancel("operator");
+  } else if (design) {
+    // Strokes stay as they are (barycentric on the same faces); the old streamlines stay shown until the field
+    // is solved again on the new body; the design's curves move over and get their field and panels there.
+    requestCarry();
+  }
+  dirty.keepCamera = resized;
+  dirty.surface = dirty.colors = dirty.overlays = true;
+  requestField();
+  if (!workspace->domainError().empty() && workspace->source().kind != BodySource::Kind::Sphere) {
+    message("no garment domain: " + workspace->domainError(), true);
+  } else {
+    std::string t;
+    for (const std::string& s : workspace->timings()) t += (t.empty() ? "" : ", ") + s;
+    message("body ready: " + workspace->description() + " (" + t + ")", false);
+  }
+}
+
+bool AppState::liveMeasurements() const {
+  return workspace && workspace->source().kind == BodySource::Kind::Generated;
+}
+
+const BodyMeasurements& AppState::shownRequest() const {
+  return shownPreview ? shownPreview->requested : workspace->source().measurements;
+}
+
+const render::MeshPose& AppState::shownSurface() const {
+  return shownPreview && shownPreview->pose ? shownPreview->pose->surface : workspaceSurface;
+}
+
+const BodyMeasurements* AppState::shownMeasured() const {
+  if (shownPreview) return &shownPreview->preview.measured;
+  if (workspace && workspace->measured()) return &*workspace->measured();
+  return nullptr;
+}
+
+void AppState::onMeasurementsEdited() {
+  try {
+    validateMeasurements(bodySource.measurements);
+    measurementError.clear();
+  } catch (const std::exception& e) {
+    measurementError = e.what();
+    return;
+  }
+  if (liveMeasurements()) requestPreview();
+}
+
+void AppState::requestRebuild() {
+  BodySource src = bodySource;
+  src.kind = BodySource::Kind::Generated;
+  src.garment = garment;
+  src.fit = lastFit;
+  try {
+    validateMeasurements(src.measurements);
+  } catch (const std::exception& e) {
+    message(e.what(), true);
+    return;
+  }
+  startWorkspace(src); // while another build runs, this one follows it (newest wins)
+}
+
+void AppState::requestPreview() {
+  jobs_.submit("preview", "Previewing ...", [this]() -> JobScheduler::Work {
+    if (!liveMeasurements() || !measurementError.empty()) return {};
+    return
+        [this, ws = workspace, m = bodySource.measurements, fit = lastFit](const CancelToken&) -> JobScheduler::Apply {
+          auto result = std::make_shared<PreviewResult>(previewBody(ws, m, fit));
+          return [this, result] { onPreviewReady(std::move(*result)); };
+        };
+  });
+}
+
+void AppState::onPreviewReady(PreviewResult r) {
+  lastPreviewSeconds = r.seconds;
+  if (r.preview.fit.valid) lastFit = r.preview.fit;
+  if (r.workspace != workspace || !r.pose) {
+    // The body was replaced while this ran: keep its fit as the next start, preview the sliders on the new body.
+    if (liveMeasurements() && !sameMeasurements(bodySource.measurements, shownRequest())) requestPreview();
+    return;
+  }
+  if (sameMeasurements(r.requested, workspace->source().measurements)) {
+    // Back at the body's own measurements: show its own positions.
+    if (shownPreview) shownPreview.reset(), dirty.pose = true;
+    return;
+  }
+  shownPreview = std::move(r);
+  dirty.pose = true;
+}
+
+// ------------------------------------------------------------------------------------------- strokes and field
+
+void AppState::requestField() {
+  jobs_.submit("field", "Solving the field ...",
+               [this]() -> JobScheduler::Work {
+                 if (!workspace) return {};
+                 return [this, ws = workspace, set = strokes.strokes(), revision = strokes.revision(),
+                         trace = traceOptions](const CancelToken&) -> JobScheduler::Apply {
+                   auto result = std::make_shared<FieldResult>(solveField(ws, set, revision, trace));
+                   return [this, result] {
+                     if (result->workspace != workspace) return;
+                     field = std::move(*result);
+                     dirty.overlays = true;
+                     evaluateDesignFitness();
+                   };
+                 };
+               },
+               JobScheduler::Running::Keep, {"body"});
+}
+
+void AppState::strokesEdited() {
+  requestField();
+  dirty.overlays = true;
+}
+
+bool AppState::openStrokes(const std::string& path) {
+  if (!workspace) return false;
+  try {
+    StrokeSet set = readStrokes(path, workspace->surface());
+    const size_t n = set.strokes.size();
+    strokes.replace(std::move(set));
+    strokesEdited();
+    message(path + ": " + std::to_string(n) + " strokes", false);
+    return true;
+  } catch (const std::exception& e) {
+    message(e.what(), true);
+    return false;
+  }
+}
+
+void AppState::saveStrokes(const std::string& path) {
+  if (!workspace) return;
+  try {
+    writeStrokes(path, workspace->surface(), strokes.strokes());
+    message("saved " + std::to_string(strokes.count()) + " strokes to " + path, false);
+  } catch (const std::exception& e) {
+    message(e.what(), true);
+  }
+}
+
+void AppState::loadDefaultStrokes() {
+  if (!workspace) return;
+  if (!workspace->domain()) {
+    message("default streamlines need a garment domain: " + workspace->domainError(), true);
+    return;
+  }
+  try {
+    // The stored assets/streamlines/default.json when it matches the domain, else rebuilt from the anatomy.
+    StrokeSet set = loadDefaultStreamlines(*workspace->domain());
+    const size_t n = set.strokes.size();
+    strokes.replace(std::move(set));
+    strokesEdited();
+    message("default streamlines: " + std::to_string(n) + " strokes", false);
+  } catch (const std::exception& e) {
+    message(std::string("default streamlines: ") + e.what(), true);
+  }
+}
+
+// ------------------------------------------------------------------------------------------------------- design
+
+void AppState::openDesign(const std::string& path) {
+  jobs_.submit("design", "Opening " + path + " ...",
+               [this, path]() -> JobScheduler::Work {
+                 if (!workspace) return {};
+                 return [this, ws = workspace, path](const CancelToken&) -> JobScheduler::Apply {
+                   auto view = std::make_shared<DesignView>(prepareDesign(ws, path));
+                   return [this, view] { onDesignReady(std::move(*view), false); };
+                 };
+               },
+               JobScheduler::Running::Cancel, {"body"});
+}
+
+void AppState::openExemplar(const std::string& name) {
+  jobs_.submit("design", "Preparing exemplar " + name + " ...",
+               [this, name]() -> JobScheduler::Work {
+                 if (!workspace) return {};
+                 return [this, ws = workspace, name](const CancelToken&) -> JobScheduler::Apply {
+                   auto view = std::make_shared<DesignView>(prepareExemplar(ws, name));
+                   return [this, view] { onDesignReady(std::move(*view), false); };
+                 };
+               },
+               JobScheduler::Running::Cancel, {"body"});
+}
+
+void AppState::requestCarry() {
+  jobs_.submit("design", "Moving the design to the new body ...",
+               [this]() -> JobScheduler::Work {
+                 if (!design || !workspace || design->workspace == workspace) return {};
+                 return [this, ws = workspace, d = design->design, path = design->path,
+                         exemplar = design->exemplar](const CancelToken&) -> JobScheduler::Apply {
+                   auto view = std::make_shared<DesignView>(carryDesign(ws, d, path, exemplar));
+                   return [this, view] { onDesignReady(std::move(*view), true); };
+                 };
+               },
+               JobScheduler::Running::Keep, {"body"});
+}
+
+void AppState::onDesignReady(DesignView view, bool carried) {
+  if (view.workspace == workspace) {
+    design = std::move(view);
+    dirty.colors = dirty.overlays = true;
+    evaluateDesignFitness();
+    if (!carried)
+      message("design " + design->path + ": " + std::to_string(design->design.curves.numCurves()) + " curves, " +
+                  std::to_string(design->panels.count()) + " panels",
+              false);
+    return;
+  }
+  // Opened on a body that was rebuilt meanwhile: with the same connectivity it is shown now and moves to the new
+  // body next; otherwise it is dropped.
+  if (!workspace || !view.workspace->surface().fingerprint().sameConnectivity(workspace->surface().fingerprint())) {
+    message(view.path + ": the body changed while it was opened", true);
+    return;
+  }
+  design = std::move(view);
+  fitness.reset();
+  dirty.colors = dirty.overlays = true;
+  requestCarry();
+}
+
+void AppState::openDefaultDesign() {
+  if (!options_.designPath.empty())
+    openDesign(options_.designPath);
+  else if (options_.defaultDesign && workspace && workspace->domain())
+    openExemplar(options_.exemplar);
+}
+
+void AppState::closeDesign() {
+  jobs_.cancel("design");
+  design.reset();
+  fitness.reset();
+  dirty.colors = dirty.overlays = true;
+}
+
+void AppState::evaluateDesignFitness() {
+  fitness.reset();
+  if (!design || !field || !workspace || design->workspace != workspace) return;
+  try {
+    fitness = evaluateFitness(workspace->surface(), field->field, design->design.curves.polylines());
+  } catch (const std::exception& e) {
+    message(std::string("fitness: ") + e.what(), true);
+  }
+}
+
+} // namespace stylevo::gui

@@ -1,0 +1,130 @@
+#pragma once
+// What the app works on, apart from the window: the workspace (body, domain, solvers) and its display mesh, the
+// stroke history, the traced field, the open design and its fitness, the live measurement preview, the job
+// scheduler that prepares all of them off the UI thread, and the status message. Panels edit it through its
+// actions; the scene builder reads it and the `SceneDirty` flags it sets ("write, then mark dirty").
+//
+// Lanes of the scheduler: "body" (build a workspace), "field" (solve and trace, after "body"), "design" (open or
+// carry a design, after "body"), "preview" (the body at other measurements), "operator" (crossover / mutation /
+// symmetrisation on the open design). Results for a workspace that was replaced meanwhile are dropped or carried.
+//
+// Live measurements: while a slider moves, preview jobs (one in flight, the newest values next, warm-started from
+// the previous fit) return the template's positions for the new size; the viewport moves the body, the domain and
+// every overlay that is a surface point onto them. When the drag ends the workspace is rebuilt, and strokes and the
+// open design carry over by their barycentric coordinates (same connectivity), then the field is solved again.
+#include "app/gui/app_options.h"
+#include "app/gui/design_view.h"
+#include "app/gui/display_mesh.h"
+#include "app/gui/job_scheduler.h"
+#include "app/gui/stroke_history.h"
+#include "app/gui/workspace.h"
+#include "core/anatomy/body_generator.h"
+#include "core/design/fitness.h"
+#include "render/body_geometry.h"
+
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace stylevo::gui {
+
+// A live preview of the body at other measurements: the template's positions for the request, and the display
+// posed on them.
+struct PreviewResult {
+  std::shared_ptr<const Workspace> workspace; // the body it was posed for (the pose is dropped for a replaced body)
+  BodyMeasurements requested;
+  BodyPreview preview;
+  std::optional<DisplayPose> pose; // absent when the workspace is not a body of the generator's template
+  double seconds = 0.0;            // generator + pose
+};
+
+// What the scene builder must upload again.
+struct SceneDirty {
+  bool surface = true;     // a new workspace: geometry, occlusion
+  bool colors = true;      // panel colours / field scalars
+  bool overlays = true;    // line layers
+  bool pose = false;       // the shown positions (preview or the workspace's own)
+  bool keepCamera = false; // the next surface upload keeps the camera (a rebuild at other measurements)
+};
+
+struct StatusMessage {
+  std::string text;
+  bool error = false;
+  std::chrono::steady_clock::time_point time;
+};
+
+class AppState {
+public:
+  explicit AppState(const AppOptions& options);
+  AppState(const AppState&) = delete;
+  AppState& operator=(const AppState&) = delete;
+
+  // --- jobs
+  JobScheduler& jobs() { return jobs_; }
+  // The one busy test: a job running or pending (the screenshot harness waits for it to be false).
+  bool busy() const { return jobs_.busy(); }
+  // Once a frame, on the UI thread: applies finished jobs, starts pending ones. Never blocks.
+  void poll() { jobs_.poll(); }
+
+  // --- body
+  void startWorkspace(const BodySource& source);
+  // Live measurements: the sliders changed (preview them), the drag ended (rebuild the workspace at them).
+  void onMeasurementsEdited();
+  void requestRebuild();
+  bool liveMeasurements() const; // the workspace is a generated body, so the sliders preview on it
+  const BodyMeasurements& shownRequest() const;
+  const render::MeshPose& shownSurface() const; // the work surface as shown (preview or the workspace's own)
+  const BodyMeasurements* shownMeasured() const;
+
+  // --- strokes and field
+  void requestField();
+  bool openStrokes(const std::string& path); // false (and a message) when the file cannot be used
+  void saveStrokes(const std::string& path);
+  void loadDefaultStrokes();
+  // Edits of the stroke history that change the field.
+  void strokesEdited();
+
+  // --- design
+  void openDesign(const std::string& path);
+  void openExemplar(const std::string& name);
+  void openDefaultDesign(); // --design, else the default exemplar when there is a domain
+  void closeDesign();
+  void evaluateDesignFitness();
+
+  void message(const std::string& text, bool error);
+
+  // --- state (read by panels and the scene builder; edited through the actions above)
+  const AppOptions& options() const { return options_; }
+  std::shared_ptr<const Workspace> workspace;
+  BodySource bodySource; // the body the panel edits (its measurements follow the sliders)
+  DisplayMesh displayMesh;
+  render::MeshPose workspaceSurface; // the work surface at the workspace's own positions
+  StrokeHistory strokes;
+  TraceOptions traceOptions;
+  std::optional<FieldResult> field;
+  std::optional<DesignView> design;
+  std::optional<FitnessReport> fitness;
+  std::optional<PreviewResult> shownPreview; // what the viewport shows instead of the workspace's own positions
+  BodyFitState lastFit;                      // where the newest fit ended: the next request starts there
+  double lastPreviewSeconds = 0.0;
+  std::string measurementError;
+  GarmentKind garment = GarmentKind::FullSuit;
+  SceneDirty dirty;
+  StatusMessage status;
+
+private:
+  void onWorkspaceReady(std::shared_ptr<const Workspace> ws);
+  void onPreviewReady(PreviewResult result);
+  void onDesignReady(DesignView view, bool carried);
+  void requestPreview();
+  void requestCarry();
+
+  AppOptions options_;
+  JobScheduler jobs_;
+};
+
+bool sameMeasurements(const BodyMeasurements& a, const BodyMeasurements& b);
+
+} // namespace stylevo::gui

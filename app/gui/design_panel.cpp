@@ -1,0 +1,76 @@
+#include "app/gui/design_panel.h"
+
+#include "app/gui/ui_widgets.h"
+#include "core/design/exemplars.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace stylevo::gui {
+
+DesignPanel::DesignPanel(const AppOptions& options) {
+  for (size_t i = 0; i < exemplarCatalogue().size(); ++i)
+    if (exemplarCatalogue()[i].name == options.exemplar) exemplarIndex = static_cast<int>(i);
+  std::snprintf(path, sizeof(path), "%s", options.designPath.c_str());
+}
+
+void DesignPanel::draw(AppState& app) {
+  ImGui::PushID("design");
+  ImGui::SetNextItemWidth(-70);
+  ImGui::InputText("##designpath", path, sizeof(path));
+  helpMarker("A stylevo design file (JSON) for this body's garment domain.");
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!app.workspace || path[0] == 0);
+  if (ImGui::Button("Open")) app.openDesign(path);
+  ImGui::EndDisabled();
+  {
+    const auto& catalogue = exemplarCatalogue();
+    std::vector<const char*> names;
+    for (const ExemplarInfo& e : catalogue) names.push_back(e.name.c_str());
+    exemplarIndex = std::clamp(exemplarIndex, 0, std::max(0, static_cast<int>(names.size()) - 1));
+    ImGui::SetNextItemWidth(-70);
+    ImGui::Combo("##exemplar", &exemplarIndex, names.data(), static_cast<int>(names.size()));
+    helpMarker("The ten exemplar recipes (paper Sec. 5), built from this body's anatomy.");
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!app.workspace || !app.workspace->domain() || names.empty());
+    if (ImGui::Button("Show")) app.openExemplar(catalogue[exemplarIndex].name);
+    ImGui::EndDisabled();
+  }
+  if (app.jobs().busy("design")) ImGui::TextColored(kBusyTextColor, "Preparing the design ...");
+  if (app.design) {
+    const DesignView& view = *app.design;
+    const Design& d = view.design;
+    ImGui::Text("%s", d.name.empty() ? view.path.c_str() : d.name.c_str());
+    ImGui::Text("%d curves, %d junctions, %d panels", d.curves.numCurves(), d.curves.numJunctions(),
+                view.panels.count());
+    if (app.fitness) {
+      const FitnessReport& fitness = *app.fitness;
+      ImGui::Text("Fitness F = %.3f", fitness.F);
+      helpMarker("Eq. (2) against the current streamline field; a perfect design scores about 5.32.");
+      ImGui::SameLine();
+      ImGui::TextDisabled("(L = %.0f cm)", fitness.totalLength);
+      std::vector<float> h(fitness.histogram.begin(), fitness.histogram.end());
+      char overlay[64];
+      std::snprintf(overlay, sizeof(overlay), "E(l) in [0, pi/4], %zu bins", h.size());
+      // Paper Fig. 4: share of the curve length per bin of the segment score E(l), from 0 (aligned with the field
+      // modulo 90 degrees) to pi/4 (diagonal to it).
+      const float width = ImGui::GetContentRegionAvail().x;
+      const float top = h.empty() ? 1.0f : std::max(0.25f, *std::max_element(h.begin(), h.end()) * 1.1f);
+      ImGui::PlotHistogram("##hist", h.data(), static_cast<int>(h.size()), 0, overlay, 0.0f, top, ImVec2(width, 110));
+      ImGui::TextDisabled("E(l) = 0");
+      ImGui::SameLine(width - ImGui::CalcTextSize("pi/4").x);
+      ImGui::TextDisabled("pi/4");
+      ImGui::TextDisabled("left F = %.3f, right F = %.3f", fitness.leftF, fitness.rightF);
+    } else if (d.fitness) {
+      ImGui::Text("Fitness (stored) F = %.3f", *d.fitness);
+    } else {
+      ImGui::TextDisabled("Fitness appears once the streamline field is solved.");
+    }
+    if (ImGui::Button("Close design", ImVec2(-1, 0))) app.closeDesign();
+  } else {
+    ImGui::TextDisabled("No design open.");
+  }
+  ImGui::PopID();
+}
+
+} // namespace stylevo::gui

@@ -1,0 +1,77 @@
+#include "app/gui/design_view.h"
+
+#include "core/design/curves_to_field.h"
+#include "core/design/design_io.h"
+#include "core/design/exemplars.h"
+#include "core/geodesic/heat_geodesics.h"
+#include "core/util/error.h"
+
+#include <chrono>
+#include <filesystem>
+
+namespace stylevo::gui {
+
+namespace fs = std::filesystem;
+
+DesignView finishDesign(std::shared_ptr<const Workspace> ws, Design design, const std::string& label) {
+  DesignView view;
+  view.workspace = ws;
+  view.path = label;
+  view.design = std::move(design);
+  const Body& surface = ws->surface();
+  if (view.design.field && view.design.field->size() == surface.numVertices()) {
+    view.field = *view.design.field;
+  } else {
+    if (view.design.curves.empty()) throw InputError(label, "the design has no curves and no field");
+    HeatGeodesicSolver heat(surface);
+    view.field = curvesToField(heat, view.design.curves);
+  }
+  view.panels = computePanels(surface, view.field);
+  return view;
+}
+
+DesignView prepareDesign(std::shared_ptr<const Workspace> ws, const std::string& path) {
+  return finishDesign(ws, readDesign(path, ws->surface()), path);
+}
+
+DesignView prepareExemplar(std::shared_ptr<const Workspace> ws, const std::string& name) {
+  if (!ws->domain()) throw Error("exemplar " + name + ": needs a garment domain (" + ws->domainError() + ")");
+  const fs::path stored = fs::path(STYLEVO_ASSET_DIR) / "designs" / (name + ".json");
+  std::error_code ec;
+  if (fs::is_regular_file(stored, ec)) {
+    try {
+      DesignView view = finishDesign(ws, readDesign(stored.string(), ws->surface()),
+                                     "exemplar " + name + " (" + stored.string() + ")");
+      view.exemplar = name;
+      return view;
+    } catch (const InputError&) {
+      // another body: build the recipe on this one
+    }
+  }
+  Design design = makeExemplar(*ws->domain(), name);
+  if (design.name.empty()) design.name = name;
+  DesignView view = finishDesign(ws, std::move(design), "exemplar " + name);
+  view.exemplar = name;
+  return view;
+}
+
+DesignView carryDesign(std::shared_ptr<const Workspace> ws, Design design, std::string label, std::string exemplar) {
+  if (!design.curves.empty()) design.field.reset();
+  DesignView view = finishDesign(ws, std::move(design), label);
+  view.exemplar = std::move(exemplar);
+  return view;
+}
+
+FieldResult solveField(std::shared_ptr<const Workspace> ws, const StrokeSet& strokes, std::uint64_t revision,
+                       const TraceOptions& trace) {
+  const auto t0 = std::chrono::steady_clock::now();
+  FieldResult r;
+  r.workspace = ws;
+  r.revision = revision;
+  r.field = ws->fieldSolver().solve(strokes);
+  if (!strokes.strokes.empty()) r.streamlines = traceStreamlines(ws->surface(), r.field, trace);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+} // namespace stylevo::gui

@@ -1,0 +1,179 @@
+// Mouse and keyboard in the viewport: camera gestures, drawing strokes on the surface, picking a stroke.
+#include "app/gui/viewer.h"
+
+#include <GLFW/glfw3.h>
+#include <algorithm>
+#include <cmath>
+#include <imgui.h>
+
+namespace stylevo::gui {
+
+int Viewer::pickStroke(const Eigen::Vector3d& position) const {
+  if (!app_.workspace) return -1;
+  const Body& s = app_.workspace->surface();
+  int best = -1;
+  double bestDistance = 3.0; // cm
+  const auto& set = app_.strokes.strokes().strokes;
+  for (int i = 0; i < static_cast<int>(set.size()); ++i)
+    for (const FaceSegment& seg : set[i].segments) {
+      const Eigen::Vector3d a = s.position(seg.start()), b = s.position(seg.end());
+      const Eigen::Vector3d ab = b - a;
+      const double t = ab.squaredNorm() > 0 ? std::clamp((position - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+      const double d = (a + t * ab - position).norm();
+      if (d < bestDistance) bestDistance = d, best = i;
+    }
+  return best;
+}
+
+void Viewer::finishSketch() {
+  std::vector<SurfacePoint> points;
+  points.swap(sketchPoints_);
+  sketchPositions_.clear();
+  app_.dirty.overlays = true;
+  if (!app_.workspace || points.size() < 2) return;
+  try {
+    AnchorStroke stroke = strokeFromPoints(app_.workspace->tracer(), points);
+    if (stroke.segments.empty()) return;
+    app_.strokes.add(std::move(stroke));
+    app_.strokesEdited();
+  } catch (const std::exception& e) {
+    app_.message(std::string("stroke: ") + e.what(), true);
+  }
+}
+
+std::optional<RayHit> Viewer::pickSurface(float px, float py) const {
+  if (!app_.workspace) return std::nullopt;
+  const render::Ray r = camera_.ray(px, py, viewportRect());
+  return app_.workspace->surfaceBvh().intersect(Eigen::Vector3d(r.origin.x, r.origin.y, r.origin.z),
+                                                Eigen::Vector3d(r.direction.x, r.direction.y, r.direction.z));
+}
+
+bool Viewer::sketchAlong(const std::vector<float>& xy) {
+  sketchPoints_.clear();
+  sketchPositions_.clear();
+  // Image pixels (origin top-left) to viewport pixels.
+  int fbw = 1, fbh = 1;
+  glfwGetFramebufferSize(window_, &fbw, &fbh);
+  const render::Viewport vp = viewportRect();
+  const float ox = float(vp.x), oy = float(fbh - vp.y - vp.height);
+  for (size_t i = 0; i + 3 < xy.size(); i += 2) {
+    const float x0 = xy[i] - ox, y0 = xy[i + 1] - oy, x1 = xy[i + 2] - ox, y1 = xy[i + 3] - oy;
+    const int steps = std::max(1, int(std::hypot(x1 - x0, y1 - y0) / 4.0f));
+    for (int k = (i == 0 ? 0 : 1); k <= steps; ++k) {
+      const float t = float(k) / float(steps);
+      if (auto hit = pickSurface(x0 + t * (x1 - x0), y0 + t * (y1 - y0))) {
+        sketchPoints_.push_back(hit->point);
+        sketchPositions_.push_back(hit->position);
+      }
+    }
+  }
+  const int before = app_.strokes.count();
+  finishSketch();
+  return app_.strokes.count() > before;
+}
+
+void Viewer::handleInput() {
+  ImGuiIO& io = ImGui::GetIO();
+  const render::Viewport vp = viewportRect();
+  int ww = 1, wh = 1, fbw = 1, fbh = 1;
+  glfwGetWindowSize(window_, &ww, &wh);
+  glfwGetFramebufferSize(window_, &fbw, &fbh);
+  const float sx = float(fbw) / float(std::max(1, ww)), sy = float(fbh) / float(std::max(1, wh));
+  // Mouse in viewport pixels, origin top-left.
+  const float mx = io.MousePos.x * sx - float(vp.x);
+  const float my = io.MousePos.y * sy - float(fbh - vp.y - vp.height);
+  const bool inside = mx >= 0 && my >= 0 && mx < vp.width && my < vp.height;
+  StrokeHistory& strokes = app_.strokes;
+  bool& sketchMode = strokesPanel_.sketchMode;
+
+  if (!io.WantCaptureKeyboard) {
+    const std::pair<int, render::ViewPreset> keys[] = {{GLFW_KEY_1, render::ViewPreset::Front},
+                                                       {GLFW_KEY_2, render::ViewPreset::Back},
+                                                       {GLFW_KEY_3, render::ViewPreset::Side},
+                                                       {GLFW_KEY_4, render::ViewPreset::Top}};
+    if (ImGui::IsKeyPressed(GLFW_KEY_F)) fitView();
+    for (const auto& [key, preset] : keys)
+      if (ImGui::IsKeyPressed(key)) setView(&preset);
+    if (ImGui::IsKeyPressed(GLFW_KEY_W)) renderOptions_.wireframe = !renderOptions_.wireframe;
+    if (ImGui::IsKeyPressed(GLFW_KEY_D)) sketchMode = !sketchMode;
+    if (ImGui::IsKeyPressed(GLFW_KEY_DELETE) || ImGui::IsKeyPressed(GLFW_KEY_BACKSPACE)) {
+      if (strokes.selected() >= 0) strokes.remove(strokes.selected()), app_.strokesEdited();
+    }
+    if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Z)) {
+      if (io.KeyShift ? strokes.redo() : strokes.undo()) app_.strokesEdited();
+    }
+    if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Y)) {
+      if (strokes.redo()) app_.strokesEdited();
+    }
+  }
+
+  auto pick = [&](float px, float py) { return pickSurface(px, py); };
+
+  if (drag_ == Drag::None && inside && !io.WantCaptureMouse) {
+    if (io.MouseWheel != 0.0f) camera_.zoom(io.MouseWheel);
+    const bool left = ImGui::IsMouseClicked(ImGuiMouseButton_Left);
+    const bool right = ImGui::IsMouseClicked(ImGuiMouseButton_Right);
+    const bool middle = ImGui::IsMouseClicked(ImGuiMouseButton_Middle);
+    if (left || right || middle) {
+      pressX_ = lastX_ = mx;
+      pressY_ = lastY_ = my;
+      if (middle || (left && io.KeyShift))
+        drag_ = Drag::Pan;
+      else if (right)
+        drag_ = Drag::Orbit;
+      else if (sketchMode && app_.workspace && !app_.shownPreview && pick(mx, my)) // no drawing on a preview
+        drag_ = Drag::Sketch;
+      else
+        drag_ = Drag::Orbit;
+    }
+  }
+  const float dx = mx - lastX_, dy = my - lastY_;
+  switch (drag_) {
+  case Drag::Orbit:
+    camera_.orbit(dx, dy);
+    break;
+  case Drag::Pan:
+    camera_.pan(dx, dy, float(vp.height));
+    break;
+  case Drag::Sketch:
+    if (sketchPoints_.empty() || std::hypot(dx, dy) >= 3.0f) {
+      if (auto hit = pick(mx, my)) {
+        const Body& s = app_.workspace->surface();
+        if (sketchPositions_.empty() || (hit->position - sketchPositions_.back()).norm() > 0.25 * s.meanEdgeLength()) {
+          sketchPoints_.push_back(hit->point);
+          sketchPositions_.push_back(hit->position +
+                                     s.faceNormals().row(hit->point.face).transpose() * (0.15 * s.meanEdgeLength()));
+          app_.dirty.overlays = true;
+        }
+      }
+    } else {
+      return; // keep lastX_/lastY_ at the last sample so slow drags still add points
+    }
+    break;
+  case Drag::None:
+    break;
+  }
+  lastX_ = mx;
+  lastY_ = my;
+  const bool anyDown = io.MouseDown[0] || io.MouseDown[1] || io.MouseDown[2];
+  if (drag_ != Drag::None && !anyDown) {
+    const bool click = std::hypot(mx - pressX_, my - pressY_) < 3.0f;
+    if (drag_ == Drag::Sketch && sketchPoints_.size() >= 2 && !click) {
+      finishSketch();
+    } else {
+      sketchPoints_.clear();
+      if (!sketchPositions_.empty()) app_.dirty.overlays = true;
+      sketchPositions_.clear();
+      if (click && inside) {
+        if (auto hit = pick(mx, my))
+          strokes.select(pickStroke(hit->position));
+        else
+          strokes.select(-1);
+        app_.dirty.overlays = true;
+      }
+    }
+    drag_ = Drag::None;
+  }
+}
+
+} // namespace stylevo::gui

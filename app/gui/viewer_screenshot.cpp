@@ -1,0 +1,155 @@
+// The screenshot harness: the same jobs as the interactive app, polled until they settle (headless, so waiting
+// here stalls no UI), then a few frames offscreen and the PNG.
+#include "app/gui/viewer.h"
+
+#include "render/gl.h"
+#include "render/offscreen_target.h"
+
+#include <GLFW/glfw3.h>
+#include <algorithm>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <chrono>
+#include <imgui.h>
+#include <iostream>
+#include <stb/stb_image_write.h>
+#include <thread>
+
+namespace stylevo::gui {
+
+bool Viewer::settle(const char* what) {
+  const auto start = std::chrono::steady_clock::now();
+  while (app_.busy()) {
+    if (std::chrono::steady_clock::now() - start > std::chrono::minutes(5)) {
+      std::cerr << "error: " << what << ": the jobs did not settle within 5 minutes\n";
+      return false;
+    }
+    app_.poll();
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  app_.poll();
+  return true;
+}
+
+bool Viewer::applyScreenshotMeasures() {
+  if (!app_.liveMeasurements()) {
+    std::cerr << "error: --measure: needs a generated body (not --body or --sphere)\n";
+    return false;
+  }
+  fitView(); // frame the default body: the shot then compares with one without --measure
+  // Each --measure is one step of a slider drag, a frame apart, through the same non-blocking jobs as the
+  // interactive app (newest request wins); with --measure-rebuild each step is also a release.
+  auto step = [this] {
+    app_.poll();
+    syncScene();
+    std::this_thread::sleep_for(std::chrono::milliseconds(16));
+  };
+  std::vector<std::string> names;
+  BodyMeasurements& m = app_.bodySource.measurements;
+  for (const auto& changes : options_.measures) {
+    for (const auto& [name, value] : changes) {
+      m.*measurementMember(name) = value;
+      if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+    }
+    app_.onMeasurementsEdited();
+    if (!app_.measurementError.empty()) {
+      std::cerr << "error: --measure: " << app_.measurementError << "\n";
+      return false;
+    }
+    if (options_.measureRebuild) app_.requestRebuild();
+    step();
+  }
+  const auto start = std::chrono::steady_clock::now();
+  while (app_.busy()) {
+    if (std::chrono::steady_clock::now() - start > std::chrono::minutes(5)) {
+      std::cerr << "error: --measure: the body did not settle within 5 minutes\n";
+      return false;
+    }
+    step();
+  }
+  const BodyMeasurements* measured = app_.shownMeasured();
+  if (!measured) {
+    std::cerr << "error: --measure: no measured values for the body shown\n";
+    return false;
+  }
+  const bool rebuilt = sameMeasurements(app_.workspace->source().measurements, m);
+  if (options_.measureRebuild && !rebuilt) {
+    std::cerr << "error: --measure-rebuild: the body was not rebuilt\n";
+    return false;
+  }
+  std::string line = options_.measureRebuild ? "rebuilt:"
+                     : app_.shownPreview     ? "preview:"
+                                             : "preview (the body's own):";
+  for (const std::string& name : names) {
+    char text[128];
+    std::snprintf(text, sizeof(text), " %s %.1f (measured %.1f)", name.c_str(), m.*measurementMember(name),
+                  measured->*measurementMember(name));
+    line += text;
+  }
+  std::cout << line << "; last preview " << app_.lastPreviewSeconds << " s; "
+            << (options_.measureRebuild ? "kept" : "moved") << " " << app_.strokes.count() << " strokes, "
+            << (app_.field ? app_.field->streamlines.size() : 0) << " streamlines, "
+            << (app_.design ? app_.design->design.curves.numCurves() : 0) << " design curves"
+            << (app_.design ? " (" + app_.design->path + ")" : std::string()) << "\n";
+  return true;
+}
+
+int Viewer::runScreenshot() {
+  if (!settle("body")) return 1;
+  if (!app_.workspace) return 1; // message already printed
+  if (!options_.streamlinesPath.empty()) {
+    if (!app_.openStrokes(options_.streamlinesPath)) return 1;
+  } else if (options_.defaultStreamlines && app_.workspace->domain()) {
+    app_.loadDefaultStrokes();
+  }
+  if (!settle("strokes")) return 1;
+  app_.openDefaultDesign();
+  if (!settle("design")) return 1;
+  if (!options_.designPath.empty() && !app_.design) return 1;
+  camera_.setView(options_.view);
+  syncScene();
+  fitView();
+  for (const std::vector<float>& xy : options_.sketches) {
+    if (!sketchAlong(xy)) {
+      std::cerr << "error: --sketch: the stroke does not hit the surface\n";
+      return 1;
+    }
+  }
+  if (!options_.sketches.empty()) {
+    app_.strokes.select(-1); // a screenshot shows no selection
+    std::cout << "sketched " << options_.sketches.size() << " strokes, " << app_.strokes.count() << " in all\n";
+    if (!settle("sketch")) return 1;
+  }
+  if (!options_.measures.empty() && !applyScreenshotMeasures()) return 1;
+  render::OffscreenTarget target(options_.width, options_.height, 4);
+  for (int i = 0; i < 3; ++i) {
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    if (options_.withUi) drawUi();
+    syncScene();
+    if (options_.measures.empty()) fitView(); // with --measure: the default body's framing, to compare with it
+    target.bind();
+    glViewport(0, 0, options_.width, options_.height);
+    glClearColor(0.105f, 0.11f, 0.125f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    renderer_->draw(camera_, viewportRect(), renderOptions_);
+    ImGui::Render();
+    if (options_.withUi) ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    glFinish();
+  }
+  const std::vector<std::uint8_t> rgba = target.readRgba();
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  std::vector<std::uint8_t> rgb(rgba.size() / 4 * 3); // opaque image: drop the blended alpha
+  for (size_t i = 0, n = rgba.size() / 4; i < n; ++i)
+    for (int c = 0; c < 3; ++c) rgb[3 * i + c] = rgba[4 * i + c];
+  if (!stbi_write_png(options_.screenshotPath.c_str(), options_.width, options_.height, 3, rgb.data(),
+                      options_.width * 3)) {
+    std::cerr << "error: " << options_.screenshotPath << ": cannot write the PNG\n";
+    return 1;
+  }
+  std::cout << "wrote " << options_.screenshotPath << " (" << options_.width << "x" << options_.height << ")\n";
+  return 0;
+}
+
+} // namespace stylevo::gui
