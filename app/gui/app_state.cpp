@@ -1,6 +1,5 @@
 #include "app/gui/app_state.h"
 
-#include "core/streamlines/default_streamlines.h"
 #include "core/streamlines/strokes_io.h"
 #include "core/util/error.h"
 
@@ -243,7 +242,7 @@ void AppState::loadDefaultStrokes() {
   }
   try {
     // The stored assets/streamlines/default.json when it matches the domain, else rebuilt from the anatomy.
-    StrokeSet set = loadDefaultStreamlines(*workspace->domain());
+    StrokeSet set = workspace->work().defaultStrokes();
     const size_t n = set.strokes.size();
     strokes.replace(std::move(set));
     strokesEdited();
@@ -333,7 +332,8 @@ void AppState::evaluateDesignFitness() {
   fitness.reset();
   if (!design || !field || !workspace || design->workspace != workspace) return;
   try {
-    fitness = evaluateFitness(workspace->surface(), field->field, design->design.curves.polylines());
+    // Left / right F against the body's fitted sagittal plane (the work surface's fitness options).
+    fitness = workspace->work().score(field->field, design->design.curves);
   } catch (const std::exception& e) {
     message(std::string("fitness: ") + e.what(), true);
   }

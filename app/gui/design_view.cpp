@@ -1,9 +1,7 @@
 #include "app/gui/design_view.h"
 
-#include "core/design/curves_to_field.h"
 #include "core/design/design_io.h"
 #include "core/design/exemplars.h"
-#include "core/geodesic/heat_geodesics.h"
 #include "core/util/error.h"
 
 #include <chrono>
@@ -19,13 +17,10 @@ DesignView finishDesign(std::shared_ptr<const Workspace> ws, Design design, cons
   view.path = label;
   view.design = std::move(design);
   const Body& surface = ws->surface();
-  if (view.design.field && view.design.field->size() == surface.numVertices()) {
-    view.field = *view.design.field;
-  } else {
-    if (view.design.curves.empty()) throw InputError(label, "the design has no curves and no field");
-    HeatGeodesicSolver heat(surface);
-    view.field = curvesToField(heat, view.design.curves);
-  }
+  const bool ownField = view.design.field && view.design.field->size() == surface.numVertices();
+  if (!ownField && view.design.curves.empty()) throw InputError(label, "the design has no curves and no field");
+  // The work surface's converter: the design-field heat options the CLI and the operators use.
+  view.field = ws->work().fieldOf(view.design);
   view.panels = computePanels(surface, view.field);
   return view;
 }
@@ -68,7 +63,7 @@ FieldResult solveField(std::shared_ptr<const Workspace> ws, const StrokeSet& str
   FieldResult r;
   r.workspace = ws;
   r.revision = revision;
-  r.field = ws->fieldSolver().solve(strokes);
+  r.field = ws->work().solveField(strokes);
   if (!strokes.strokes.empty()) r.streamlines = traceStreamlines(ws->surface(), r.field, trace);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;

@@ -10,6 +10,8 @@
 #include "app/gui/scene_builder.h"
 #include "app/gui/strokes_panel.h"
 #include "app/gui/view_panel.h"
+#include "core/mesh/bvh.h"
+#include "core/mesh/surface_path.h"
 #include "render/camera.h"
 #include "render/scene_renderer.h"
 

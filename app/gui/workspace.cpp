@@ -1,8 +1,6 @@
 #include "app/gui/workspace.h"
 
-#include "core/anatomy/body_generator.h"
-#include "core/mesh/mesh_loader.h"
-#include "core/mesh/primitives.h"
+#include "core/mesh/bvh.h"
 #include "core/util/error.h"
 
 #include <chrono>
@@ -14,67 +12,29 @@
 
 namespace stylevo::gui {
 
-std::shared_ptr<const Workspace> Workspace::build(const BodySource& source, std::shared_ptr<const Workspace> previous) {
-  using Clock = std::chrono::steady_clock;
-  auto t0 = Clock::now();
+std::shared_ptr<const Workspace> Workspace::build(const BodySource& source, std::shared_ptr<const Workspace> previous,
+                                                  bool computeOcclusion) {
+  std::shared_ptr<Workspace> ws(new Workspace());
+  ws->work_ = WorkSurface::build(source);
+  ws->timings_ = ws->work_->timings();
+  const auto t0 = std::chrono::steady_clock::now();
   auto lap = [&t0](const char* what) {
-    const auto t1 = Clock::now();
     char text[96];
-    std::snprintf(text, sizeof(text), "%s %.2f s", what, std::chrono::duration<double>(t1 - t0).count());
-    t0 = t1;
+    std::snprintf(text, sizeof(text), "%s %.2f s", what,
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     return std::string(text);
   };
-  std::shared_ptr<Workspace> ws(new Workspace());
-  ws->source_ = source;
-  switch (source.kind) {
-  case BodySource::Kind::Generated: {
-    GeneratedBody generated =
-        BodyGenerator::shared().generate(source.measurements, source.fit.valid ? &source.fit : nullptr);
-    ws->body_ = std::make_unique<Body>(std::move(generated.body));
-    ws->anatomy_.emplace(std::move(generated.anatomy));
-    ws->measured_ = generated.measured;
-    ws->fit_ = generated.fit;
-    try {
-      ws->domain_.emplace(makeGarmentDomain(*ws->body_, *ws->anatomy_, source.garment));
-    } catch (const std::exception& e) {
-      ws->domainError_ = e.what();
-    }
-    break;
-  }
-  case BodySource::Kind::File: {
-    LoadedBody loaded = loadBody(source.path);
-    ws->body_ = std::make_unique<Body>(std::move(loaded.body));
-    for (const std::string& w : loaded.report.warnings) ws->notes_.push_back(w);
-    try {
-      ws->anatomy_.emplace(detectAnatomy(*ws->body_));
-      ws->domain_.emplace(makeGarmentDomain(*ws->body_, *ws->anatomy_, source.garment));
-    } catch (const std::exception& e) {
-      ws->domain_.reset();
-      ws->domainError_ = e.what();
-    }
-    break;
-  }
-  case BodySource::Kind::Sphere:
-    ws->body_ = std::make_unique<Body>(makeSphere(30.0, 1.2));
-    ws->domainError_ = "a sphere has no garment domain";
-    break;
-  }
-  ws->timings_.push_back(lap(source.kind == BodySource::Kind::File ? "load + domain" : "body + domain"));
-  const Body& surface = ws->surface();
-  ws->surfaceBvh_ = std::make_unique<FaceBvh>(surface);
-  ws->tracer_ = std::make_unique<SurfacePathTracer>(surface);
-  ws->solver_ = std::make_unique<DirectionFieldSolver>(surface);
-  ws->timings_.push_back(lap("bvh + field factorisation"));
-  if (source.computeOcclusion && previous && !previous->occlusion_.empty() &&
-      previous->body().fingerprint().sameConnectivity(ws->body_->fingerprint())) {
+  const Body& body = ws->body();
+  if (computeOcclusion && previous && !previous->occlusion_.empty() &&
+      previous->body().fingerprint().sameConnectivity(body.fingerprint())) {
     ws->occlusion_ = previous->occlusion_;
     ws->timings_.push_back(lap("ambient occlusion (kept from the previous body)"));
-  } else if (source.computeOcclusion) {
-    if (ws->domain_) {
-      FaceBvh bodyBvh(*ws->body_);
-      ws->occlusion_ = vertexOcclusion(*ws->body_, bodyBvh);
+  } else if (computeOcclusion) {
+    if (ws->domain()) {
+      FaceBvh bodyBvh(body);
+      ws->occlusion_ = vertexOcclusion(body, bodyBvh);
     } else {
-      ws->occlusion_ = vertexOcclusion(*ws->body_, *ws->surfaceBvh_);
+      ws->occlusion_ = vertexOcclusion(body, ws->surfaceBvh());
     }
     ws->timings_.push_back(lap("ambient occlusion"));
   }
@@ -83,18 +43,19 @@ std::shared_ptr<const Workspace> Workspace::build(const BodySource& source, std:
 
 std::string Workspace::description() const {
   std::ostringstream s;
-  switch (source_.kind) {
+  const BodySource& src = source();
+  switch (src.kind) {
   case BodySource::Kind::Generated:
-    s << "generated " << presetName(source_.measurements.preset) << ", " << source_.measurements.height << " cm";
+    s << "generated " << presetName(src.measurements.preset) << ", " << src.measurements.height << " cm";
     break;
   case BodySource::Kind::File:
-    s << source_.path;
+    s << src.path;
     break;
   case BodySource::Kind::Sphere:
     s << "sphere";
     break;
   }
-  s << " | " << body_->numVertices() << " vertices, " << body_->numFaces() << " faces";
+  s << " | " << body().numVertices() << " vertices, " << body().numFaces() << " faces";
   return s.str();
 }
 
