@@ -3,6 +3,7 @@
 #include "core/util/error.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace stylevo::gui {
@@ -41,7 +42,8 @@ std::string appUsage() {
          "               [--screenshot OUT.png [--view front|back|side|top] [--size WxH] [--with-ui] [--wireframe] "
          "[--crosses]\n"
          "                [--color domain|panels|field] [--sketch x,y,x,y,... (repeatable)]\n"
-         "                [--measure name=value[,name=value...] (repeatable) [--measure-rebuild]]]\n";
+         "                [--measure name=value[,name=value...] (repeatable) [--measure-rebuild]]\n"
+         "                [--click-cell N (repeatable)]] [--grid]\n";
 }
 
 AppOptions parseAppOptions(const std::vector<std::string>& args) {
@@ -76,7 +78,16 @@ AppOptions parseAppOptions(const std::vector<std::string>& args) {
       o.view = parseView(value());
     else if (a == "--with-ui")
       o.withUi = true;
-    else if (a == "--wireframe")
+    else if (a == "--grid")
+      o.grid = true;
+    else if (a == "--click-cell") {
+      const std::string& v = value();
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (end == v.c_str() || *end != 0 || n < 0 || n > 100000)
+        throw Error("--click-cell: '" + v + "' is not a cell index (0, 1, ...)");
+      o.clickCells.push_back(static_cast<int>(n));
+    } else if (a == "--wireframe")
       o.wireframe = true;
     else if (a == "--crosses")
       o.crosses = true;

@@ -4,7 +4,8 @@
 //           [--streamlines FILE] [--design FILE | --exemplar NAME] [--no-default-streamlines] [--no-default-design]
 //           [--screenshot OUT.png [--view front|back|side|top] [--size WxH] [--with-ui] [--wireframe] [--crosses]
 //            [--color domain|panels|field] [--sketch x,y,x,y,... (repeatable)]
-//            [--measure name=value[,name=value...] (repeatable) [--measure-rebuild]]]
+//            [--measure name=value[,name=value...] (repeatable) [--measure-rebuild]]
+//            [--click-cell N (repeatable)]] [--grid]
 #include "core/anatomy/body_measurements.h"
 #include "render/camera.h"
 
@@ -39,6 +40,9 @@ struct AppOptions {
   // the interactive app (which then also rebuilds).
   std::vector<std::vector<std::pair<std::string, double>>> measures;
   bool measureRebuild = false; // screenshot: each step is also a release, which rebuilds the body
+  bool grid = false;           // show the population grid (the ten exemplars); screenshots then include the UI
+  // Screenshot: replayed left clicks on grid cells (index in the grid's order), one after the other.
+  std::vector<int> clickCells;
   bool help = false;
 };
 

@@ -104,6 +104,9 @@ void AppState::onWorkspaceReady(std::shared_ptr<const Workspace> ws) {
   dirty.keepCamera = resized;
   dirty.surface = dirty.colors = dirty.overlays = true;
   requestField();
+  population.reset();
+  selectedEntry.reset();
+  if (populationWanted) requestExemplarPopulation();
   if (!workspace->domainError().empty() && workspace->source().kind != BodySource::Kind::Sphere) {
     message("no garment domain: " + workspace->domainError(), true);
   } else {
@@ -292,6 +295,7 @@ void AppState::requestCarry() {
 }
 
 void AppState::onDesignReady(DesignView view, bool carried) {
+  if (!carried) selectedEntry.reset();
   if (view.workspace == workspace) {
     design = std::move(view);
     dirty.colors = dirty.overlays = true;
@@ -321,7 +325,40 @@ void AppState::openDefaultDesign() {
     openExemplar(options_.exemplar);
 }
 
+void AppState::requestExemplarPopulation() {
+  populationWanted = true;
+  jobs_.submit("population", "Preparing the exemplars ...",
+               [this]() -> JobScheduler::Work {
+                 if (!workspace || !workspace->domain()) return {};
+                 std::shared_ptr<const DirectionField> f;
+                 if (field && field->workspace == workspace) f = std::make_shared<DirectionField>(field->field);
+                 return [this, ws = workspace, f](const CancelToken&) -> JobScheduler::Apply {
+                   auto errors = std::make_shared<std::vector<std::string>>();
+                   auto pop = std::make_shared<Population>(exemplarPopulation(ws, f.get(), errors.get()));
+                   return [this, pop, errors] {
+                     if (pop->workspace != workspace) return;
+                     population = std::move(*pop);
+                     // The field may have landed while the exemplars were made.
+                     if (field && field->workspace == workspace) rescore(*population, field->field);
+                     for (const std::string& e : *errors) message("exemplar " + e, true);
+                   };
+                 };
+               },
+               JobScheduler::Running::Cancel, {"body", "field"});
+}
+
+void AppState::showPopulationDesign(size_t entry) {
+  if (!population || entry >= population->entries.size() || population->workspace != workspace) return;
+  jobs_.cancel("design");
+  selectedEntry = population->entries[entry].view;
+  design = *selectedEntry;
+  dirty.colors = dirty.overlays = true;
+  evaluateDesignFitness();
+  message("showing " + population->entries[entry].label + " of " + population->title, false);
+}
+
 void AppState::closeDesign() {
+  selectedEntry.reset();
   jobs_.cancel("design");
   design.reset();
   fitness.reset();

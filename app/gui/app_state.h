@@ -16,6 +16,7 @@
 #include "app/gui/design_view.h"
 #include "app/gui/display_mesh.h"
 #include "app/gui/job_scheduler.h"
+#include "app/gui/population.h"
 #include "app/gui/stroke_history.h"
 #include "app/gui/workspace.h"
 #include "core/anatomy/body_generator.h"
@@ -93,6 +94,10 @@ public:
   void closeDesign();
   void evaluateDesignFitness();
 
+  // --- population (the grid): the ten exemplars for now, re-made on every new body and re-scored with the field
+  void requestExemplarPopulation();
+  void showPopulationDesign(size_t entry); // opens an entry of the population in the viewport
+
   void message(const std::string& text, bool error);
 
   // --- state (read by panels and the scene builder; edited through the actions above)
@@ -110,6 +115,9 @@ public:
   BodyFitState lastFit;                      // where the newest fit ended: the next request starts there
   double lastPreviewSeconds = 0.0;
   std::string measurementError;
+  std::optional<Population> population;
+  bool populationWanted = false;                   // re-make the exemplar population on a new body
+  std::shared_ptr<const DesignView> selectedEntry; // the population entry shown in the viewport, if any
   GarmentKind garment = GarmentKind::FullSuit;
   SceneDirty dirty;
   StatusMessage status;

@@ -54,6 +54,7 @@ Viewer::Viewer(AppOptions options)
   view_.showCrosses = options_.crosses;
   renderOptions_.wireframe = options_.wireframe;
   camera_.setView(options_.view);
+  if (options_.grid) options_.withUi = true; // the grid is part of the UI
 }
 
 Viewer::~Viewer() {
@@ -119,6 +120,7 @@ void Viewer::applyDefaults() {
   else if (options_.defaultStreamlines && app_.workspace->domain())
     app_.loadDefaultStrokes();
   app_.openDefaultDesign();
+  if (options_.grid) showGrid(true);
   if (!options_.measures.empty() && app_.liveMeasurements()) {
     for (const auto& changes : options_.measures)
       for (const auto& [name, value] : changes) app_.bodySource.measurements.*measurementMember(name) = value;
@@ -145,6 +147,8 @@ int Viewer::run() {
       defaultsApplied = true;
       applyDefaults();
     }
+    syncScene();
+    updateThumbnails(2);
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
@@ -154,6 +158,17 @@ int Viewer::run() {
     glfwSwapBuffers(window_);
   }
   return 0;
+}
+
+void Viewer::showGrid(bool show) {
+  showGrid_ = show;
+  if (show && !app_.population && !app_.jobs().busy("population")) app_.requestExemplarPopulation();
+  if (!show) app_.populationWanted = false;
+}
+
+void Viewer::updateThumbnails(int budget) {
+  if (!showGrid_ || !app_.population || !app_.workspace) return;
+  thumbnails_.update(*app_.population, app_.displayMesh, *renderer_, budget);
 }
 
 void Viewer::drawUi() {
@@ -176,7 +191,19 @@ void Viewer::drawUi() {
                     [this](const render::ViewPreset* preset) { setView(preset); });
   if (ImGui::CollapsingHeader("Anchor streamlines", ImGuiTreeNodeFlags_DefaultOpen)) strokesPanel_.draw(app_);
   if (ImGui::CollapsingHeader("Design", ImGuiTreeNodeFlags_DefaultOpen)) designPanel_.draw(app_);
+  if (ImGui::CollapsingHeader("Population", ImGuiTreeNodeFlags_DefaultOpen)) {
+    bool grid = showGrid_;
+    if (ImGui::Checkbox("Show the population grid", &grid)) showGrid(grid);
+    ImGui::SameLine();
+    ImGui::TextDisabled("(?)");
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("The designs of the shown population (today the ten exemplars, S^0) as thumbnails, front and "
+                        "back; click one to open it in the viewport.");
+  }
   ImGui::End();
+  if (showGrid_)
+    populationPanel_.draw(app_, thumbnails_, io.DisplaySize.x - gridWidth_, 0, gridWidth_,
+                          io.DisplaySize.y - statusHeight_);
   drawStatusBar(app_, panelWidth_, statusHeight_);
 }
 
@@ -207,7 +234,8 @@ render::Viewport Viewer::viewportRect() const {
   const float scale = ww > 0 ? float(fbw) / float(ww) : 1.0f;
   const int panel = screenshotWithoutUi ? 0 : int(panelWidth_ * scale);
   const int status = screenshotWithoutUi ? 0 : int(statusHeight_ * scale);
-  return render::Viewport{panel, status, std::max(1, fbw - panel), std::max(1, fbh - status)};
+  const int grid = screenshotWithoutUi || !showGrid_ ? 0 : int(gridWidth_ * scale);
+  return render::Viewport{panel, status, std::max(1, fbw - panel - grid), std::max(1, fbh - status)};
 }
 
 void Viewer::fitView() {

@@ -7,8 +7,10 @@
 #include "app/gui/app_state.h"
 #include "app/gui/body_panel.h"
 #include "app/gui/design_panel.h"
+#include "app/gui/population_panel.h"
 #include "app/gui/scene_builder.h"
 #include "app/gui/strokes_panel.h"
+#include "app/gui/thumbnails.h"
 #include "app/gui/view_panel.h"
 #include "core/mesh/bvh.h"
 #include "core/mesh/surface_path.h"
@@ -21,6 +23,7 @@
 #include <vector>
 
 struct GLFWwindow;
+struct ImVec2;
 
 namespace stylevo::gui {
 
@@ -55,11 +58,16 @@ private:
 
   void drawUi();
   void frame(bool withUi);
+  void showGrid(bool show);
+  void updateThumbnails(int budget); // renders a few missing thumbnails of the shown population
 
   // screenshot harness (viewer_screenshot.cpp)
   int runScreenshot();
-  bool settle(const char* what);  // polls the jobs until none is busy (5 minutes at most); false after a message
-  bool applyScreenshotMeasures(); // --measure (and --measure-rebuild); false after printing an error
+  bool settle(const char* what); // polls the jobs until none is busy (5 minutes at most); false after a message
+  bool settleGrid();             // --grid: the population made and every thumbnail rendered
+  bool replayClick(int cell);    // --click-cell: a left click on a grid cell through ImGui's input
+  void uiFrame(const ImVec2* mouse, bool mouseDown); // one headless frame of the UI (optionally with the mouse)
+  bool applyScreenshotMeasures();                    // --measure (and --measure-rebuild); false after printing an error
 
   AppOptions options_;
   AppState app_;
@@ -76,6 +84,10 @@ private:
   ViewPanel viewPanel_;
   StrokesPanel strokesPanel_;
   DesignPanel designPanel_;
+  PopulationPanel populationPanel_;
+  ThumbnailCache thumbnails_;
+  bool showGrid_ = false;
+  float gridWidth_ = 400.0f;
 
   // sketching and camera gestures
   enum class Drag { None, Orbit, Pan, Sketch } drag_ = Drag::None;

@@ -94,6 +94,61 @@ bool Viewer::applyScreenshotMeasures() {
   return true;
 }
 
+void Viewer::uiFrame(const ImVec2* mouse, bool mouseDown) {
+  syncScene();
+  updateThumbnails(4);
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  if (mouse) {
+    ImGuiIO& io = ImGui::GetIO();
+    io.MousePos = *mouse;
+    io.MouseDown[0] = mouseDown;
+  }
+  ImGui::NewFrame();
+  drawUi();
+  ImGui::Render();
+  app_.poll();
+}
+
+bool Viewer::settleGrid() {
+  const auto start = std::chrono::steady_clock::now();
+  while (app_.busy() || !app_.population || !thumbnails_.complete(*app_.population)) {
+    if (std::chrono::steady_clock::now() - start > std::chrono::minutes(5)) {
+      std::cerr << "error: --grid: the population did not settle within 5 minutes\n";
+      return false;
+    }
+    if (!app_.busy() && !app_.population) {
+      std::cerr << "error: --grid: no population could be made on this body\n";
+      return false;
+    }
+    uiFrame(nullptr, false);
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  uiFrame(nullptr, false); // lays out the grid with every texture
+  return true;
+}
+
+bool Viewer::replayClick(int cell) {
+  if (cell < 0 || cell >= static_cast<int>(populationPanel_.cells.size())) {
+    std::cerr << "error: --click-cell: no cell " << cell << " (the grid has " << populationPanel_.cells.size() << ")\n";
+    return false;
+  }
+  const ImVec4 r = populationPanel_.cells[static_cast<size_t>(cell)];
+  const ImVec2 centre(0.5f * (r.x + r.z), 0.5f * (r.y + r.w));
+  // Hover, press, release: ImGui's buttons fire on release over the item.
+  uiFrame(&centre, false);
+  uiFrame(&centre, true);
+  uiFrame(&centre, false);
+  const ImVec2 away(-1000.0f, -1000.0f);
+  uiFrame(&away, false);
+  if (!settle("--click-cell")) return false;
+  std::cout << "clicked cell " << cell << ": "
+            << (app_.design ? (app_.design->design.name.empty() ? app_.design->path : app_.design->design.name)
+                            : std::string("no design"))
+            << "\n";
+  return true;
+}
+
 int Viewer::runScreenshot() {
   if (!settle("body")) return 1;
   if (!app_.workspace) return 1; // message already printed
@@ -121,6 +176,13 @@ int Viewer::runScreenshot() {
     if (!settle("sketch")) return 1;
   }
   if (!options_.measures.empty() && !applyScreenshotMeasures()) return 1;
+  if (options_.grid) {
+    showGrid(true);
+    if (!settleGrid()) return 1;
+    for (int cell : options_.clickCells)
+      if (!replayClick(cell)) return 1;
+    uiFrame(nullptr, false);
+  }
   render::OffscreenTarget target(options_.width, options_.height, 4);
   for (int i = 0; i < 3; ++i) {
     ImGui_ImplOpenGL3_NewFrame();
@@ -147,6 +209,19 @@ int Viewer::runScreenshot() {
                       options_.width * 3)) {
     std::cerr << "error: " << options_.screenshotPath << ": cannot write the PNG\n";
     return 1;
+  }
+  if (showGrid_ && app_.population) {
+    // Where each cell is (image pixels, the grid's order) and what it shows, for tests.
+    const Population& pop = *app_.population;
+    std::cout << "grid: " << pop.title << ", " << pop.entries.size() << " designs\n";
+    for (size_t k = 0; k < populationPanel_.cells.size(); ++k) {
+      const ImVec4 r = populationPanel_.cells[k];
+      const PopulationEntry& e = pop.entries[static_cast<size_t>(populationPanel_.cellEntries[k])];
+      char line[256];
+      std::snprintf(line, sizeof(line), "cell %zu: %d %d %d %d %s F=%.4f panels=%d\n", k, int(r.x), int(r.y), int(r.z),
+                    int(r.w), e.label.c_str(), e.fitness ? e.fitness->F : -1.0, e.view->panels.count());
+      std::cout << line;
+    }
   }
   std::cout << "wrote " << options_.screenshotPath << " (" << options_.width << "x" << options_.height << ")\n";
   return 0;

@@ -1,0 +1,88 @@
+#include "app/gui/population_panel.h"
+
+#include "app/gui/ui_widgets.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <numeric>
+
+namespace stylevo::gui {
+
+void PopulationPanel::draw(AppState& app, const ThumbnailCache& thumbnails, float left, float top, float width,
+                           float height) {
+  cells.clear();
+  cellEntries.clear();
+  ImGui::SetNextWindowPos(ImVec2(left, top));
+  ImGui::SetNextWindowSize(ImVec2(width, height));
+  ImGui::SetNextWindowBgAlpha(0.92f);
+  ImGui::Begin("Population", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                   ImGuiWindowFlags_NoSavedSettings);
+  if (!app.population) {
+    if (app.jobs().busy("population"))
+      ImGui::TextColored(kBusyTextColor, "Preparing the designs ...");
+    else
+      ImGui::TextDisabled("No population.");
+    ImGui::End();
+    return;
+  }
+  const Population& pop = *app.population;
+  ImGui::Text("%s: %zu designs", pop.title.c_str(), pop.entries.size());
+  const char* sorts[] = {"as made", "by F", "by panel count"};
+  int sortIndex = static_cast<int>(sort);
+  ImGui::SetNextItemWidth(150);
+  if (ImGui::Combo("Sort", &sortIndex, sorts, 3)) sort = static_cast<Sort>(sortIndex);
+  helpMarker("Order of the grid: as the designs were made, by fitness F (best first), or by panel count.");
+
+  std::vector<int> order(pop.entries.size());
+  std::iota(order.begin(), order.end(), 0);
+  auto fitnessOf = [&](int i) { return pop.entries[i].fitness ? pop.entries[i].fitness->F : -1e9; };
+  if (sort == Sort::Fitness)
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return fitnessOf(a) > fitnessOf(b); });
+  else if (sort == Sort::Panels)
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      return pop.entries[a].view->panels.count() < pop.entries[b].view->panels.count();
+    });
+
+  const float cellW = float(thumbnails.width()), cellH = float(thumbnails.height());
+  const float spacing = ImGui::GetStyle().ItemSpacing.x;
+  const int columns = std::max(1, int((ImGui::GetContentRegionAvail().x + spacing) / (cellW + spacing)));
+  ImGui::BeginChild("grid", ImVec2(0, 0), false);
+  const DesignView* shown = app.design ? app.selectedEntry.get() : nullptr;
+  for (size_t k = 0; k < order.size(); ++k) {
+    const int i = order[k];
+    const PopulationEntry& e = pop.entries[static_cast<size_t>(i)];
+    ImGui::PushID(i);
+    if (k % static_cast<size_t>(columns) != 0) ImGui::SameLine();
+    ImGui::BeginGroup();
+    const unsigned tex = thumbnails.texture(e.view.get());
+    const bool selected = shown == e.view.get();
+    if (selected) ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(1.0f, 0.58f, 0.15f, 1.0f));
+    bool clicked = false;
+    if (tex) {
+      ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, ImVec2(2, 2));
+      // GL textures run bottom to top: flip v.
+      clicked = ImGui::ImageButton(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(tex)),
+                                   ImVec2(cellW - 4, cellH - 4), ImVec2(0, 1), ImVec2(1, 0));
+      ImGui::PopStyleVar();
+    } else {
+      clicked = ImGui::Button("rendering ...", ImVec2(cellW, cellH));
+    }
+    if (selected) ImGui::PopStyleColor();
+    const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+    cells.push_back(ImVec4(lo.x, lo.y, hi.x, hi.y));
+    cellEntries.push_back(i);
+    if (clicked) app.showPopulationDesign(static_cast<size_t>(i));
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s: click to open it in the viewport", e.label.c_str());
+    if (e.fitness)
+      ImGui::Text("F %.3f  %d panels", e.fitness->F, e.view->panels.count());
+    else
+      ImGui::TextDisabled("F -  %d panels", e.view->panels.count());
+    ImGui::EndGroup();
+    ImGui::PopID();
+  }
+  ImGui::EndChild();
+  ImGui::End();
+}
+
+} // namespace stylevo::gui

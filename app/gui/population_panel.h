@@ -1,0 +1,24 @@
+#pragma once
+// The population grid: one thumbnail per design of the shown population (front and back, panels coloured, curves
+// drawn) with its F and panel count under it, sortable by F or panel count; clicking a thumbnail opens the design
+// in the main viewport. Drawn as its own window along the right edge of the viewport.
+#include "app/gui/app_state.h"
+#include "app/gui/thumbnails.h"
+
+#include <imgui.h>
+#include <vector>
+
+namespace stylevo::gui {
+
+struct PopulationPanel {
+  // `left`, `top`, `width`, `height`: the window's rectangle in ImGui (window pixel) coordinates.
+  void draw(AppState& app, const ThumbnailCache& thumbnails, float left, float top, float width, float height);
+
+  enum class Sort { None, Fitness, Panels } sort = Sort::Fitness;
+  // Screen rectangles (x0, y0, x1, y1) of the thumbnails drawn in the last frame, in entry order (screenshot
+  // harness and tests).
+  std::vector<ImVec4> cells;
+  std::vector<int> cellEntries; // entry index of each cell
+};
+
+} // namespace stylevo::gui
