@@ -102,8 +102,6 @@ std::shared_ptr<const WorkSurface> WorkSurface::build(const BodySource& source) 
   ws->tracer_ = std::make_unique<SurfacePathTracer>(surface);
   ws->converter_ = std::make_unique<DesignConverter>(surface);
   lap("bvh + paths + design converter");
-  ws->fieldSolver_ = std::make_unique<DirectionFieldSolver>(surface);
-  lap("direction field factorisation");
   return ws;
 }
 
@@ -112,8 +110,13 @@ const GarmentDomain& WorkSurface::requireDomain() const {
   return *domain_;
 }
 
+const DirectionFieldSolver& WorkSurface::fieldSolver() const {
+  std::call_once(fieldSolverOnce_, [&] { fieldSolver_ = std::make_unique<DirectionFieldSolver>(surface()); });
+  return *fieldSolver_;
+}
+
 DirectionField WorkSurface::solveField(const StrokeSet& strokes) const {
-  return fieldSolver_->solve(strokes);
+  return fieldSolver().solve(strokes);
 }
 
 StrokeSet WorkSurface::defaultStrokes() const {
