@@ -3,10 +3,12 @@ add_executable(stylevo-cli ${STYLEVO_CLI_SOURCES})
 target_link_libraries(stylevo-cli PRIVATE stylevo_core stylevo_warnings)
 
 # stylevo_app: the GL-free part of the desktop app (workspace, stroke history, job scheduler, design and field
-# preparation), linked by the app and by its tests.
+# preparation, the population list, design exports), linked by the app and by its tests.
 set(STYLEVO_APP_LIB_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/gui/design_export.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/gui/design_view.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/gui/job_scheduler.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/gui/population.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/gui/stroke_history.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/gui/workspace.cpp)
 add_library(stylevo_app STATIC ${STYLEVO_APP_LIB_SOURCES})

@@ -1,5 +1,6 @@
 #include "app/gui/scene_builder.h"
 
+#include "app/gui/design_export.h"
 #include "render/body_geometry.h"
 
 #include <algorithm>
@@ -33,25 +34,6 @@ std::vector<render::Polyline> boundaryLines(const Body& s, const render::MeshPos
       out.push_back(std::move(p));
     }
   }
-  return out;
-}
-
-// Panel label per vertex with the band (label -1) filled from the nearest labelled vertex (breadth-first over
-// edges), so panel colours meet under the curve instead of fading through a grey band.
-std::vector<int> spreadPanelLabels(const Body& s, const Eigen::VectorXi& labels) {
-  const int n = s.numVertices();
-  std::vector<int> out(static_cast<size_t>(n), -1);
-  std::vector<std::vector<int>> nbr(static_cast<size_t>(n));
-  for (int f = 0; f < s.numFaces(); ++f)
-    for (int k = 0; k < 3; ++k)
-      nbr[s.faces()(f, k)].push_back(s.faces()(f, (k + 1) % 3)),
-          nbr[s.faces()(f, (k + 1) % 3)].push_back(s.faces()(f, k));
-  std::vector<int> queue;
-  for (int v = 0; v < n && v < labels.size(); ++v)
-    if (labels(v) >= 0) out[v] = labels(v), queue.push_back(v);
-  for (size_t head = 0; head < queue.size(); ++head)
-    for (int w : nbr[queue[head]])
-      if (out[w] < 0) out[w] = out[queue[head]], queue.push_back(w);
   return out;
 }
 

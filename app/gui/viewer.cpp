@@ -200,6 +200,7 @@ void Viewer::drawUi() {
       ImGui::SetTooltip("The designs of the shown population (today the ten exemplars, S^0) as thumbnails, front and "
                         "back; click one to open it in the viewport.");
   }
+  if (ImGui::CollapsingHeader("Export")) exportPanel_.draw(app_);
   ImGui::End();
   if (showGrid_)
     populationPanel_.draw(app_, thumbnails_, io.DisplaySize.x - gridWidth_, 0, gridWidth_,

@@ -7,6 +7,7 @@
 #include "app/gui/app_state.h"
 #include "app/gui/body_panel.h"
 #include "app/gui/design_panel.h"
+#include "app/gui/export_panel.h"
 #include "app/gui/population_panel.h"
 #include "app/gui/scene_builder.h"
 #include "app/gui/strokes_panel.h"
@@ -84,6 +85,7 @@ private:
   ViewPanel viewPanel_;
   StrokesPanel strokesPanel_;
   DesignPanel designPanel_;
+  ExportPanel exportPanel_;
   PopulationPanel populationPanel_;
   ThumbnailCache thumbnails_;
   bool showGrid_ = false;
