@@ -43,7 +43,9 @@ std::string appUsage() {
          "[--crosses]\n"
          "                [--color domain|panels|field] [--sketch x,y,x,y,... (repeatable)]\n"
          "                [--measure name=value[,name=value...] (repeatable) [--measure-rebuild]]\n"
-         "                [--click-cell N (repeatable)]] [--grid]\n";
+         "                [--click-cell N (repeatable)] [--operator mutate|symmetrise|crossover:EXEMPLAR "
+         "(repeatable)]\n"
+         "                [--seed N]] [--grid]\n";
 }
 
 AppOptions parseAppOptions(const std::vector<std::string>& args) {
@@ -80,7 +82,18 @@ AppOptions parseAppOptions(const std::vector<std::string>& args) {
       o.withUi = true;
     else if (a == "--grid")
       o.grid = true;
-    else if (a == "--click-cell") {
+    else if (a == "--operator") {
+      const std::string& v = value();
+      if (v != "mutate" && v != "symmetrise" && v.rfind("crossover:", 0) != 0)
+        throw Error("--operator: '" + v + "' is not mutate, symmetrise or crossover:EXEMPLAR");
+      o.operators.push_back(v);
+    } else if (a == "--seed") {
+      const std::string& v = value();
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (end == v.c_str() || *end != 0 || n < 0 || n > 2147483647L) throw Error("--seed: '" + v + "' is not a seed");
+      o.seed = static_cast<int>(n);
+    } else if (a == "--click-cell") {
       const std::string& v = value();
       char* end = nullptr;
       const long n = std::strtol(v.c_str(), &end, 10);

@@ -43,6 +43,10 @@ struct AppOptions {
   bool grid = false;           // show the population grid (the ten exemplars); screenshots then include the UI
   // Screenshot: replayed left clicks on grid cells (index in the grid's order), one after the other.
   std::vector<int> clickCells;
+  // Screenshot: operators run on the open design before the shot, in order: "mutate", "symmetrise",
+  // "crossover:EXEMPLAR" (--operator, repeatable), seeded by --seed.
+  std::vector<std::string> operators;
+  int seed = 1;
   bool help = false;
 };
 

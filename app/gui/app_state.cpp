@@ -1,5 +1,9 @@
 #include "app/gui/app_state.h"
 
+#include "core/evolve/crossover.h"
+#include "core/evolve/mutation.h"
+#include "core/evolve/rng.h"
+#include "core/evolve/symmetrize.h"
 #include "core/streamlines/strokes_io.h"
 #include "core/util/error.h"
 
@@ -355,6 +359,97 @@ void AppState::showPopulationDesign(size_t entry) {
   dirty.colors = dirty.overlays = true;
   evaluateDesignFitness();
   message("showing " + population->entries[entry].label + " of " + population->title, false);
+}
+
+void AppState::runOperator(OperatorKind kind, std::uint64_t seed, const std::string& partner) {
+  const char* names[] = {"Crossover", "Mutation", "Symmetrisation"};
+  jobs_.submit("operator", std::string(names[static_cast<int>(kind)]) + " ...",
+               [this, kind, seed, partner]() -> JobScheduler::Work {
+                 if (!workspace || !design || design->workspace != workspace) {
+                   message("operators need an open design on this body", true);
+                   return {};
+                 }
+                 if (!workspace->domain()) {
+                   message("operators need a garment domain: " + workspace->domainError(), true);
+                   return {};
+                 }
+                 if (kind != OperatorKind::Crossover && !(field && field->workspace == workspace)) {
+                   message("mutation and symmetrisation need the streamline field: wait for it to be solved", true);
+                   return {};
+                 }
+                 std::shared_ptr<const DirectionField> f;
+                 if (field && field->workspace == workspace) f = std::make_shared<DirectionField>(field->field);
+                 auto before = std::make_shared<DesignView>(*design);
+                 return [this, ws = workspace, kind, seed, partner, f,
+                         before](const CancelToken& token) -> JobScheduler::Apply {
+                   const StopToken stop(token.flag());
+                   auto outcome = std::make_shared<OperatorOutcome>();
+                   outcome->kind = kind;
+                   outcome->panelsBefore = before->panels.count();
+                   if (f) outcome->fBefore = ws->work().score(*f, before->design.curves).F;
+                   Design a = before->design;
+                   a.field = before->field;
+                   if (a.name.empty()) a.name = before->exemplar.empty() ? "design" : before->exemplar;
+                   Rng rng(seed);
+                   OperatorResult r;
+                   try {
+                     switch (kind) {
+                     case OperatorKind::Crossover: {
+                       DesignView b = prepareExemplar(ws, partner);
+                       Design bd = b.design;
+                       bd.field = b.field;
+                       if (bd.name.empty()) bd.name = partner;
+                       r = crossover(ws->work(), a, bd, rng, {}, stop);
+                       break;
+                     }
+                     case OperatorKind::Mutation:
+                       r = mutate(ws->work(), a, *f, rng, {}, stop);
+                       break;
+                     case OperatorKind::Symmetrisation:
+                       r = symmetrize(ws->work(), a, *f, {}, stop);
+                       break;
+                     }
+                   } catch (const Cancelled&) {
+                     return {};
+                   }
+                   outcome->description = r.description;
+                   outcome->rejection = r.rejection;
+                   outcome->seconds = r.seconds();
+                   outcome->panelsAfter = r.panels;
+                   std::shared_ptr<DesignView> after;
+                   if (r.design) {
+                     Design d = std::move(*r.design);
+                     if (d.name.empty()) d.name = a.name + "'";
+                     after = std::make_shared<DesignView>(finishDesign(ws, std::move(d), r.description));
+                     outcome->panelsAfter = after->panels.count();
+                     if (f) outcome->fAfter = ws->work().score(*f, after->design.curves).F;
+                   }
+                   outcome->before = *before;
+                   return [this, ws, outcome, after] {
+                     if (ws != workspace) return;
+                     if (after) {
+                       selectedEntry.reset();
+                       design = std::move(*after);
+                       dirty.colors = dirty.overlays = true;
+                       evaluateDesignFitness();
+                       message(outcome->description + ": " + std::to_string(outcome->panelsAfter) + " panels", false);
+                     } else {
+                       message(outcome->description + " made no design: " + outcome->rejection, true);
+                     }
+                     lastOperator = std::move(*outcome);
+                   };
+                 };
+               },
+               JobScheduler::Running::Cancel, {"body", "design"});
+}
+
+void AppState::undoOperator() {
+  if (!lastOperator || !lastOperator->before || lastOperator->before->workspace != workspace) return;
+  design = std::move(*lastOperator->before);
+  lastOperator.reset();
+  selectedEntry.reset();
+  dirty.colors = dirty.overlays = true;
+  evaluateDesignFitness();
 }
 
 void AppState::closeDesign() {

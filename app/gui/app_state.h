@@ -41,6 +41,20 @@ struct PreviewResult {
   double seconds = 0.0;            // generator + pose
 };
 
+// The evolution operators a designer can try by hand on the open design (paper §4).
+enum class OperatorKind { Crossover, Mutation, Symmetrisation };
+
+// What the last operator did: before / after, what it chose, or why it made nothing.
+struct OperatorOutcome {
+  OperatorKind kind = OperatorKind::Mutation;
+  std::string description; // the operator and its random choices
+  std::string rejection;   // empty on success
+  std::optional<double> fBefore, fAfter;
+  int panelsBefore = 0, panelsAfter = 0;
+  double seconds = 0.0;
+  std::optional<DesignView> before; // to go back to
+};
+
 // What the scene builder must upload again.
 struct SceneDirty {
   bool surface = true;     // a new workspace: geometry, occlusion
@@ -92,6 +106,11 @@ public:
   void openExemplar(const std::string& name);
   void openDefaultDesign(); // --design, else the default exemplar when there is a domain
   void closeDesign();
+  // Runs an operator on the open design as a background job ("operator" lane); the result (regularised, with its
+  // lineage) becomes the open design and `lastOperator` holds before / after. Crossover takes the exemplar
+  // `partner` as B. `seed` seeds the operator's generator (same seed, same result).
+  void runOperator(OperatorKind kind, std::uint64_t seed, const std::string& partner = "");
+  void undoOperator(); // back to the design before the last operator
   void evaluateDesignFitness();
 
   // --- population (the grid): the ten exemplars for now, re-made on every new body and re-scored with the field
@@ -115,6 +134,7 @@ public:
   BodyFitState lastFit;                      // where the newest fit ended: the next request starts there
   double lastPreviewSeconds = 0.0;
   std::string measurementError;
+  std::optional<OperatorOutcome> lastOperator;
   std::optional<Population> population;
   bool populationWanted = false;                   // re-make the exemplar population on a new body
   std::shared_ptr<const DesignView> selectedEntry; // the population entry shown in the viewport, if any

@@ -14,6 +14,51 @@ DesignPanel::DesignPanel(const AppOptions& options) {
   std::snprintf(path, sizeof(path), "%s", options.designPath.c_str());
 }
 
+void DesignPanel::drawOperators(AppState& app) {
+  ImGui::Separator();
+  ImGui::TextUnformatted("Evolution operators (paper Sec. 4)");
+  ImGui::SetNextItemWidth(120);
+  ImGui::InputInt("Seed", &seed);
+  helpMarker("Seeds the operators' random choices: the same seed on the same design gives the same result.");
+  const bool running = app.jobs().busy("operator");
+  const bool haveField = app.field && app.field->workspace == app.workspace;
+  const auto& catalogue = exemplarCatalogue();
+  std::vector<const char*> names;
+  for (const ExemplarInfo& e : catalogue) names.push_back(e.name.c_str());
+  partnerIndex = std::clamp(partnerIndex, 0, std::max(0, static_cast<int>(names.size()) - 1));
+  const std::uint64_t s = static_cast<std::uint64_t>(static_cast<std::uint32_t>(seed));
+  ImGui::BeginDisabled(running || names.empty());
+  if (ImGui::Button("Crossover with")) app.runOperator(OperatorKind::Crossover, s, catalogue[partnerIndex].name);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-30);
+  ImGui::Combo("##partner", &partnerIndex, names.data(), static_cast<int>(names.size()));
+  helpMarker("Sec. 4.1: random parts of the body's region hierarchy from this design (A) and the rest from the "
+             "exemplar (B), blended by a bounded biharmonic confidence, then regularised.");
+  ImGui::EndDisabled();
+  const float w = (ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x) / 2.0f;
+  ImGui::BeginDisabled(running || !haveField);
+  if (ImGui::Button("Mutate", ImVec2(w, 0))) app.runOperator(OperatorKind::Mutation, s);
+  ImGui::SameLine();
+  if (ImGui::Button("Symmetrise", ImVec2(w, 0))) app.runOperator(OperatorKind::Symmetrisation, s);
+  ImGui::EndDisabled();
+  if (!haveField) ImGui::TextDisabled("Mutation and symmetrisation need the streamline field.");
+  if (running) ImGui::TextColored(kBusyTextColor, "%s", app.jobs().label("operator").c_str());
+  if (app.lastOperator) {
+    const OperatorOutcome& o = *app.lastOperator;
+    ImGui::TextWrapped("%s (%.2f s)", o.description.c_str(), o.seconds);
+    char before[64] = "-", after[64] = "-";
+    if (o.fBefore) std::snprintf(before, sizeof(before), "%.3f", *o.fBefore);
+    if (o.fAfter) std::snprintf(after, sizeof(after), "%.3f", *o.fAfter);
+    if (o.rejection.empty()) {
+      ImGui::Text("F %s -> %s, panels %d -> %d", before, after, o.panelsBefore, o.panelsAfter);
+      if (ImGui::Button("Back to the design before", ImVec2(-1, 0))) app.undoOperator();
+    } else {
+      ImGui::TextColored(kErrorTextColor, "No design: %s", o.rejection.c_str());
+    }
+  }
+  ImGui::Separator();
+}
+
 void DesignPanel::draw(AppState& app) {
   ImGui::PushID("design");
   ImGui::SetNextItemWidth(-70);
@@ -66,6 +111,7 @@ void DesignPanel::draw(AppState& app) {
     } else {
       ImGui::TextDisabled("Fitness appears once the streamline field is solved.");
     }
+    drawOperators(app);
     if (ImGui::Button("Close design", ImVec2(-1, 0))) app.closeDesign();
   } else {
     ImGui::TextDisabled("No design open.");

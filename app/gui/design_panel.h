@@ -1,6 +1,7 @@
 #pragma once
 // The Design panel: open a design file or an exemplar, the open design's curves, panels and fitness (F, the
-// Fig. 4 histogram, left / right F).
+// Fig. 4 histogram, left / right F), and the evolution operators tried by hand on it: crossover with an
+// exemplar, mutation, symmetrisation (background jobs), with F and panels before / after.
 #include "app/gui/app_state.h"
 
 namespace stylevo::gui {
@@ -8,9 +9,12 @@ namespace stylevo::gui {
 struct DesignPanel {
   explicit DesignPanel(const AppOptions& options);
   void draw(AppState& app);
+  void drawOperators(AppState& app);
 
   char path[512] = "";
   int exemplarIndex = 0;
+  int partnerIndex = 1; // crossover partner (exemplar)
+  int seed = 1;         // seeds the operators' generator
 };
 
 } // namespace stylevo::gui

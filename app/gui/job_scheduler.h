@@ -26,6 +26,8 @@ namespace stylevo::gui {
 class CancelToken {
 public:
   bool cancelled() const { return flag_->load(std::memory_order_relaxed); }
+  // The flag itself (for core's StopToken); lives as long as the job.
+  const std::atomic<bool>* flag() const { return flag_.get(); }
 
 private:
   friend class JobScheduler;

@@ -176,6 +176,24 @@ int Viewer::runScreenshot() {
     if (!settle("sketch")) return 1;
   }
   if (!options_.measures.empty() && !applyScreenshotMeasures()) return 1;
+  for (const std::string& op : options_.operators) {
+    if (op == "mutate")
+      app_.runOperator(OperatorKind::Mutation, static_cast<std::uint64_t>(options_.seed));
+    else if (op == "symmetrise")
+      app_.runOperator(OperatorKind::Symmetrisation, static_cast<std::uint64_t>(options_.seed));
+    else
+      app_.runOperator(OperatorKind::Crossover, static_cast<std::uint64_t>(options_.seed), op.substr(10));
+    if (!settle("--operator")) return 1;
+    if (!app_.lastOperator) {
+      std::cerr << "error: --operator " << op << ": the operator did not run\n";
+      return 1;
+    }
+    const OperatorOutcome& o = *app_.lastOperator;
+    std::cout << "operator " << op << ": " << o.description << "; F " << (o.fBefore ? *o.fBefore : -1.0) << " -> "
+              << (o.fAfter ? *o.fAfter : -1.0) << "; panels " << o.panelsBefore << " -> " << o.panelsAfter
+              << (o.rejection.empty() ? "" : "; rejected: " + o.rejection) << "\n";
+    app_.lastOperator->before.reset(); // the next operator starts from this result
+  }
   if (options_.grid) {
     showGrid(true);
     if (!settleGrid()) return 1;
