@@ -35,6 +35,16 @@ stylevo_core_module(streamlines stylevo_core_anatomy)
 stylevo_core_module(design stylevo_core_streamlines)
 stylevo_core_module(evolve stylevo_core_design)
 stylevo_core_module(pattern stylevo_core_design)
+# Flat patterns: CGAL (header-only, Eigen solvers) for ARAP, Clipper for seam allowances, cairo for PDF.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STYLEVO_CAIRO REQUIRED IMPORTED_TARGET cairo)
+find_library(STYLEVO_POLYCLIPPING polyclipping REQUIRED)
+find_path(STYLEVO_POLYCLIPPING_INCLUDE polyclipping/clipper.hpp REQUIRED)
+find_path(STYLEVO_CGAL_INCLUDE CGAL/Surface_mesh_parameterization/ARAP_parameterizer_3.h REQUIRED)
+target_include_directories(stylevo_core_pattern SYSTEM PRIVATE ${STYLEVO_CGAL_INCLUDE} ${STYLEVO_POLYCLIPPING_INCLUDE})
+target_link_libraries(stylevo_core_pattern PRIVATE PkgConfig::STYLEVO_CAIRO ${STYLEVO_POLYCLIPPING})
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/pattern/arap_flatten.cpp PROPERTIES
+  COMPILE_DEFINITIONS "CGAL_EIGEN3_ENABLED")
 
 add_library(stylevo_core INTERFACE)
 target_link_libraries(stylevo_core INTERFACE stylevo_core_evolve stylevo_core_pattern)

@@ -1,0 +1,167 @@
+#include "core/pattern/flatten.h"
+
+#include "core/util/error.h"
+
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <vector>
+
+namespace stylevo {
+namespace {
+
+// Moves the boundary so each seam edge (sewn to another piece or to the other side of a cut) has its 3D length;
+// garment edges (hems, cuffs) are not sewn and keep their ARAP direction, taking up most of the closure gap
+// (weighted least squares: e_i = t_i - gap / (w_i sum 1/w)). Returns the displacement (#boundary by 2).
+Eigen::MatrixX2d fitBoundary(const PanelMesh& m, const Eigen::MatrixX2d& uv, const FlattenOptions& options) {
+  const int n = static_cast<int>(m.boundary.size());
+  std::vector<double> target(n), share(n);
+  std::vector<bool> sewn(n);
+  std::vector<Eigen::Vector2d> e(n);
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  double sumInverse = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const int a = m.boundary[i], b = m.boundary[(i + 1) % n];
+    target[i] = (m.positions.row(b) - m.positions.row(a)).norm();
+    e[i] = (uv.row(b) - uv.row(a)).transpose();
+    centroid += uv.row(a).transpose();
+    sewn[i] = m.boundaryNeighbour.empty() || m.boundaryNeighbour[i] != kGarmentEdge;
+    share[i] = sewn[i] ? 1.0 : 100.0; // 1 / weight
+    sumInverse += share[i];
+  }
+  for (auto& s : share) s /= sumInverse;
+  centroid /= n;
+  for (int it = 0; it < options.boundaryIterations; ++it) {
+    double worst = 0.0;
+    for (int i = 0; i < n; ++i)
+      if (sewn[i]) worst = std::max(worst, std::abs(e[i].norm() / target[i] - 1.0));
+    if (worst < options.lengthTolerance) break;
+    Eigen::Vector2d gap = Eigen::Vector2d::Zero();
+    for (int i = 0; i < n; ++i) {
+      const double len = e[i].norm();
+      if (sewn[i] && len > 0.0) e[i] *= target[i] / len;
+      gap += e[i];
+    }
+    for (int i = 0; i < n; ++i) e[i] -= share[i] * gap;
+  }
+  // Integrate the edges, keep the centroid.
+  std::vector<Eigen::Vector2d> p(n);
+  p[0] = Eigen::Vector2d::Zero();
+  for (int i = 1; i < n; ++i) p[i] = p[i - 1] + e[i - 1];
+  Eigen::Vector2d c = Eigen::Vector2d::Zero();
+  for (const auto& x : p) c += x;
+  c /= n;
+  Eigen::MatrixX2d displacement(n, 2);
+  for (int i = 0; i < n; ++i) displacement.row(i) = (p[i] - c + centroid).transpose() - uv.row(m.boundary[i]);
+  return displacement;
+}
+
+} // namespace
+
+PanelDistortion measureDistortion(const PanelMesh& m, const Eigen::MatrixX2d& uv, double bound) {
+  PanelDistortion d;
+  const int nf = static_cast<int>(m.faces.rows());
+  std::vector<std::pair<double, double>> stretch; // (stretch, area)
+  stretch.reserve(nf);
+  for (int f = 0; f < nf; ++f) {
+    const Eigen::Vector3d a = m.positions.row(m.faces(f, 0)), b = m.positions.row(m.faces(f, 1)),
+                          c = m.positions.row(m.faces(f, 2));
+    const Eigen::Vector2d pa = uv.row(m.faces(f, 0)), pb = uv.row(m.faces(f, 1)), pc = uv.row(m.faces(f, 2));
+    const Eigen::Vector3d e1 = b - a, e2 = c - a;
+    const double area3 = 0.5 * e1.cross(e2).norm();
+    const Eigen::Vector2d u1 = pb - pa, u2 = pc - pa;
+    const double area2 = 0.5 * (u1.x() * u2.y() - u1.y() * u2.x());
+    d.area3d += area3;
+    d.area2d += area2;
+    if (area2 <= 0.0) ++d.flippedTriangles;
+    if (area3 <= 1e-14) continue;
+    // Local 2D frame of the 3D triangle.
+    const Eigen::Vector3d x = e1.normalized();
+    const Eigen::Vector3d y = (e1.cross(e2)).cross(e1).normalized();
+    Eigen::Matrix2d S, U;
+    S << e1.dot(x), e2.dot(x), e1.dot(y), e2.dot(y);
+    U << u1.x(), u2.x(), u1.y(), u2.y();
+    const Eigen::Matrix2d J = U * S.inverse();
+    const Eigen::JacobiSVD<Eigen::Matrix2d> svd(J);
+    const double s1 = svd.singularValues()(0), s2 = svd.singularValues()(1);
+    stretch.push_back({std::max(s1 - 1.0, 1.0 - s2), area3});
+  }
+  d.areaRatio = d.area3d > 0.0 ? d.area2d / d.area3d : 0.0;
+  std::sort(stretch.begin(), stretch.end());
+  double total = 0.0;
+  for (const auto& s : stretch) total += s.second;
+  double acc = 0.0;
+  for (const auto& s : stretch) {
+    acc += s.second;
+    if (acc >= 0.95 * total) {
+      d.p95Stretch = s.first;
+      break;
+    }
+  }
+  d.maxStretch = stretch.empty() ? 0.0 : stretch.back().first;
+  const int n = static_cast<int>(m.boundary.size());
+  for (int i = 0; i < n; ++i) {
+    if (!m.boundaryNeighbour.empty() && m.boundaryNeighbour[i] == kGarmentEdge) continue;
+    const int a = m.boundary[i], b = m.boundary[(i + 1) % n];
+    const double l3 = (m.positions.row(b) - m.positions.row(a)).norm();
+    if (l3 > 0.0)
+      d.maxEdgeLengthError = std::max(d.maxEdgeLengthError, std::abs((uv.row(b) - uv.row(a)).norm() / l3 - 1.0));
+  }
+  d.flagged = std::abs(d.areaRatio - 1.0) > bound;
+  return d;
+}
+
+FlatPanel flattenPanel(const PanelMesh& m, const std::string& name, const FlattenOptions& options) {
+  FlatPanel out;
+  out.uv = arapFlatten(m.positions, m.faces, name, options.arap);
+  const Eigen::MatrixX2d boundaryMove = fitBoundary(m, out.uv, options);
+
+  // Harmonic (uniform Laplacian) extension of the boundary displacement into the interior.
+  const int nv = static_cast<int>(m.positions.rows());
+  std::vector<int> boundaryIndex(nv, -1);
+  for (size_t i = 0; i < m.boundary.size(); ++i) boundaryIndex[m.boundary[i]] = static_cast<int>(i);
+  std::vector<int> interiorIndex(nv, -1);
+  int ni = 0;
+  for (int v = 0; v < nv; ++v)
+    if (boundaryIndex[v] < 0) interiorIndex[v] = ni++;
+  std::set<std::pair<int, int>> edges;
+  for (int f = 0; f < m.faces.rows(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = m.faces(f, k), b = m.faces(f, (k + 1) % 3);
+      edges.insert({std::min(a, b), std::max(a, b)});
+    }
+  Eigen::MatrixX2d move = Eigen::MatrixX2d::Zero(nv, 2);
+  for (int v = 0; v < nv; ++v)
+    if (boundaryIndex[v] >= 0) move.row(v) = boundaryMove.row(boundaryIndex[v]);
+  if (ni > 0) {
+    std::vector<Eigen::Triplet<double>> triplets;
+    Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(ni, 2);
+    std::vector<double> diagonal(ni, 0.0);
+    for (const auto& [a, b] : edges)
+      for (int s = 0; s < 2; ++s) {
+        const int v = s ? b : a, w = s ? a : b;
+        if (interiorIndex[v] < 0) continue;
+        diagonal[interiorIndex[v]] += 1.0;
+        if (interiorIndex[w] >= 0)
+          triplets.emplace_back(interiorIndex[v], interiorIndex[w], -1.0);
+        else
+          rhs.row(interiorIndex[v]) += move.row(w);
+      }
+    for (int i = 0; i < ni; ++i) triplets.emplace_back(i, i, diagonal[i]);
+    Eigen::SparseMatrix<double> L(ni, ni);
+    L.setFromTriplets(triplets.begin(), triplets.end());
+    const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(L);
+    if (solver.info() != Eigen::Success) throw Error(name + ": interior fit failed to factorise");
+    const Eigen::MatrixX2d x = solver.solve(rhs);
+    for (int v = 0; v < nv; ++v)
+      if (interiorIndex[v] >= 0) move.row(v) = x.row(interiorIndex[v]);
+  }
+  out.uv += move;
+  out.distortion = measureDistortion(m, out.uv, options.areaDistortionBound);
+  return out;
+}
+
+} // namespace stylevo
