@@ -7,14 +7,50 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_parameterization/ARAP_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/Error_code.h>
+#include <CGAL/Surface_mesh_parameterization/LSCM_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/parameterize.h>
 
+#include <memory>
 #include <vector>
 
 namespace stylevo {
+namespace {
+
+// CGAL's default ARAP solver traits (Eigen SparseLU) factorise the global step's matrix on every call, although it
+// is the same matrix in every iteration (ARAP_parameterizer_3 builds it once): factorise on the first call only.
+using SparseLuTraits = CGAL::Eigen_solver_traits<
+    Eigen::SparseLU<CGAL::Eigen_sparse_matrix<double>::EigenType, Eigen::COLAMDOrdering<int>>>;
+
+class FactorOnceTraits : public SparseLuTraits {
+public:
+  bool linear_solver(const Matrix& A, const Vector& B, Vector& X, NT& D) {
+    D = 1;
+    const auto& M = A.eigen_object();
+    const double checksum = M.coeffs().sum();
+    if (!state_->factored || state_->rows != M.rows() || state_->nonZeros != M.nonZeros() ||
+        state_->checksum != checksum) {
+      solver().compute(M);
+      if (solver().info() != Eigen::Success) return false;
+      *state_ = State{true, M.rows(), M.nonZeros(), checksum};
+    }
+    X = solver().solve(B);
+    return solver().info() == Eigen::Success;
+  }
+
+private:
+  struct State {
+    bool factored = false;
+    Eigen::Index rows = 0, nonZeros = 0;
+    double checksum = 0.0;
+  };
+  std::shared_ptr<State> state_ = std::make_shared<State>(); // shared by copies, like the solver itself
+};
+
+} // namespace
 
 Eigen::MatrixX2d arapFlatten(const Eigen::MatrixX3d& positions, const Eigen::MatrixX3i& faces, const std::string& name,
-                             const ArapOptions& options) {
+                             const ArapOptions& options, bool* usedLscm) {
+  if (usedLscm) *usedLscm = false;
   using Kernel = CGAL::Simple_cartesian<double>;
   using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
   using VD = Mesh::Vertex_index;
@@ -33,10 +69,16 @@ Eigen::MatrixX2d arapFlatten(const Eigen::MatrixX3d& positions, const Eigen::Mat
   if (border == Mesh::null_halfedge()) throw Error(name + ": no boundary to flatten");
 
   auto uv = mesh.add_property_map<VD, Kernel::Point_2>("v:uv").first;
-  using Parameterizer = SMP::ARAP_parameterizer_3<Mesh>;
-  Parameterizer parameterizer(Parameterizer::Border_parameterizer(), Parameterizer::Solver_traits(), 1000.0,
+  using Parameterizer = SMP::ARAP_parameterizer_3<Mesh, CGAL::Default, FactorOnceTraits>;
+  Parameterizer parameterizer(Parameterizer::Border_parameterizer(), FactorOnceTraits(), 1000.0,
                               static_cast<unsigned>(options.iterations), options.tolerance);
-  const SMP::Error_code status = SMP::parameterize(mesh, parameterizer, border, uv);
+  SMP::Error_code status = SMP::parameterize(mesh, parameterizer, border, uv);
+  if (status != SMP::OK && usedLscm) {
+    // ARAP's global step can be singular (free boundary, negative cotan weights on slivers): LSCM alone, which
+    // pins two vertices, is the fallback.
+    *usedLscm = true;
+    status = SMP::parameterize(mesh, SMP::LSCM_parameterizer_3<Mesh>(), border, uv);
+  }
   if (status != SMP::OK) throw Error(name + ": ARAP parameterisation failed (" + SMP::get_error_message(status) + ")");
 
   Eigen::MatrixX2d out(positions.rows(), 2);

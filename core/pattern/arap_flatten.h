@@ -13,9 +13,10 @@ struct ArapOptions {
   double tolerance = 1e-6; // stop when the energy changes less than this
 };
 
-// #v by 2 texture coordinates, in the units of `positions` (ARAP keeps the scale), counter-clockwise faces stay
-// counter-clockwise. Throws Error(name + ...) when CGAL cannot build the mesh or the parameterisation fails.
+// #v by 2 texture coordinates, in the units of `positions` (ARAP keeps the scale); counter-clockwise faces stay
+// counter-clockwise. When ARAP's linear system cannot be solved and usedLscm is given, CGAL's LSCM result is
+// returned instead and *usedLscm set. Throws Error(name + ...) when CGAL cannot build the mesh or both fail.
 Eigen::MatrixX2d arapFlatten(const Eigen::MatrixX3d& positions, const Eigen::MatrixX3i& faces, const std::string& name,
-                             const ArapOptions& options = {});
+                             const ArapOptions& options = {}, bool* usedLscm = nullptr);
 
 } // namespace stylevo

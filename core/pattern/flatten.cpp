@@ -15,7 +15,8 @@ namespace {
 
 // Moves the boundary so each seam edge (sewn to another piece or to the other side of a cut) has its 3D length;
 // garment edges (hems, cuffs) are not sewn and keep their ARAP direction, taking up most of the closure gap
-// (weighted least squares: e_i = t_i - gap / (w_i sum 1/w)). Returns the displacement (#boundary by 2).
+// (weighted least squares: e_i = t_i - gap / (w_i sum 1/w), with 1/w_i the edge length, times 100 on garment
+// edges). Returns the displacement (#boundary by 2).
 Eigen::MatrixX2d fitBoundary(const PanelMesh& m, const Eigen::MatrixX2d& uv, const FlattenOptions& options) {
   const int n = static_cast<int>(m.boundary.size());
   std::vector<double> target(n), share(n);
@@ -29,7 +30,8 @@ Eigen::MatrixX2d fitBoundary(const PanelMesh& m, const Eigen::MatrixX2d& uv, con
     e[i] = (uv.row(b) - uv.row(a)).transpose();
     centroid += uv.row(a).transpose();
     sewn[i] = m.boundaryNeighbour.empty() || m.boundaryNeighbour[i] != kGarmentEdge;
-    share[i] = sewn[i] ? 1.0 : 100.0; // 1 / weight
+    // 1 / weight: proportional to length, so short edges (cut points near a corner) never reverse.
+    share[i] = (sewn[i] ? 1.0 : 4.0) * std::max(target[i], 1e-9);
     sumInverse += share[i];
   }
   for (auto& s : share) s /= sumInverse;
@@ -116,7 +118,24 @@ PanelDistortion measureDistortion(const PanelMesh& m, const Eigen::MatrixX2d& uv
 
 FlatPanel flattenPanel(const PanelMesh& m, const std::string& name, const FlattenOptions& options) {
   FlatPanel out;
-  out.uv = arapFlatten(m.positions, m.faces, name, options.arap);
+  bool lscm = false;
+  out.uv = arapFlatten(m.positions, m.faces, name, options.arap, &lscm);
+  // ARAP shortens the boundary a little overall (it straightens the cut's small zigzag and compresses a curved
+  // rim): a uniform scale first restores the sewn length, so the fit below only redistributes.
+  {
+    const int n = static_cast<int>(m.boundary.size());
+    double l3 = 0.0, l2 = 0.0;
+    for (int i = 0; i < n; ++i) {
+      if (!m.boundaryNeighbour.empty() && m.boundaryNeighbour[i] == kGarmentEdge) continue;
+      const int a = m.boundary[i], b = m.boundary[(i + 1) % n];
+      l3 += (m.positions.row(b) - m.positions.row(a)).norm();
+      l2 += (out.uv.row(b) - out.uv.row(a)).norm();
+    }
+    if (l2 > 0.0 && l3 > 0.0) {
+      const Eigen::RowVector2d c = out.uv.colwise().mean();
+      out.uv = ((out.uv.rowwise() - c) * (l3 / l2)).rowwise() + c;
+    }
+  }
   const Eigen::MatrixX2d boundaryMove = fitBoundary(m, out.uv, options);
 
   // Harmonic (uniform Laplacian) extension of the boundary displacement into the interior.
@@ -160,7 +179,31 @@ FlatPanel flattenPanel(const PanelMesh& m, const std::string& name, const Flatte
       if (interiorIndex[v] >= 0) move.row(v) = x.row(interiorIndex[v]);
   }
   out.uv += move;
+  // Untangle: the fit can fold a few slivers by the seam; their interior corners move to the mean of their
+  // neighbours (boundary points, and so the seam lengths, stay) until nothing is flipped.
+  std::vector<std::vector<int>> ring(nv);
+  for (const auto& [a, b] : edges) {
+    ring[a].push_back(b);
+    ring[b].push_back(a);
+  }
+  for (int round = 0; round < 200; ++round) {
+    std::set<int> movable;
+    for (int f = 0; f < m.faces.rows(); ++f) {
+      const Eigen::Vector2d a = out.uv.row(m.faces(f, 0)), b = out.uv.row(m.faces(f, 1)), c = out.uv.row(m.faces(f, 2));
+      const Eigen::Vector2d u = b - a, v = c - a;
+      if (u.x() * v.y() - u.y() * v.x() > 0.0) continue;
+      for (int k = 0; k < 3; ++k)
+        if (interiorIndex[m.faces(f, k)] >= 0) movable.insert(m.faces(f, k));
+    }
+    if (movable.empty()) break;
+    for (int v : movable) {
+      Eigen::RowVector2d mean = Eigen::RowVector2d::Zero();
+      for (int w : ring[v]) mean += out.uv.row(w);
+      out.uv.row(v) = mean / static_cast<double>(ring[v].size());
+    }
+  }
   out.distortion = measureDistortion(m, out.uv, options.areaDistortionBound);
+  out.distortion.lscmFallback = lscm;
   return out;
 }
 

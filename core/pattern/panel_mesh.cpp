@@ -222,7 +222,8 @@ void cutToDisc(PanelMesh& m, const std::string& name) {
   }
 }
 
-PanelMeshes extractPanelMeshes(const Body& domain, const DesignField& field, const PanelSet& panels) {
+PanelMeshes extractPanelMeshes(const Body& domain, const DesignField& field, const PanelSet& panels,
+                               const DesignFieldOptions& fieldOptions, const std::vector<std::string>& names) {
   if (panels.count() == 0) throw Error("design has no panels (the design field has no positive region)");
   const int nv = domain.numVertices();
   if (field.size() != nv) throw Error("design field: size does not match the domain");
@@ -263,20 +264,28 @@ PanelMeshes extractPanelMeshes(const Body& domain, const DesignField& field, con
       }
   }
 
+  auto curveDistance = [&](int v) {
+    return field[v] < 0.0 ? std::max(0.0, fieldOptions.deltaD * (1.0 + field[v] / fieldOptions.dMin))
+                          : fieldOptions.deltaD;
+  };
   PanelMeshes out;
   out.points.reserve(nv + nv / 4);
   for (int v = 0; v < nv; ++v) out.points.push_back(P.row(v).transpose());
   std::map<EdgeKey, int> crossingId;
+  std::vector<std::pair<int, int>> pointEdge; // per global point: the domain edge a crossing lies on
   auto crossing = [&](int a, int b) {
     const auto key = edgeKey(a, b);
     auto it = crossingId.find(key);
     if (it != crossingId.end()) return it->second;
     const int u = key.first, w = key.second;
-    const double e = (P.row(u) - P.row(w)).norm();
-    // Where the distances to the two panels meet along the edge.
-    const double s = std::clamp(0.5 * (e + dist[w] - dist[u]), 0.05 * e, 0.95 * e) / e;
+    // The seam (the design curve, g = 0) between the two sides' distances to it: g = deltaD (1 + d / dMin) in
+    // the band (curves_to_field.h), at least deltaD outside it.
+    const double gu = curveDistance(u), gw = curveDistance(w);
+    const double s = std::clamp(gu + gw > 0.0 ? gu / (gu + gw) : 0.5, 0.1, 0.9);
     out.points.push_back((1.0 - s) * P.row(u).transpose() + s * P.row(w).transpose());
     const int id = static_cast<int>(out.points.size()) - 1;
+    pointEdge.resize(out.points.size(), {-1, -1});
+    pointEdge[id] = {u, w};
     crossingId[key] = id;
     return id;
   };
@@ -323,6 +332,33 @@ PanelMeshes extractPanelMeshes(const Body& domain, const DesignField& field, con
     emitPolygon(l[(k + 1) % 3], {cab, b, c, cca});
   }
 
+  // Smooth the seams: the crossings' sides come from nearest-panel labels, which are noisy where the two
+  // distances are nearly equal, so the cut zigzags across the curve (measured: 3-4 % longer than the same polyline
+  // averaged over 5 points). Each crossing slides along its edge towards the middle of its two seam neighbours;
+  // junction points (face centres, crossings on the domain boundary) stay.
+  {
+    std::map<EdgeKey, int> segmentFaces;
+    for (int p = 0; p < np; ++p)
+      for (const auto& t : tris[p])
+        for (int k = 0; k < 3; ++k)
+          if (t[k] >= nv && t[(k + 1) % 3] >= nv) ++segmentFaces[edgeKey(t[k], t[(k + 1) % 3])];
+    std::vector<std::vector<int>> seamNext(out.points.size());
+    for (const auto& [key, count] : segmentFaces) {
+      seamNext[key.first].push_back(key.second);
+      seamNext[key.second].push_back(key.first);
+    }
+    pointEdge.resize(out.points.size(), {-1, -1});
+    for (int it = 0; it < 20; ++it)
+      for (size_t id = nv; id < out.points.size(); ++id) {
+        const auto [u, w] = pointEdge[id];
+        if (u < 0 || seamNext[id].size() != 2) continue;
+        const Eigen::Vector3d target = 0.5 * (out.points[seamNext[id][0]] + out.points[seamNext[id][1]]);
+        const Eigen::Vector3d a = P.row(u).transpose(), d = P.row(w).transpose() - a;
+        const double s = std::clamp((target - a).dot(d) / d.squaredNorm(), 0.1, 0.9);
+        out.points[id] = a + s * d;
+      }
+  }
+
   // Which panels have a face on each global edge.
   std::map<EdgeKey, std::vector<int>> edgePanels;
   for (int p = 0; p < np; ++p)
@@ -353,7 +389,7 @@ PanelMeshes extractPanelMeshes(const Body& domain, const DesignField& field, con
       m.positions.row(static_cast<int>(i)) = out.points[ids[i]].transpose();
       m.domainVertex[i] = ids[i] < nv ? ids[i] : -1;
     }
-    cutToDisc(m, "panel " + std::to_string(p));
+    cutToDisc(m, "panel " + std::to_string(p) + (p < static_cast<int>(names.size()) ? " (" + names[p] + ")" : ""));
     const int n = static_cast<int>(m.boundary.size());
     for (int i = 0; i < n; ++i) {
       if (m.boundaryNeighbour[i] == kCutEdge) continue;

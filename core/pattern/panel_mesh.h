@@ -5,8 +5,9 @@
 // middle of the band between two panels (where the design curve runs), not the band's edge d = 0: sewing the
 // d = 0 contours of two neighbours together would drop the 2 deltaD wide band from the garment. So every band
 // vertex joins its nearest panel (Dijkstra along edges, seeded at the exact d = 0 crossings), and every face whose
-// corners belong to different panels is cut exactly on its edges where the two distances meet (a face with three
-// panels also gets a centre point). Each panel's part is its own mesh; the garment boundary where the panel meets
+// corners belong to different panels is cut on its edges where the curve distance recovered from the band's field
+// (g = deltaD (1 + d / dMin)) is zero by linear interpolation of g on both sides (a face with three panels also
+// gets a centre point). Each panel's part is its own mesh; the garment boundary where the panel meets
 // it stays its boundary (neckline, cuffs). Two neighbours share the seam's points (the same global point ids and
 // positions), so both sides of a seam have the same 3D polyline and length.
 //
@@ -52,7 +53,10 @@ struct PanelMeshes {
 
 // Throws Error when there are no panels ("design has no panels"), a band vertex cannot reach any panel is ignored
 // (it stays in no mesh), and Error "panel i: ..." when a panel cannot be cut to a disc.
-PanelMeshes extractPanelMeshes(const Body& domain, const DesignField& field, const PanelSet& panels);
+// `fieldOptions` are the field's band parameters (the seam lies where the band's distance to the curve is 0);
+// `names` (optional, one per panel) name the panels in errors.
+PanelMeshes extractPanelMeshes(const Body& domain, const DesignField& field, const PanelSet& panels,
+                               const DesignFieldOptions& fieldOptions = {}, const std::vector<std::string>& names = {});
 
 // The disc check and cutting alone, for any mesh (also used by the tests): opens `mesh` into a disc in place.
 // `name` is used in error messages.
