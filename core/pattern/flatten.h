@@ -29,7 +29,7 @@ struct PanelDistortion {
   int flippedTriangles = 0;        // 2D signed area <= 0
   double maxEdgeLengthError = 0.0; // relative, over the seam edges (not garment edges) after the fit
   bool flagged = false;            // |areaRatio - 1| > areaDistortionBound
-  bool lscmFallback = false; // ARAP's system was singular: CGAL's LSCM map was used
+  bool lscmFallback = false;       // ARAP's system was singular: CGAL's LSCM map was used
 };
 
 struct FlatPanel {

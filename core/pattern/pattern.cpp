@@ -15,7 +15,9 @@ namespace stylevo {
 namespace {
 
 using EdgeKey = std::pair<int, int>;
-EdgeKey edgeKey(int a, int b) { return a < b ? EdgeKey(a, b) : EdgeKey(b, a); }
+EdgeKey edgeKey(int a, int b) {
+  return a < b ? EdgeKey(a, b) : EdgeKey(b, a);
+}
 
 std::string words(std::string s) {
   std::replace(s.begin(), s.end(), '_', ' ');
@@ -139,9 +141,12 @@ struct PieceWork {
 
 std::string edgeKindName(EdgeKind k) {
   switch (k) {
-  case EdgeKind::Seam: return "seam";
-  case EdgeKind::Cut: return "cut";
-  case EdgeKind::Garment: return "garment";
+  case EdgeKind::Seam:
+    return "seam";
+  case EdgeKind::Cut:
+    return "cut";
+  case EdgeKind::Garment:
+    return "garment";
   }
   return "seam";
 }

@@ -39,15 +39,15 @@ std::string edgeKindName(EdgeKind k); // "seam", "cut", "garment"
 // A run of a piece's sew line between two junctions, sewn to one edge of another piece (or of itself, for a cut).
 struct PieceEdge {
   EdgeKind kind = EdgeKind::Seam;
-  int seam = -1;                      // index in Pattern::seams (-1 for a garment edge)
-  int otherPiece = -1, otherEdge = -1; // what it sews to
-  int first = 0, count = 0;           // sew line points first .. first + count (cyclic), count segments
+  int seam = -1;                         // index in Pattern::seams (-1 for a garment edge)
+  int otherPiece = -1, otherEdge = -1;   // what it sews to
+  int first = 0, count = 0;              // sew line points first .. first + count (cyclic), count segments
   double length3d = 0.0, length2d = 0.0; // cm (2D after stretch reduction)
-  double allowance = 0.0;             // cm
+  double allowance = 0.0;                // cm
 };
 
 struct Notch {
-  Eigen::Vector2d position = Eigen::Vector2d::Zero();  // on the sew line, piece coordinates
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();   // on the sew line, piece coordinates
   Eigen::Vector2d direction = Eigen::Vector2d::UnitY(); // unit, outward (into the allowance)
   double depth = 0.6;                                   // cm
   int edge = -1;                                        // PieceEdge index
@@ -56,20 +56,20 @@ struct Notch {
 };
 
 struct PatternPiece {
-  std::string name; // "front left chest"; unique within the pattern
-  int panel = -1;   // PanelSet index
+  std::string name;                     // "front left chest"; unique within the pattern
+  int panel = -1;                       // PanelSet index
   std::vector<Eigen::Vector2d> sewLine; // closed, counter-clockwise, piece coordinates
   std::vector<Eigen::Vector2d> cutLine; // closed, counter-clockwise: the sew line offset by the allowance
   std::vector<PieceEdge> edges;         // in sew line order
   std::vector<Notch> notches;
   Eigen::Vector2d grainFrom = Eigen::Vector2d::Zero(), grainTo = Eigen::Vector2d::UnitY(); // grain arrow, up
-  double grainSpread = 0.0;             // degrees: area-weighted RMS deviation of the local grain from the mean
-  std::string quantity = "cut 1";       // or "cut 1 pair"
-  int mirrorPiece = -1;                 // the other piece of a pair
-  double area3d = 0.0, area2d = 0.0;    // cm^2 of the panel and of the sew line polygon (after reduction)
-  double cutArea = 0.0;                 // cm^2 inside the cut line
-  PanelDistortion distortion;           // of the flattening (before stretch reduction)
-  std::vector<PanelCutPath> cuts;       // cuts made to open a tube into a disc
+  double grainSpread = 0.0;          // degrees: area-weighted RMS deviation of the local grain from the mean
+  std::string quantity = "cut 1";    // or "cut 1 pair"
+  int mirrorPiece = -1;              // the other piece of a pair
+  double area3d = 0.0, area2d = 0.0; // cm^2 of the panel and of the sew line polygon (after reduction)
+  double cutArea = 0.0;              // cm^2 inside the cut line
+  PanelDistortion distortion;        // of the flattening (before stretch reduction)
+  std::vector<PanelCutPath> cuts;    // cuts made to open a tube into a disc
   // The flattened panel mesh in piece coordinates (for drawing and picking): vertex -> domain vertex (-1: cut
   // point), so a hovered piece can highlight its panel on the body.
   Eigen::MatrixX2d meshUv;

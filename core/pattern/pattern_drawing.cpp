@@ -23,22 +23,32 @@ std::vector<std::string> pieceLabel(const Pattern& pattern, int piece) {
 
 std::string strokeColour(StrokeStyle s) {
   switch (s) {
-  case StrokeStyle::Cut: return "#000000";
-  case StrokeStyle::Sew: return "#1f5fbf";
-  case StrokeStyle::Notch: return "#d62728";
-  case StrokeStyle::Grain: return "#2ca02c";
+  case StrokeStyle::Cut:
+    return "#000000";
+  case StrokeStyle::Sew:
+    return "#1f5fbf";
+  case StrokeStyle::Notch:
+    return "#d62728";
+  case StrokeStyle::Grain:
+    return "#2ca02c";
   }
   return "#000000";
 }
 
-double strokeWidth(StrokeStyle s) { return s == StrokeStyle::Cut ? 0.08 : 0.05; }
+double strokeWidth(StrokeStyle s) {
+  return s == StrokeStyle::Cut ? 0.08 : 0.05;
+}
 
 std::string styleName(StrokeStyle s) {
   switch (s) {
-  case StrokeStyle::Cut: return "cut line";
-  case StrokeStyle::Sew: return "sew line";
-  case StrokeStyle::Notch: return "notch";
-  case StrokeStyle::Grain: return "grain line";
+  case StrokeStyle::Cut:
+    return "cut line";
+  case StrokeStyle::Sew:
+    return "sew line";
+  case StrokeStyle::Notch:
+    return "notch";
+  case StrokeStyle::Grain:
+    return "grain line";
   }
   return "";
 }
@@ -58,7 +68,8 @@ PatternDrawing drawPattern(const Pattern& pattern) {
     out.strokes.push_back(std::move(cut));
     out.strokes.push_back(std::move(sew));
     for (const Notch& n : p.notches)
-      out.strokes.push_back({StrokeStyle::Notch, {place(n.position), place(n.position + n.depth * n.direction)}, false});
+      out.strokes.push_back(
+          {StrokeStyle::Notch, {place(n.position), place(n.position + n.depth * n.direction)}, false});
     // Grain arrow: the line and a head at its top.
     const Eigen::Vector2d a = place(p.grainFrom), b = place(p.grainTo);
     const double head = std::min(1.5, 0.25 * (b - a).norm());

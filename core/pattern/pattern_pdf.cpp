@@ -113,7 +113,7 @@ std::string patternTiledPdf(const Pattern& pattern, PaperSize paper) {
   const double pw = paper == PaperSize::A4 ? 21.0 : 21.59, ph = paper == PaperSize::A4 ? 29.7 : 27.94;
   const double margin = 1.0, overlap = 1.0;
   const double aw = pw - 2 * margin, ah = ph - 2 * margin; // printable area
-  const double sx = aw - overlap, sy = ah - overlap;      // sheet advance per tile
+  const double sx = aw - overlap, sy = ah - overlap;       // sheet advance per tile
   const int cols = std::max(1, static_cast<int>(std::ceil((d.width - overlap) / sx)));
   const int rows = std::max(1, static_cast<int>(std::ceil((d.height - overlap) / sy)));
   std::string out;
@@ -151,10 +151,15 @@ std::string patternTiledPdf(const Pattern& pattern, PaperSize paper) {
       const double dash[] = {0.3 * kPt, 0.2 * kPt};
       cairo_set_dash(cr, dash, 2, 0.0);
       const double left = margin, right = margin + aw, top = margin, bottom = margin + ah;
-      if (c > 0) cairo_move_to(cr, (left + overlap) * kPt, top * kPt), cairo_line_to(cr, (left + overlap) * kPt, bottom * kPt);
-      if (c + 1 < cols) cairo_move_to(cr, (right - overlap) * kPt, top * kPt), cairo_line_to(cr, (right - overlap) * kPt, bottom * kPt);
-      if (r > 0) cairo_move_to(cr, left * kPt, (bottom - overlap) * kPt), cairo_line_to(cr, right * kPt, (bottom - overlap) * kPt);
-      if (r + 1 < rows) cairo_move_to(cr, left * kPt, (top + overlap) * kPt), cairo_line_to(cr, right * kPt, (top + overlap) * kPt);
+      if (c > 0)
+        cairo_move_to(cr, (left + overlap) * kPt, top * kPt), cairo_line_to(cr, (left + overlap) * kPt, bottom * kPt);
+      if (c + 1 < cols)
+        cairo_move_to(cr, (right - overlap) * kPt, top * kPt), cairo_line_to(cr, (right - overlap) * kPt, bottom * kPt);
+      if (r > 0)
+        cairo_move_to(cr, left * kPt, (bottom - overlap) * kPt),
+            cairo_line_to(cr, right * kPt, (bottom - overlap) * kPt);
+      if (r + 1 < rows)
+        cairo_move_to(cr, left * kPt, (top + overlap) * kPt), cairo_line_to(cr, right * kPt, (top + overlap) * kPt);
       cairo_stroke(cr);
       cairo_set_dash(cr, nullptr, 0, 0.0);
       for (double x : {left, right})

@@ -68,8 +68,8 @@ std::string patternSvg(const Pattern& pattern) {
       for (size_t i = 0; i < s.points.size(); ++i)
         o << (i ? " L" : "M") << num(s.points[i].x()) << " " << Y(s.points[i].y());
       if (s.closed) o << " Z";
-      o << "\" fill=\"" << (s.style == StrokeStyle::Cut ? "#f3ede2" : "none") << "\" stroke=\""
-        << strokeColour(s.style) << "\" stroke-width=\"" << num(strokeWidth(s.style)) << "\""
+      o << "\" fill=\"" << (s.style == StrokeStyle::Cut ? "#f3ede2" : "none") << "\" stroke=\"" << strokeColour(s.style)
+        << "\" stroke-width=\"" << num(strokeWidth(s.style)) << "\""
         << (s.style == StrokeStyle::Sew ? " stroke-dasharray=\"0.6 0.3\"" : "") << "/>\n";
     }
     for (const DrawnText& t : p.texts)

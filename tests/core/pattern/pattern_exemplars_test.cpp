@@ -39,8 +39,9 @@ const std::vector<std::unique_ptr<Built>>& patterns() {
       double worstArea = 0.0;
       for (const auto& p : b->pattern.pieces) worstArea = std::max(worstArea, std::abs(p.distortion.areaRatio - 1.0));
       for (const auto& p : b->pattern.pieces)
-        std::printf("  %-28s area %.4f max %.3f p95 %.3f flips %d spread %.1f\n", p.name.c_str(), p.distortion.areaRatio,
-                    p.distortion.maxStretch, p.distortion.p95Stretch, p.distortion.flippedTriangles, p.grainSpread);
+        std::printf("  %-28s area %.4f max %.3f p95 %.3f flips %d spread %.1f\n", p.name.c_str(),
+                    p.distortion.areaRatio, p.distortion.maxStretch, p.distortion.p95Stretch,
+                    p.distortion.flippedTriangles, p.grainSpread);
       std::printf("%-16s %2zu pieces, marker %.1f cm, utilisation %.3f, worst area %.4f, %.2f s\n", info.name.c_str(),
                   b->pattern.pieces.size(), b->pattern.layout.length, b->pattern.layout.utilisation, worstArea, sec);
       out.push_back(std::move(b));
@@ -52,7 +53,8 @@ const std::vector<std::unique_ptr<Built>>& patterns() {
 
 TEST(PatternExemplars, NoFlippedTriangles) {
   for (const auto& b : patterns())
-    for (const auto& p : b->pattern.pieces) EXPECT_EQ(p.distortion.flippedTriangles, 0) << b->pattern.designName << " " << p.name;
+    for (const auto& p : b->pattern.pieces)
+      EXPECT_EQ(p.distortion.flippedTriangles, 0) << b->pattern.designName << " " << p.name;
 }
 
 } // namespace
