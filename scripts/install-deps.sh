@@ -4,7 +4,8 @@ set -euo pipefail
 packages=(build-essential cmake pkg-config ccache
   libeigen3-dev libopenmesh-dev libtinygltf-dev nlohmann-json3-dev
   libglfw3-dev libglm-dev libimgui-dev libstb-dev libgl-dev libgl1-mesa-dri
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libcgal-dev libpolyclipping-dev libcairo2-dev
+  libgtest-dev libgmock-dev libbenchmark-dev python3-ezdxf librsvg2-bin poppler-utils
   xvfb xauth)
 missing=()
 for p in "${packages[@]}"; do

@@ -36,6 +36,27 @@ Eigen::MatrixX2d fitBoundary(const PanelMesh& m, const Eigen::MatrixX2d& uv, con
   }
   for (auto& s : share) s /= sumInverse;
   centroid /= n;
+  // Targets per seam arc (a run of edges with one neighbour): ARAP's own edge lengths scaled so the arc's 2D
+  // length is its 3D length. Forcing every edge to its 3D length instead puts back the cut's small zigzag, which
+  // ARAP straightened, by bulging the boundary (measured: +17-25 % area on the large exemplar panels).
+  if (!m.boundaryNeighbour.empty()) {
+    int start = 0;
+    while (start < n && m.boundaryNeighbour[(start + n - 1) % n] == m.boundaryNeighbour[start]) ++start;
+    if (start == n) start = 0;
+    for (int j = 0; j < n;) {
+      const int nb = m.boundaryNeighbour[(start + j) % n];
+      int k = j;
+      double l3 = 0.0, l2 = 0.0;
+      while (k < n && m.boundaryNeighbour[(start + k) % n] == nb) {
+        l3 += target[(start + k) % n];
+        l2 += e[(start + k) % n].norm();
+        ++k;
+      }
+      if (l2 > 0.0)
+        for (int q = j; q < k; ++q) target[(start + q) % n] = e[(start + q) % n].norm() * (l3 / l2);
+      j = k;
+    }
+  }
   for (int it = 0; it < options.boundaryIterations; ++it) {
     double worst = 0.0;
     for (int i = 0; i < n; ++i)
@@ -120,22 +141,6 @@ FlatPanel flattenPanel(const PanelMesh& m, const std::string& name, const Flatte
   FlatPanel out;
   bool lscm = false;
   out.uv = arapFlatten(m.positions, m.faces, name, options.arap, &lscm);
-  // ARAP shortens the boundary a little overall (it straightens the cut's small zigzag and compresses a curved
-  // rim): a uniform scale first restores the sewn length, so the fit below only redistributes.
-  {
-    const int n = static_cast<int>(m.boundary.size());
-    double l3 = 0.0, l2 = 0.0;
-    for (int i = 0; i < n; ++i) {
-      if (!m.boundaryNeighbour.empty() && m.boundaryNeighbour[i] == kGarmentEdge) continue;
-      const int a = m.boundary[i], b = m.boundary[(i + 1) % n];
-      l3 += (m.positions.row(b) - m.positions.row(a)).norm();
-      l2 += (out.uv.row(b) - out.uv.row(a)).norm();
-    }
-    if (l2 > 0.0 && l3 > 0.0) {
-      const Eigen::RowVector2d c = out.uv.colwise().mean();
-      out.uv = ((out.uv.rowwise() - c) * (l3 / l2)).rowwise() + c;
-    }
-  }
   const Eigen::MatrixX2d boundaryMove = fitBoundary(m, out.uv, options);
 
   // Harmonic (uniform Laplacian) extension of the boundary displacement into the interior.

@@ -182,10 +182,11 @@ Pattern makePattern(const PatternInput& input, const PatternOptions& options) {
   std::vector<std::string> names(np);
   std::map<std::string, int> seen;
   for (int p = 0; p < np; ++p) names[p] = panelName(meshes.panels[p], anatomy);
+  const std::vector<std::string> base = names;
   for (int p = 0; p < np; ++p) {
     int count = 0;
-    for (int q = 0; q < np; ++q) count += names[q] == names[p];
-    if (count > 1) names[p] += " " + std::to_string(++seen[names[p]]);
+    for (int q = 0; q < np; ++q) count += base[q] == base[p];
+    if (count > 1) names[p] += " " + std::to_string(++seen[base[p]]);
   }
   std::vector<PieceWork> work(np);
   pattern.pieces.resize(np);

@@ -17,9 +17,10 @@
 namespace stylevo {
 
 std::string patternSvg(const Pattern& pattern);
-// DXF R12 ASCII: HEADER ($ACADVER AC1009, $INSUNITS cm), BLOCKS (one per piece: layer 1 cut line and piece text,
-// 14 sew line, 4 notches, 7 grain line, 8 internal lines (the cuts that opened a tube), 15 annotation), ENTITIES
-// (one INSERT per piece at its layout position). 7-bit ASCII.
+// DXF R12 ASCII: HEADER ($ACADVER AC1009, extents; units cm, stated in a 999 comment: R12 has no unit variable),
+// BLOCKS (one per piece: layer 1 cut line and the AAMA piece text "Piece Name:", "Size:", "Quantity:", 14 sew line,
+// 4 notches, 7 grain line, 15 annotation; layer 8, internal lines, stays empty: pieces have none), ENTITIES (one
+// INSERT per piece at its marker position). 7-bit ASCII.
 std::string patternDxf(const Pattern& pattern);
 nlohmann::json sewingJson(const Pattern& pattern);
 

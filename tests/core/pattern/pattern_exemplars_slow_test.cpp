@@ -1,0 +1,167 @@
+// Patterns of every exemplar design on the default body (assets/designs): flattening without flips, seams whose
+// two sides have equal length, notches at equal arc length, a layout without overlap, the pieces' area summing to
+// the garment domain's. The patterns are built once per process.
+#include "core/pattern/pattern.h"
+
+#include "core/design/curves_to_field.h"
+#include "core/design/design_io.h"
+#include "core/design/exemplars.h"
+#include "core/pattern/seam_allowance.h"
+#include "support/bodies.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <memory>
+
+namespace stylevo {
+namespace {
+
+struct Built {
+  Design design;
+  DesignField field;
+  Pattern pattern;
+};
+
+const std::vector<std::unique_ptr<Built>>& patterns() {
+  static const std::vector<std::unique_ptr<Built>> all = [] {
+    const DefaultBody& body = test::defaultBody();
+    const GarmentDomain& domain = body.domain;
+    const HeatGeodesicSolver solver(domain.surface, designFieldHeatOptions());
+    std::vector<std::unique_ptr<Built>> out;
+    for (const auto& info : exemplarCatalogue()) {
+      auto b = std::make_unique<Built>();
+      b->design = readDesign(std::string(STYLEVO_ASSET_DIR) + "/designs/" + info.name + ".json", domain.surface);
+      b->field = curvesToField(solver, b->design.curves, CurvesToFieldOptions{});
+      const auto t0 = std::chrono::steady_clock::now();
+      b->pattern = makePattern({&domain, &b->design, &b->field, measurementsLabel(body.measurements)});
+      const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      double worstArea = 0.0;
+      for (const auto& p : b->pattern.pieces) worstArea = std::max(worstArea, std::abs(p.distortion.areaRatio - 1.0));
+      for (const auto& p : b->pattern.pieces)
+        std::printf("  %-28s area %.4f max %.3f p95 %.3f flips %d spread %.1f\n", p.name.c_str(),
+                    p.distortion.areaRatio, p.distortion.maxStretch, p.distortion.p95Stretch,
+                    p.distortion.flippedTriangles, p.grainSpread);
+      std::printf("%-16s %2zu pieces, marker %.1f cm, utilisation %.3f, worst area %.4f, %.2f s\n", info.name.c_str(),
+                  b->pattern.pieces.size(), b->pattern.layout.length, b->pattern.layout.utilisation, worstArea, sec);
+      out.push_back(std::move(b));
+    }
+    return out;
+  }();
+  return all;
+}
+
+TEST(PatternExemplars, NoFlippedTriangles) {
+  for (const auto& b : patterns())
+    for (const auto& p : b->pattern.pieces)
+      EXPECT_EQ(p.distortion.flippedTriangles, 0) << b->pattern.designName << " " << p.name;
+}
+
+TEST(PatternExemplars, SeamSidesHaveEqualLengths) {
+  for (const auto& b : patterns())
+    for (const Seam& s : b->pattern.seams) {
+      SCOPED_TRACE(b->pattern.designName);
+      EXPECT_NEAR(s.length2dA, s.length3d, 0.005 * s.length3d);
+      EXPECT_NEAR(s.length2dB, s.length3d, 0.005 * s.length3d);
+      const PieceEdge& ea = b->pattern.pieces[s.pieceA].edges[s.edgeA];
+      const PieceEdge& eb = b->pattern.pieces[s.pieceB].edges[s.edgeB];
+      EXPECT_NEAR(ea.length3d, eb.length3d, 1e-9 * s.length3d); // one 3D polyline for both sides
+      EXPECT_NEAR(ea.length2d, eb.length2d, 0.005 * s.length3d);
+    }
+}
+
+// 2D arc length along a piece's edge from its start to the point nearest `q` on it.
+double arcLengthTo(const PatternPiece& p, const PieceEdge& e, const Eigen::Vector2d& q) {
+  const int n = static_cast<int>(p.sewLine.size());
+  double acc = 0.0, best = 1e300, at = 0.0;
+  for (int c = 0; c < e.count; ++c) {
+    const Eigen::Vector2d a = p.sewLine[(e.first + c) % n], b = p.sewLine[(e.first + c + 1) % n];
+    const double len = (b - a).norm();
+    const double t = len > 0.0 ? std::clamp((q - a).dot(b - a) / (len * len), 0.0, 1.0) : 0.0;
+    const double d = (a + t * (b - a) - q).norm();
+    if (d < best) {
+      best = d;
+      at = acc + t * len;
+    }
+    acc += len;
+  }
+  return at;
+}
+
+TEST(PatternExemplars, NotchesOfASeamSitAtEqualArcLength) {
+  for (const auto& b : patterns()) {
+    const Pattern& pat = b->pattern;
+    for (int si = 0; si < static_cast<int>(pat.seams.size()); ++si) {
+      const Seam& s = pat.seams[si];
+      const PatternPiece &pa = pat.pieces[s.pieceA], &pb = pat.pieces[s.pieceB];
+      std::vector<const Notch*> na, nb;
+      for (const Notch& n : pa.notches)
+        if (!n.junction && n.edge == s.edgeA) na.push_back(&n);
+      for (const Notch& n : pb.notches)
+        if (!n.junction && n.edge == s.edgeB) nb.push_back(&n);
+      if (s.pieceA == s.pieceB) continue; // a cut: both sides on one piece, checked through lengths
+      ASSERT_EQ(na.size(), s.notchArcLengths.size()) << pat.designName;
+      ASSERT_EQ(nb.size(), s.notchArcLengths.size()) << pat.designName;
+      const double ra = pa.edges[s.edgeA].length2d / s.length3d, rb = pb.edges[s.edgeB].length2d / s.length3d;
+      for (size_t k = 0; k < na.size(); ++k) {
+        // A measures from its start, B from its end (it runs the other way); both at the same 3D arc length.
+        const double sa = arcLengthTo(pa, pa.edges[s.edgeA], na[k]->position) / ra;
+        const double sb = s.length3d - arcLengthTo(pb, pb.edges[s.edgeB], nb[k]->position) / rb;
+        EXPECT_NEAR(sa, na[k]->arcLength3d, 0.005 * s.length3d) << pat.designName;
+        EXPECT_NEAR(sb, nb[k]->arcLength3d, 0.005 * s.length3d) << pat.designName;
+        EXPECT_NEAR(na[k]->arcLength3d, nb[k]->arcLength3d, 1e-9);
+      }
+    }
+  }
+}
+
+TEST(PatternExemplars, LayoutHasNoOverlapAndFitsTheSheet) {
+  for (const auto& b : patterns()) {
+    const Pattern& pat = b->pattern;
+    for (size_t i = 0; i < pat.pieces.size(); ++i) {
+      const PatternPiece& a = pat.pieces[i];
+      const Eigen::Vector2d a0 = a.cutMin + a.offset, a1 = a.cutMax + a.offset;
+      EXPECT_GE(a0.x(), -1e-9);
+      EXPECT_GE(a0.y(), -1e-9);
+      EXPECT_LE(a1.x(), pat.layout.sheetWidth + 1e-9);
+      EXPECT_LE(a1.y(), pat.layout.length + 1e-9);
+      for (size_t j = i + 1; j < pat.pieces.size(); ++j) {
+        const PatternPiece& c = pat.pieces[j];
+        const Eigen::Vector2d c0 = c.cutMin + c.offset, c1 = c.cutMax + c.offset;
+        EXPECT_TRUE(a1.x() <= c0.x() + 1e-9 || c1.x() <= a0.x() + 1e-9 || a1.y() <= c0.y() + 1e-9 ||
+                    c1.y() <= a0.y() + 1e-9)
+            << pat.designName << ": " << a.name << " overlaps " << c.name;
+      }
+    }
+    EXPECT_GT(pat.layout.utilisation, 0.1);
+    EXPECT_LT(pat.layout.utilisation, 1.0);
+  }
+}
+
+TEST(PatternExemplars, AreaSumsToTheGarmentDomain) {
+  for (const auto& b : patterns()) {
+    double area3d = 0.0, area2d = 0.0;
+    for (const auto& p : b->pattern.pieces) {
+      area3d += p.area3d;
+      area2d += p.area2d;
+    }
+    EXPECT_NEAR(area3d, b->pattern.domainArea, 1e-6 * b->pattern.domainArea) << b->pattern.designName;
+    EXPECT_NEAR(area2d, b->pattern.domainArea, 0.03 * b->pattern.domainArea) << b->pattern.designName;
+  }
+}
+
+TEST(PatternExemplars, SymmetricDesignsComeInPairs) {
+  for (size_t i = 0; i < patterns().size(); ++i) {
+    const Pattern& pat = patterns()[i]->pattern;
+    if (!exemplarCatalogue()[i].symmetric) continue;
+    for (const auto& p : pat.pieces)
+      if (p.mirrorPiece >= 0) {
+        EXPECT_EQ(pat.pieces[p.mirrorPiece].mirrorPiece, &p - pat.pieces.data());
+        EXPECT_EQ(p.quantity, "cut 1 pair");
+        EXPECT_NEAR(p.area2d, pat.pieces[p.mirrorPiece].area2d, 0.01 * p.area2d) << pat.designName << " " << p.name;
+      }
+  }
+}
+
+} // namespace
+} // namespace stylevo
