@@ -209,6 +209,7 @@ FlatPanel flattenPanel(const PanelMesh& m, const std::string& name, const Flatte
   }
   out.distortion = measureDistortion(m, out.uv, options.areaDistortionBound);
   out.distortion.lscmFallback = lscm;
+  out.distortion.flagged = out.distortion.flagged || lscm || out.distortion.flippedTriangles > 0;
   return out;
 }
 

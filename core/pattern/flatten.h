@@ -28,7 +28,7 @@ struct PanelDistortion {
   double p95Stretch = 0.0;         // area-weighted 95th percentile
   int flippedTriangles = 0;        // 2D signed area <= 0
   double maxEdgeLengthError = 0.0; // relative, over the seam edges (not garment edges) after the fit
-  bool flagged = false;            // |areaRatio - 1| > areaDistortionBound
+  bool flagged = false;            // |areaRatio - 1| > areaDistortionBound, flipped triangles, or the LSCM fallback
   bool lscmFallback = false;       // ARAP's system was singular: CGAL's LSCM map was used
 };
 

@@ -272,7 +272,6 @@ PanelMeshes extractPanelMeshes(const Body& domain, const DesignField& field, con
   out.points.reserve(nv + nv / 4);
   for (int v = 0; v < nv; ++v) out.points.push_back(P.row(v).transpose());
   std::map<EdgeKey, int> crossingId;
-  std::vector<std::pair<int, int>> pointEdge; // per global point: the domain edge a crossing lies on
   auto crossing = [&](int a, int b) {
     const auto key = edgeKey(a, b);
     auto it = crossingId.find(key);
@@ -284,8 +283,6 @@ PanelMeshes extractPanelMeshes(const Body& domain, const DesignField& field, con
     const double s = std::clamp(gu + gw > 0.0 ? gu / (gu + gw) : 0.5, 0.1, 0.9);
     out.points.push_back((1.0 - s) * P.row(u).transpose() + s * P.row(w).transpose());
     const int id = static_cast<int>(out.points.size()) - 1;
-    pointEdge.resize(out.points.size(), {-1, -1});
-    pointEdge[id] = {u, w};
     crossingId[key] = id;
     return id;
   };
@@ -330,33 +327,6 @@ PanelMeshes extractPanelMeshes(const Body& domain, const DesignField& field, con
     const int cab = crossing(a, b), cca = crossing(c, a);
     emitPolygon(l[k], {a, cab, cca});
     emitPolygon(l[(k + 1) % 3], {cab, b, c, cca});
-  }
-
-  // Smooth the seams: the crossings' sides come from nearest-panel labels, which are noisy where the two
-  // distances are nearly equal, so the cut zigzags across the curve (measured: 3-4 % longer than the same polyline
-  // averaged over 5 points). Each crossing slides along its edge towards the middle of its two seam neighbours;
-  // junction points (face centres, crossings on the domain boundary) stay.
-  {
-    std::map<EdgeKey, int> segmentFaces;
-    for (int p = 0; p < np; ++p)
-      for (const auto& t : tris[p])
-        for (int k = 0; k < 3; ++k)
-          if (t[k] >= nv && t[(k + 1) % 3] >= nv) ++segmentFaces[edgeKey(t[k], t[(k + 1) % 3])];
-    std::vector<std::vector<int>> seamNext(out.points.size());
-    for (const auto& [key, count] : segmentFaces) {
-      seamNext[key.first].push_back(key.second);
-      seamNext[key.second].push_back(key.first);
-    }
-    pointEdge.resize(out.points.size(), {-1, -1});
-    for (int it = 0; it < 20; ++it)
-      for (size_t id = nv; id < out.points.size(); ++id) {
-        const auto [u, w] = pointEdge[id];
-        if (u < 0 || seamNext[id].size() != 2) continue;
-        const Eigen::Vector3d target = 0.5 * (out.points[seamNext[id][0]] + out.points[seamNext[id][1]]);
-        const Eigen::Vector3d a = P.row(u).transpose(), d = P.row(w).transpose() - a;
-        const double s = std::clamp((target - a).dot(d) / d.squaredNorm(), 0.1, 0.9);
-        out.points[id] = a + s * d;
-      }
   }
 
   // Which panels have a face on each global edge.
