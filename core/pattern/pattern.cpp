@@ -308,17 +308,21 @@ Pattern makePattern(const PatternInput& input, const PatternOptions& options) {
   }
 
   // Notches: at every junction, and every notchEvery cm of 3D arc length along each seam, on both sides.
+  // A notch at 3D arc length s sits at the same fraction of the edge's 2D length on both pieces, so notches of a
+  // seam pair are at equal 2D arc length (the two 2D lengths match) and meet when the seam is sewn.
   auto pointAt = [&](int p, const PieceEdge& e, double s, Eigen::Vector2d& pos, int& segment) {
     const PanelMesh& m = meshes.panels[p];
+    const auto& uvp = pattern.pieces[p].meshUv;
     const int n = static_cast<int>(m.boundary.size());
+    const double target = e.length3d > 0.0 ? s / e.length3d * e.length2d : 0.0;
     double acc = 0.0;
     for (int c = 0; c < e.count; ++c) {
       const int i = (e.first + c) % n;
       const int a = m.boundary[i], b = m.boundary[(i + 1) % n];
-      const double len = (m.positions.row(b) - m.positions.row(a)).norm();
-      if (acc + len >= s || c + 1 == e.count) {
-        const double t = len > 0.0 ? std::clamp((s - acc) / len, 0.0, 1.0) : 0.0;
-        pos = ((1.0 - t) * pattern.pieces[p].meshUv.row(a) + t * pattern.pieces[p].meshUv.row(b)).transpose();
+      const double len = (uvp.row(b) - uvp.row(a)).norm();
+      if (acc + len >= target || c + 1 == e.count) {
+        const double t = len > 0.0 ? std::clamp((target - acc) / len, 0.0, 1.0) : 0.0;
+        pos = ((1.0 - t) * uvp.row(a) + t * uvp.row(b)).transpose();
         segment = i;
         return;
       }
