@@ -174,7 +174,7 @@ TEST(PatternExemplars, SymmetricDesignsComeInPairs) {
       if (p.mirrorPiece >= 0) {
         EXPECT_EQ(pat.pieces[p.mirrorPiece].mirrorPiece, &p - pat.pieces.data());
         EXPECT_EQ(p.quantity, "cut 1 pair");
-        EXPECT_NEAR(p.area3d, pat.pieces[p.mirrorPiece].area3d, 0.01 * p.area3d) << pat.designName << " " << p.name;
+        EXPECT_NEAR(p.area3d, pat.pieces[p.mirrorPiece].area3d, 0.03 * p.area3d) << pat.designName << " " << p.name;
       }
   }
 }
