@@ -11,6 +11,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <memory>
 
 namespace {
 
@@ -27,6 +28,17 @@ int cmdConvert(const cli::Args& args) {
   app->add_option("--every", every, "print every K-th round (default: 10 for 10 or more rounds, else 1)")
       ->check(CLI::PositiveNumber);
   app->add_option("-o,--output", out, "write the design after the last round trip (curves and field)");
+  FieldToCurvesOptions toCurves;
+  bool custom = false, fitness = false;
+  app->add_option_function<int>(
+         "--smoothing", [&](int n) { toCurves.smoothingIterations = n, custom = true; },
+         "field -> curves: Laplacian passes over the chordal axis (default 3)")
+      ->check(CLI::NonNegativeNumber);
+  app->add_option_function<double>(
+         "--resample", [&](double cm) { toCurves.resampleSpacing = cm, custom = true; },
+         "field -> curves: resampling spacing of the smoothed axis, cm (default 0.5)")
+      ->check(CLI::NonNegativeNumber);
+  app->add_flag("--fitness", fitness, "print F (default streamlines) of the original and of the last round trip");
   cli::addSurfaceOptions(*app, surfaceArgs);
   if (const int rc = cli::parse(*app, args); rc >= 0) return rc;
   if (every == 0) every = rounds >= 10 ? 10 : 1;
@@ -35,7 +47,10 @@ int cmdConvert(const cli::Args& args) {
   const Body& surface = ws->surface();
   Design design = readDesign(file, surface);
   if (design.curves.empty()) throw InputError(file, "the design has no curves");
-  const DesignConverter& converter = ws->converter();
+  // The work surface's converter, or one with the field -> curves options given here (for tuning them).
+  std::unique_ptr<DesignConverter> own;
+  if (custom) own = std::make_unique<DesignConverter>(surface, CurvesToFieldOptions{}, toCurves);
+  const DesignConverter& converter = custom ? *own : ws->converter();
   std::printf("design %s: %d curves, %d junctions, %.1f cm of curves on %s\n", file.c_str(), design.curves.numCurves(),
               design.curves.numJunctions(), design.curves.totalLength(surface), surface.name().c_str());
   const RoundTripResult r = runRoundTrips(converter, design.curves, rounds, [&](const RoundTripStep& s) {
@@ -54,6 +69,11 @@ int cmdConvert(const cli::Args& args) {
     result.lineage = design.lineage;
     result.lineage.operators.push_back("roundtrip x" + std::to_string(last.round));
     writeDesign(out, result, surface);
+  }
+  if (fitness) {
+    const DirectionField field = ws->solveField(ws->defaultStrokes());
+    std::printf("F: original %.4f, after %d round trips %.4f\n", ws->score(field, design.curves).F, last.round,
+                last.curves.empty() ? 0.0 : ws->score(field, last.curves).F);
   }
   std::printf("drift after %d round trips: mean %.3f cm, max %.3f cm; panels %d -> %d\n", last.round, last.drift.mean,
               last.drift.max, r.panelsBefore, last.panels);

@@ -54,7 +54,8 @@ struct SurfaceArgs {
   std::string body; // mesh file
   std::string units = "auto";
   std::string group;
-  double remesh = 0.0;                        // cm, 0 keeps the mesh
+  double remesh = 0.0;                        // cm; 0: remesh to 1 cm only when the mean edge is outside 0.7-1.4 cm
+  bool keepMesh = false;                      // keep the loaded mesh as it is
   std::string landmarks;                      // landmarks JSON for a loaded body
   std::string preset;                         // "" = male
   std::map<std::string, double> measurements; // name -> cm, only those given
