@@ -35,9 +35,15 @@ struct FieldToCurvesOptions {
   // angle spread their junction triangles up to ~4.3 cm apart on the exemplars; the shortest junction-to-junction
   // curve a design keeps is ~6 cm). 0: no merging.
   double xJunctionLength = 5.0;
-  int smoothingIterations = 3;  // Laplacian passes over the axis points before projection
+  // The chordal axis zigzags across the band by a few mm at the boundary vertices' spacing; Eq. (1) bins angles 4.5
+  // degrees wide, so that noise alone costs a design most of its fitness (measured on the default body: side_seams F
+  // 4.26 -> 2.68 after one round trip with 3 passes and 0.5 cm spacing; raglan 3.61 -> 1.99 after 20 trips). Six
+  // passes and a 3 cm spacing (points joined by surface paths, which are straight within faces) keep raglan at 3.38
+  // after 20 trips and side_seams at 3.76, with the same drift (raglan 0.140 / 0.99 cm) and every panel kept
+  // (spiral_legs' 20 too; 20 passes lose two of its helix panels).
+  int smoothingIterations = 6;  // Laplacian passes over the axis points before projection
   double smoothingWeight = 0.5; // step of each pass, in (0, 1]
-  double resampleSpacing = 0.5; // cm: resample the smoothed axis at this spacing (0 keeps its points)
+  double resampleSpacing = 3.0; // cm: resample the smoothed axis at this spacing (0 keeps its points)
   JunctionGraphOptions graph;
 };
 

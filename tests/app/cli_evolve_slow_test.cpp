@@ -45,7 +45,8 @@ TEST(CliEvolveSlow, GeneralSchemeKeepsThreeExemplarsAndItsDiversity) {
   ASSERT_EQ(r.exitCode, 0) << r.out;
   for (int g = 1; g <= 10; ++g) {
     int exemplars = 0;
-    for (const auto& d : index(dir, folder(g))["designs"]) exemplars += d["origin"] == "exemplar";
+    const nlohmann::json generation = index(dir, folder(g)); // kept alive: the loop below reads into it
+    for (const auto& d : generation["designs"]) exemplars += d["origin"] == "exemplar";
     EXPECT_EQ(exemplars, 3) << "generation " << g;
   }
   const double d0 = index(dir, "exemplars")["stats"]["diversity_cm"].get<double>();

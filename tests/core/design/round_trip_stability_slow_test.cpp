@@ -45,16 +45,19 @@ void expectHundredRoundTrips(const std::string& name, double maxMean, double max
   EXPECT_LE(r.steps.back().drift.max, maxMax) << name;
 }
 
-// Measured after 100 trips (mean / max, cm): princess_lines 0.18 / 2.56, raglan 0.14 / 1.16, spiral_legs
-// 0.21 / 1.81, zip_line 0.15 / 1.99 (before issue 11: 0.26 / 2.80, 0.16 / 1.51, 0.28 / 2.07, 0.14 / 0.97).
+// Measured after 100 trips (mean / max, cm) with 3 smoothing passes at 0.5 cm spacing: princess_lines 0.18 / 2.56,
+// raglan 0.14 / 1.16, spiral_legs 0.21 / 1.81, zip_line 0.15 / 1.99 (before issue 11: 0.26 / 2.80, 0.16 / 1.51,
+// 0.28 / 2.07, 0.14 / 0.97). With the smoother axis (6 passes, 3 cm spacing: the fitness of the curves survives the
+// round trip, see FieldToCurvesOptions) princess_lines and spiral_legs drift more on average, 0.24 and 0.32, every
+// panel and junction kept.
 TEST(RoundTripStability, PrincessLinesHundredTrips) {
-  expectHundredRoundTrips("princess_lines", 0.22, 3.0);
+  expectHundredRoundTrips("princess_lines", 0.28, 3.0);
 }
 TEST(RoundTripStability, RaglanHundredTrips) {
   expectHundredRoundTrips("raglan", 0.17, 1.5);
 }
 TEST(RoundTripStability, SpiralLegsHundredTrips) {
-  expectHundredRoundTrips("spiral_legs", 0.25, 2.5);
+  expectHundredRoundTrips("spiral_legs", 0.37, 2.5);
 }
 TEST(RoundTripStability, ZipLineHundredTrips) {
   expectHundredRoundTrips("zip_line", 0.18, 2.5);
