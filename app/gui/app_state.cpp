@@ -463,6 +463,9 @@ void AppState::closeDesign() {
 void AppState::evaluateDesignFitness() {
   fitness.reset();
   if (!design || !field || !workspace || design->workspace != workspace) return;
+  // A field solved from no strokes (the first solve, before the default streamlines arrive, or after Clear) has no
+  // direction to score against: F stays unset instead of an error message on every such solve.
+  if (field->field.magnitudes.size() == 0 || field->field.magnitudes.maxCoeff() <= 0.0) return;
   try {
     // Left / right F against the body's fitted sagittal plane (the work surface's fitness options).
     fitness = workspace->work().score(field->field, design->design.curves);
