@@ -1,5 +1,6 @@
 // Direction field and streamline benchmarks on the default body's full-suit domain with the default streamlines:
-// factorisation, a cold solve (both formulations), one stroke edit (warm start), tracing.
+// factorisation, a cold solve (both formulations and the multigrid), one stroke edit (warm start: back-substitutions
+// or multigrid), tracing.
 #include "core/anatomy/body_generator.h"
 #include "core/streamlines/default_streamlines.h"
 #include "core/streamlines/direction_field.h"
@@ -57,21 +58,55 @@ void BM_FieldSolveConstrained(benchmark::State& state) {
 }
 BENCHMARK(BM_FieldSolveConstrained)->Unit(benchmark::kMillisecond)->Iterations(3);
 
+void BM_FieldSolveMultigridCold(benchmark::State& state) {
+  Fixture& f = fixture();
+  int iterations = 0;
+  for (auto _ : state) {
+    DirectionField field = f.solver.solveEdit(f.strokes, DirectionField{});
+    iterations = field.iterations;
+    benchmark::DoNotOptimize(field.directions.data());
+  }
+  state.counters["cg_iterations"] = iterations;
+}
+BENCHMARK(BM_FieldSolveMultigridCold)->Unit(benchmark::kMillisecond)->Iterations(3);
+
 // One stroke edit: stroke `range(0)` removed from the previous field, then put back (the app's undo/redo).
-void BM_FieldStrokeEdit(benchmark::State& state) {
+// BM_FieldStrokeEdit: the guidance CG warm-started from the previous sources (solveFrom; back-substitutions of A's
+// factor). BM_FieldStrokeEditMultigrid: the multigrid edit solve (solveEdit). Counters: the angle to the full
+// (cold) solve and to a tightly converged one (0.001° on the stroke faces), mean and max over faces, in degrees.
+void strokeEdit(benchmark::State& state, bool multigrid) {
   Fixture& f = fixture();
   StrokeSet less = f.strokes;
   less.strokes.erase(less.strokes.begin() + state.range(0));
   const DirectionField before = f.solver.solve(less);
-  int solves = 0;
+  DirectionField field;
   for (auto _ : state) {
-    DirectionField field = f.solver.solveFrom(f.strokes, before);
-    solves = field.iterations;
+    field = multigrid ? f.solver.solveEdit(f.strokes, before) : f.solver.solveFrom(f.strokes, before);
     benchmark::DoNotOptimize(field.directions.data());
   }
-  state.counters["back_substitutions"] = solves;
+  state.counters[multigrid ? "cg_iterations" : "back_substitutions"] = field.iterations;
+  static const DirectionField full = f.solver.solve(f.strokes);
+  static const DirectionField exact = [&] {
+    FieldOptions o;
+    o.guidanceToleranceDegrees = 0.001;
+    o.maxGuidanceIterations = 400;
+    return DirectionFieldSolver(f.surface(), o).solve(f.strokes);
+  }();
+  const Eigen::VectorXd toFull = fieldAngleDifferenceDegrees(field, full);
+  const Eigen::VectorXd toExact = fieldAngleDifferenceDegrees(field, exact);
+  state.counters["vs_full_mean_deg"] = toFull.mean();
+  state.counters["vs_full_max_deg"] = toFull.maxCoeff();
+  state.counters["vs_exact_mean_deg"] = toExact.mean();
+  state.counters["vs_exact_max_deg"] = toExact.maxCoeff();
+}
+void BM_FieldStrokeEdit(benchmark::State& state) {
+  strokeEdit(state, false);
+}
+void BM_FieldStrokeEditMultigrid(benchmark::State& state) {
+  strokeEdit(state, true);
 }
 BENCHMARK(BM_FieldStrokeEdit)->Arg(5)->Arg(20)->Arg(36)->Unit(benchmark::kMillisecond)->Iterations(5);
+BENCHMARK(BM_FieldStrokeEditMultigrid)->Arg(5)->Arg(20)->Arg(36)->Unit(benchmark::kMillisecond)->Iterations(10);
 
 void BM_OneBackSubstitution(benchmark::State& state) {
   Fixture& f = fixture();

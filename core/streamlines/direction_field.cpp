@@ -1,5 +1,6 @@
 #include "core/streamlines/direction_field.h"
 
+#include "core/streamlines/field_multigrid.h"
 #include "core/util/error.h"
 
 #include <algorithm>
@@ -13,11 +14,15 @@ struct DirectionFieldSolver::Factors {
   int n = 4;
   ComplexSparse a; // E + εM
   Eigen::SimplicialLDLT<ComplexSparse> ldlt;
+  std::unique_ptr<FieldMultigrid> multigrid; // the edit solver (solveEdit)
 };
 
 DirectionFieldSolver::DirectionFieldSolver(const Body& body, FieldOptions options) : body_(body), options_(options) {
   if (!(options_.smoothnessLength > 0.0)) throw Error("DirectionFieldSolver: smoothnessLength must be positive");
   if (!(options_.strokeWeight > 0.0)) throw Error("DirectionFieldSolver: strokeWeight must be positive");
+  if (!(options_.editTolerance > 0.0 && options_.editTolerance < 1.0) ||
+      !(options_.coldEditTolerance > 0.0 && options_.coldEditTolerance < 1.0))
+    throw Error("DirectionFieldSolver: edit tolerances must lie in (0, 1)");
   const int nf = body.numFaces();
   e1_.resize(nf, 3);
   e2_.resize(nf, 3);
@@ -45,6 +50,19 @@ DirectionFieldSolver::DirectionFieldSolver(const Body& body, FieldOptions option
 }
 
 DirectionFieldSolver::~DirectionFieldSolver() = default;
+
+Eigen::VectorXd fieldAngleDifferenceDegrees(const DirectionField& a, const DirectionField& b) {
+  if (a.numFaces() != b.numFaces() || a.symmetry != b.symmetry || a.symmetry < 1)
+    throw Error("fieldAngleDifferenceDegrees: the fields differ in size or symmetry");
+  const double period = 360.0 / a.symmetry;
+  Eigen::VectorXd out(a.numFaces());
+  for (int f = 0; f < a.numFaces(); ++f) {
+    const Eigen::Vector3d u = a.direction(f), v = b.direction(f);
+    const double angle = std::fmod(std::atan2(u.cross(v).norm(), u.dot(v)) * 180.0 / M_PI, period);
+    out(f) = std::min(angle, period - angle);
+  }
+  return out;
+}
 
 double DirectionFieldSolver::angleInFace(int f, const Eigen::Vector3d& v) const {
   return std::atan2(v.dot(e2_.row(f).transpose()), v.dot(e1_.row(f).transpose()));
@@ -79,6 +97,7 @@ std::unique_ptr<DirectionFieldSolver::Factors> DirectionFieldSolver::makeFactors
   fac->ldlt.compute(fac->a);
   if (fac->ldlt.info() != Eigen::Success)
     throw Error(body_.name() + ": direction field operator could not be factored");
+  fac->multigrid = std::make_unique<FieldMultigrid>(fac->a, options_.edit);
   return fac;
 }
 
@@ -130,6 +149,29 @@ DirectionField DirectionFieldSolver::solveFrom(const StrokeSet& strokes, const D
   if (n != factors_->n || previous.symmetry != n || previous.sources.size() != body_.numFaces())
     return solve(strokes, FieldFormulation::Guidance);
   return solveWith(*factors_, strokes, FieldFormulation::Guidance, &previous.sources);
+}
+
+DirectionField DirectionFieldSolver::solveEdit(const StrokeSet& strokes, const DirectionField& previous) const {
+  const int nf = body_.numFaces();
+  const int n = symmetryOrder(strokes.symmetry);
+  std::unique_ptr<Factors> other;
+  if (n != factors_->n) other = makeFactors(n);
+  const Factors& fac = other ? *other : *factors_;
+  const StrokeTargets t = targets(strokes, n);
+  if (!(t.weight.maxCoeff() > 0.0)) return toField(Eigen::VectorXcd::Zero(nf), t, n);
+  const bool warm = previous.symmetry == n && previous.power.size() == nf;
+  Eigen::VectorXcd z = warm ? previous.power : Eigen::VectorXcd::Zero(nf);
+  std::vector<char> constrained(nf, 0);
+  for (int f = 0; f < nf; ++f)
+    if (consistentTarget(t, f)) {
+      constrained[f] = 1;
+      z(f) = t.q(f) / std::abs(t.q(f));
+    }
+  const FieldMultigridStats stats =
+      fac.multigrid->solve(constrained, z, warm ? options_.editTolerance : options_.coldEditTolerance);
+  DirectionField field = toField(z, t, n);
+  field.iterations = stats.iterations;
+  return field;
 }
 
 DirectionField DirectionFieldSolver::solveWith(const Factors& fac, const StrokeSet& strokes,
@@ -251,6 +293,21 @@ DirectionField DirectionFieldSolver::solveWith(const Factors& fac, const StrokeS
   return field;
 }
 
+namespace {
+
+// e^{i arg(w) / n} for a unit w: the principal n-th root by half angles for n = 2, 4 (two square roots each, no
+// trigonometry: toField runs on every face after every edit).
+Complex principalRoot(Complex w, int n) {
+  if (n != 2 && n != 4) return std::polar(1.0, std::arg(w) / n);
+  for (int k = n; k > 1; k /= 2) {
+    const double c = w.real(), s = w.imag();
+    w = Complex(std::sqrt(std::max(0.0, 0.5 * (1.0 + c))), std::copysign(std::sqrt(std::max(0.0, 0.5 * (1.0 - c))), s));
+  }
+  return w;
+}
+
+} // namespace
+
 DirectionField DirectionFieldSolver::toField(const Eigen::VectorXcd& z, const StrokeTargets& t, int n) const {
   const int nf = body_.numFaces();
   DirectionField field;
@@ -259,7 +316,7 @@ DirectionField DirectionFieldSolver::toField(const Eigen::VectorXcd& z, const St
   field.magnitudes.resize(nf);
   std::vector<double> strokeMagnitudes;
   for (int f = 0; f < nf; ++f)
-    if (consistentTarget(t, f)) strokeMagnitudes.push_back(std::abs(z(f)));
+    if (consistentTarget(t, f)) strokeMagnitudes.push_back(std::sqrt(std::norm(z(f))));
   double scale = 0.0;
   if (!strokeMagnitudes.empty()) {
     auto mid = strokeMagnitudes.begin() + strokeMagnitudes.size() / 2;
@@ -268,13 +325,15 @@ DirectionField DirectionFieldSolver::toField(const Eigen::VectorXcd& z, const St
   }
   double worst = 0.0;
   for (int f = 0; f < nf; ++f) {
-    const double phi = std::abs(z(f)) > 0.0 ? std::arg(z(f)) / n : 0.0;
-    field.directions.row(f) = (std::cos(phi) * e1_.row(f) + std::sin(phi) * e2_.row(f)).normalized();
-    field.magnitudes(f) = scale > 0.0 ? std::min(1.0, std::abs(z(f)) / scale) : 0.0;
-    if (consistentTarget(t, f) && std::abs(z(f)) > 0.0)
-      worst = std::max(worst, std::abs(std::arg(t.q(f) * std::conj(z(f)))) / n);
+    const double m = std::sqrt(std::norm(z(f))); // no hypot: |z| is far from overflow
+    const Complex u = m > 0.0 ? principalRoot(z(f) / m, n) : Complex(1.0, 0.0);
+    // e1, e2 are orthonormal: the direction is a unit vector.
+    field.directions.row(f) = u.real() * e1_.row(f) + u.imag() * e2_.row(f);
+    field.magnitudes(f) = scale > 0.0 ? std::min(1.0, m / scale) : 0.0;
+    if (m > 0.0 && consistentTarget(t, f)) worst = std::max(worst, std::abs(std::arg(t.q(f) * std::conj(z(f)))) / n);
   }
   field.maxStrokeErrorDegrees = worst * 180.0 / M_PI;
+  field.power = z;
   return field;
 }
 

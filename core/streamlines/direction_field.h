@@ -25,6 +25,7 @@
 // faces whose segments cancel out (|q_f| < weight / 2) are left unconstrained in the guidance formulation.
 #include "core/mesh/body.h"
 #include "core/streamlines/anchor_stroke.h"
+#include "core/streamlines/field_multigrid.h"
 
 #include <Eigen/Dense>
 #include <Eigen/SparseCholesky>
@@ -34,7 +35,6 @@
 namespace stylevo {
 
 using Complex = std::complex<double>;
-using ComplexSparse = Eigen::SparseMatrix<Complex>;
 
 enum class FieldFormulation { Guidance, Constrained };
 
@@ -46,6 +46,11 @@ struct FieldOptions {
   int maxGuidanceIterations = 40;        // CG iterations of the guidance formulation (0 = Knöppel's single solve)
   double guidanceToleranceDegrees = 1.0; // stop when every stroke face is this close to its stroke
   bool preconditionGuidance = true;      // precondition the CG with the stroke-face block of A
+  // solveEdit: the multigrid, and the factor by which an edit's residual is reduced (from a previous field; a solve
+  // from no previous field reduces the whole residual by coldEditTolerance).
+  FieldMultigridOptions edit;
+  double editTolerance = 0.03;
+  double coldEditTolerance = 1e-3;
 };
 
 // #F by 3 unit tangent directions (one representative of the N), #F confidences |z_f| (scaled so the median over
@@ -55,15 +60,21 @@ struct DirectionField {
   Eigen::VectorXd magnitudes;
   int symmetry = 4; // N
   // Solve statistics.
-  int iterations = 0;                 // back-substitutions (guidance) or 1 (constrained)
+  int iterations = 0;                 // back-substitutions (guidance), 1 (constrained), CG iterations (solveEdit)
   double maxStrokeErrorDegrees = 0.0; // largest angle (modulo 2π/N) between the field and a stroke face target
   // Guidance formulation: the sources μ (#F, non-zero on stroke faces) with z = A⁻¹ μ; a warm start for the next
-  // solve after an edit (DirectionFieldSolver::solveFrom). Empty for the constrained formulation.
+  // solve after an edit (DirectionFieldSolver::solveFrom). Empty for the constrained formulation and solveEdit.
   Eigen::VectorXcd sources;
+  // The power representation z (#F): the warm start of DirectionFieldSolver::solveEdit.
+  Eigen::VectorXcd power;
 
   Eigen::Vector3d direction(int f) const { return directions.row(f).transpose(); }
   int numFaces() const { return static_cast<int>(directions.rows()); }
 };
+
+// Per face, the angle in degrees between the directions of two fields of one surface and symmetry, modulo 2π/N
+// (0 .. 180/N): #F. Throws Error when the sizes or symmetries differ.
+Eigen::VectorXd fieldAngleDifferenceDegrees(const DirectionField& a, const DirectionField& b);
 
 // Per-face target of a stroke set: q_f = Σ weight · length-in-face / h · e^{iNφ}, and its weight C_f = Σ weight ·
 // length / h. Faces without segments have C_f = 0.
@@ -89,6 +100,13 @@ public:
   // After an edit: the guidance solve started from `previous` (a field of this solver with the same symmetry), so
   // only the change has to be resolved. Falls back to solve(strokes) when previous has no sources.
   DirectionField solveFrom(const StrokeSet& strokes, const DirectionField& previous) const;
+
+  // A stroke edit at frame rate: the same hard-constrained field as the guidance formulation (z_K = q̂_K on the
+  // stroke faces, A z = 0 elsewhere), solved by multigrid-preconditioned conjugate gradients on the faces off the
+  // strokes (field_multigrid.h) started from previous.power (any earlier field of this solver; a field of another
+  // symmetry or size is ignored and the solve starts from zero). No back-substitution of A's factor. iterations
+  // counts the CG iterations; sources is left empty.
+  DirectionField solveEdit(const StrokeSet& strokes, const DirectionField& previous) const;
 
   StrokeTargets targets(const StrokeSet& strokes, int n) const;
   // Angle of a 3D tangent in face f's frame, and the frame vectors.

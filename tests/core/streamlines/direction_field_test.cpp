@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <string>
 
 namespace stylevo {
 namespace {
@@ -101,6 +102,53 @@ TEST(DirectionField, WarmStartAfterAnEditMatchesAColdSolve) {
   EXPECT_LT(worst, 5.0);
   // A field from another symmetry (or without sources) falls back to a cold solve.
   EXPECT_EQ(solver.solveFrom(all, DirectionField{}).iterations, cold.iterations);
+}
+
+TEST(DirectionField, EditSolveMatchesTheConvergedField) {
+  // solveEdit (multigrid, no back-substitution) after adding a stroke, after removing one, and from nothing: as close
+  // to the guidance solve converged to 0.001° on the stroke faces as the full solve is, and exact on them.
+  const Body sphere = makeSphere(50.0, 2.0);
+  DirectionFieldSolver solver(sphere);
+  FieldOptions tight;
+  tight.guidanceToleranceDegrees = 0.001;
+  tight.maxGuidanceIterations = 400;
+  DirectionFieldSolver reference(sphere, tight);
+  const StrokeSet all = sphereStrokes(sphere, FieldSymmetry::Four);
+  StrokeSet less = all;
+  less.strokes.pop_back();
+  const DirectionField before = solver.solve(less);
+  ASSERT_EQ(before.power.size(), sphere.numFaces());
+  const DirectionField exactAll = reference.solve(all), exactLess = reference.solve(less);
+  // The full (cold) guidance solve itself is this far from the converged field.
+  const double fullMean = fieldAngleDifferenceDegrees(solver.solve(all), exactAll).mean();
+  struct Case {
+    const char* what;
+    DirectionField field;
+    const DirectionField& exact;
+  };
+  const Case cases[] = {{"add", solver.solveEdit(all, before), exactAll},
+                        {"remove", solver.solveEdit(less, exactAll), exactLess},
+                        {"cold", solver.solveEdit(all, DirectionField{}), exactAll}};
+  for (const Case& c : cases) {
+    const Eigen::VectorXd diff = fieldAngleDifferenceDegrees(c.field, c.exact);
+    double confident = 0.0;
+    for (int f = 0; f < sphere.numFaces(); ++f)
+      if (c.exact.magnitudes(f) > 0.1) confident = std::max(confident, diff(f));
+    std::printf("solveEdit %s: %d iterations, angle to the converged field mean %.4f max %.3f (|z| > 0.1: %.3f) deg; "
+                "full solve: mean %.4f\n",
+                c.what, c.field.iterations, diff.mean(), diff.maxCoeff(), confident, fullMean);
+    // A third of the strokes added at once is a large edit: reduced 33-fold it is as close as the full solve.
+    EXPECT_LT(diff.mean(), fullMean + 0.1) << c.what;
+    EXPECT_LT(confident, 2.0) << c.what;
+    EXPECT_LT(c.field.maxStrokeErrorDegrees, 1e-6) << c.what;
+    EXPECT_LT(maxStrokeDeviation(sphere, c.field, c.what == std::string("remove") ? less : all), 2.0) << c.what;
+  }
+  // The fields of the other symmetry are ignored as a start.
+  FieldOptions two;
+  two.symmetry = FieldSymmetry::Two;
+  const DirectionField other = DirectionFieldSolver(sphere, two).solve(sphereStrokes(sphere, FieldSymmetry::Two));
+  const DirectionField fromOther = solver.solveEdit(all, other);
+  EXPECT_LT(fieldAngleDifferenceDegrees(fromOther, exactAll).mean(), 0.1);
 }
 
 TEST(DirectionField, CylinderLengthwiseStrokeGivesLengthwiseField) {
