@@ -7,6 +7,7 @@ target_link_libraries(stylevo-cli PRIVATE stylevo_core stylevo_warnings)
 set(STYLEVO_APP_LIB_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/gui/design_export.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/gui/design_view.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/gui/evolution_state.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/gui/job_scheduler.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/gui/population.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/gui/stroke_history.cpp

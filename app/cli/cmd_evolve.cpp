@@ -7,10 +7,7 @@
 // hardware threads.
 #include "app/cli/commands.h"
 
-#include "core/design/design_io.h"
-#include "core/design/exemplars.h"
-#include "core/evolve/evolution_engine.h"
-#include "core/evolve/session.h"
+#include "core/evolve/evolution_run.h"
 #include "core/streamlines/strokes_io.h"
 #include "core/util/error.h"
 
@@ -19,13 +16,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <thread>
 
 namespace {
 
 using namespace stylevo;
-namespace fs = std::filesystem;
 
 std::string generationLine(const Generation& g, double seconds) {
   const GenerationStats& s = g.stats;
@@ -34,45 +29,6 @@ std::string generationLine(const Generation& g, double seconds) {
                 "generation %d: best F %.3f, mean F %.3f, worst F %.3f, panels %d-%d, diversity %.2f cm, %.1f s",
                 g.index, s.bestF, s.meanF, s.worstF, s.minPanels, s.maxPanels, s.diversity, seconds);
   return buf;
-}
-
-// The exemplar designs: files named on the command line, the *.json of a folder (sorted), or the defaults.
-std::vector<Design> loadExemplars(const std::vector<std::string>& given, const WorkSurface& ws) {
-  std::vector<std::string> files;
-  if (given.empty()) {
-    const std::string dir = std::string(STYLEVO_ASSET_DIR) + "/designs";
-    std::vector<std::string> shipped;
-    for (const auto& e : fs::directory_iterator(dir))
-      if (e.path().extension() == ".json") shipped.push_back(e.path().string());
-    std::sort(shipped.begin(), shipped.end());
-    // The shipped exemplars are made on the default body; another body gets its own (stylevo-cli exemplars).
-    const BodyFingerprint& mine = ws.surface().fingerprint();
-    const BodyFingerprint theirs = shipped.empty() ? BodyFingerprint{} : readDesignFingerprint(shipped.front());
-    if (!shipped.empty() && theirs.sameConnectivity(mine) && theirs.geometryHash == mine.geometryHash)
-      files = shipped;
-    else
-      return makeExemplars(ws.requireDomain());
-  } else {
-    for (const std::string& g : given) {
-      if (fs::is_directory(g)) {
-        std::vector<std::string> in;
-        for (const auto& e : fs::directory_iterator(g))
-          if (e.path().extension() == ".json") in.push_back(e.path().string());
-        std::sort(in.begin(), in.end());
-        if (in.empty()) throw Error(g + ": no design files (*.json) in the folder");
-        files.insert(files.end(), in.begin(), in.end());
-      } else {
-        files.push_back(g);
-      }
-    }
-  }
-  std::vector<Design> out;
-  for (const std::string& f : files) {
-    Design d = readDesign(f, ws.surface());
-    if (d.name.empty()) d.name = fs::path(f).stem().string();
-    out.push_back(std::move(d));
-  }
-  return out;
 }
 
 int cmdEvolve(const cli::Args& args) {
@@ -97,10 +53,7 @@ int cmdEvolve(const cli::Args& args) {
   app->add_option("--resume", resume, "continue the session in this folder from its last whole generation");
   if (const int rc = cli::parse(*app, args); rc >= 0) return rc;
 
-  std::shared_ptr<const WorkSurface> ws;
-  std::shared_ptr<const DirectionField> field;
-  EngineSetup setup;
-  std::string dir;
+  PreparedRun run;
   if (!resume.empty()) {
     for (const CLI::Option* o : {sessionOpt, exOpt, strOpt, schemeOpt, popOpt, seedOpt})
       if (o->count()) {
@@ -113,43 +66,25 @@ int cmdEvolve(const cli::Args& args) {
       std::fprintf(stderr, "stylevo-cli evolve: the body of a resumed session is the session's\n");
       return 2;
     }
-    dir = resume;
-    const SessionInfo info = readSessionInfo(dir);
-    ws = WorkSurface::build(info.body);
-    OpenedSession s = openSession(dir, *ws);
-    field = std::make_shared<const DirectionField>(ws->solveField(s.strokes));
-    setup.exemplars = s.exemplars;
-    setup.history = s.generations;
-    setup.options = s.options;
-    setup.steering = s.steering;
-    setup.seed = s.info.seed;
-    std::printf("resuming %s at generation %d (%s)\n", dir.c_str(), s.last() + 1, info.body.describe().c_str());
+    run = resumeRun(resume);
+    std::printf("resuming %s at generation %d (%s)\n", run.dir.c_str(), run.first + 1,
+                run.info.body.describe().c_str());
   } else {
-    dir = session.empty() ? "evolve-session" : session;
-    ws = cli::buildSurface(surfaceArgs);
+    std::shared_ptr<const WorkSurface> ws = cli::buildSurface(surfaceArgs);
     const StrokeSet strokes = streamlines.empty() ? ws->defaultStrokes() : readStrokes(streamlines, ws->surface());
-    field = std::make_shared<const DirectionField>(ws->solveField(strokes));
-    setup.options.population = population;
-    setup.options.scheme = parseScheme(scheme);
-    validateOptions(setup.options);
-    setup.exemplars = std::make_shared<const Generation>(
-        exemplarGeneration(*ws, *field, loadExemplars(exemplars, *ws), setup.options));
-    setup.seed = seed;
-    SessionInfo info;
-    info.body = ws->source();
-    info.options = setup.options;
-    info.seed = seed;
-    createSession(dir, *ws, strokes, *setup.exemplars, info);
-    std::printf("session %s: %s, %zu exemplars, %s scheme, n = %d, seed %llu\n", dir.c_str(),
-                ws->source().describe().c_str(), setup.exemplars->designs.size(), scheme.c_str(), population,
+    EvolutionOptions options;
+    options.population = population;
+    options.scheme = parseScheme(scheme);
+    std::vector<Design> designs = exemplars.empty() ? defaultExemplars(*ws) : readExemplarFiles(exemplars, *ws);
+    run = newRun(ws, nullptr, strokes, std::move(designs), options, seed, session.empty() ? "evolve-session" : session);
+    std::printf("session %s: %s, %zu exemplars, %s scheme, n = %d, seed %llu\n", run.dir.c_str(),
+                ws->source().describe().c_str(), run.setup.exemplars->designs.size(), scheme.c_str(), population,
                 static_cast<unsigned long long>(seed));
   }
+  EngineSetup setup = std::move(run.setup);
+  const std::string dir = run.dir;
   setup.options.threads = threads;
-  setup.ws = ws;
-  setup.field = field;
-  setup.operators = paperOperatorFactory(ws, field);
   setup.lastGeneration = generations;
-  setup.onGeneration = [dir, ws](const Generation& g) { saveGeneration(dir, *ws, g); };
   const int first = setup.history.empty() ? 0 : setup.history.back()->index;
   if (first == 0) std::printf("%s\n", generationLine(*setup.exemplars, 0.0).c_str());
   std::fflush(stdout);

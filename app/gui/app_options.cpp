@@ -45,13 +45,20 @@ std::string appUsage() {
          "                [--measure name=value[,name=value...] (repeatable) [--measure-rebuild]]\n"
          "                [--click-cell N (repeatable)] [--operator mutate|symmetrise|crossover:EXEMPLAR "
          "(repeatable)]\n"
-         "                [--seed N]] [--grid]\n";
+         "                [--seed N] [--star N (repeatable)] [--evolve-bench]] [--grid]\n"
+         "               [--session DIR] [--evolve G [--population N] [--scheme optimal|general] [--threads T]]\n";
 }
 
 AppOptions parseAppOptions(const std::vector<std::string>& args) {
   AppOptions o;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
+    auto integer = [&a](const std::string& v, long lo, long hi, const char* what) {
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (end == v.c_str() || *end != 0 || n < lo || n > hi) throw Error(a + ": '" + v + "' is not " + what);
+      return static_cast<int>(n);
+    };
     auto value = [&]() -> const std::string& {
       if (i + 1 >= args.size()) throw Error(a + ": missing value");
       return args[++i];
@@ -94,12 +101,23 @@ AppOptions parseAppOptions(const std::vector<std::string>& args) {
       if (end == v.c_str() || *end != 0 || n < 0 || n > 2147483647L) throw Error("--seed: '" + v + "' is not a seed");
       o.seed = static_cast<int>(n);
     } else if (a == "--click-cell") {
-      const std::string& v = value();
-      char* end = nullptr;
-      const long n = std::strtol(v.c_str(), &end, 10);
-      if (end == v.c_str() || *end != 0 || n < 0 || n > 100000)
-        throw Error("--click-cell: '" + v + "' is not a cell index (0, 1, ...)");
-      o.clickCells.push_back(static_cast<int>(n));
+      o.clickCells.push_back(integer(value(), 0, 100000, "a cell index (0, 1, ...)"));
+    } else if (a == "--star") {
+      o.starCells.push_back(integer(value(), 0, 100000, "a cell index (0, 1, ...)"));
+    } else if (a == "--session") {
+      o.sessionPath = value();
+    } else if (a == "--evolve") {
+      o.evolveGenerations = integer(value(), 0, 100000, "a generation count");
+    } else if (a == "--population") {
+      o.population = integer(value(), 2, 1000, "a population size (2..1000)");
+    } else if (a == "--threads") {
+      o.threads = integer(value(), 0, 1024, "a thread count (0 = all hardware threads)");
+    } else if (a == "--scheme") {
+      o.scheme = value();
+      if (o.scheme != "optimal" && o.scheme != "general")
+        throw Error("--scheme: '" + o.scheme + "' is not optimal or general");
+    } else if (a == "--evolve-bench") {
+      o.evolveBench = true;
     } else if (a == "--wireframe")
       o.wireframe = true;
     else if (a == "--crosses")
@@ -171,6 +189,9 @@ AppOptions parseAppOptions(const std::vector<std::string>& args) {
     else
       throw Error("unknown argument '" + a + "'");
   }
+  if (o.evolveBench && (o.evolveGenerations <= 0 || o.screenshotPath.empty()))
+    throw Error("--evolve-bench: needs --evolve G and --screenshot (it measures the frames of a headless run)");
+  if (!o.starCells.empty() && o.screenshotPath.empty()) throw Error("--star: replays clicks for a --screenshot");
   return o;
 }
 

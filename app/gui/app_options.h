@@ -5,7 +5,8 @@
 //           [--screenshot OUT.png [--view front|back|side|top] [--size WxH] [--with-ui] [--wireframe] [--crosses]
 //            [--color domain|panels|field] [--sketch x,y,x,y,... (repeatable)]
 //            [--measure name=value[,name=value...] (repeatable) [--measure-rebuild]]
-//            [--click-cell N (repeatable)]] [--grid]
+//            [--click-cell N (repeatable)] [--star N (repeatable)] [--evolve-bench]] [--grid]
+//           [--session DIR] [--evolve G [--population N] [--scheme optimal|general] [--threads T]]
 #include "core/anatomy/body_measurements.h"
 #include "render/camera.h"
 
@@ -46,7 +47,18 @@ struct AppOptions {
   // Screenshot: operators run on the open design before the shot, in order: "mutate", "symmetrise",
   // "crossover:EXEMPLAR" (--operator, repeatable), seeded by --seed.
   std::vector<std::string> operators;
-  int seed = 1;
+  int seed = 1; // operators above, and the evolution run's seed
+  // Evolution. --session DIR: open that session folder (its body, streamlines and generations), or with --evolve and
+  // no session there yet, the folder a new run goes into. --evolve G: run (or continue the session) up to generation
+  // G; a screenshot is taken once G is published and its grid is shown.
+  std::string sessionPath;
+  int evolveGenerations = -1; // -1: no run on start
+  int population = 10;        // n of a new run (Table 1)
+  std::string scheme = "optimal";
+  int threads = -1; // -1: all hardware threads but one (the UI's)
+  // Screenshot: replayed clicks on the star (favourite) button of grid cells, before the run goes on.
+  std::vector<int> starCells;
+  bool evolveBench = false; // screenshot with --evolve: draw frames while evolving, print their times
   bool help = false;
 };
 

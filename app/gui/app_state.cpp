@@ -340,7 +340,7 @@ void AppState::requestExemplarPopulation() {
                    auto errors = std::make_shared<std::vector<std::string>>();
                    auto pop = std::make_shared<Population>(exemplarPopulation(ws, f.get(), errors.get()));
                    return [this, pop, errors] {
-                     if (pop->workspace != workspace) return;
+                     if (pop->workspace != workspace || evolution.active()) return; // the run's grid is shown
                      population = std::move(*pop);
                      // The field may have landed while the exemplars were made.
                      if (field && field->workspace == workspace) rescore(*population, field->field);

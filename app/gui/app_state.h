@@ -15,6 +15,7 @@
 #include "app/gui/app_options.h"
 #include "app/gui/design_view.h"
 #include "app/gui/display_mesh.h"
+#include "app/gui/evolution_state.h"
 #include "app/gui/job_scheduler.h"
 #include "app/gui/population.h"
 #include "app/gui/stroke_history.h"
@@ -81,7 +82,10 @@ public:
   // The one busy test: a job running or pending (the screenshot harness waits for it to be false).
   bool busy() const { return jobs_.busy(); }
   // Once a frame, on the UI thread: applies finished jobs, starts pending ones. Never blocks.
-  void poll() { jobs_.poll(); }
+  void poll() {
+    jobs_.poll();
+    pollEvolution();
+  }
 
   // --- body
   void startWorkspace(const BodySource& source);
@@ -117,6 +121,25 @@ public:
   void requestExemplarPopulation();
   void showPopulationDesign(size_t entry); // opens an entry of the population in the viewport
 
+  // --- evolution (app_state_evolution.cpp): one run at a time, its engine on worker threads, never waited for
+  // A new run from `evolutionSettings` on the current body and streamline field, into a new session folder.
+  void startEvolution();
+  // Opens a session folder (made by the app or `stylevo-cli evolve`): builds its body when it is not the current one,
+  // loads its streamlines and every generation; paused at its last one (continueEvolution goes on).
+  void openSession(const std::string& dir);
+  void pauseEvolution();      // after the generation in flight
+  void continueEvolution();   // start again (up to evolutionSettings.generations; further when it was reached)
+  void stepEvolution();       // one generation, then paused
+  void stopEvolution();       // drops the generation in flight and ends the run (the session stays on disk)
+  void showGeneration(int g); // the grid shows generation g; -1 follows the newest
+  // Runs up to generation g: the open run (or the session being opened) goes on to g; without one a new run starts
+  // from evolutionSettings once the body and field are ready.
+  void evolveTo(int g);
+  void toggleFavourite(const std::string& id);
+  void toggleBan(const std::string& id);
+  // Once a frame (from poll): copies the engine's snapshots and progress, prepares the shown generation's grid.
+  void pollEvolution();
+
   void message(const std::string& text, bool error);
 
   // --- state (read by panels and the scene builder; edited through the actions above)
@@ -139,6 +162,8 @@ public:
   bool populationWanted = false;                   // re-make the exemplar population on a new body
   std::shared_ptr<const DesignView> selectedEntry; // the population entry shown in the viewport, if any
   GarmentKind garment = GarmentKind::FullSuit;
+  EvolutionSettings evolutionSettings;
+  EvolutionRun evolution;
   SceneDirty dirty;
   StatusMessage status;
 
@@ -148,6 +173,9 @@ private:
   void onDesignReady(DesignView view, bool carried);
   void requestPreview();
   void requestCarry();
+  void requestGenerationPopulation(int g);
+  void endEvolution(const std::string& why); // hands the engine to a worker to be joined there
+  int pendingEvolveTo_ = -1;                 // evolveTo's target until a run exists
 
   AppOptions options_;
   JobScheduler jobs_;

@@ -1,15 +1,12 @@
 #include "app/gui/design_view.h"
 
 #include "core/design/design_io.h"
-#include "core/design/exemplars.h"
+#include "core/evolve/evolution_run.h"
 #include "core/util/error.h"
 
 #include <chrono>
-#include <filesystem>
 
 namespace stylevo::gui {
-
-namespace fs = std::filesystem;
 
 DesignView finishDesign(std::shared_ptr<const Workspace> ws, Design design, const std::string& label) {
   DesignView view;
@@ -31,21 +28,7 @@ DesignView prepareDesign(std::shared_ptr<const Workspace> ws, const std::string&
 
 DesignView prepareExemplar(std::shared_ptr<const Workspace> ws, const std::string& name) {
   if (!ws->domain()) throw Error("exemplar " + name + ": needs a garment domain (" + ws->domainError() + ")");
-  const fs::path stored = fs::path(STYLEVO_ASSET_DIR) / "designs" / (name + ".json");
-  std::error_code ec;
-  if (fs::is_regular_file(stored, ec)) {
-    try {
-      DesignView view = finishDesign(ws, readDesign(stored.string(), ws->surface()),
-                                     "exemplar " + name + " (" + stored.string() + ")");
-      view.exemplar = name;
-      return view;
-    } catch (const InputError&) {
-      // another body: build the recipe on this one
-    }
-  }
-  Design design = makeExemplar(*ws->domain(), name);
-  if (design.name.empty()) design.name = name;
-  DesignView view = finishDesign(ws, std::move(design), "exemplar " + name);
+  DesignView view = finishDesign(ws, exemplarDesign(ws->work(), name), "exemplar " + name);
   view.exemplar = name;
   return view;
 }

@@ -24,6 +24,32 @@ Population exemplarPopulation(std::shared_ptr<const Workspace> ws, const Directi
   return p;
 }
 
+Population generationPopulation(std::shared_ptr<const Workspace> ws, std::shared_ptr<const Generation> generation,
+                                const DirectionField& field, const std::atomic<bool>* cancel) {
+  Population p;
+  p.workspace = ws;
+  p.generation = generation->index;
+  p.title = generation->index == 0 ? "exemplars (S^0)" : "generation " + std::to_string(generation->index);
+  p.source = generation;
+  for (size_t i = 0; i < generation->designs.size(); ++i) {
+    if (cancel && cancel->load(std::memory_order_relaxed)) break;
+    const Design& d = generation->designs[i];
+    PopulationEntry e;
+    e.label = d.name;
+    e.origin = i < generation->origins.size() ? generation->origins[i] : Origin::Offspring;
+    e.view = std::make_shared<DesignView>(finishDesign(ws, d, d.name));
+    e.fitness = ws->work().score(field, d.curves);
+    p.entries.push_back(std::move(e));
+  }
+  return p;
+}
+
+int Population::find(const std::string& label) const {
+  for (size_t i = 0; i < entries.size(); ++i)
+    if (entries[i].label == label) return static_cast<int>(i);
+  return -1;
+}
+
 void rescore(Population& population, const DirectionField& field) {
   for (PopulationEntry& e : population.entries) {
     try {

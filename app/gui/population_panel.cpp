@@ -12,12 +12,35 @@ void PopulationPanel::draw(AppState& app, const ThumbnailCache& thumbnails, floa
                            float height) {
   cells.clear();
   cellEntries.clear();
+  starButtons.clear();
   ImGui::SetNextWindowPos(ImVec2(left, top));
   ImGui::SetNextWindowSize(ImVec2(width, height));
   ImGui::SetNextWindowBgAlpha(0.92f);
   ImGui::Begin("Population", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                    ImGuiWindowFlags_NoSavedSettings);
+  EvolutionRun& run = app.evolution;
+  if (run.active()) {
+    // The generation browser.
+    const int newest = run.newest();
+    int g = run.shownGeneration();
+    ImGui::BeginDisabled(g <= 0);
+    if (ImGui::ArrowButton("##older", ImGuiDir_Left)) app.showGeneration(g - 1);
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 150);
+    if (ImGui::SliderInt("##generation", &g, 0, std::max(1, newest), g == 0 ? "S^0" : "generation %d"))
+      app.showGeneration(std::min(g, newest));
+    ImGui::SameLine();
+    ImGui::BeginDisabled(g >= newest);
+    if (ImGui::ArrowButton("##newer", ImGuiDir_Right)) app.showGeneration(g + 1);
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    bool follow = run.shown < 0;
+    if (ImGui::Checkbox("newest", &follow)) app.showGeneration(follow ? -1 : g);
+    helpMarker("Browse the generations of the session. With 'newest' ticked the grid moves on to each new "
+               "generation as it lands.");
+  }
   if (!app.population) {
     if (app.jobs().busy("population"))
       ImGui::TextColored(kBusyTextColor, "Preparing the designs ...");
@@ -27,7 +50,12 @@ void PopulationPanel::draw(AppState& app, const ThumbnailCache& thumbnails, floa
     return;
   }
   const Population& pop = *app.population;
+  if (run.active() && pop.source && pop.source->index != run.shownGeneration())
+    ImGui::TextColored(kBusyTextColor, "Preparing generation %d ...", run.shownGeneration());
   ImGui::Text("%s: %zu designs", pop.title.c_str(), pop.entries.size());
+  if (pop.source && pop.source->index > 0)
+    ImGui::TextDisabled("best %.3f, mean %.3f, worst %.3f, diversity %.1f cm", pop.source->stats.bestF,
+                        pop.source->stats.meanF, pop.source->stats.worstF, pop.source->stats.diversity);
   const char* sorts[] = {"as made", "by F", "by panel count"};
   int sortIndex = static_cast<int>(sort);
   ImGui::SetNextItemWidth(150);
@@ -78,6 +106,23 @@ void PopulationPanel::draw(AppState& app, const ThumbnailCache& thumbnails, floa
       ImGui::Text("F %.3f  %d panels", e.fitness->F, e.view->panels.count());
     else
       ImGui::TextDisabled("F -  %d panels", e.view->panels.count());
+    if (run.active() && pop.source) {
+      const bool starred = run.steering.isFavourite(e.label), banned = run.steering.isBanned(e.label);
+      if (starred) ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.85f, 0.65f, 0.1f, 1.0f));
+      if (ImGui::SmallButton(starred ? "starred" : "star")) app.toggleFavourite(e.label);
+      if (starred) ImGui::PopStyleColor();
+      const ImVec2 slo = ImGui::GetItemRectMin(), shi = ImGui::GetItemRectMax();
+      starButtons.push_back(ImVec4(slo.x, slo.y, shi.x, shi.y));
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("A favourite survives into every next generation and is drawn as a parent more often.");
+      ImGui::SameLine();
+      if (banned) ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.75f, 0.2f, 0.2f, 1.0f));
+      if (ImGui::SmallButton(banned ? "banned" : "ban")) app.toggleBan(e.label);
+      if (banned) ImGui::PopStyleColor();
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("A banned design is never a parent again.");
+      ImGui::SameLine();
+      ImGui::TextDisabled("%s", e.origin == Origin::Favourite ? "kept" : e.label.c_str());
+    }
     ImGui::EndGroup();
     ImGui::PopID();
   }

@@ -1,6 +1,8 @@
 #include "app/gui/viewer.h"
 
 #include "app/gui/status_bar.h"
+#include "app/gui/ui_widgets.h"
+#include "core/evolve/session.h"
 #include "core/util/error.h"
 #include "render/gl.h"
 
@@ -54,7 +56,24 @@ Viewer::Viewer(AppOptions options)
   view_.showCrosses = options_.crosses;
   renderOptions_.wireframe = options_.wireframe;
   camera_.setView(options_.view);
+  const bool evolving = options_.evolveGenerations >= 0 || !options_.sessionPath.empty();
+  if (evolving) options_.grid = true;        // a session is shown as its grid
   if (options_.grid) options_.withUi = true; // the grid is part of the UI
+  EvolutionSettings& s = app_.evolutionSettings;
+  s.seed = static_cast<std::uint64_t>(options_.seed);
+  s.options.population = options_.population;
+  s.options.scheme = parseScheme(options_.scheme);
+  if (options_.threads >= 0) s.options.threads = options_.threads;
+  if (options_.evolveGenerations >= 0) s.generations = options_.evolveGenerations;
+  if (!options_.sessionPath.empty()) {
+    s.sessionDir = options_.sessionPath;
+    std::snprintf(evolutionPanel_.sessionDir, sizeof evolutionPanel_.sessionDir, "%s", options_.sessionPath.c_str());
+  }
+}
+
+bool Viewer::sessionGiven() const {
+  std::error_code ec;
+  return !options_.sessionPath.empty() && fs::is_regular_file(fs::path(options_.sessionPath) / "session.json", ec);
 }
 
 Viewer::~Viewer() {
@@ -101,6 +120,12 @@ void Viewer::createWindow(bool visible) {
 
 BodySource Viewer::initialSource() const {
   BodySource source;
+  if (sessionGiven()) {
+    try {
+      return readSessionInfo(options_.sessionPath).body; // the session's body (a bad file is reported on opening it)
+    } catch (const std::exception&) {
+    }
+  }
   if (options_.sphere) {
     source.kind = BodySource::Kind::Sphere;
   } else if (!options_.bodyPath.empty()) {
@@ -115,12 +140,20 @@ BodySource Viewer::initialSource() const {
 }
 
 void Viewer::applyDefaults() {
+  if (sessionGiven()) {
+    app_.openSession(options_.sessionPath); // its streamlines and generations
+    app_.openDefaultDesign();
+    showGrid(true);
+    if (options_.evolveGenerations >= 0) app_.evolveTo(options_.evolveGenerations);
+    return;
+  }
   if (!options_.streamlinesPath.empty())
     app_.openStrokes(options_.streamlinesPath);
   else if (options_.defaultStreamlines && app_.workspace->domain())
     app_.loadDefaultStrokes();
   app_.openDefaultDesign();
   if (options_.grid) showGrid(true);
+  if (options_.evolveGenerations >= 0) app_.evolveTo(options_.evolveGenerations);
   if (!options_.measures.empty() && app_.liveMeasurements()) {
     for (const auto& changes : options_.measures)
       for (const auto& [name, value] : changes) app_.bodySource.measurements.*measurementMember(name) = value;
@@ -137,11 +170,12 @@ int Viewer::run() {
 
   bool defaultsApplied = false;
   while (!glfwWindowShouldClose(window_)) {
-    // Idle: sleep until input (or a quarter second, to pick up finished jobs); busy: keep drawing.
+    // Idle: sleep until input (or a quarter second, to pick up finished jobs; a tenth during a run, for its
+    // progress); busy: keep drawing.
     if (app_.busy() || drag_ != Drag::None)
       glfwPollEvents();
     else
-      glfwWaitEventsTimeout(0.25);
+      glfwWaitEventsTimeout(app_.evolution.progress.state == RunState::Running ? 0.1 : 0.25);
     app_.poll();
     if (!defaultsApplied && app_.workspace) {
       defaultsApplied = true;
@@ -171,6 +205,18 @@ void Viewer::updateThumbnails(int budget) {
   thumbnails_.update(*app_.population, app_.displayMesh, *renderer_, budget);
 }
 
+int Viewer::evolvingFlags() const {
+  const bool evolving = app_.evolution.active() || options_.evolveGenerations >= 0 || !options_.sessionPath.empty();
+  return evolving ? 0 : ImGuiTreeNodeFlags_DefaultOpen;
+}
+
+void Viewer::drawGridToggle() {
+  bool grid = showGrid_;
+  if (ImGui::Checkbox("Show the population grid", &grid)) showGrid(grid);
+  helpMarker("The designs of the shown population (the ten exemplars, S^0, before a run; then the generation chosen "
+             "in the grid's browser) as thumbnails, front and back; click one to open it in the viewport.");
+}
+
 void Viewer::drawUi() {
   ImGuiIO& io = ImGui::GetIO();
   ImGui::SetNextWindowPos(ImVec2(0, 0));
@@ -185,20 +231,24 @@ void Viewer::drawUi() {
   ImGui::PopStyleColor();
   ImGui::SameLine();
   ImGui::TextDisabled("styling curves for tight-fitting garments");
-  if (ImGui::CollapsingHeader("Body", ImGuiTreeNodeFlags_DefaultOpen)) bodyPanel_.draw(app_);
-  if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen))
+  if (ImGui::CollapsingHeader("Body", evolvingFlags())) bodyPanel_.draw(app_);
+  // With a run, the evolution comes first and the sketching panels fold (they stay one click away).
+  const bool evolving = app_.evolution.active() || options_.evolveGenerations >= 0 || !options_.sessionPath.empty();
+  if (evolving) {
+    if (ImGui::CollapsingHeader("Evolution", ImGuiTreeNodeFlags_DefaultOpen)) {
+      drawGridToggle();
+      evolutionPanel_.draw(app_);
+    }
+  }
+  const int sketching = evolvingFlags();
+  if (ImGui::CollapsingHeader("View", sketching))
     viewPanel_.draw(app_, view_, renderOptions_, strokesPanel_.sketchMode,
                     [this](const render::ViewPreset* preset) { setView(preset); });
-  if (ImGui::CollapsingHeader("Anchor streamlines", ImGuiTreeNodeFlags_DefaultOpen)) strokesPanel_.draw(app_);
-  if (ImGui::CollapsingHeader("Design", ImGuiTreeNodeFlags_DefaultOpen)) designPanel_.draw(app_);
-  if (ImGui::CollapsingHeader("Population", ImGuiTreeNodeFlags_DefaultOpen)) {
-    bool grid = showGrid_;
-    if (ImGui::Checkbox("Show the population grid", &grid)) showGrid(grid);
-    ImGui::SameLine();
-    ImGui::TextDisabled("(?)");
-    if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("The designs of the shown population (today the ten exemplars, S^0) as thumbnails, front and "
-                        "back; click one to open it in the viewport.");
+  if (ImGui::CollapsingHeader("Anchor streamlines", sketching)) strokesPanel_.draw(app_);
+  if (ImGui::CollapsingHeader("Design", sketching)) designPanel_.draw(app_);
+  if (!evolving && ImGui::CollapsingHeader("Evolution")) {
+    drawGridToggle();
+    evolutionPanel_.draw(app_);
   }
   if (ImGui::CollapsingHeader("Export")) exportPanel_.draw(app_);
   ImGui::End();

@@ -7,6 +7,7 @@
 #include "app/gui/app_state.h"
 #include "app/gui/body_panel.h"
 #include "app/gui/design_panel.h"
+#include "app/gui/evolution_panel.h"
 #include "app/gui/export_panel.h"
 #include "app/gui/population_panel.h"
 #include "app/gui/scene_builder.h"
@@ -58,15 +59,21 @@ private:
   int pickStroke(const Eigen::Vector3d& position) const;
 
   void drawUi();
+  int evolvingFlags() const; // header flags of the sketching panels: folded during an evolution
+  void drawGridToggle();
   void frame(bool withUi);
   void showGrid(bool show);
   void updateThumbnails(int budget); // renders a few missing thumbnails of the shown population
 
   // screenshot harness (viewer_screenshot.cpp)
   int runScreenshot();
-  bool settle(const char* what); // polls the jobs until none is busy (5 minutes at most); false after a message
-  bool settleGrid();             // --grid: the population made and every thumbnail rendered
-  bool replayClick(int cell);    // --click-cell: a left click on a grid cell through ImGui's input
+  bool settle(const char* what);         // polls the jobs until none is busy (5 minutes at most); false after a message
+  bool settleGrid();                     // --grid: the population made and every thumbnail rendered
+  bool replayClick(int cell);            // --click-cell: a left click on a grid cell through ImGui's input
+  bool replayStar(int cell);             // --star: a left click on a grid cell's star toggle
+  bool replayButton(const ImVec4& rect); // hover, press, release over a rectangle (screen pixels)
+  bool runEvolutionHeadless();           // --evolve G: start or continue the run, draw frames until G is published
+  bool sessionGiven() const;             // --session names a folder with a session.json
   void uiFrame(const ImVec2* mouse, bool mouseDown); // one headless frame of the UI (optionally with the mouse)
   bool applyScreenshotMeasures();                    // --measure (and --measure-rebuild); false after printing an error
 
@@ -85,6 +92,7 @@ private:
   ViewPanel viewPanel_;
   StrokesPanel strokesPanel_;
   DesignPanel designPanel_;
+  EvolutionPanel evolutionPanel_;
   ExportPanel exportPanel_;
   PopulationPanel populationPanel_;
   ThumbnailCache thumbnails_;

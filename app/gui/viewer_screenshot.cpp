@@ -10,6 +10,7 @@
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 #include <chrono>
+#include <cstdio>
 #include <imgui.h>
 #include <iostream>
 #include <stb/stb_image_write.h>
@@ -112,7 +113,12 @@ void Viewer::uiFrame(const ImVec2* mouse, bool mouseDown) {
 
 bool Viewer::settleGrid() {
   const auto start = std::chrono::steady_clock::now();
-  while (app_.busy() || !app_.population || !thumbnails_.complete(*app_.population)) {
+  // During a run the grid must show the generation chosen (the newest unless browsing).
+  auto shownMatches = [this] {
+    return !app_.evolution.active() ||
+           (app_.population->source && app_.population->source->index == app_.evolution.shownGeneration());
+  };
+  while (app_.busy() || !app_.population || !shownMatches() || !thumbnails_.complete(*app_.population)) {
     if (std::chrono::steady_clock::now() - start > std::chrono::minutes(5)) {
       std::cerr << "error: --grid: the population did not settle within 5 minutes\n";
       return false;
@@ -128,12 +134,7 @@ bool Viewer::settleGrid() {
   return true;
 }
 
-bool Viewer::replayClick(int cell) {
-  if (cell < 0 || cell >= static_cast<int>(populationPanel_.cells.size())) {
-    std::cerr << "error: --click-cell: no cell " << cell << " (the grid has " << populationPanel_.cells.size() << ")\n";
-    return false;
-  }
-  const ImVec4 r = populationPanel_.cells[static_cast<size_t>(cell)];
+bool Viewer::replayButton(const ImVec4& r) {
   const ImVec2 centre(0.5f * (r.x + r.z), 0.5f * (r.y + r.w));
   // Hover, press, release: ImGui's buttons fire on release over the item.
   uiFrame(&centre, false);
@@ -141,6 +142,94 @@ bool Viewer::replayClick(int cell) {
   uiFrame(&centre, false);
   const ImVec2 away(-1000.0f, -1000.0f);
   uiFrame(&away, false);
+  return true;
+}
+
+bool Viewer::replayStar(int cell) {
+  if (cell < 0 || cell >= static_cast<int>(populationPanel_.starButtons.size())) {
+    std::cerr << "error: --star: no star toggle in cell " << cell << " (the grid has "
+              << populationPanel_.starButtons.size() << "; stars exist during an evolution)\n";
+    return false;
+  }
+  const int entry = populationPanel_.cellEntries[static_cast<size_t>(cell)];
+  const std::string id = app_.population->entries[static_cast<size_t>(entry)].label;
+  replayButton(populationPanel_.starButtons[static_cast<size_t>(cell)]);
+  if (!app_.evolution.steering.isFavourite(id)) {
+    std::cerr << "error: --star: clicking the star of cell " << cell << " did not make " << id << " a favourite\n";
+    return false;
+  }
+  std::cout << "starred cell " << cell << ": " << id << "\n";
+  return true;
+}
+
+bool Viewer::runEvolutionHeadless() {
+  const int target = options_.evolveGenerations;
+  app_.evolveTo(target);
+  // Frames as the interactive app draws them (UI, scene, a few thumbnails), each timed, until the run has made
+  // generation `target` and its grid is ready. Between frames the loop sleeps to a 60 Hz pace, as vsync would.
+  std::vector<double> frameMs;
+  render::OffscreenTarget target3d(options_.width, options_.height, 4);
+  const auto start = std::chrono::steady_clock::now();
+  for (;;) {
+    const auto t0 = std::chrono::steady_clock::now();
+    syncScene();
+    updateThumbnails(2);
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    drawUi();
+    target3d.bind();
+    glViewport(0, 0, options_.width, options_.height);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    renderer_->draw(camera_, viewportRect(), renderOptions_);
+    ImGui::Render();
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    glFinish();
+    app_.poll();
+    const auto t1 = std::chrono::steady_clock::now();
+    frameMs.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    const EvolutionRun& run = app_.evolution;
+    const bool idle = !app_.jobs().busy("evolution") && !app_.jobs().busy("body") && !app_.jobs().busy("field");
+    if (run.active() && run.newest() >= target) break;
+    if (run.active() && run.progress.state == RunState::Failed) {
+      std::cerr << "error: --evolve: the run failed: " << run.progress.error << "\n";
+      return false;
+    }
+    if (!run.active() && idle && frameMs.size() > 30) {
+      std::cerr << "error: --evolve: no run could be started (" << app_.status.text << ")\n";
+      return false;
+    }
+    if (t1 - start > std::chrono::minutes(20)) {
+      std::cerr << "error: --evolve: generation " << target << " not made within 20 minutes\n";
+      return false;
+    }
+    const auto pace = t0 + std::chrono::microseconds(16667);
+    if (pace > t1) std::this_thread::sleep_until(pace);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  const EvolutionRun& run = app_.evolution;
+  for (const auto& g : run.generations)
+    std::printf("generation %d: best F %.3f, mean F %.3f, worst F %.3f, %zu designs\n", g->index, g->stats.bestF,
+                g->stats.meanF, g->stats.worstF, g->designs.size());
+  std::cout << "session " << run.dir << "\n";
+  if (options_.evolveBench && !frameMs.empty()) {
+    std::vector<double> sorted = frameMs;
+    std::sort(sorted.begin(), sorted.end());
+    const double median = sorted[sorted.size() / 2];
+    const double p99 = sorted[std::min(sorted.size() - 1, static_cast<size_t>(0.99 * double(sorted.size())))];
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("frames while evolving: %zu in %.1f s, median %.2f ms, p99 %.2f ms, max %.2f ms\n", frameMs.size(),
+                wall, median, p99, sorted.back());
+  }
+  return true;
+}
+
+bool Viewer::replayClick(int cell) {
+  if (cell < 0 || cell >= static_cast<int>(populationPanel_.cells.size())) {
+    std::cerr << "error: --click-cell: no cell " << cell << " (the grid has " << populationPanel_.cells.size() << ")\n";
+    return false;
+  }
+  replayButton(populationPanel_.cells[static_cast<size_t>(cell)]);
   if (!settle("--click-cell")) return false;
   std::cout << "clicked cell " << cell << ": "
             << (app_.design ? (app_.design->design.name.empty() ? app_.design->path : app_.design->design.name)
@@ -152,7 +241,14 @@ bool Viewer::replayClick(int cell) {
 int Viewer::runScreenshot() {
   if (!settle("body")) return 1;
   if (!app_.workspace) return 1; // message already printed
-  if (!options_.streamlinesPath.empty()) {
+  if (sessionGiven()) {
+    app_.openSession(options_.sessionPath);
+    if (!settle("--session")) return 1;
+    if (!app_.evolution.active()) {
+      std::cerr << "error: --session " << options_.sessionPath << ": " << app_.status.text << "\n";
+      return 1;
+    }
+  } else if (!options_.streamlinesPath.empty()) {
     if (!app_.openStrokes(options_.streamlinesPath)) return 1;
   } else if (options_.defaultStreamlines && app_.workspace->domain()) {
     app_.loadDefaultStrokes();
@@ -197,6 +293,11 @@ int Viewer::runScreenshot() {
   if (options_.grid) {
     showGrid(true);
     if (!settleGrid()) return 1;
+    for (int cell : options_.starCells)
+      if (!replayStar(cell)) return 1;
+    if (options_.evolveGenerations >= 0) {
+      if (!runEvolutionHeadless() || !settleGrid()) return 1;
+    }
     for (int cell : options_.clickCells)
       if (!replayClick(cell)) return 1;
     uiFrame(nullptr, false);
