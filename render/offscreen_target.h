@@ -18,7 +18,8 @@ public:
   OffscreenTarget(const OffscreenTarget&) = delete;
   OffscreenTarget& operator=(const OffscreenTarget&) = delete;
 
-  void bind() const; // binds for drawing
+  void bind() const;                                            // binds for drawing
+  GLuint framebuffer() const { return msFbo_ ? msFbo_ : fbo_; } // the one bind() binds
   Viewport viewport() const { return Viewport{0, 0, width_, height_}; }
   int width() const { return width_; }
   int height() const { return height_; }
@@ -26,6 +27,8 @@ public:
   std::vector<std::uint8_t> readRgba() const;
   // Resolves the samples into texture() (call after drawing, before showing it).
   void resolve() const;
+  // Copies the resolved colour into the framebuffer `drawFbo` (0: the window's) at the same size, origin bottom-left.
+  void blitTo(GLuint drawFbo) const;
   // The resolved colour as a GL_TEXTURE_2D (RGBA8, rows bottom to top as GL draws them: show it with ImGui::Image
   // and uv0 = (0, 1), uv1 = (1, 0)).
   GLuint texture() const { return color_; }

@@ -85,6 +85,7 @@ SceneRenderer::~SceneRenderer() {
 }
 
 void SceneRenderer::setSurface(const SurfaceGeometry& geometry) {
+  ++revision_;
   geometry_ = geometry;
   paint_.setCornerColors({});
   paint_.setCornerScalars({});
@@ -96,6 +97,7 @@ void SceneRenderer::setSurface(const SurfaceGeometry& geometry) {
 
 bool SceneRenderer::setSurfacePositions(const std::vector<glm::vec3>& positions,
                                         const std::vector<glm::vec3>& normals) {
+  ++revision_;
   if (positions.size() != geometry_.positions.size() || normals.size() != geometry_.positions.size()) return false;
   geometry_.positions = positions;
   geometry_.normals = normals;
@@ -114,16 +116,19 @@ void SceneRenderer::updateBounds() {
 }
 
 void SceneRenderer::setSurfaceColors(const std::vector<glm::vec4>& cornerColors) {
+  ++revision_;
   paint_.setCornerColors(cornerColors.size() == geometry_.triangles.size() * 3 ? cornerColors
                                                                                : std::vector<glm::vec4>{});
 }
 
 void SceneRenderer::setSurfaceScalars(const std::vector<float>& vertexScalars) {
+  ++revision_;
   const bool ok = vertexScalars.size() == geometry_.positions.size() && !vertexScalars.empty();
   paint_.setCornerScalars(ok ? cornerValues(geometry_.triangles, vertexScalars) : std::vector<float>{});
 }
 
 void SceneRenderer::setSurfaceOcclusion(const std::vector<float>& vertexOcclusion) {
+  ++revision_;
   occlusion_ = vertexOcclusion.size() == geometry_.positions.size() ? vertexOcclusion : std::vector<float>{};
   surfaceDirty_ = true;
 }

@@ -15,6 +15,7 @@
 #include "render/shader_program.h"
 #include "render/surface_paint.h"
 
+#include <cstdint>
 #include <glm/glm.hpp>
 #include <map>
 #include <memory>
@@ -73,9 +74,21 @@ public:
   void setSurfaceOcclusion(const std::vector<float>& vertexOcclusion);
 
   // Named polyline layers of the default paint, drawn in name order after the surface.
-  void setLineLayer(const std::string& name, const std::vector<Polyline>& lines) { paint_.setLineLayer(name, lines); }
-  void removeLineLayer(const std::string& name) { paint_.removeLineLayer(name); }
-  void clearLineLayers() { paint_.clearLineLayers(); }
+  void setLineLayer(const std::string& name, const std::vector<Polyline>& lines) {
+    paint_.setLineLayer(name, lines);
+    ++revision_;
+  }
+  void removeLineLayer(const std::string& name) {
+    paint_.removeLineLayer(name);
+    ++revision_;
+  }
+  void clearLineLayers() {
+    paint_.clearLineLayers();
+    ++revision_;
+  }
+  // Changes with every edit of what draw() shows without an explicit paint (surface, colours, lines): a viewer that
+  // keeps its last frame redraws only when this, the camera or the options changed.
+  std::uint64_t revision() const { return revision_; }
 
   // Draws the body with `paint` (the default paint when null).
   void draw(const OrbitCamera& camera, const Viewport& viewport, const RenderOptions& options,
@@ -107,6 +120,7 @@ private:
   SurfaceGeometry geometry_;
   std::vector<float> occlusion_;
   bool surfaceDirty_ = false;
+  std::uint64_t revision_ = 0;
   SurfacePaint paint_;
 };
 

@@ -176,6 +176,7 @@ private:
   void requestGenerationPopulation(int g);
   void endEvolution(const std::string& why); // hands the engine to a worker to be joined there
   int pendingEvolveTo_ = -1;                 // evolveTo's target until a run exists
+  bool showBestOnArrival_ = false;           // an opened session shows its best design when its grid is ready
 
   AppOptions options_;
   JobScheduler jobs_;

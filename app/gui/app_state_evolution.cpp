@@ -114,6 +114,7 @@ void AppState::openSession(const std::string& dir) {
                      evolutionSettings.seed = run.info.seed;
                      evolutionSettings.sessionDir = run.dir;
                      evolutionSettings.generations = std::max(evolutionSettings.generations, run.first);
+                     showBestOnArrival_ = true; // the viewport shows the session's best design once its grid is ready
                      // The streamlines the run scores against become the ones shown (their field is the run's).
                      strokes.reset(run.strokes);
                      strokesEdited();
@@ -246,6 +247,15 @@ void AppState::pollEvolution() {
     population = *cached->second;
     selectedEntry.reset();
     evolution.requested = -1;
+    if (showBestOnArrival_ && !population->entries.empty()) {
+      showBestOnArrival_ = false;
+      size_t best = 0;
+      for (size_t i = 1; i < population->entries.size(); ++i)
+        if (population->entries[i].fitness && population->entries[best].fitness &&
+            population->entries[i].fitness->F > population->entries[best].fitness->F)
+          best = i;
+      showPopulationDesign(best);
+    }
     return;
   }
   if (evolution.requested != want) requestGenerationPopulation(want);

@@ -23,6 +23,7 @@ bool inputDouble(const char* label, double* v, double step, const char* format =
 } // namespace
 
 void EvolutionPanel::draw(AppState& app) {
+  plotPoints = 0;
   if (app.jobs().busy("evolution")) ImGui::TextColored(kBusyTextColor, "%s", app.jobs().label("evolution").c_str());
   if (app.evolution.active())
     drawRun(app);
@@ -180,7 +181,11 @@ void EvolutionPanel::drawRun(AppState& app) {
     ImGui::SameLine();
     ImGui::TextDisabled("diversity %.1f cm", st.diversity);
   }
-  const int clicked = drawFitnessPlot(run, ImVec2(ImGui::GetContentRegionAvail().x, 140));
+  const ImVec2 at = ImGui::GetCursorScreenPos();
+  const ImVec2 size(ImGui::GetContentRegionAvail().x, 140);
+  const int clicked = drawFitnessPlot(run, size);
+  plotRect = ImVec4(at.x, at.y, at.x + size.x, at.y + size.y);
+  plotPoints = static_cast<int>(run.generations.size());
   if (clicked >= 0) app.showGeneration(clicked);
 }
 

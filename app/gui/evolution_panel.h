@@ -17,6 +17,10 @@ struct EvolutionPanel {
   char exemplarFile[512] = "";
   char sessionDir[512] = "";
   char openDir[512] = "";
+  // The fitness plot drawn in the last frame: its screen rectangle (x0, y0, x1, y1) and how many generations it shows
+  // (0: none drawn), for the screenshot harness and tests.
+  ImVec4 plotRect{0, 0, 0, 0};
+  int plotPoints = 0;
 
 private:
   void drawSettings(AppState& app);

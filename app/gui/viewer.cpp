@@ -78,6 +78,7 @@ bool Viewer::sessionGiven() const {
 
 Viewer::~Viewer() {
   // Jobs hold only shared workspaces and copies; the scheduler (in app_) cancels and joins them after this.
+  sceneCache_.reset();
   renderer_.reset();
   if (imguiReady_) {
     ImGui_ImplOpenGL3_Shutdown();
@@ -141,8 +142,7 @@ BodySource Viewer::initialSource() const {
 
 void Viewer::applyDefaults() {
   if (sessionGiven()) {
-    app_.openSession(options_.sessionPath); // its streamlines and generations
-    app_.openDefaultDesign();
+    app_.openSession(options_.sessionPath); // its streamlines, generations and best design
     showGrid(true);
     if (options_.evolveGenerations >= 0) app_.evolveTo(options_.evolveGenerations);
     return;
@@ -262,15 +262,59 @@ void Viewer::frame(bool withUi) {
   syncScene();
   int fbw = 1, fbh = 1;
   glfwGetFramebufferSize(window_, &fbw, &fbh);
+  drawSceneCached(fbw, fbh);
+  sceneCache_->blitTo(0);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, fbw, fbh);
-  glDisable(GL_SCISSOR_TEST);
-  glClearColor(0.105f, 0.11f, 0.125f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  renderer_->draw(camera_, viewportRect(), renderOptions_);
   if (withUi) {
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   }
+}
+
+void Viewer::drawSceneCached(int width, int height) {
+  const render::Viewport vp = viewportRect();
+  const render::RenderOptions& o = renderOptions_;
+  const std::vector<float> key = {float(renderer_->revision() & 0xffffff),
+                                  float(renderer_->revision() >> 24),
+                                  float(width),
+                                  float(height),
+                                  float(vp.x),
+                                  float(vp.y),
+                                  float(vp.width),
+                                  float(vp.height),
+                                  camera_.yaw,
+                                  camera_.pitch,
+                                  camera_.distance,
+                                  camera_.fovY,
+                                  camera_.target.x,
+                                  camera_.target.y,
+                                  camera_.target.z,
+                                  camera_.sceneRadius,
+                                  float(o.wireframe),
+                                  float(o.ground),
+                                  float(o.shadows),
+                                  float(o.contour),
+                                  o.contourWidth,
+                                  o.lineEyeOffset,
+                                  o.lightYaw,
+                                  o.lightElevation};
+  if (!sceneCache_ || sceneCache_->width() != width || sceneCache_->height() != height) {
+    sceneCache_ = std::make_unique<render::OffscreenTarget>(width, height, 4);
+    sceneKey_.clear();
+  }
+  if (key == sceneKey_) return;
+  sceneKey_ = key;
+  GLint previous = 0;
+  glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
+  sceneCache_->bind();
+  glViewport(0, 0, width, height);
+  glDisable(GL_SCISSOR_TEST);
+  glClearColor(0.105f, 0.11f, 0.125f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  renderer_->draw(camera_, vp, renderOptions_);
+  sceneCache_->resolve();
+  glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
 }
 
 void Viewer::syncScene() {

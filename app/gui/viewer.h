@@ -17,6 +17,7 @@
 #include "core/mesh/bvh.h"
 #include "core/mesh/surface_path.h"
 #include "render/camera.h"
+#include "render/offscreen_target.h"
 #include "render/scene_renderer.h"
 
 #include <memory>
@@ -62,6 +63,10 @@ private:
   int evolvingFlags() const; // header flags of the sketching panels: folded during an evolution
   void drawGridToggle();
   void frame(bool withUi);
+  // The 3D viewport into sceneCache_ (width x height framebuffer pixels), redrawn only when the scene, camera, viewport
+  // or render options changed since the last call: a frame where only the panels change (a run's progress) costs the
+  // UI alone, which on software GL is what keeps the frame time low while evolving.
+  void drawSceneCached(int width, int height);
   void showGrid(bool show);
   void updateThumbnails(int budget); // renders a few missing thumbnails of the shown population
 
@@ -81,6 +86,8 @@ private:
   AppState app_;
   GLFWwindow* window_ = nullptr;
   std::unique_ptr<render::SceneRenderer> renderer_;
+  std::unique_ptr<render::OffscreenTarget> sceneCache_;
+  std::vector<float> sceneKey_; // what the cached frame was drawn with
   render::OrbitCamera camera_;
   render::RenderOptions renderOptions_;
   ViewSettings view_;

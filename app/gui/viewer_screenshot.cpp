@@ -168,7 +168,7 @@ bool Viewer::runEvolutionHeadless() {
   // Frames as the interactive app draws them (UI, scene, a few thumbnails), each timed, until the run has made
   // generation `target` and its grid is ready. Between frames the loop sleeps to a 60 Hz pace, as vsync would.
   std::vector<double> frameMs;
-  render::OffscreenTarget target3d(options_.width, options_.height, 4);
+  render::OffscreenTarget window(options_.width, options_.height, 1); // stands in for the window's framebuffer
   const auto start = std::chrono::steady_clock::now();
   for (;;) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -178,10 +178,10 @@ bool Viewer::runEvolutionHeadless() {
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
     drawUi();
-    target3d.bind();
+    drawSceneCached(options_.width, options_.height);
+    sceneCache_->blitTo(window.framebuffer());
+    window.bind();
     glViewport(0, 0, options_.width, options_.height);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    renderer_->draw(camera_, viewportRect(), renderOptions_);
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     glFinish();
@@ -254,7 +254,7 @@ int Viewer::runScreenshot() {
     app_.loadDefaultStrokes();
   }
   if (!settle("strokes")) return 1;
-  app_.openDefaultDesign();
+  if (!sessionGiven()) app_.openDefaultDesign(); // a session shows its best design
   if (!settle("design")) return 1;
   if (!options_.designPath.empty() && !app_.design) return 1;
   camera_.setView(options_.view);
@@ -337,10 +337,16 @@ int Viewer::runScreenshot() {
       const ImVec4 r = populationPanel_.cells[k];
       const PopulationEntry& e = pop.entries[static_cast<size_t>(populationPanel_.cellEntries[k])];
       char line[256];
-      std::snprintf(line, sizeof(line), "cell %zu: %d %d %d %d %s F=%.4f panels=%d\n", k, int(r.x), int(r.y), int(r.z),
-                    int(r.w), e.label.c_str(), e.fitness ? e.fitness->F : -1.0, e.view->panels.count());
+      std::snprintf(line, sizeof(line), "cell %zu: %d %d %d %d %s F=%.4f panels=%d origin=%s\n", k, int(r.x), int(r.y),
+                    int(r.z), int(r.w), e.label.c_str(), e.fitness ? e.fitness->F : -1.0, e.view->panels.count(),
+                    originName(e.origin).c_str());
       std::cout << line;
     }
+  }
+  if (evolutionPanel_.plotPoints > 0) {
+    const ImVec4 r = evolutionPanel_.plotRect;
+    std::printf("plot: %d %d %d %d points=%d\n", int(r.x), int(r.y), int(r.z), int(r.w), evolutionPanel_.plotPoints);
+    std::fflush(stdout);
   }
   std::cout << "wrote " << options_.screenshotPath << " (" << options_.width << "x" << options_.height << ")\n";
   return 0;
