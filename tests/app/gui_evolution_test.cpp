@@ -1,0 +1,190 @@
+// The evolution in the app (app/gui/evolution_panel.h, app_state_evolution.cpp), under Xvfb, checked by the pixels
+// and the session's files: a session made by `stylevo-cli evolve` (n = 4, one generation) opened with --session shows
+// its 4 designs as thumbnails with panel and curve colours and their F; a replayed click opens one; a replayed click
+// on a star then --evolve 2 runs generation 2 in the app, where the starred design survives (generation.json says
+// "favourite"), and the screenshot shows generation 2's grid and a fitness plot of 3 generations; a corrupt session
+// is refused with a message naming the file. One TEST: the session is made once (~1 min of CPU in all).
+#include "support/cli_run.h"
+#include "support/meshes.h"
+#include "support/png_image.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <regex>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using stylevo::test::Image;
+using stylevo::test::loadPng;
+
+int runApp(const std::string& args, const std::string& log) {
+  const std::string cmd =
+      std::string("xvfb-run -a -s \"-screen 0 1920x1200x24\" ") + STYLEVO_APP_PATH + " " + args + " > " + log + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+struct Cell {
+  int x0, y0, x1, y1;
+  std::string name;
+  double F;
+  int panels;
+  std::string origin;
+};
+
+std::vector<Cell> parseCells(const std::string& log) {
+  std::vector<Cell> cells;
+  const std::regex re(R"(cell \d+: (\d+) (\d+) (\d+) (\d+) (\S+) F=(-?[0-9.]+) panels=(\d+) origin=(\S+))");
+  for (auto it = std::sregex_iterator(log.begin(), log.end(), re); it != std::sregex_iterator(); ++it) {
+    const std::smatch& m = *it;
+    cells.push_back({std::stoi(m[1]), std::stoi(m[2]), std::stoi(m[3]), std::stoi(m[4]), m[5], std::stod(m[6]),
+                     std::stoi(m[7]), m[8]});
+  }
+  return cells;
+}
+
+// Panel colours are soft and saturated; the body's skin is orange (~23 degrees) and excluded.
+bool isPanelColor(const unsigned char* p) {
+  const int mx = std::max({p[0], p[1], p[2]}), mn = std::min({p[0], p[1], p[2]});
+  if (mx < 70 || mx - mn < 0.18 * mx) return false;
+  double h = 0;
+  const double d = mx - mn;
+  if (mx == p[0])
+    h = 60.0 * std::fmod((p[1] - p[2]) / d + 6.0, 6.0);
+  else if (mx == p[1])
+    h = 60.0 * ((p[2] - p[0]) / d + 2.0);
+  else
+    h = 60.0 * ((p[0] - p[1]) / d + 4.0);
+  return h < 5.0 || h > 40.0;
+}
+
+bool isCurveColor(const unsigned char* p) {
+  return p[0] > 140 && p[1] < 80 && p[2] < 100 && p[0] - p[1] > 90;
+}
+
+void expectThumbnails(const Image& img, const std::vector<Cell>& cells) {
+  for (const Cell& c : cells) {
+    SCOPED_TRACE(c.name);
+    ASSERT_GT(c.x1 - c.x0, 100);
+    ASSERT_LE(c.x1, img.width);
+    ASSERT_LE(c.y1, img.height);
+    EXPECT_GT(c.F, 0.0);
+    EXPECT_GE(c.panels, 2);
+    int panel = 0, curve = 0;
+    for (int y = c.y0 + 3; y < c.y1 - 3; ++y)
+      for (int x = c.x0 + 3; x < c.x1 - 3; ++x) {
+        panel += isPanelColor(img.at(x, y));
+        curve += isCurveColor(img.at(x, y));
+      }
+    EXPECT_GT(panel, (c.x1 - c.x0) * (c.y1 - c.y0) / 50) << "panel-coloured pixels in the cell";
+    EXPECT_GT(curve, 15) << "curve-coloured pixels in the cell";
+  }
+}
+
+// The plot's best (green), mean (yellow) and worst (red) lines: pixels of each colour inside its rectangle.
+void expectPlot(const Image& img, const std::string& log, int points) {
+  const std::regex re(R"(plot: (\d+) (\d+) (\d+) (\d+) points=(\d+))");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(log, m, re)) << log;
+  EXPECT_EQ(std::stoi(m[5]), points);
+  const int x0 = std::stoi(m[1]), y0 = std::stoi(m[2]), x1 = std::stoi(m[3]), y1 = std::stoi(m[4]);
+  int green = 0, yellow = 0, red = 0;
+  for (int y = y0; y < std::min(y1, img.height); ++y)
+    for (int x = x0; x < std::min(x1, img.width); ++x) {
+      const unsigned char* p = img.at(x, y);
+      green += p[1] > 180 && p[0] < 160 && p[2] < 160;
+      yellow += p[0] > 200 && p[1] > 160 && p[2] < 130;
+      red += p[0] > 200 && p[1] < 140 && p[2] < 130;
+    }
+  EXPECT_GT(green, 20 * points) << "best-F line";
+  EXPECT_GT(yellow, 20 * points) << "mean-F line";
+  EXPECT_GT(red, 20 * points) << "worst-F line";
+}
+
+TEST(GuiEvolution, SessionGridStarSurvivesAndCorruptSessionIsRefused) {
+  if (!stylevo::test::onPath("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed";
+  const std::string dir = stylevo::test::outputPath("gui_evolution_session");
+  fs::remove_all(dir);
+  const stylevo::test::CliRun made =
+      stylevo::test::runCli("evolve --session \"" + dir + "\" --population 4 --generations 1 --seed 2 --threads 2");
+  ASSERT_EQ(made.exitCode, 0) << made.out;
+
+  // The session as the CLI left it: generation 1's four designs, a click opens cell 1.
+  {
+    const std::string png = stylevo::test::outputPath("gui_evolution_session.png");
+    const std::string log = stylevo::test::outputPath("gui_evolution_session.log");
+    ASSERT_EQ(runApp("--session " + dir + " --click-cell 1 --screenshot " + png, log), 0) << readText(log);
+    const std::string out = readText(log);
+    EXPECT_NE(out.find("grid: generation 1, 4 designs"), std::string::npos) << out;
+    const std::vector<Cell> cells = parseCells(out);
+    ASSERT_EQ(cells.size(), 4u) << out;
+    const Image img = loadPng(png);
+    expectThumbnails(img, cells);
+    for (size_t i = 1; i < cells.size(); ++i) EXPECT_GE(cells[i - 1].F, cells[i].F) << "sorted by F";
+    EXPECT_NE(out.find("clicked cell 1: " + cells[1].name), std::string::npos) << out;
+    expectPlot(img, out, 2);
+  }
+
+  // Star cell 0, run generation 2 in the app: the favourite survives; the grid and plot show generation 2.
+  {
+    const std::string png = stylevo::test::outputPath("gui_evolution_evolved.png");
+    const std::string log = stylevo::test::outputPath("gui_evolution_evolved.log");
+    ASSERT_EQ(runApp("--session " + dir + " --star 0 --evolve 2 --evolve-bench --screenshot " + png, log), 0)
+        << readText(log);
+    const std::string out = readText(log);
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(out, m, std::regex(R"(starred cell 0: (\S+))"))) << out;
+    const std::string starred = m[1].str();
+    EXPECT_NE(out.find("grid: generation 2, 4 designs"), std::string::npos) << out;
+    EXPECT_NE(out.find("frames while evolving:"), std::string::npos) << out;
+    const std::vector<Cell> cells = parseCells(out);
+    ASSERT_EQ(cells.size(), 4u) << out;
+    const auto kept = std::find_if(cells.begin(), cells.end(), [&](const Cell& c) { return c.name == starred; });
+    ASSERT_NE(kept, cells.end()) << "the starred design is in generation 2's grid\n" << out;
+    EXPECT_EQ(kept->origin, "favourite");
+    const Image img = loadPng(png);
+    expectThumbnails(img, cells);
+    expectPlot(img, out, 3);
+    // The session's files: generation 2 made by the app keeps the favourite, and its steering says so.
+    std::ifstream in(fs::path(dir) / "gen-0002" / "generation.json");
+    ASSERT_TRUE(in.good());
+    const nlohmann::json g2 = nlohmann::json::parse(in);
+    bool found = false;
+    for (const auto& d : g2.at("designs"))
+      if (d.at("id") == starred) found = d.at("origin") == "favourite";
+    EXPECT_TRUE(found) << g2.dump(1);
+    EXPECT_EQ(g2.at("steering").at("favourites"), nlohmann::json::array({starred}));
+  }
+
+  // A corrupt generation index: refused with a message naming the file, no screenshot written.
+  {
+    const std::string bad = stylevo::test::outputPath("gui_evolution_corrupt");
+    fs::remove_all(bad);
+    fs::copy(dir, bad, fs::copy_options::recursive);
+    const fs::path index = fs::path(bad) / "gen-0001" / "generation.json";
+    std::ofstream(index, std::ios::trunc) << "{\"format\": \"stylevo-generation\", \"version\": 1, \"designs\": [";
+    const std::string png = stylevo::test::outputPath("gui_evolution_corrupt.png");
+    const std::string log = stylevo::test::outputPath("gui_evolution_corrupt.log");
+    fs::remove(png);
+    EXPECT_EQ(runApp("--session " + bad + " --screenshot " + png, log), 1);
+    const std::string out = readText(log);
+    EXPECT_NE(out.find(index.string()), std::string::npos) << out;
+    EXPECT_FALSE(fs::exists(png));
+  }
+}
+
+} // namespace
