@@ -96,6 +96,7 @@ void AppState::onWorkspaceReady(std::shared_ptr<const Workspace> ws) {
   if (!sameSurface) {
     strokes.reset();
     field.reset();
+    strokePreview.reset();
     design.reset();
     fitness.reset();
     jobs_.cancel("design");
@@ -193,22 +194,71 @@ void AppState::onPreviewReady(PreviewResult r) {
 
 // ------------------------------------------------------------------------------------------- strokes and field
 
+namespace {
+
+// The newest field solved on `ws` (the stroke preview when there is one): an edit's warm start.
+std::shared_ptr<const DirectionField> warmStart(const std::shared_ptr<const Workspace>& ws,
+                                                const std::optional<FieldResult>& preview,
+                                                const std::optional<FieldResult>& field) {
+  for (const std::optional<FieldResult>* r : {&preview, &field})
+    if (*r && (*r)->workspace == ws) return std::make_shared<const DirectionField>((*r)->field);
+  return nullptr;
+}
+
+} // namespace
+
 void AppState::requestField() {
   jobs_.submit("field", "Solving the field ...",
                [this]() -> JobScheduler::Work {
                  if (!workspace) return {};
                  return [this, ws = workspace, set = strokes.strokes(), revision = strokes.revision(),
-                         trace = traceOptions](const CancelToken&) -> JobScheduler::Apply {
-                   auto result = std::make_shared<FieldResult>(solveField(ws, set, revision, trace));
+                         trace = traceOptions, previous = warmStart(workspace, strokePreview, field)](
+                            const CancelToken&) -> JobScheduler::Apply {
+                   auto result = std::make_shared<FieldResult>(solveField(ws, set, revision, trace, previous.get()));
                    return [this, result] {
                      if (result->workspace != workspace) return;
                      field = std::move(*result);
+                     if (!sketching_) strokePreview.reset();
                      dirty.overlays = true;
                      evaluateDesignFitness();
                    };
                  };
                },
                JobScheduler::Running::Keep, {"body"});
+}
+
+void AppState::previewStroke(const std::vector<SurfacePoint>& points) {
+  if (!workspace || points.size() < 2) return;
+  sketching_ = true;
+  jobs_.submit("stroke-preview", "Previewing the stroke ...",
+               [this, points]() -> JobScheduler::Work {
+                 if (!workspace || !sketching_) return {};
+                 return [this, ws = workspace, set = strokes.strokes(), revision = strokes.revision(), points,
+                         trace = traceOptions, previous = warmStart(workspace, strokePreview, field)](
+                            const CancelToken&) -> JobScheduler::Apply {
+                   StrokeSet withStroke = set;
+                   try {
+                     AnchorStroke stroke = strokeFromPoints(ws->tracer(), points);
+                     if (!stroke.segments.empty()) withStroke.strokes.push_back(std::move(stroke));
+                   } catch (const Error&) {
+                     return {}; // the points picked so far are not a stroke yet (e.g. all coincident)
+                   }
+                   auto result =
+                       std::make_shared<FieldResult>(solveField(ws, withStroke, revision, trace, previous.get()));
+                   return [this, result] {
+                     if (result->workspace != workspace || !sketching_) return;
+                     strokePreview = std::move(*result);
+                     dirty.overlays = true;
+                   };
+                 };
+               },
+               JobScheduler::Running::Keep, {"body"});
+}
+
+void AppState::endStrokePreview(bool added) {
+  sketching_ = false;
+  jobs_.cancel("stroke-preview");
+  if (!added && strokePreview) strokePreview.reset(), dirty.overlays = true;
 }
 
 void AppState::strokesEdited() {

@@ -5,8 +5,9 @@
 // actions; the scene builder reads it and the `SceneDirty` flags it sets ("write, then mark dirty").
 //
 // Lanes of the scheduler: "body" (build a workspace), "field" (solve and trace, after "body"), "design" (open or
-// carry a design, after "body"), "preview" (the body at other measurements), "operator" (crossover / mutation /
-// symmetrisation on the open design). Results for a workspace that was replaced meanwhile are dropped or carried.
+// carry a design, after "body"), "preview" (the body at other measurements), "stroke-preview" (the field of the
+// stroke being drawn), "operator" (crossover / mutation / symmetrisation on the open design). Results for a workspace
+// that was replaced meanwhile are dropped or carried.
 //
 // Live measurements: while a slider moves, preview jobs (one in flight, the newest values next, warm-started from
 // the previous fit) return the template's positions for the new size; the viewport moves the body, the domain and
@@ -104,6 +105,13 @@ public:
   void loadDefaultStrokes();
   // Edits of the stroke history that change the field.
   void strokesEdited();
+  // While a stroke is drawn: the field and streamlines of the strokes plus the partial stroke through `points`,
+  // solved in the background ("stroke-preview" lane: one in flight, the newest points next; DirectionFieldSolver::
+  // solveEdit from the shown field) into strokePreview, which the viewport shows instead of `field`.
+  void previewStroke(const std::vector<SurfacePoint>& points);
+  // The drag ended: pending previews are dropped; the last one stays shown until the field of the finished stroke
+  // arrives (`added`), or goes now (the stroke was not added).
+  void endStrokePreview(bool added);
 
   // --- design
   void openDesign(const std::string& path);
@@ -151,6 +159,7 @@ public:
   StrokeHistory strokes;
   TraceOptions traceOptions;
   std::optional<FieldResult> field;
+  std::optional<FieldResult> strokePreview; // the field of the stroke being drawn (see previewStroke)
   std::optional<DesignView> design;
   std::optional<FitnessReport> fitness;
   std::optional<PreviewResult> shownPreview; // what the viewport shows instead of the workspace's own positions
@@ -180,6 +189,7 @@ private:
 
   AppOptions options_;
   JobScheduler jobs_;
+  bool sketching_ = false; // between the first previewStroke and endStrokePreview
 };
 
 bool sameMeasurements(const BodyMeasurements& a, const BodyMeasurements& b);

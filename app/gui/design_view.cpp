@@ -41,12 +41,12 @@ DesignView carryDesign(std::shared_ptr<const Workspace> ws, Design design, std::
 }
 
 FieldResult solveField(std::shared_ptr<const Workspace> ws, const StrokeSet& strokes, std::uint64_t revision,
-                       const TraceOptions& trace) {
+                       const TraceOptions& trace, const DirectionField* previous) {
   const auto t0 = std::chrono::steady_clock::now();
   FieldResult r;
   r.workspace = ws;
   r.revision = revision;
-  r.field = ws->work().solveField(strokes);
+  r.field = previous ? ws->work().fieldSolver().solveEdit(strokes, *previous) : ws->work().solveField(strokes);
   if (!strokes.strokes.empty()) r.streamlines = traceStreamlines(ws->surface(), r.field, trace);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;

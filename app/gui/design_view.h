@@ -46,8 +46,10 @@ DesignView prepareExemplar(std::shared_ptr<const Workspace> ws, const std::strin
 // coordinates), their field and panels recomputed on the new surface.
 DesignView carryDesign(std::shared_ptr<const Workspace> ws, Design design, std::string label, std::string exemplar);
 
-// The direction field of `strokes` on the workspace surface and its streamlines (none without strokes).
+// The direction field of `strokes` on the workspace surface and its streamlines (none without strokes). With a
+// `previous` field of this surface, an edit from it (DirectionFieldSolver::solveEdit, no back-substitution); else the
+// full solve.
 FieldResult solveField(std::shared_ptr<const Workspace> ws, const StrokeSet& strokes, std::uint64_t revision,
-                       const TraceOptions& trace);
+                       const TraceOptions& trace, const DirectionField* previous = nullptr);
 
 } // namespace stylevo::gui

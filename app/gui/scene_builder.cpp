@@ -109,7 +109,8 @@ bool syncScene(AppState& app, const ViewSettings& view, const std::vector<Eigen:
   }
   if (dirty.overlays) {
     renderer.clearLineLayers();
-    const std::optional<FieldResult>& field = app.field;
+    // While a stroke is drawn, the field of the partial stroke.
+    const std::optional<FieldResult>& field = app.strokePreview ? app.strokePreview : app.field;
     if (view.showBoundary && app.workspace->domain())
       renderer.setLineLayer("10_boundary", boundaryLines(surface, pose, lift, kBoundaryColor, 2.5f));
     if (view.showStreamlines && field) {
@@ -118,7 +119,7 @@ bool syncScene(AppState& app, const ViewSettings& view, const std::vector<Eigen:
         for (auto& p : render::polylinesOnSurface(pose, s, kStreamlineColor, 1.6f, lift)) lines.push_back(p);
       renderer.setLineLayer("20_streamlines", lines);
     }
-    if (view.showCrosses && field && !app.strokes.strokes().strokes.empty()) {
+    if (view.showCrosses && field && (!app.strokes.strokes().strokes.empty() || app.strokePreview)) {
       std::vector<render::Polyline> crosses;
       const double h = 0.6 * surface.meanEdgeLength();
       const int step = std::max(1, surface.numFaces() / 3000);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <imgui.h>
+#include <iostream>
 
 namespace stylevo::gui {
 
@@ -30,13 +31,21 @@ void Viewer::finishSketch() {
   points.swap(sketchPoints_);
   sketchPositions_.clear();
   app_.dirty.overlays = true;
-  if (!app_.workspace || points.size() < 2) return;
+  if (!app_.workspace || points.size() < 2) {
+    app_.endStrokePreview(false);
+    return;
+  }
   try {
     AnchorStroke stroke = strokeFromPoints(app_.workspace->tracer(), points);
-    if (stroke.segments.empty()) return;
+    if (stroke.segments.empty()) {
+      app_.endStrokePreview(false);
+      return;
+    }
     app_.strokes.add(std::move(stroke));
+    app_.endStrokePreview(true);
     app_.strokesEdited();
   } catch (const std::exception& e) {
+    app_.endStrokePreview(false);
     app_.message(std::string("stroke: ") + e.what(), true);
   }
 }
@@ -66,6 +75,15 @@ bool Viewer::sketchAlong(const std::vector<float>& xy) {
         sketchPositions_.push_back(hit->position);
       }
     }
+  }
+  // As a live drag: the field of the stroke half drawn, previewed in the background, then the finished stroke.
+  if (sketchPoints_.size() >= 4) {
+    app_.previewStroke(
+        std::vector<SurfacePoint>(sketchPoints_.begin(), sketchPoints_.begin() + sketchPoints_.size() / 2));
+    if (!settle("--sketch preview")) return false;
+    if (app_.strokePreview)
+      std::cout << "stroke preview: " << app_.strokePreview->streamlines.size() << " streamlines, "
+                << app_.strokePreview->field.iterations << " CG iterations, " << app_.strokePreview->seconds << " s\n";
   }
   const int before = app_.strokes.count();
   finishSketch();
@@ -144,6 +162,7 @@ void Viewer::handleInput() {
           sketchPositions_.push_back(hit->position +
                                      s.faceNormals().row(hit->point.face).transpose() * (0.15 * s.meanEdgeLength()));
           app_.dirty.overlays = true;
+          app_.previewStroke(sketchPoints_);
         }
       }
     } else {
@@ -161,6 +180,7 @@ void Viewer::handleInput() {
     if (drag_ == Drag::Sketch && sketchPoints_.size() >= 2 && !click) {
       finishSketch();
     } else {
+      if (drag_ == Drag::Sketch) app_.endStrokePreview(false);
       sketchPoints_.clear();
       if (!sketchPositions_.empty()) app_.dirty.overlays = true;
       sketchPositions_.clear();

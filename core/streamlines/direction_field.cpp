@@ -159,7 +159,9 @@ DirectionField DirectionFieldSolver::solveEdit(const StrokeSet& strokes, const D
   const Factors& fac = other ? *other : *factors_;
   const StrokeTargets t = targets(strokes, n);
   if (!(t.weight.maxCoeff() > 0.0)) return toField(Eigen::VectorXcd::Zero(nf), t, n);
-  const bool warm = previous.symmetry == n && previous.power.size() == nf;
+  // A field of no strokes (zero) is no warm start: its residual is the whole problem, to be solved to the cold
+  // tolerance.
+  const bool warm = previous.symmetry == n && previous.power.size() == nf && previous.power.squaredNorm() > 0.0;
   Eigen::VectorXcd z = warm ? previous.power : Eigen::VectorXcd::Zero(nf);
   std::vector<char> constrained(nf, 0);
   for (int f = 0; f < nf; ++f)

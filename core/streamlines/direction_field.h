@@ -104,8 +104,8 @@ public:
   // A stroke edit at frame rate: the same hard-constrained field as the guidance formulation (z_K = q̂_K on the
   // stroke faces, A z = 0 elsewhere), solved by multigrid-preconditioned conjugate gradients on the faces off the
   // strokes (field_multigrid.h) started from previous.power (any earlier field of this solver; a field of another
-  // symmetry or size is ignored and the solve starts from zero). No back-substitution of A's factor. iterations
-  // counts the CG iterations; sources is left empty.
+  // symmetry or size, or of no strokes, is ignored and the solve starts from zero, to options().coldEditTolerance). No
+  // back-substitution of A's factor. iterations counts the CG iterations; sources is left empty.
   DirectionField solveEdit(const StrokeSet& strokes, const DirectionField& previous) const;
 
   StrokeTargets targets(const StrokeSet& strokes, int n) const;

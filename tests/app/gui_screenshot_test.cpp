@@ -18,6 +18,7 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -200,7 +201,8 @@ TEST_F(GuiScreenshotTest, SphereWithStrokeAndDesign) {
 }
 
 // Sketching: a drag across the sphere (given as image pixels) becomes a stroke that hugs the surface; the
-// stroke colour then shows along the dragged path and nowhere far from it.
+// stroke colour then shows along the dragged path and nowhere far from it. Half way, as while a stroke is drawn, the
+// field of the partial stroke is solved in the background and traced ("stroke preview").
 TEST_F(GuiScreenshotTest, SketchedStrokeFollowsTheDrag) {
   const std::string png = stylevo::test::outputPath("gui_sketch.png");
   fs::remove(png);
@@ -214,6 +216,9 @@ TEST_F(GuiScreenshotTest, SketchedStrokeFollowsTheDrag) {
     std::ifstream in(log);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     EXPECT_NE(text.find("sketched 1 strokes, 1 in all"), std::string::npos) << text;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(text, m, std::regex("stroke preview: (\\d+) streamlines"))) << text;
+    EXPECT_GT(std::stoi(m[1]), 0);
   }
   const Image img = loadPng(png);
   ASSERT_EQ(img.width, 640);
