@@ -8,6 +8,7 @@
 #include "core/util/error.h"
 
 #include <chrono>
+#include <initializer_list>
 #include <iostream>
 
 namespace stylevo::gui {
@@ -196,11 +197,10 @@ void AppState::onPreviewReady(PreviewResult r) {
 
 namespace {
 
-// The newest field solved on `ws` (the stroke preview when there is one): an edit's warm start.
+// A warm start for an edit's field: the first of `fields` solved on `ws` (nullptr: none).
 std::shared_ptr<const DirectionField> warmStart(const std::shared_ptr<const Workspace>& ws,
-                                                const std::optional<FieldResult>& preview,
-                                                const std::optional<FieldResult>& field) {
-  for (const std::optional<FieldResult>* r : {&preview, &field})
+                                                std::initializer_list<const std::optional<FieldResult>*> fields) {
+  for (const std::optional<FieldResult>* r : fields)
     if (*r && (*r)->workspace == ws) return std::make_shared<const DirectionField>((*r)->field);
   return nullptr;
 }
@@ -208,23 +208,25 @@ std::shared_ptr<const DirectionField> warmStart(const std::shared_ptr<const Work
 } // namespace
 
 void AppState::requestField() {
-  jobs_.submit("field", "Solving the field ...",
-               [this]() -> JobScheduler::Work {
-                 if (!workspace) return {};
-                 return [this, ws = workspace, set = strokes.strokes(), revision = strokes.revision(),
-                         trace = traceOptions, previous = warmStart(workspace, strokePreview, field)](
-                            const CancelToken&) -> JobScheduler::Apply {
-                   auto result = std::make_shared<FieldResult>(solveField(ws, set, revision, trace, previous.get()));
-                   return [this, result] {
-                     if (result->workspace != workspace) return;
-                     field = std::move(*result);
-                     if (!sketching_) strokePreview.reset();
-                     dirty.overlays = true;
-                     evaluateDesignFitness();
-                   };
-                 };
-               },
-               JobScheduler::Running::Keep, {"body"});
+  jobs_.submit(
+      "field", "Solving the field ...",
+      [this]() -> JobScheduler::Work {
+        if (!workspace) return {};
+        return [this, ws = workspace, set = strokes.strokes(), revision = strokes.revision(),
+                // A finished stroke starts from its preview; other edits (undo, delete, a loaded set) solve anew.
+                trace = traceOptions,
+                previous = warmStart(workspace, {&strokePreview})](const CancelToken&) -> JobScheduler::Apply {
+          auto result = std::make_shared<FieldResult>(solveField(ws, set, revision, trace, previous.get()));
+          return [this, result] {
+            if (result->workspace != workspace) return;
+            field = std::move(*result);
+            if (!sketching_) strokePreview.reset();
+            dirty.overlays = true;
+            evaluateDesignFitness();
+          };
+        };
+      },
+      JobScheduler::Running::Keep, {"body"});
 }
 
 void AppState::previewStroke(const std::vector<SurfacePoint>& points) {
@@ -234,7 +236,7 @@ void AppState::previewStroke(const std::vector<SurfacePoint>& points) {
                [this, points]() -> JobScheduler::Work {
                  if (!workspace || !sketching_) return {};
                  return [this, ws = workspace, set = strokes.strokes(), revision = strokes.revision(), points,
-                         trace = traceOptions, previous = warmStart(workspace, strokePreview, field)](
+                         trace = traceOptions, previous = warmStart(workspace, {&strokePreview, &field})](
                             const CancelToken&) -> JobScheduler::Apply {
                    StrokeSet withStroke = set;
                    try {
