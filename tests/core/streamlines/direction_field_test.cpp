@@ -102,25 +102,17 @@ TEST(DirectionField, WarmStartAfterAnEditMatchesAColdSolve) {
   EXPECT_LT(worst, 5.0);
   // A field from another symmetry (or without sources) falls back to a cold solve.
   EXPECT_EQ(solver.solveFrom(all, DirectionField{}).iterations, cold.iterations);
-}
 
-TEST(DirectionField, EditSolveMatchesTheConvergedField) {
-  // solveEdit (multigrid, no back-substitution) after adding a stroke, after removing one, and from nothing: as close
+  // solveEdit (multigrid, no back-substitution) after adding the stroke, after removing it, and from nothing: as close
   // to the guidance solve converged to 0.001° on the stroke faces as the full solve is, and exact on them.
-  const Body sphere = makeSphere(50.0, 2.0);
-  DirectionFieldSolver solver(sphere);
   FieldOptions tight;
   tight.guidanceToleranceDegrees = 0.001;
   tight.maxGuidanceIterations = 400;
   DirectionFieldSolver reference(sphere, tight);
-  const StrokeSet all = sphereStrokes(sphere, FieldSymmetry::Four);
-  StrokeSet less = all;
-  less.strokes.pop_back();
-  const DirectionField before = solver.solve(less);
-  ASSERT_EQ(before.power.size(), sphere.numFaces());
   const DirectionField exactAll = reference.solve(all), exactLess = reference.solve(less);
-  // The full (cold) guidance solve itself is this far from the converged field.
-  const double fullMean = fieldAngleDifferenceDegrees(solver.solve(all), exactAll).mean();
+  const double fullMean = fieldAngleDifferenceDegrees(cold, exactAll).mean(); // the full solve's own distance
+  DirectionField otherSymmetry = before;
+  otherSymmetry.symmetry = 2; // ignored as a start
   struct Case {
     const char* what;
     DirectionField field;
@@ -128,7 +120,8 @@ TEST(DirectionField, EditSolveMatchesTheConvergedField) {
   };
   const Case cases[] = {{"add", solver.solveEdit(all, before), exactAll},
                         {"remove", solver.solveEdit(less, exactAll), exactLess},
-                        {"cold", solver.solveEdit(all, DirectionField{}), exactAll}};
+                        {"cold", solver.solveEdit(all, DirectionField{}), exactAll},
+                        {"other symmetry", solver.solveEdit(all, otherSymmetry), exactAll}};
   for (const Case& c : cases) {
     const Eigen::VectorXd diff = fieldAngleDifferenceDegrees(c.field, c.exact);
     double confident = 0.0;
@@ -143,12 +136,6 @@ TEST(DirectionField, EditSolveMatchesTheConvergedField) {
     EXPECT_LT(c.field.maxStrokeErrorDegrees, 1e-6) << c.what;
     EXPECT_LT(maxStrokeDeviation(sphere, c.field, c.what == std::string("remove") ? less : all), 2.0) << c.what;
   }
-  // The fields of the other symmetry are ignored as a start.
-  FieldOptions two;
-  two.symmetry = FieldSymmetry::Two;
-  const DirectionField other = DirectionFieldSolver(sphere, two).solve(sphereStrokes(sphere, FieldSymmetry::Two));
-  const DirectionField fromOther = solver.solveEdit(all, other);
-  EXPECT_LT(fieldAngleDifferenceDegrees(fromOther, exactAll).mean(), 0.1);
 }
 
 TEST(DirectionField, CylinderLengthwiseStrokeGivesLengthwiseField) {

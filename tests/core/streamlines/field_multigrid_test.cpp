@@ -83,7 +83,9 @@ TEST(FieldMultigrid, ConvergesToTheDirectSolveAndKeepsTheConstraints) {
   EXPECT_LT(stats.iterations, 40);
   EXPECT_LT((z - pb.exact).norm(), 1e-6 * pb.exact.norm());
   for (int f = 0; f < z.size(); ++f)
-    if (pb.constrained[f]) EXPECT_EQ(z(f), pb.exact(f));
+    if (pb.constrained[f]) {
+      EXPECT_EQ(z(f), pb.exact(f));
+    }
   // Started from the solution there is nothing to do.
   Eigen::VectorXcd again = pb.exact;
   EXPECT_EQ(mg.solve(pb.constrained, again, 1e-3).iterations, 0);
@@ -111,13 +113,18 @@ TEST(FieldMultigrid, WarmStartResolvesAnEditInAFewIterations) {
 }
 
 TEST(FieldMultigrid, RejectsBadInput) {
-  const Problem pb;
-  const FieldMultigrid mg(pb.a);
+  const Body small = makeIcosphere(5.0, 2);
+  const ComplexSparse a = DirectionFieldSolver(small).smoothnessMatrix(4) + [&] {
+    ComplexSparse m(small.numFaces(), small.numFaces());
+    for (int f = 0; f < small.numFaces(); ++f) m.insert(f, f) = small.faceAreas()(f);
+    return m;
+  }();
+  const FieldMultigrid mg(a);
   Eigen::VectorXcd z = Eigen::VectorXcd::Zero(3);
-  EXPECT_THROW(mg.solve(pb.constrained, z, 1e-3), Error);
+  EXPECT_THROW(mg.solve(std::vector<char>(small.numFaces(), 0), z, 1e-3), Error);
   FieldMultigridOptions o;
   o.aggregateRings = 0;
-  EXPECT_THROW(FieldMultigrid(pb.a, o), Error);
+  EXPECT_THROW(FieldMultigrid(a, o), Error);
   ComplexSparse dense(5, 5);
   for (int i = 0; i < 5; ++i)
     for (int j = 0; j < 5; ++j) dense.insert(i, j) = i == j ? 5.0 : -0.5;
