@@ -6,12 +6,17 @@
 // as the whole edit may), it is solved by conjugate gradients started from the previous field, preconditioned by one
 // V-cycle: a Gauss-Seidel sweep, a coarse correction on aggregates of faces, a reverse sweep.
 //
-// Aggregates: greedy balls of `aggregateRings` face rings (about ten faces each at 2 rings), the phase of each face
+// Aggregates: greedy balls of `aggregateRings` face rings (about 13 faces each at 3 rings), the phase of each face
 // relative to its seed carried along the breadth-first tree by the connection (z_g ≈ r_fg z_f), so a smooth field is
 // (nearly) constant on an aggregate in the seed's frame; the tentative prolongation P maps an aggregate value to its
 // faces with those phases. Coarse operator: the Galerkin product P_Uᵀ A_UU P_U restricted to the free faces, updated
 // from the unconstrained one by subtracting the stroke faces' entries (its pattern is fixed, ordered once by AMD), then
-// factored numerically per solve (~5k unknowns on the default body).
+// factored numerically per solve (4.3k unknowns on the default body, ~2 ms).
+//
+// Measured on the default body (56k faces, 42 default strokes; streamlines_bench, one loaded 2-core machine): a stroke
+// edit converges in 4 iterations, 14-18 ms for the whole solveEdit against 40-69 ms for the back-substitution warm
+// start (one back-substitution: 12.5 ms) in the same run; over all 42 single-stroke edits the mean angle to a converged
+// solve is 0.01° (0.15° for the old path), the worst face with |z| > 0.1 3.8° (4.8°).
 //
 // Built once per operator (a few ms), then immutable: solve() is const and thread-safe.
 #include <Eigen/SparseCore>
