@@ -45,7 +45,7 @@ std::string appUsage() {
          "                [--measure name=value[,name=value...] (repeatable) [--measure-rebuild]]\n"
          "                [--click-cell N (repeatable)] [--operator mutate|symmetrise|crossover:EXEMPLAR "
          "(repeatable)]\n"
-         "                [--seed N] [--star N (repeatable)] [--evolve-bench]] [--grid]\n"
+         "                [--seed N] [--star N (repeatable)] [--evolve-bench]] [--grid] [--design-space]\n"
          "               [--session DIR] [--evolve G [--population N] [--scheme optimal|general] [--threads T]]\n";
 }
 
@@ -116,6 +116,8 @@ AppOptions parseAppOptions(const std::vector<std::string>& args) {
       o.scheme = value();
       if (o.scheme != "optimal" && o.scheme != "general")
         throw Error("--scheme: '" + o.scheme + "' is not optimal or general");
+    } else if (a == "--design-space") {
+      o.designSpace = true;
     } else if (a == "--evolve-bench") {
       o.evolveBench = true;
     } else if (a == "--wireframe")

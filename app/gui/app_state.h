@@ -135,6 +135,9 @@ public:
   // Runs up to generation g: the open run (or the session being opened) goes on to g; without one a new run starts
   // from evolutionSettings once the body and field are ready.
   void evolveTo(int g);
+  // Shows the design `id` of the run (any generation, e.g. a parent in the lineage): the grid moves to its generation
+  // and the viewport opens it once that generation is prepared.
+  void goToDesign(const std::string& id);
   void toggleFavourite(const std::string& id);
   void toggleBan(const std::string& id);
   // Once a frame (from poll): copies the engine's snapshots and progress, prepares the shown generation's grid.
@@ -176,6 +179,7 @@ private:
   void requestGenerationPopulation(int g);
   void endEvolution(const std::string& why); // hands the engine to a worker to be joined there
   int pendingEvolveTo_ = -1;                 // evolveTo's target until a run exists
+  std::string pendingSelect_;                // goToDesign's id until its generation's grid is ready
   bool showBestOnArrival_ = false;           // an opened session shows its best design when its grid is ready
 
   AppOptions options_;

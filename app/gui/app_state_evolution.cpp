@@ -171,6 +171,18 @@ void AppState::showGeneration(int g) {
   evolution.shown = (g < 0 || g >= evolution.newest()) ? -1 : g;
 }
 
+void AppState::goToDesign(const std::string& id) {
+  if (!evolution.active()) return;
+  for (const auto& gen : evolution.generations)
+    if (gen->find(id) >= 0) {
+      showGeneration(gen->index);
+      pendingSelect_ = id;
+      showBestOnArrival_ = false;
+      return;
+    }
+  message(id + " is not in this session", true);
+}
+
 void AppState::toggleFavourite(const std::string& id) {
   if (!evolution.active()) return;
   Steering s = evolution.steering;
@@ -232,6 +244,16 @@ void AppState::pollEvolution() {
   const EngineProgress progress = engine.progress();
   if (progress.published != evolution.newest() || evolution.generations.empty())
     evolution.generations = engine.generations();
+  for (const auto& gen : evolution.generations) {
+    if (gen->index <= evolution.spaceUpTo) continue;
+    for (const Design& d : gen->designs) {
+      // Favourites carried over appear once, in the generation that made them.
+      if (gen->index > 0 && d.lineage.generation != gen->index) continue;
+      evolution.space.push_back(
+          {d.name, gen->index, d.fitness.value_or(0.0), d.curves.totalLength(evolution.workspace->surface())});
+    }
+    evolution.spaceUpTo = gen->index;
+  }
   if (progress.state == RunState::Failed && evolution.progress.state != RunState::Failed)
     message("evolution failed: " + progress.error, true);
   evolution.progress = progress;
@@ -240,25 +262,32 @@ void AppState::pollEvolution() {
     return;
   }
   const int want = evolution.shownGeneration();
-  if (population && population->source && population->source->index == want && population->workspace == workspace)
-    return;
-  auto cached = evolution.populations.find(want);
-  if (cached != evolution.populations.end()) {
+  const bool shown =
+      population && population->source && population->source->index == want && population->workspace == workspace;
+  if (!shown) {
+    auto cached = evolution.populations.find(want);
+    if (cached == evolution.populations.end()) {
+      if (evolution.requested != want) requestGenerationPopulation(want);
+      return;
+    }
     population = *cached->second;
     selectedEntry.reset();
     evolution.requested = -1;
-    if (showBestOnArrival_ && !population->entries.empty()) {
-      showBestOnArrival_ = false;
-      size_t best = 0;
-      for (size_t i = 1; i < population->entries.size(); ++i)
-        if (population->entries[i].fitness && population->entries[best].fitness &&
-            population->entries[i].fitness->F > population->entries[best].fitness->F)
-          best = i;
-      showPopulationDesign(best);
-    }
-    return;
   }
-  if (evolution.requested != want) requestGenerationPopulation(want);
+  // The grid now shows `want`: open what was asked for.
+  if (!pendingSelect_.empty()) {
+    const int entry = population->find(pendingSelect_);
+    pendingSelect_.clear();
+    if (entry >= 0) showPopulationDesign(static_cast<size_t>(entry));
+  } else if (showBestOnArrival_ && !population->entries.empty()) {
+    showBestOnArrival_ = false;
+    size_t best = 0;
+    for (size_t i = 1; i < population->entries.size(); ++i)
+      if (population->entries[i].fitness && population->entries[best].fitness &&
+          population->entries[i].fitness->F > population->entries[best].fitness->F)
+        best = i;
+    showPopulationDesign(best);
+  }
 }
 
 void AppState::requestGenerationPopulation(int g) {

@@ -59,6 +59,50 @@ void DesignPanel::drawOperators(AppState& app) {
   ImGui::Separator();
 }
 
+void DesignPanel::drawPanels(const DesignView& view) {
+  if (!ImGui::TreeNode("panels", "Panels (%d)", view.panels.count())) return;
+  if (ImGui::BeginTable("panels", 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchSame)) {
+    ImGui::TableSetupColumn("#");
+    ImGui::TableSetupColumn("area cm^2");
+    ImGui::TableSetupColumn("seam cm");
+    ImGui::TableSetupColumn("L^2/A");
+    ImGui::TableHeadersRow();
+    for (int i = 0; i < view.panels.count(); ++i) {
+      const Panel& p = view.panels.panels[static_cast<size_t>(i)];
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::Text("%d", i + 1);
+      ImGui::TableNextColumn();
+      ImGui::Text("%.0f", p.area);
+      ImGui::TableNextColumn();
+      ImGui::Text("%.0f", p.boundaryLength);
+      ImGui::TableNextColumn();
+      ImGui::Text("%.1f", p.compactness);
+    }
+    ImGui::EndTable();
+  }
+  helpMarker("Each panel's area, boundary length (seams and garment edge) and compactness C = L^2 / A (Sec. 4.2: a "
+             "disc has 4 pi = 12.6; long thin panels score high).");
+  ImGui::TreePop();
+}
+
+void DesignPanel::drawLineage(AppState& app, const Design& d) {
+  if (d.lineage.generation == 0 && d.lineage.parents.empty()) return;
+  ImGui::Text("Made in generation %d", d.lineage.generation);
+  std::string ops;
+  for (const std::string& o : d.lineage.operators) ops += (ops.empty() ? "" : ", ") + o;
+  if (!ops.empty()) ImGui::TextWrapped("by %s", ops.c_str());
+  if (d.lineage.parents.empty()) return;
+  ImGui::TextUnformatted("Parents:");
+  for (const std::string& parent : d.lineage.parents) {
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!app.evolution.active());
+    if (ImGui::SmallButton(parent.c_str())) app.goToDesign(parent);
+    ImGui::EndDisabled();
+  }
+  helpMarker("Click a parent to show its generation in the grid and open it.");
+}
+
 void DesignPanel::draw(AppState& app) {
   ImGui::PushID("design");
   ImGui::SetNextItemWidth(-70);
@@ -111,6 +155,8 @@ void DesignPanel::draw(AppState& app) {
     } else {
       ImGui::TextDisabled("Fitness appears once the streamline field is solved.");
     }
+    drawPanels(view);
+    drawLineage(app, d);
     drawOperators(app);
     if (ImGui::Button("Close design", ImVec2(-1, 0))) app.closeDesign();
   } else {

@@ -1,6 +1,7 @@
 #pragma once
 // The Design panel: open a design file or an exemplar, the open design's curves, panels and fitness (F, the
-// Fig. 4 histogram, left / right F), and the evolution operators tried by hand on it: crossover with an
+// Fig. 4 histogram, left / right F), its panels (area, compactness), its lineage (parents, clickable during a run,
+// and the operators that made it), and the evolution operators tried by hand on it: crossover with an
 // exemplar, mutation, symmetrisation (background jobs), with F and panels before / after.
 #include "app/gui/app_state.h"
 
@@ -10,6 +11,8 @@ struct DesignPanel {
   explicit DesignPanel(const AppOptions& options);
   void draw(AppState& app);
   void drawOperators(AppState& app);
+  void drawPanels(const DesignView& view);               // area, seam length and compactness per panel
+  void drawLineage(AppState& app, const Design& design); // generation, operators, parents (click: go to one)
 
   char path[512] = "";
   int exemplarIndex = 0;

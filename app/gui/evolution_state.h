@@ -46,6 +46,15 @@ struct EvolutionRun {
   Steering steering;                                            // as last sent to the engine
   std::map<int, std::shared_ptr<const Population>> populations; // prepared generations (the last few)
   int requested = -1;                                           // generation whose population is being prepared
+  // The design space (every design of the session): each design's id, generation, F and total seam length (cm),
+  // filled on the UI thread as generations arrive (a sum over the curves' points, well under a millisecond a design).
+  struct SpacePoint {
+    std::string id;
+    int generation = 0;
+    double F = 0.0, length = 0.0;
+  };
+  std::vector<SpacePoint> space;
+  int spaceUpTo = -1; // the newest generation in `space`
 
   bool active() const { return engine != nullptr; }
   int newest() const { return generations.empty() ? 0 : generations.back()->index; }

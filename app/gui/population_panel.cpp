@@ -52,15 +52,26 @@ void PopulationPanel::draw(AppState& app, const ThumbnailCache& thumbnails, floa
   const Population& pop = *app.population;
   if (run.active() && pop.source && pop.source->index != run.shownGeneration())
     ImGui::TextColored(kBusyTextColor, "Preparing generation %d ...", run.shownGeneration());
+  if (run.active()) {
+    ImGui::Checkbox("design space", &designSpace);
+    helpMarker("Every design of the session: F (Eq. 2) against the total seam length, coloured by generation (blue "
+               "early, orange late). Hover for the design, click to open it.");
+    if (designSpace) {
+      drawDesignSpace(app, thumbnails);
+      ImGui::End();
+      return;
+    }
+  }
   ImGui::Text("%s: %zu designs", pop.title.c_str(), pop.entries.size());
   if (pop.source && pop.source->index > 0)
     ImGui::TextDisabled("best %.3f, mean %.3f, worst %.3f, diversity %.1f cm", pop.source->stats.bestF,
                         pop.source->stats.meanF, pop.source->stats.worstF, pop.source->stats.diversity);
-  const char* sorts[] = {"as made", "by F", "by panel count"};
+  const char* sorts[] = {"as made", "by F", "by panel count", "by seam length"};
   int sortIndex = static_cast<int>(sort);
   ImGui::SetNextItemWidth(150);
-  if (ImGui::Combo("Sort", &sortIndex, sorts, 3)) sort = static_cast<Sort>(sortIndex);
-  helpMarker("Order of the grid: as the designs were made, by fitness F (best first), or by panel count.");
+  if (ImGui::Combo("Sort", &sortIndex, sorts, 4)) sort = static_cast<Sort>(sortIndex);
+  helpMarker("Order of the grid: as the designs were made, by fitness F (best first), by panel count, or by total "
+             "seam length (shortest first: the cheapest to sew, Sec. 5.5).");
 
   std::vector<int> order(pop.entries.size());
   std::iota(order.begin(), order.end(), 0);
@@ -70,6 +81,11 @@ void PopulationPanel::draw(AppState& app, const ThumbnailCache& thumbnails, floa
   else if (sort == Sort::Panels)
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
       return pop.entries[a].view->panels.count() < pop.entries[b].view->panels.count();
+    });
+  else if (sort == Sort::SeamLength)
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      auto length = [&](int i) { return pop.entries[i].fitness ? pop.entries[i].fitness->totalLength : 1e30; };
+      return length(a) < length(b);
     });
 
   const float cellW = float(thumbnails.width()), cellH = float(thumbnails.height());
@@ -128,6 +144,71 @@ void PopulationPanel::draw(AppState& app, const ThumbnailCache& thumbnails, floa
   }
   ImGui::EndChild();
   ImGui::End();
+}
+
+void PopulationPanel::drawDesignSpace(AppState& app, const ThumbnailCache& thumbnails) {
+  const EvolutionRun& run = app.evolution;
+  const auto& pts = run.space;
+  const ImVec2 size(ImGui::GetContentRegionAvail().x, std::min(ImGui::GetContentRegionAvail().y - 30.0f, 420.0f));
+  const ImVec2 lo = ImGui::GetCursorScreenPos(), hi(lo.x + size.x, lo.y + size.y);
+  ImGui::InvisibleButton("space", size);
+  const bool hovered = ImGui::IsItemHovered(), clicked = ImGui::IsItemClicked();
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->AddRectFilled(lo, hi, IM_COL32(30, 32, 38, 255));
+  dl->AddRect(lo, hi, IM_COL32(90, 94, 105, 255));
+  if (pts.empty()) return;
+  double fMin = 1e30, fMax = -1e30, lMin = 1e30, lMax = -1e30;
+  for (const auto& p : pts) {
+    fMin = std::min(fMin, p.F);
+    fMax = std::max(fMax, p.F);
+    lMin = std::min(lMin, p.length);
+    lMax = std::max(lMax, p.length);
+  }
+  const double fSpan = std::max(0.1, fMax - fMin), lSpan = std::max(1.0, lMax - lMin);
+  const float pad = 12.0f;
+  auto px = [&](double l) { return lo.x + pad + (size.x - 2 * pad) * float((l - lMin) / lSpan); };
+  auto py = [&](double f) { return hi.y - pad - (size.y - 2 * pad) * float((f - fMin) / fSpan); };
+  const int last = std::max(1, run.newest());
+  const ImVec2 mouse = ImGui::GetIO().MousePos;
+  int nearest = -1;
+  float nearestD2 = 64.0f; // within 8 px
+  for (size_t i = 0; i < pts.size(); ++i) {
+    const float t = float(pts[i].generation) / float(last);
+    const ImU32 c = IM_COL32(int(70 + 185 * t), int(140 + 20 * t), int(240 - 200 * t), 230);
+    const ImVec2 q(px(pts[i].length), py(pts[i].F));
+    dl->AddCircleFilled(q, 3.5f, c);
+    const float d2 = (q.x - mouse.x) * (q.x - mouse.x) + (q.y - mouse.y) * (q.y - mouse.y);
+    if (hovered && d2 < nearestD2) {
+      nearestD2 = d2;
+      nearest = static_cast<int>(i);
+    }
+  }
+  char label[64];
+  std::snprintf(label, sizeof label, "F %.2f", fMax);
+  dl->AddText(ImVec2(lo.x + 4, lo.y + 2), IM_COL32(160, 165, 175, 255), label);
+  std::snprintf(label, sizeof label, "F %.2f", fMin);
+  dl->AddText(ImVec2(lo.x + 4, hi.y - 34), IM_COL32(160, 165, 175, 255), label);
+  std::snprintf(label, sizeof label, "seams %.0f - %.0f cm", lMin, lMax);
+  dl->AddText(ImVec2(hi.x - ImGui::CalcTextSize(label).x - 4, hi.y - 18), IM_COL32(160, 165, 175, 255), label);
+  ImGui::TextDisabled("%zu designs over %d generations", pts.size(), run.newest() + 1);
+  if (nearest < 0) return;
+  const auto& p = pts[static_cast<size_t>(nearest)];
+  dl->AddCircle(ImVec2(px(p.length), py(p.F)), 6.0f, IM_COL32(255, 255, 255, 255), 0, 2.0f);
+  ImGui::BeginTooltip();
+  ImGui::Text("%s (generation %d)\nF %.3f, seams %.0f cm", p.id.c_str(), p.generation, p.F, p.length);
+  // Its thumbnail when its generation is the one prepared for the grid.
+  if (app.population) {
+    const int entry = app.population->find(p.id);
+    if (entry >= 0) {
+      const unsigned tex = thumbnails.texture(app.population->entries[static_cast<size_t>(entry)].view.get());
+      if (tex)
+        ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(tex)),
+                     ImVec2(float(thumbnails.width()), float(thumbnails.height())), ImVec2(0, 1), ImVec2(1, 0));
+    }
+  }
+  ImGui::TextDisabled("click to open it");
+  ImGui::EndTooltip();
+  if (clicked) app.goToDesign(p.id);
 }
 
 } // namespace stylevo::gui

@@ -59,6 +59,7 @@ Viewer::Viewer(AppOptions options)
   const bool evolving = options_.evolveGenerations >= 0 || !options_.sessionPath.empty();
   if (evolving) options_.grid = true;        // a session is shown as its grid
   if (options_.grid) options_.withUi = true; // the grid is part of the UI
+  populationPanel_.designSpace = options_.designSpace;
   EvolutionSettings& s = app_.evolutionSettings;
   s.seed = static_cast<std::uint64_t>(options_.seed);
   s.options.population = options_.population;
