@@ -46,6 +46,7 @@ std::string appUsage() {
          "                [--click-cell N (repeatable)] [--operator mutate|symmetrise|crossover:EXEMPLAR "
          "(repeatable)]\n"
          "                [--seed N] [--star N (repeatable)] [--evolve-bench]] [--grid] [--design-space]\n"
+         "                [--contact-sheet OUT.png] [--show-generation G]\n"
          "               [--session DIR] [--evolve G [--population N] [--scheme optimal|general] [--threads T]]\n";
 }
 
@@ -116,6 +117,10 @@ AppOptions parseAppOptions(const std::vector<std::string>& args) {
       o.scheme = value();
       if (o.scheme != "optimal" && o.scheme != "general")
         throw Error("--scheme: '" + o.scheme + "' is not optimal or general");
+    } else if (a == "--show-generation") {
+      o.showGeneration = integer(value(), 0, 100000, "a generation index");
+    } else if (a == "--contact-sheet") {
+      o.contactSheetPath = value();
     } else if (a == "--design-space") {
       o.designSpace = true;
     } else if (a == "--evolve-bench") {
@@ -193,6 +198,8 @@ AppOptions parseAppOptions(const std::vector<std::string>& args) {
   }
   if (o.evolveBench && (o.evolveGenerations <= 0 || o.screenshotPath.empty()))
     throw Error("--evolve-bench: needs --evolve G and --screenshot (it measures the frames of a headless run)");
+  if (!o.contactSheetPath.empty() && o.screenshotPath.empty())
+    throw Error("--contact-sheet: written with a --screenshot (of the grid shown then)");
   if (!o.starCells.empty() && o.screenshotPath.empty()) throw Error("--star: replays clicks for a --screenshot");
   return o;
 }

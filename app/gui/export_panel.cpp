@@ -4,6 +4,8 @@
 #include "app/gui/ui_widgets.h"
 #include "render/body_geometry.h"
 
+#include <filesystem>
+
 namespace stylevo::gui {
 
 void ExportPanel::draw(AppState& app) {
@@ -47,7 +49,44 @@ void ExportPanel::draw(AppState& app) {
     });
   ImGui::EndDisabled();
   if (!have) ImGui::TextDisabled("Open a design (or click a thumbnail) to export it.");
+  if (app.evolution.active()) drawRun(app);
   ImGui::PopID();
+}
+
+void ExportPanel::drawRun(AppState& app) {
+  ImGui::Separator();
+  const EvolutionRun& run = app.evolution;
+  ImGui::SetNextItemWidth(-150);
+  ImGui::InputText("##starred", starredDir, sizeof starredDir);
+  ImGui::SameLine();
+  ImGui::BeginDisabled(run.steering.favourites.empty() || starredDir[0] == 0);
+  if (ImGui::Button("Starred designs", ImVec2(-1, 0))) {
+    try {
+      std::filesystem::create_directories(starredDir);
+      int written = 0;
+      for (const std::string& id : run.steering.favourites)
+        for (const auto& gen : run.generations) {
+          const int i = gen->find(id);
+          if (i < 0) continue;
+          exportDesignJson((std::filesystem::path(starredDir) / (id + ".json")).string(),
+                           gen->designs[static_cast<size_t>(i)], run.workspace->surface());
+          ++written;
+          break;
+        }
+      app.message("exported " + std::to_string(written) + " starred designs to " + starredDir, false);
+    } catch (const std::exception& e) {
+      app.message(e.what(), true);
+    }
+  }
+  ImGui::EndDisabled();
+  helpMarker("Every starred design of the session as a design file <folder>/<id>.json (F and lineage inside).");
+  ImGui::SetNextItemWidth(-150);
+  ImGui::InputText("##sheet", sheetPath, sizeof sheetPath);
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!app.population || sheetPath[0] == 0);
+  if (ImGui::Button("Contact sheet", ImVec2(-1, 0))) contactSheetWanted = sheetPath;
+  ImGui::EndDisabled();
+  helpMarker("The shown generation's thumbnails in the grid's order on one PNG, each with its id, F and panels.");
 }
 
 } // namespace stylevo::gui

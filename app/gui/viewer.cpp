@@ -1,5 +1,6 @@
 #include "app/gui/viewer.h"
 
+#include "app/gui/contact_sheet.h"
 #include "app/gui/status_bar.h"
 #include "app/gui/ui_widgets.h"
 #include "core/evolve/session.h"
@@ -257,6 +258,67 @@ void Viewer::drawUi() {
     populationPanel_.draw(app_, thumbnails_, io.DisplaySize.x - gridWidth_, 0, gridWidth_,
                           io.DisplaySize.y - statusHeight_);
   drawStatusBar(app_, panelWidth_, statusHeight_);
+  if (!exportPanel_.contactSheetWanted.empty()) {
+    const std::string path = std::move(exportPanel_.contactSheetWanted);
+    exportPanel_.contactSheetWanted.clear();
+    try {
+      writeContactSheet(path);
+      app_.message("contact sheet written to " + path, false);
+    } catch (const std::exception& e) {
+      app_.message(e.what(), true);
+    }
+  }
+}
+
+void Viewer::writeContactSheet(const std::string& path) {
+  if (!app_.population) throw Error("contact sheet: no population shown");
+  const Population& pop = *app_.population;
+  if (!thumbnails_.complete(pop)) throw Error("contact sheet: the thumbnails are still being rendered; try again");
+  std::vector<int> order = populationPanel_.cellEntries; // the grid's order, when it was drawn
+  if (order.size() != pop.entries.size()) {
+    order.resize(pop.entries.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  }
+  std::vector<SheetCell> cells;
+  for (int i : order) {
+    const PopulationEntry& e = pop.entries[static_cast<size_t>(i)];
+    SheetCell c;
+    c.image.width = thumbnails_.width();
+    c.image.height = thumbnails_.height();
+    std::vector<std::uint8_t> rows(static_cast<size_t>(c.image.width) * c.image.height * 4);
+    glBindTexture(GL_TEXTURE_2D, thumbnails_.texture(e.view.get()));
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+    glBindTexture(GL_TEXTURE_2D, 0);
+    // GL rows run bottom to top.
+    c.image.rgba.resize(rows.size());
+    const size_t stride = static_cast<size_t>(c.image.width) * 4;
+    for (int y = 0; y < c.image.height; ++y)
+      std::copy_n(rows.data() + static_cast<size_t>(c.image.height - 1 - y) * stride, stride,
+                  c.image.rgba.data() + static_cast<size_t>(y) * stride);
+    for (size_t k = 3; k < c.image.rgba.size(); k += 4) c.image.rgba[k] = 255;
+    char label[160];
+    std::snprintf(label, sizeof label, "%s\nF %.3f\n%d panels", e.label.c_str(), e.fitness ? e.fitness->F : 0.0,
+                  e.view->panels.count());
+    c.label = label;
+    cells.push_back(std::move(c));
+  }
+  std::string title = pop.title;
+  if (pop.source) {
+    char stats[160];
+    std::snprintf(stats, sizeof stats, ": best F %.3f, mean F %.3f, worst F %.3f", pop.source->stats.bestF,
+                  pop.source->stats.meanF, pop.source->stats.worstF);
+    title += stats;
+  }
+  if (app_.evolution.active()) title = app_.evolution.dir + "  " + title;
+  const ContactSheet sheet = composeContactSheet(cells, title);
+  writePng(path, sheet.image);
+  std::printf("contact sheet %s: %zu cells, %d columns, %dx%d\n", path.c_str(), cells.size(), sheet.columns,
+              sheet.image.width, sheet.image.height);
+  for (size_t k = 0; k < sheet.cells.size(); ++k)
+    std::printf("sheet cell %zu: %d %d %d %d\n", k, sheet.cells[k][0], sheet.cells[k][1], sheet.cells[k][2],
+                sheet.cells[k][3]);
+  std::fflush(stdout);
 }
 
 void Viewer::frame(bool withUi) {

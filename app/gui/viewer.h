@@ -60,6 +60,8 @@ private:
   int pickStroke(const Eigen::Vector3d& position) const;
 
   void drawUi();
+  // The shown generation's thumbnails (grid order) on one PNG with labels (contact_sheet.h). Throws Error / InputError.
+  void writeContactSheet(const std::string& path);
   int evolvingFlags() const; // header flags of the sketching panels: folded during an evolution
   void drawGridToggle();
   void frame(bool withUi);

@@ -298,9 +298,26 @@ int Viewer::runScreenshot() {
     if (options_.evolveGenerations >= 0) {
       if (!runEvolutionHeadless() || !settleGrid()) return 1;
     }
+    if (options_.showGeneration >= 0) {
+      if (!app_.evolution.active() || options_.showGeneration > app_.evolution.newest()) {
+        std::cerr << "error: --show-generation " << options_.showGeneration << ": the session has generations 0-"
+                  << app_.evolution.newest() << "\n";
+        return 1;
+      }
+      app_.showGeneration(options_.showGeneration);
+      if (!settleGrid()) return 1;
+    }
     for (int cell : options_.clickCells)
       if (!replayClick(cell)) return 1;
     uiFrame(nullptr, false);
+    if (!options_.contactSheetPath.empty()) {
+      try {
+        writeContactSheet(options_.contactSheetPath);
+      } catch (const std::exception& e) {
+        std::cerr << "error: --contact-sheet: " << e.what() << "\n";
+        return 1;
+      }
+    }
   }
   render::OffscreenTarget target(options_.width, options_.height, 4);
   for (int i = 0; i < 3; ++i) {
