@@ -2,7 +2,8 @@
 // and the session's files: a session made by `stylevo-cli evolve` (n = 4, one generation) opened with --session shows
 // its 4 designs as thumbnails with panel and curve colours and their F; a replayed click opens one; a replayed click
 // on a star then --evolve 2 runs generation 2 in the app, where the starred design survives (generation.json says
-// "favourite"), and the screenshot shows generation 2's grid and a fitness plot of 3 generations; a corrupt session
+// "favourite"), and the screenshot shows generation 2's grid and a fitness plot of 3 generations, its contact sheet
+// has the 4 thumbnails; a corrupt session
 // is refused with a message naming the file. One TEST: the session is made once (~1 min of CPU in all).
 #include "support/cli_run.h"
 #include "support/meshes.h"
@@ -143,7 +144,11 @@ TEST(GuiEvolution, SessionGridStarSurvivesAndCorruptSessionIsRefused) {
   {
     const std::string png = stylevo::test::outputPath("gui_evolution_evolved.png");
     const std::string log = stylevo::test::outputPath("gui_evolution_evolved.log");
-    ASSERT_EQ(runApp("--session " + dir + " --star 0 --evolve 2 --evolve-bench --screenshot " + png, log), 0)
+    const std::string sheet = stylevo::test::outputPath("gui_evolution_sheet.png");
+    ASSERT_EQ(runApp("--session " + dir + " --star 0 --evolve 2 --evolve-bench --contact-sheet " + sheet +
+                         " --screenshot " + png,
+                     log),
+              0)
         << readText(log);
     const std::string out = readText(log);
     std::smatch m;
@@ -159,6 +164,14 @@ TEST(GuiEvolution, SessionGridStarSurvivesAndCorruptSessionIsRefused) {
     const Image img = loadPng(png);
     expectThumbnails(img, cells);
     expectPlot(img, out, 3);
+    // The contact sheet: the 4 thumbnails of generation 2, each with panel and curve colours.
+    std::vector<Cell> sheetCells;
+    const std::regex cellRe(R"(sheet cell \d+: (\d+) (\d+) (\d+) (\d+))");
+    for (auto it = std::sregex_iterator(out.begin(), out.end(), cellRe); it != std::sregex_iterator(); ++it)
+      sheetCells.push_back({std::stoi((*it)[1]), std::stoi((*it)[2]), std::stoi((*it)[3]), std::stoi((*it)[4]),
+                            "sheet", 1.0, 2, ""});
+    EXPECT_EQ(sheetCells.size(), 4u) << out;
+    expectThumbnails(loadPng(sheet), sheetCells);
     // The session's files: generation 2 made by the app keeps the favourite, and its steering says so.
     std::ifstream in(fs::path(dir) / "gen-0002" / "generation.json");
     ASSERT_TRUE(in.good());
