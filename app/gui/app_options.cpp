@@ -46,7 +46,7 @@ std::string appUsage() {
          "                [--click-cell N (repeatable)] [--operator mutate|symmetrise|crossover:EXEMPLAR "
          "(repeatable)]\n"
          "                [--seed N] [--star N (repeatable)] [--evolve-bench]] [--grid] [--design-space]\n"
-         "                [--contact-sheet OUT.png] [--show-generation G]\n"
+         "                [--contact-sheet OUT.png] [--show-generation G] [--pin-cell N]\n"
          "               [--session DIR] [--evolve G [--population N] [--scheme optimal|general] [--threads T]]\n";
 }
 
@@ -103,6 +103,8 @@ AppOptions parseAppOptions(const std::vector<std::string>& args) {
       o.seed = static_cast<int>(n);
     } else if (a == "--click-cell") {
       o.clickCells.push_back(integer(value(), 0, 100000, "a cell index (0, 1, ...)"));
+    } else if (a == "--pin-cell") {
+      o.pinCell = integer(value(), 0, 100000, "a cell index (0, 1, ...)");
     } else if (a == "--star") {
       o.starCells.push_back(integer(value(), 0, 100000, "a cell index (0, 1, ...)"));
     } else if (a == "--session") {

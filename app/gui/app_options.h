@@ -58,6 +58,7 @@ struct AppOptions {
   int threads = -1; // -1: all hardware threads but one (the UI's)
   // Screenshot: replayed clicks on the star (favourite) button of grid cells, before the run goes on.
   std::vector<int> starCells;
+  int pinCell = -1; // screenshot: click grid cell N and pin it for comparison (then --click-cell opens the other)
   int showGeneration = -1;      // screenshot of a session: the grid shows this generation (-1: the newest)
   std::string contactSheetPath; // screenshot: also write the shown grid's contact sheet here
   bool designSpace = false;     // the population window opens on the design-space view (during a run)

@@ -164,6 +164,9 @@ public:
   std::optional<Population> population;
   bool populationWanted = false;                   // re-make the exemplar population on a new body
   std::shared_ptr<const DesignView> selectedEntry; // the population entry shown in the viewport, if any
+  // Compare mode: the pinned design beside the open one, in split viewports with a shared camera.
+  std::shared_ptr<const DesignView> compared;
+  bool compare = false;
   GarmentKind garment = GarmentKind::FullSuit;
   EvolutionSettings evolutionSettings;
   EvolutionRun evolution;

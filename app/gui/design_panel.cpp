@@ -157,6 +157,18 @@ void DesignPanel::draw(AppState& app) {
     }
     drawPanels(view);
     drawLineage(app, d);
+    if (ImGui::Button("Pin for comparison")) {
+      app.compared = std::make_shared<const DesignView>(view);
+      app.compare = true;
+      app.dirty.overlays = true;
+    }
+    helpMarker("Keeps this design beside the one you open next: the viewport splits in two with one camera.");
+    if (app.compared) {
+      ImGui::SameLine();
+      if (ImGui::Checkbox("side by side", &app.compare)) app.dirty.overlays = true;
+      ImGui::TextDisabled("pinned: %s", app.compared->design.name.empty() ? app.compared->path.c_str()
+                                                                          : app.compared->design.name.c_str());
+    }
     drawOperators(app);
     if (ImGui::Button("Close design", ImVec2(-1, 0))) app.closeDesign();
   } else {

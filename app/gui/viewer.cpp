@@ -361,7 +361,9 @@ void Viewer::drawSceneCached(int width, int height) {
                                   o.contourWidth,
                                   o.lineEyeOffset,
                                   o.lightYaw,
-                                  o.lightElevation};
+                                  o.lightElevation,
+                                  float(app_.compare && app_.compared),
+                                  float(reinterpret_cast<std::uintptr_t>(app_.compared.get()) & 0xffffff)};
   if (!sceneCache_ || sceneCache_->width() != width || sceneCache_->height() != height) {
     sceneCache_ = std::make_unique<render::OffscreenTarget>(width, height, 4);
     sceneKey_.clear();
@@ -375,7 +377,29 @@ void Viewer::drawSceneCached(int width, int height) {
   glDisable(GL_SCISSOR_TEST);
   glClearColor(0.105f, 0.11f, 0.125f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  renderer_->draw(camera_, vp, renderOptions_);
+  const bool split = app_.compare && app_.compared && app_.workspace && app_.compared->workspace == app_.workspace;
+  if (!split) {
+    renderer_->draw(camera_, vp, renderOptions_);
+  } else {
+    if (comparePaintFor_ != app_.compared.get()) {
+      // The pinned design painted like a thumbnail: panel colours and its curves.
+      const Body& surface = app_.workspace->surface();
+      comparePaint_ = std::make_unique<render::SurfacePaint>();
+      comparePaint_->setCornerColors(displayCornerColors(app_.displayMesh, panelVertexColors(surface, *app_.compared)));
+      comparePaint_->setLineLayer(
+          "30_curves", designCurveLines(app_.shownSurface(), app_.compared->design, overlayLift(surface), 4.0f));
+      comparePaintFor_ = app_.compared.get();
+    }
+    const render::Viewport left{vp.x, vp.y, vp.width / 2, vp.height};
+    const render::Viewport right{vp.x + vp.width / 2, vp.y, vp.width - vp.width / 2, vp.height};
+    // One camera for both halves, pulled back so a half frames the body as the whole viewport did.
+    render::OrbitCamera whole = camera_, half = camera_, shared = camera_;
+    whole.fit(renderer_->boundsMin(), renderer_->boundsMax(), vp.aspect());
+    half.fit(renderer_->boundsMin(), renderer_->boundsMax(), left.aspect());
+    shared.distance *= half.distance / std::max(1e-3f, whole.distance);
+    renderer_->draw(shared, left, renderOptions_);
+    renderer_->draw(shared, right, renderOptions_, comparePaint_.get());
+  }
   sceneCache_->resolve();
   glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
 }

@@ -90,6 +90,9 @@ private:
   std::unique_ptr<render::SceneRenderer> renderer_;
   std::unique_ptr<render::OffscreenTarget> sceneCache_;
   std::vector<float> sceneKey_; // what the cached frame was drawn with
+  // Compare mode: the pinned design's colours and curves, drawn in the right half of the viewport.
+  std::unique_ptr<render::SurfacePaint> comparePaint_;
+  const DesignView* comparePaintFor_ = nullptr;
   render::OrbitCamera camera_;
   render::RenderOptions renderOptions_;
   ViewSettings view_;

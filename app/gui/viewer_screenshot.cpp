@@ -307,8 +307,15 @@ int Viewer::runScreenshot() {
       app_.showGeneration(options_.showGeneration);
       if (!settleGrid()) return 1;
     }
+    if (options_.pinCell >= 0) {
+      if (!replayClick(options_.pinCell)) return 1;
+      app_.compared = std::make_shared<const DesignView>(*app_.design);
+      app_.compare = true;
+    }
     for (int cell : options_.clickCells)
       if (!replayClick(cell)) return 1;
+    if (app_.compare && app_.compared && app_.design)
+      std::cout << "compare: pinned " << app_.compared->design.name << ", shown " << app_.design->design.name << "\n";
     uiFrame(nullptr, false);
     if (!options_.contactSheetPath.empty()) {
       try {
@@ -326,12 +333,11 @@ int Viewer::runScreenshot() {
     ImGui::NewFrame();
     if (options_.withUi) drawUi();
     syncScene();
-    if (options_.measures.empty()) fitView(); // with --measure: the default body's framing, to compare with it
+    if (options_.measures.empty()) fitView();         // with --measure: the default body's framing, to compare with it
+    drawSceneCached(options_.width, options_.height); // as the window draws it (split when comparing)
+    sceneCache_->blitTo(target.framebuffer());
     target.bind();
     glViewport(0, 0, options_.width, options_.height);
-    glClearColor(0.105f, 0.11f, 0.125f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    renderer_->draw(camera_, viewportRect(), renderOptions_);
     ImGui::Render();
     if (options_.withUi) ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     glFinish();

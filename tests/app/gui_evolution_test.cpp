@@ -1,6 +1,7 @@
 // The evolution in the app (app/gui/evolution_panel.h, app_state_evolution.cpp), under Xvfb, checked by the pixels
 // and the session's files: a session made by `stylevo-cli evolve` (n = 4, one generation) opened with --session shows
-// its 4 designs as thumbnails with panel and curve colours and their F; a replayed click opens one; a replayed click
+// its 4 designs as thumbnails with panel and curve colours and their F; a replayed click opens one beside a pinned
+// one (compare mode: two bodies in split viewports); a replayed click
 // on a star then --evolve 2 runs generation 2 in the app, where the starred design survives (generation.json says
 // "favourite"), and the screenshot shows generation 2's grid and a fitness plot of 3 generations, its contact sheet
 // has the 4 thumbnails; a corrupt session
@@ -128,7 +129,7 @@ TEST(GuiEvolution, SessionGridStarSurvivesAndCorruptSessionIsRefused) {
   {
     const std::string png = stylevo::test::outputPath("gui_evolution_session.png");
     const std::string log = stylevo::test::outputPath("gui_evolution_session.log");
-    ASSERT_EQ(runApp("--session " + dir + " --click-cell 1 --screenshot " + png, log), 0) << readText(log);
+    ASSERT_EQ(runApp("--session " + dir + " --pin-cell 0 --click-cell 1 --screenshot " + png, log), 0) << readText(log);
     const std::string out = readText(log);
     EXPECT_NE(out.find("grid: generation 1, 4 designs"), std::string::npos) << out;
     const std::vector<Cell> cells = parseCells(out);
@@ -138,6 +139,20 @@ TEST(GuiEvolution, SessionGridStarSurvivesAndCorruptSessionIsRefused) {
     for (size_t i = 1; i < cells.size(); ++i) EXPECT_GE(cells[i - 1].F, cells[i].F) << "sorted by F";
     EXPECT_NE(out.find("clicked cell 1: " + cells[1].name), std::string::npos) << out;
     expectPlot(img, out, 2);
+    // Compare mode: cell 0 pinned, cell 1 opened; the viewport (between the side panel and the grid) is split in two
+    // halves, each showing a body with panel colours.
+    EXPECT_NE(out.find("compare: pinned " + cells[0].name + ", shown " + cells[1].name), std::string::npos) << out;
+    const int vx0 = 420, vx1 = img.width - 400, mid = (vx0 + vx1) / 2;
+    int left = 0, right = 0, seam = 0;
+    for (int y = 100; y < img.height - 100; y += 2)
+      for (int x = vx0; x < vx1; x += 2) {
+        const bool panel = isPanelColor(img.at(x, y));
+        (x < mid ? left : right) += panel;
+        seam += panel && std::abs(x - mid) < 6;
+      }
+    EXPECT_GT(left, 2000) << "the open design's half";
+    EXPECT_GT(right, 2000) << "the pinned design's half";
+    EXPECT_LT(seam, 20) << "the two bodies are apart";
   }
 
   // Star cell 0, run generation 2 in the app: the favourite survives; the grid and plot show generation 2.
@@ -168,8 +183,8 @@ TEST(GuiEvolution, SessionGridStarSurvivesAndCorruptSessionIsRefused) {
     std::vector<Cell> sheetCells;
     const std::regex cellRe(R"(sheet cell \d+: (\d+) (\d+) (\d+) (\d+))");
     for (auto it = std::sregex_iterator(out.begin(), out.end(), cellRe); it != std::sregex_iterator(); ++it)
-      sheetCells.push_back({std::stoi((*it)[1]), std::stoi((*it)[2]), std::stoi((*it)[3]), std::stoi((*it)[4]),
-                            "sheet", 1.0, 2, ""});
+      sheetCells.push_back(
+          {std::stoi((*it)[1]), std::stoi((*it)[2]), std::stoi((*it)[3]), std::stoi((*it)[4]), "sheet", 1.0, 2, ""});
     EXPECT_EQ(sheetCells.size(), 4u) << out;
     expectThumbnails(loadPng(sheet), sheetCells);
     // The session's files: generation 2 made by the app keeps the favourite, and its steering says so.
