@@ -198,6 +198,75 @@ void detectFrame(const Body& body, const AnatomyOptions& opt, Anatomy& a) {
   a.floor = lo;
 }
 
+// A section of an arm perpendicular to its local axis, `s` cm from the hand tip.
+struct ArmSection {
+  double s = 0;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero(), axis = Eigen::Vector3d::Zero();
+  double girth = 0; // tape girth (convex hull length) of the section, fingers together
+};
+
+// Sections of the arm from its tip towards the shoulder every 0.5 cm over 30 % of the height, each perpendicular
+// to the axis through the centres of the last 3 cm (starting along `dir`, pointing to the tip). A section is the
+// loop around the predicted centre and the loops whose centres lie within 4 cm of it (fingers apart); the walk
+// ends where no loop is near the predicted centre.
+std::vector<ArmSection> followArm(const MeshArrays& m, const Eigen::Vector3d& tip, const Eigen::Vector3d& dir,
+                                  double H) {
+  std::vector<ArmSection> track;
+  Eigen::Vector3d axis = dir.normalized(), centre = tip;
+  const double step = 0.5;
+  for (double s = 1.0; s < 0.30 * H; s += step) {
+    const Eigen::Vector3d at = centre - (track.empty() ? s : step) * axis;
+    std::vector<SliceLoop> loops = slice(m, axis, axis.dot(at));
+    const int i = loopAround(loops, axis, at);
+    if (i < 0) break;
+    std::vector<Eigen::Vector3d> pts;
+    Eigen::Vector3d c0 = Eigen::Vector3d::Zero();
+    for (auto& p : loops[static_cast<size_t>(i)].points) c0 += p;
+    c0 /= static_cast<double>(loops[static_cast<size_t>(i)].points.size());
+    if ((c0 - at).norm() > 0.06 * H) break;
+    for (size_t k = 0; k < loops.size(); ++k) {
+      Eigen::Vector3d ck = Eigen::Vector3d::Zero();
+      for (auto& p : loops[k].points) ck += p;
+      ck /= static_cast<double>(loops[k].points.size());
+      if (static_cast<int>(k) == i || (ck - c0).norm() < 4.0)
+        pts.insert(pts.end(), loops[k].points.begin(), loops[k].points.end());
+    }
+    ArmSection sec;
+    sec.s = s;
+    for (auto& p : pts) sec.centre += p;
+    sec.centre /= static_cast<double>(pts.size());
+    sec.girth = hullPerimeter(pts, axis);
+    sec.axis = axis;
+    track.push_back(sec);
+    centre = sec.centre;
+    if (track.size() > 6) {
+      const Eigen::Vector3d a = track[track.size() - 7].centre - centre;
+      if (a.norm() > 1e-6) axis = (0.5 * axis + 0.5 * a.normalized()).normalized();
+    }
+  }
+  return track;
+}
+
+// The wrist among the sections from the tip: where the hand begins. The palm is the widest section within 9 % of
+// the height from the tip; past it the arm narrows to the wrist and widens again along the forearm. The forearm
+// tapers slowly into the wrist and the hand begins a little past its narrowest section (up to 22 % of the height
+// from the tip): the wrist is the last section towards the hand still within 5 % of the narrowest girth. -1 when
+// the arm does not narrow.
+int wristSection(const std::vector<ArmSection>& track, double H) {
+  int palm = -1;
+  for (size_t i = 0; i < track.size() && track[i].s < 0.09 * H; ++i)
+    if (palm < 0 || track[i].girth > track[static_cast<size_t>(palm)].girth) palm = static_cast<int>(i);
+  if (palm < 0) return -1;
+  int narrow = -1;
+  for (size_t i = static_cast<size_t>(palm); i < track.size() && track[i].s < 0.22 * H; ++i)
+    if (narrow < 0 || track[i].girth < track[static_cast<size_t>(narrow)].girth) narrow = static_cast<int>(i);
+  if (narrow < 0 || narrow == palm) return -1;
+  int w = narrow;
+  while (w - 1 > palm && track[static_cast<size_t>(w - 1)].girth <= 1.05 * track[static_cast<size_t>(narrow)].girth)
+    --w;
+  return w;
+}
+
 // Skeleton estimate in the canonical frame from horizontal slices and the arm vertices.
 Skeleton estimateSkeleton(const MeshArrays& m) {
   const auto& Q = *m.positions;
@@ -331,63 +400,29 @@ Skeleton estimateSkeleton(const MeshArrays& m) {
       t1 = std::max(t1, tt);
     }
     const double L = t1 - t0;
-    const int nb = static_cast<int>(std::ceil(L)) + 1;
-    std::vector<double> rmax(static_cast<size_t>(nb), 0.0);
-    std::vector<Eigen::Vector3d> bc(static_cast<size_t>(nb), Eigen::Vector3d::Zero());
-    std::vector<int> bn(static_cast<size_t>(nb), 0);
-    for (auto& p : pts) {
-      double tt = (p - c).dot(d) - t0;
-      int b = std::clamp(static_cast<int>(tt), 0, nb - 1);
-      Eigen::Vector3d off = (p - c) - (p - c).dot(d) * d;
-      rmax[static_cast<size_t>(b)] = std::max(rmax[static_cast<size_t>(b)], off.norm());
-      bc[static_cast<size_t>(b)] += p;
-      bn[static_cast<size_t>(b)]++;
-    }
-    auto narrowest = [&](int b0, int b1) {
-      int w = -1;
-      for (int b = std::max(b0, 0); b <= b1 && b < nb; ++b)
-        if (bn[static_cast<size_t>(b)] > 0 && (w < 0 || rmax[static_cast<size_t>(b)] < rmax[static_cast<size_t>(w)]))
-          w = b;
-      return w;
-    };
-    int wb = -1;
-    if (d.y() > -std::cos(65.0 * M_PI / 180.0)) {
-      // a raised arm reaches from the shoulder top, so 70-94 % of it can end in the hand's tapering tip: the
-      // wrist is the narrowest section between 60 % of the arm and the hand's widest (the palm, in the last 20 %)
-      int palm = -1;
-      for (int b = static_cast<int>(0.80 * L); b < nb; ++b)
-        if (bn[static_cast<size_t>(b)] > 0 &&
-            (palm < 0 || rmax[static_cast<size_t>(b)] > rmax[static_cast<size_t>(palm)]))
-          palm = b;
-      if (palm >= 0) wb = narrowest(static_cast<int>(0.60 * L), palm - 1);
-      // the forearm tapers to the wrist slowly: of the sections within 2 mm of the narrowest, the one nearest the hand
-      for (int b = palm - 1; wb >= 0 && b > wb; --b)
-        if (bn[static_cast<size_t>(b)] > 0 && rmax[static_cast<size_t>(b)] < rmax[static_cast<size_t>(wb)] + 0.2) {
-          wb = b;
-          break;
-        }
-    } else {
-      wb = narrowest(static_cast<int>(0.70 * L), static_cast<int>(0.94 * L));
-    }
+    // the hand tip: the arm vertex furthest from the arm's root at the armpit
+    const Eigen::Vector3d root(x0 + sx * half, yArm[side], t->centroid.z());
+    Eigen::Vector3d tip = pts.front();
+    for (auto& p : pts)
+      if ((p - root).squaredNorm() > (tip - root).squaredNorm()) tip = p;
+    const std::vector<ArmSection> track = followArm(m, tip, d, H);
+    const int wb = wristSection(track, H);
     if (wb < 0) throw Error(std::string(wname) + ": no narrowing of the arm before the hand");
-    Eigen::Vector3d wrist = bc[static_cast<size_t>(wb)] / bn[static_cast<size_t>(wb)];
-    Eigen::Vector3d tip = c + t1 * d;
+    Eigen::Vector3d wrist = track[static_cast<size_t>(wb)].centre;
     // shoulder joint: on the arm axis (through the wrist) 7 % of the height above the armpit
     const double yJs = yArm[side] + 0.05 * H;
     Eigen::Vector3d js = wrist + (yJs - wrist.y()) / std::min(d.y(), -0.05) * d;
-    js.z() = c.z();
-    if (d.y() > -0.05) {
-      // T-pose: the axis is horizontal; the joint in depth from the arm's root (the hand may reach forward)
-      js = wrist - (L * 0.75) * d;
-      double zr = 0;
-      int nr = 0;
-      for (auto& p : pts)
-        if ((p - c).dot(d) - t0 < 0.25 * L) {
-          zr += p.z();
-          ++nr;
-        }
-      js.z() = nr > 0 ? zr / nr : c.z();
-    }
+    // T-pose: the axis is horizontal; the joint along it from the wrist
+    if (d.y() > -0.05) js = wrist - (L * 0.75) * d;
+    // the joint in depth from the arm's root (the hand reaches forward, so the whole arm's centroid lies ahead)
+    double zr = 0;
+    int nr = 0;
+    for (auto& p : pts)
+      if ((p - c).dot(d) - t0 < 0.25 * L) {
+        zr += p.z();
+        ++nr;
+      }
+    js.z() = nr > 0 ? zr / nr : c.z();
     Eigen::Vector3d el = js + 0.55 * (wrist - js);
     if (side == 0) {
       k.leftShoulder = js;
