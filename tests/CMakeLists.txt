@@ -44,10 +44,10 @@ foreach(src ${STYLEVO_TEST_SOURCES})
       add_dependencies(${name} stylevo)
     endif()
   endif()
-  if(rel MATCHES "^core/(evolve|work|pattern)/")
+  if(rel MATCHES "^core/(evolve|work|pattern)/" OR name MATCHES "^anatomy_(detect|tpose|variants_slow)_test$")
     # These executables share one work surface (the default body, its domain and factorisations, several seconds to
-    # build) between their tests: one ctest entry per executable builds it once, where one per TEST would build it
-    # for every test.
+    # build) or the generated test bodies (support/bodies.h, seconds each) between their tests: one ctest entry per
+    # executable builds them once, where one per TEST would build them for every test.
     add_test(NAME ${name} COMMAND ${name})
     set_tests_properties(${name} PROPERTIES LABELS "${labels}")
   else()

@@ -1,11 +1,13 @@
 // stylevo-cli body info FILE|--default [--json] [--group NAME] [--remesh CM] [--units U] [--landmarks FILE]
 // [--no-anatomy]: loads a body mesh (or generates the default body) and prints what was found and fixed (counts,
 // units, axes, bounding box, height, components, boundary loops, warnings), then its anatomy (measurements,
-// landmarks, region areas, D_s), detected by slicing or built from a landmarks file.
+// landmarks with their confidence, region areas, D_s), detected by slicing or built from a landmarks file; landmarks
+// implausible for the body's height (landmark_check.h) are reported as a failure with each landmark's status.
 #include "app/cli/commands.h"
 
 #include "core/anatomy/anatomy_report.h"
 #include "core/anatomy/body_generator.h"
+#include "core/anatomy/landmark_check.h"
 #include "core/mesh/mesh_loader.h"
 #include "core/util/error.h"
 
@@ -82,9 +84,13 @@ void printBodyInfo(std::ostream& os, const stylevo::Body& body, const stylevo::L
 
 // The anatomy of a body, or why it could not be found: detection failure is reported, not fatal, since a body
 // without anatomy still loads (it just cannot run crossover, symmetrisation or the default streamlines).
+// Landmarks found but implausible for the body's height are a failure too: the anatomy is not used, and the
+// per-landmark checks say which (and their confidence).
 struct AnatomyResult {
   std::optional<stylevo::Anatomy> anatomy;
   std::string error;
+  std::vector<stylevo::LandmarkCheck> checks; // also when the checks failed
+  std::optional<stylevo::Landmarks> rejected; // the implausible landmarks' set
 };
 
 AnatomyResult findAnatomy(const stylevo::Body& body, const std::string& landmarksFile) {
@@ -92,7 +98,16 @@ AnatomyResult findAnatomy(const stylevo::Body& body, const std::string& landmark
   try {
     stylevo::AnatomyOptions opt;
     if (!landmarksFile.empty()) opt.landmarks = stylevo::readLandmarksJson(landmarksFile, body);
-    out.anatomy = stylevo::detectAnatomy(body, opt);
+    opt.checkPlausibility = false; // checked here, to report every landmark's status
+    stylevo::Anatomy a = stylevo::detectAnatomy(body, opt);
+    out.checks = stylevo::checkLandmarks(body, a);
+    try {
+      stylevo::requirePlausible(out.checks);
+      out.anatomy = std::move(a);
+    } catch (const stylevo::Error& e) {
+      out.error = e.what();
+      out.rejected = a.landmarks;
+    }
   } catch (const stylevo::InputError&) {
     throw; // a bad landmarks file is the user's fault: fail loudly
   } catch (const std::exception& e) {
@@ -103,16 +118,32 @@ AnatomyResult findAnatomy(const stylevo::Body& body, const std::string& landmark
 
 void printAnatomy(std::ostream& os, const stylevo::Body& body, const AnatomyResult& a, nlohmann::json* j) {
   if (j) {
-    if (a.anatomy)
+    if (a.anatomy) {
       (*j)["anatomy"] = stylevo::anatomyReportJson(body, *a.anatomy);
-    else
+    } else {
       (*j)["anatomy_error"] = a.error;
+      if (a.rejected) {
+        (*j)["rejected_landmarks"] = stylevo::landmarksToJson(*a.rejected)["landmarks"];
+        (*j)["landmark_checks"] = stylevo::landmarkChecksJson(a.checks);
+      }
+    }
     return;
   }
-  if (a.anatomy)
+  if (a.anatomy) {
     stylevo::printAnatomyReport(os, body, *a.anatomy);
-  else
-    os << "anatomy: not detected: " << a.error << "\n";
+    return;
+  }
+  os << "anatomy: not detected: " << a.error << "\n";
+  if (a.rejected) {
+    os << "landmarks found (cm, confidence):\n";
+    for (const auto& c : a.checks) {
+      const Eigen::Vector3d p = stylevo::landmarkByName(*a.rejected, c.name).position;
+      char line[160];
+      std::snprintf(line, sizeof line, "  %-16s%8.1f%8.1f%8.1f%7.2f", c.name.c_str(), p.x(), p.y(), p.z(),
+                    c.confidence);
+      os << line << (c.plausible ? "" : "  implausible: " + c.fault) << "\n";
+    }
+  }
 }
 
 int defaultBodyInfo(bool json) {

@@ -145,11 +145,15 @@ struct AnatomyOptions {
   // Use these landmarks instead of detecting them (from readLandmarksJson; manual override in the app).
   std::optional<Landmarks> landmarks;
   int icpIterations = 5; // sagittal plane refinement steps (reflect, closest point, refit)
+  // Check every landmark (detected or given) against the body's height (landmark_check.h) and throw an Error naming
+  // the implausible ones instead of using them. false: use them as they are (a caller that reports the checks).
+  bool checkPlausibility = true;
 };
 
 // Anatomy of a loaded body in a standing A- or T-pose: orientation, landmarks by slicing, regions, trunk line,
 // D_s, the left<->right map (reflect across the fitted sagittal plane, closest point). Throws Error naming the
-// landmark and why when detection fails (e.g. "crotch: no height where the legs split into two components").
+// landmark and why when detection fails (e.g. "crotch: no height where the legs split into two components") or
+// when a landmark is implausible for the body's height (checkLandmarks, unless options.checkPlausibility is off).
 Anatomy detectAnatomy(const Body& body, const AnatomyOptions& options = {});
 
 // Everything but the landmarks: regions, cuts, midlines, D_s, mirror, from given landmarks and frame (used by

@@ -2,6 +2,7 @@
 // midlines, sagittal plane (refined by reflect / closest point / refit), left<->right map.
 #include "core/anatomy/anatomy.h"
 #include "core/anatomy/anatomy_internal.h"
+#include "core/anatomy/landmark_check.h"
 #include "core/mesh/bvh.h"
 #include "core/util/error.h"
 
@@ -627,6 +628,7 @@ Anatomy detectAnatomy(const Body& body, const AnatomyOptions& options) {
   }
   auto back = [&](const Eigen::Vector3d& q) { return f.toBody(q); };
   a.landmarks = transformLandmarks(L, back);
+  if (options.checkPlausibility) requirePlausible(checkLandmarks(body, a, a.landmarks));
   a.skeleton = transformSkeleton(sk, back);
   completeAnatomy(body, a, options.icpIterations);
   return a;

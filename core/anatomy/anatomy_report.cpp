@@ -1,6 +1,7 @@
 #include "core/anatomy/anatomy_report.h"
 
 #include "core/anatomy/anatomy_internal.h"
+#include "core/anatomy/landmark_check.h"
 #include "core/mesh/surface_path.h"
 #include "core/util/error.h"
 
@@ -44,6 +45,7 @@ nlohmann::json anatomyReportJson(const Body& body, const Anatomy& anatomy) {
                        {"arm_length", m.armLength},
                        {"inseam", m.inseam}};
   j["landmarks"] = landmarksToJson(anatomy.landmarks)["landmarks"];
+  j["landmark_checks"] = landmarkChecksJson(checkLandmarks(body, anatomy));
   std::map<std::string, double> areas;
   if (anatomy.vertexRegion.size() == static_cast<size_t>(body.numVertices()))
     for (int v = 0; v < body.numVertices(); ++v)
@@ -71,11 +73,15 @@ void printAnatomyReport(std::ostream& out, const Body& body, const Anatomy& anat
   for (const char* k : {"height", "chest", "waist", "hip", "thigh", "neck", "shoulder_width", "arm_length", "inseam"})
     out << "  " << std::left << std::setw(16) << k << std::right << std::setw(8) << j["measurements"][k].get<double>()
         << "\n";
-  out << "landmarks (cm):\n";
+  out << "landmarks (cm, confidence):\n";
   for (const auto& n : landmarkNames()) {
     const auto& p = j["landmarks"][n];
+    const auto& c = j["landmark_checks"][n];
     out << "  " << std::left << std::setw(16) << n << std::right << std::setw(8) << p[0].get<double>() << std::setw(8)
-        << p[1].get<double>() << std::setw(8) << p[2].get<double>() << "\n";
+        << p[1].get<double>() << std::setw(8) << p[2].get<double>() << std::setprecision(2) << std::setw(7)
+        << c["confidence"].get<double>() << std::setprecision(1);
+    if (!c["plausible"].get<bool>()) out << "  implausible: " << c["fault"].get<std::string>();
+    out << "\n";
   }
   out << "region areas (cm^2):\n";
   for (auto& [k, v] : j["region_areas_cm2"].items())

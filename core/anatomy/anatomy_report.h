@@ -17,7 +17,8 @@ BodyMeasurements measureBody(const Body& body, const Anatomy& anatomy);
 // `up` that passes closest to `point` (within the loop's plane projection), cm. 0 when there is no loop.
 double tapeGirth(const Body& body, const Eigen::Vector3d& up, const Eigen::Vector3d& point);
 
-// {"measurements":{...cm},"landmarks":{"crotch":[x,y,z],...},"region_areas_cm2":{"chest":...},
+// {"measurements":{...cm},"landmarks":{"crotch":[x,y,z],...},"landmark_checks":{"crotch":{"confidence":..,
+//  "plausible":true},...} (landmark_check.h),"region_areas_cm2":{"chest":...},
 //  "shoulder_width_cm":D_s,"sagittal_plane":[nx,ny,nz,d],"midline_length_cm":{"front":..,"back":..}}
 nlohmann::json anatomyReportJson(const Body& body, const Anatomy& anatomy);
 // Human-readable version of the same.

@@ -1,0 +1,198 @@
+// Anatomy detection on generated bodies handed over as other tools would: arms re-posed from 20 degrees to a T-pose,
+// rotated to other axis conventions (facing -Z or +X, Z up), decimated to a 5 cm base mesh or subdivided to 0.3 cm
+// and then remeshed to the work scale as a loaded body is (LoadOptions::remeshToWorkScale), male and female. Every
+// landmark must come back within 3 cm of where the generator put it (carried through the variant) and pass the
+// plausibility checks against the body's height; corrupted landmarks must fail with an error naming them.
+//
+// The variants are built once for the executable (one ctest entry, tests/CMakeLists.txt): the generated bodies,
+// the re-posing, decimation, subdivision and remeshing take most of its time.
+#include "core/anatomy/anatomy.h"
+#include "core/anatomy/anatomy_report.h"
+#include "core/anatomy/landmark_check.h"
+#include "core/mesh/remesh.h"
+#include "core/util/error.h"
+#include "support/bodies.h"
+#include "support/body_variants.h"
+
+#include <gtest/gtest.h>
+
+#include <cctype>
+#include <cstdio>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace stylevo {
+namespace {
+
+// Rotation taking the generator's frame (left +X, up +Y, front +Z) to another convention: the columns are where
+// left, up and front go.
+Eigen::Matrix3d convention(const Eigen::Vector3d& left, const Eigen::Vector3d& up, const Eigen::Vector3d& front) {
+  Eigen::Matrix3d R;
+  R.col(0) = left;
+  R.col(1) = up;
+  R.col(2) = front;
+  return R;
+}
+const Eigen::Vector3d X = Eigen::Vector3d::UnitX(), Y = Eigen::Vector3d::UnitY(), Z = Eigen::Vector3d::UnitZ();
+
+// The loader's remeshing of a body outside the work scale (mesh_loader.cpp: RemeshOptions with the target edge).
+Body toWorkScale(const Body& b) {
+  RemeshOptions ro;
+  ro.targetEdge = 1.0;
+  return remesh(b, ro);
+}
+
+struct Case {
+  std::string name;
+  test::BodyVariant variant;
+  Eigen::Vector3d up, front; // the body's frame after the rotation
+};
+
+// The variants in the order cases() builds them (test names without building anything).
+const std::vector<std::string>& caseNames() {
+  static const std::vector<std::string> n = {"male_arms20_facing_-z",          "male_arms60_z_up",
+                                             "male_tpose_facing_+x",           "male_decimated_5cm_remeshed",
+                                             "female_arms30_facing_-z",        "female_arms45_z_up",
+                                             "female_tpose_z_up_facing_+x",    "female_decimated_5cm_remeshed",
+                                             "male_subdivided_0.3cm_remeshed", "female_decimated_5cm_kept"};
+  return n;
+}
+
+// Every variant, built on first use.
+const std::vector<Case>& cases() {
+  static const std::vector<Case> all = [] {
+    std::vector<Case> v;
+    auto add = [&](const std::string& name, test::BodyVariant b, const Eigen::Matrix3d& R) {
+      v.push_back({name, test::rotated(b.body, b.landmarks, R, name), R.col(1), R.col(2)});
+    };
+    const Eigen::Matrix3d faceMinusZ = convention(-X, Y, -Z), facePlusX = convention(-Z, Y, X),
+                          zUp = convention(X, Z, -Y), zUpFacePlusX = convention(Y, Z, X);
+    for (BodyPreset p : {BodyPreset::Male, BodyPreset::Female}) {
+      const DefaultBody& src = test::testBody(p);
+      const std::string pn = presetName(p);
+      const bool male = p == BodyPreset::Male;
+      add(pn + (male ? "_arms20_facing_-z" : "_arms30_facing_-z"),
+          test::armsAt(src.body, src.anatomy, male ? 20.0 : 30.0), faceMinusZ);
+      add(pn + (male ? "_arms60_z_up" : "_arms45_z_up"), test::armsAt(src.body, src.anatomy, male ? 60.0 : 45.0), zUp);
+      add(pn + (male ? "_tpose_facing_+x" : "_tpose_z_up_facing_+x"), test::armsAt(src.body, src.anatomy, 90.0),
+          male ? facePlusX : zUpFacePlusX);
+      // a 5 cm base mesh (about 850 vertices), remeshed to 1 cm on loading
+      add(pn + "_decimated_5cm_remeshed", {toWorkScale(test::decimated(src.body, 850)), src.anatomy.landmarks},
+          male ? zUpFacePlusX : facePlusX);
+    }
+    // a 0.26 cm mesh (every triangle split into 9), remeshed to 1 cm on loading; and a 5 cm mesh kept as it is
+    const DefaultBody& male = test::testBody(BodyPreset::Male);
+    add("male_subdivided_0.3cm_remeshed", {toWorkScale(test::subdivided(male.body, 3)), male.anatomy.landmarks},
+        faceMinusZ);
+    add("female_decimated_5cm_kept",
+        {test::decimated(test::testBody(BodyPreset::Female).body, 850),
+         test::testBody(BodyPreset::Female).anatomy.landmarks},
+        zUp);
+    return v;
+  }();
+  return all;
+}
+
+class AnatomyVariants : public ::testing::TestWithParam<int> {};
+
+TEST_P(AnatomyVariants, LandmarksComeBackPlausible) {
+  const Case& c = cases()[static_cast<size_t>(GetParam())];
+  ASSERT_EQ(c.name, caseNames()[static_cast<size_t>(GetParam())]);
+  SCOPED_TRACE(c.name);
+  const Body& b = c.variant.body;
+  Anatomy a;
+  ASSERT_NO_THROW(a = detectAnatomy(b)) << c.name;
+  EXPECT_GT(a.up.dot(c.up), 0.99);
+  EXPECT_GT(a.front.dot(c.front), 0.99);
+  double worst = 0;
+  for (const auto& n : landmarkNames()) {
+    const double e = (landmarkByName(a.landmarks, n).position - landmarkByName(c.variant.landmarks, n).position).norm();
+    worst = std::max(worst, e);
+    EXPECT_LT(e, 3.0) << n << " detected at " << landmarkByName(a.landmarks, n).position.transpose()
+                      << ", generated at " << landmarkByName(c.variant.landmarks, n).position.transpose();
+  }
+  double lowest = 1.0;
+  for (const LandmarkCheck& k : checkLandmarks(b, a)) {
+    EXPECT_TRUE(k.plausible) << k.name << ": " << k.fault;
+    EXPECT_GE(k.confidence, 0.0);
+    EXPECT_LE(k.confidence, 1.0);
+    lowest = std::min(lowest, k.confidence);
+  }
+  // D_s within the plausible range and close to the generated one
+  const double H = (b.positions() * a.up).maxCoeff() - (b.positions() * a.up).minCoeff();
+  const double dsWant = (c.variant.landmarks.leftShoulder.position - c.variant.landmarks.rightShoulder.position).norm();
+  EXPECT_NEAR(a.shoulderWidth, dsWant, 3.0);
+  EXPECT_GT(a.shoulderWidth, 0.18 * H);
+  EXPECT_LT(a.shoulderWidth, 0.27 * H);
+  std::printf("%-34s %6d vertices, mean edge %.2f cm: worst landmark %.2f cm, lowest confidence %.2f, D_s %.1f cm\n",
+              c.name.c_str(), b.numVertices(), b.meanEdgeLength(), worst, lowest, a.shoulderWidth);
+}
+
+INSTANTIATE_TEST_SUITE_P(Bodies, AnatomyVariants, ::testing::Range(0, 10), [](const ::testing::TestParamInfo<int>& i) {
+  std::string n = caseNames()[static_cast<size_t>(i.param)];
+  for (char& ch : n)
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  return n;
+});
+
+// Landmarks given by hand go through the same checks: each corruption fails with an error naming the landmark.
+TEST(AnatomyVariantsPlausibility, CorruptedLandmarksAreNamed) {
+  const DefaultBody& src = test::testBody(BodyPreset::Male);
+  struct Corruption {
+    const char* expect;
+    std::function<void(Landmarks&)> apply;
+  };
+  const std::vector<Corruption> corruptions = {
+      // the A-pose: the shoulder points pulled in to the armpits (D_s 0.15 x the height)
+      {"left_shoulder",
+       [](Landmarks& l) {
+         l.leftShoulder.position.x() = 0.65 * l.leftShoulder.position.x();
+         l.rightShoulder.position.x() = 0.65 * l.rightShoulder.position.x();
+       }},
+      {"crotch", [](Landmarks& l) { l.crotch.position.y() -= 25.0; }},            // at the knees
+      {"right_armpit", [](Landmarks& l) { l.rightArmpit.position.y() += 30.0; }}, // above the shoulder
+      {"left_armpit", [](Landmarks& l) { l.leftArmpit.position.y() -= 25.0; }},   // under the chest line
+      {"right_wrist", [](Landmarks& l) { l.rightWrist = l.rightArmpit; }},        // not at the arm's end
+      {"left_wrist", [&](Landmarks& l) { l.leftWrist.position = src.anatomy.skeleton.leftElbow; }}, // at the elbow
+      {"left_ankle", [](Landmarks& l) { l.leftAnkle.position.y() += 40.0; }},                       // at the knee
+  };
+  for (const Corruption& c : corruptions) {
+    SCOPED_TRACE(c.expect);
+    Landmarks l = src.anatomy.landmarks;
+    c.apply(l);
+    const std::vector<LandmarkCheck> checks = checkLandmarks(src.body, src.anatomy, l);
+    bool named = false;
+    for (const auto& k : checks)
+      if (k.name == c.expect) {
+        named = true;
+        EXPECT_FALSE(k.plausible);
+        EXPECT_EQ(k.confidence, 0.0);
+      }
+    EXPECT_TRUE(named);
+    // detection itself refuses them (each refusal runs the frame and skeleton estimates: two are enough)
+    if (&c != &corruptions[0] && &c != &corruptions[1]) continue;
+    AnatomyOptions o;
+    o.landmarks = l;
+    try {
+      detectAnatomy(src.body, o);
+      ADD_FAILURE() << "expected an Error naming " << c.expect;
+    } catch (const Error& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(c.expect), std::string::npos) << what;
+      EXPECT_NE(what.find("implausible"), std::string::npos) << what;
+    }
+  }
+  // the generated landmarks themselves pass, every one with a high confidence
+  for (const auto& k : checkLandmarks(src.body, src.anatomy)) {
+    EXPECT_TRUE(k.plausible) << k.name << ": " << k.fault;
+    EXPECT_GT(k.confidence, 0.5) << k.name;
+  }
+  // and the report carries the checks
+  const nlohmann::json j = anatomyReportJson(src.body, src.anatomy);
+  for (const auto& n : landmarkNames()) EXPECT_TRUE(j["landmark_checks"][n]["plausible"].get<bool>()) << n;
+}
+
+} // namespace
+} // namespace stylevo
