@@ -1,13 +1,10 @@
 #include "core/pattern/flatten.h"
 
+#include "core/pattern/arap_solve.h"
 #include "core/util/error.h"
-
-#include <Eigen/SparseCholesky>
-#include <Eigen/SparseCore>
 
 #include <algorithm>
 #include <cmath>
-#include <set>
 #include <vector>
 
 namespace stylevo {
@@ -40,18 +37,23 @@ Eigen::MatrixX2d fitBoundary(const PanelMesh& m, const Eigen::MatrixX2d& uv, con
   // length is its 3D length. Forcing every edge to its 3D length instead puts back the cut's small zigzag, which
   // ARAP straightened, by bulging the boundary (measured: +17-25 % area on the large exemplar panels).
   if (!m.boundaryNeighbour.empty()) {
+    // Arcs: runs of one neighbour, also split at junctions (where a seam of the pattern ends), so every seam's
+    // 2D length is its 3D length.
+    auto breakAt = [&](int i) {
+      return m.boundaryNeighbour[(i + n - 1) % n] != m.boundaryNeighbour[i] ||
+             (!m.boundaryJunction.empty() && m.boundaryJunction[i]);
+    };
     int start = 0;
-    while (start < n && m.boundaryNeighbour[(start + n - 1) % n] == m.boundaryNeighbour[start]) ++start;
+    while (start < n && !breakAt(start)) ++start;
     if (start == n) start = 0;
     for (int j = 0; j < n;) {
-      const int nb = m.boundaryNeighbour[(start + j) % n];
       int k = j;
       double l3 = 0.0, l2 = 0.0;
-      while (k < n && m.boundaryNeighbour[(start + k) % n] == nb) {
+      do {
         l3 += target[(start + k) % n];
         l2 += e[(start + k) % n].norm();
         ++k;
-      }
+      } while (k < n && !breakAt((start + k) % n));
       if (l2 > 0.0)
         for (int q = j; q < k; ++q) target[(start + q) % n] = e[(start + q) % n].norm() * (l3 / l2);
       j = k;
@@ -113,6 +115,21 @@ PanelDistortion measureDistortion(const PanelMesh& m, const Eigen::MatrixX2d& uv
     stretch.push_back({std::max(s1 - 1.0, 1.0 - s2), area3});
   }
   d.areaRatio = d.area3d > 0.0 ? d.area2d / d.area3d : 0.0;
+  // Total Gaussian curvature: angle defects of the interior vertices.
+  {
+    std::vector<double> angleSum(m.positions.rows(), 0.0);
+    std::vector<bool> onBoundary(m.positions.rows(), false);
+    for (int v : m.boundary) onBoundary[v] = true;
+    for (int f = 0; f < nf; ++f)
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector3d p = m.positions.row(m.faces(f, k));
+        const Eigen::Vector3d u = m.positions.row(m.faces(f, (k + 1) % 3)).transpose() - p;
+        const Eigen::Vector3d w = m.positions.row(m.faces(f, (k + 2) % 3)).transpose() - p;
+        angleSum[m.faces(f, k)] += std::atan2(u.cross(w).norm(), u.dot(w));
+      }
+    for (int v = 0; v < m.positions.rows(); ++v)
+      if (!onBoundary[v]) d.angleDefect += 2.0 * M_PI - angleSum[v];
+  }
   std::sort(stretch.begin(), stretch.end());
   double total = 0.0;
   for (const auto& s : stretch) total += s.second;
@@ -139,77 +156,27 @@ PanelDistortion measureDistortion(const PanelMesh& m, const Eigen::MatrixX2d& uv
 
 FlatPanel flattenPanel(const PanelMesh& m, const std::string& name, const FlattenOptions& options) {
   FlatPanel out;
-  bool lscm = false;
-  out.uv = arapFlatten(m.positions, m.faces, name, options.arap, &lscm);
+  ArapReport arap;
+  out.uv = arapFlatten(m.positions, m.faces, name, options.arap, &arap);
+  const int freeFlipped = countFlipped(m.faces, out.uv);
+  const double freeAreaRatio = measureDistortion(m, out.uv, options.areaDistortionBound).areaRatio;
+  // Seam-length fit: the boundary moved to its fitted polygon and held there, the interior re-solved by ARAP from
+  // the free map (moving the boundary alone, or extending its displacement harmonically, folds the slivers
+  // along the seams).
   const Eigen::MatrixX2d boundaryMove = fitBoundary(m, out.uv, options);
-
-  // Harmonic (uniform Laplacian) extension of the boundary displacement into the interior.
-  const int nv = static_cast<int>(m.positions.rows());
-  std::vector<int> boundaryIndex(nv, -1);
-  for (size_t i = 0; i < m.boundary.size(); ++i) boundaryIndex[m.boundary[i]] = static_cast<int>(i);
-  std::vector<int> interiorIndex(nv, -1);
-  int ni = 0;
-  for (int v = 0; v < nv; ++v)
-    if (boundaryIndex[v] < 0) interiorIndex[v] = ni++;
-  std::set<std::pair<int, int>> edges;
-  for (int f = 0; f < m.faces.rows(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      const int a = m.faces(f, k), b = m.faces(f, (k + 1) % 3);
-      edges.insert({std::min(a, b), std::max(a, b)});
-    }
-  Eigen::MatrixX2d move = Eigen::MatrixX2d::Zero(nv, 2);
-  for (int v = 0; v < nv; ++v)
-    if (boundaryIndex[v] >= 0) move.row(v) = boundaryMove.row(boundaryIndex[v]);
-  if (ni > 0) {
-    std::vector<Eigen::Triplet<double>> triplets;
-    Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(ni, 2);
-    std::vector<double> diagonal(ni, 0.0);
-    for (const auto& [a, b] : edges)
-      for (int s = 0; s < 2; ++s) {
-        const int v = s ? b : a, w = s ? a : b;
-        if (interiorIndex[v] < 0) continue;
-        diagonal[interiorIndex[v]] += 1.0;
-        if (interiorIndex[w] >= 0)
-          triplets.emplace_back(interiorIndex[v], interiorIndex[w], -1.0);
-        else
-          rhs.row(interiorIndex[v]) += move.row(w);
-      }
-    for (int i = 0; i < ni; ++i) triplets.emplace_back(i, i, diagonal[i]);
-    Eigen::SparseMatrix<double> L(ni, ni);
-    L.setFromTriplets(triplets.begin(), triplets.end());
-    const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(L);
-    if (solver.info() != Eigen::Success) throw Error(name + ": interior fit failed to factorise");
-    const Eigen::MatrixX2d x = solver.solve(rhs);
-    for (int v = 0; v < nv; ++v)
-      if (interiorIndex[v] >= 0) move.row(v) = x.row(interiorIndex[v]);
+  std::vector<bool> fixed(m.positions.rows(), false);
+  for (size_t i = 0; i < m.boundary.size(); ++i) {
+    out.uv.row(m.boundary[i]) += boundaryMove.row(static_cast<int>(i));
+    fixed[m.boundary[i]] = true;
   }
-  out.uv += move;
-  // Untangle: the fit can fold a few slivers by the seam; their interior corners move to the mean of their
-  // neighbours (boundary points, and so the seam lengths, stay) until nothing is flipped.
-  std::vector<std::vector<int>> ring(nv);
-  for (const auto& [a, b] : edges) {
-    ring[a].push_back(b);
-    ring[b].push_back(a);
-  }
-  for (int round = 0; round < 200; ++round) {
-    std::set<int> movable;
-    for (int f = 0; f < m.faces.rows(); ++f) {
-      const Eigen::Vector2d a = out.uv.row(m.faces(f, 0)), b = out.uv.row(m.faces(f, 1)), c = out.uv.row(m.faces(f, 2));
-      const Eigen::Vector2d u = b - a, v = c - a;
-      if (u.x() * v.y() - u.y() * v.x() > 0.0) continue;
-      for (int k = 0; k < 3; ++k)
-        if (interiorIndex[m.faces(f, k)] >= 0) movable.insert(m.faces(f, k));
-    }
-    if (movable.empty()) break;
-    for (int v : movable) {
-      Eigen::RowVector2d mean = Eigen::RowVector2d::Zero();
-      for (int w : ring[v]) mean += out.uv.row(w);
-      out.uv.row(v) = mean / static_cast<double>(ring[v].size());
-    }
-  }
+  arapSolve(m.positions, m.faces, fixed, out.uv, name, {options.arap.iterations, options.arap.tolerance});
+  // A few triangles by strongly saddle-shaped vertices (the crotch, the armpits) fold in ARAP's own minimum:
+  // their interior corners move into the kernel of their 1-ring (the boundary, and so the seam lengths, stays).
+  untangle(m.faces, fixed, out.uv);
   out.distortion = measureDistortion(m, out.uv, options.areaDistortionBound);
-  out.distortion.lscmFallback = lscm;
-  out.distortion.flagged = out.distortion.flagged || lscm || out.distortion.flippedTriangles > 0;
+  out.distortion.freeFlipped = freeFlipped;
+  out.distortion.freeAreaRatio = freeAreaRatio;
+  out.distortion.flagged = out.distortion.flagged || out.distortion.flippedTriangles > 0;
   return out;
 }
 

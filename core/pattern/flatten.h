@@ -4,10 +4,17 @@
 // stitching"), so each seam's 2D length equals its 3D length and both sides of a seam match.
 //
 // Boundary fit: local/global iterations on the boundary polygon alone: each seam edge (sewn to a neighbour or to
-// the other side of a cut) takes its current direction at its 3D length, the closure gap is spread over the edges
-// by weighted least squares (garment edges, which nothing is sewn to, take up most of it), repeated until every
-// seam edge is within lengthTolerance; the interior follows the boundary's displacement harmonically (uniform
-// Laplacian), which keeps the ARAP shape inside. Distortion is measured after the fit.
+// the other side of a cut) takes its current direction, at a length scaled so each seam (a run between two
+// junctions) has its 3D length; the closure gap is spread over the edges by weighted least squares (garment edges,
+// which nothing is sewn to, take up most of it), repeated until every seam edge is within lengthTolerance. The
+// boundary is then held at the fitted polygon and the interior re-solved by ARAP (arap_solve.h) from the free map,
+// and the few triangles folded by strongly saddle-shaped vertices are untangled (interior vertices only). Moving the
+// boundary alone and following it harmonically, as before, folded 700-13 000 triangles on some exemplars.
+//
+// Keeping the boundary lengths fixes the area a curved piece can have: a piece of total Gaussian curvature K
+// (angleDefect) flattened with its boundary length grows by about -K / (4 pi) of its area (a geodesic disc:
+// L^2 / 4 pi against its area), so the saddle-shaped pieces by the crotch and the armpits (K from -2 to -10) are
+// flagged past the 3 % bound while their free ARAP maps are within 1 %. Distortion is measured after the fit.
 #include "core/pattern/arap_flatten.h"
 #include "core/pattern/panel_mesh.h"
 
@@ -28,8 +35,12 @@ struct PanelDistortion {
   double p95Stretch = 0.0;         // area-weighted 95th percentile
   int flippedTriangles = 0;        // 2D signed area <= 0
   double maxEdgeLengthError = 0.0; // relative, over the seam edges (not garment edges) after the fit
-  bool flagged = false;            // |areaRatio - 1| > areaDistortionBound, flipped triangles, or the LSCM fallback
-  bool lscmFallback = false;       // ARAP's system was singular: CGAL's LSCM map was used
+  bool flagged = false;            // |areaRatio - 1| > areaDistortionBound, or flipped triangles
+  double freeAreaRatio = 1.0;      // of the free-boundary ARAP map, before the seam-length fit
+  int freeFlipped = 0;             // flipped triangles of the free-boundary ARAP map
+  double angleDefect = 0.0;        // radians: sum over interior vertices of 2 pi - their angles (total Gaussian
+                                   // curvature; a piece that keeps its boundary lengths cannot keep its area
+                                   // unless this is near 0)
 };
 
 struct FlatPanel {
@@ -37,7 +48,7 @@ struct FlatPanel {
   PanelDistortion distortion;
 };
 
-// Throws Error naming the panel when ARAP fails.
+// Throws Error naming the panel when LSCM or ARAP fail.
 FlatPanel flattenPanel(const PanelMesh& mesh, const std::string& name, const FlattenOptions& options = {});
 
 // Distortion of a given map (used after scaling, e.g. stretch reduction).

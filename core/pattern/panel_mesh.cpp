@@ -368,6 +368,19 @@ PanelMeshes extractPanelMeshes(const Body& domain, const DesignField& field, con
         if (q != p) m.boundaryNeighbour[i] = q;
     }
   }
+  // Junctions: global points where any panel's boundary changes neighbour (a seam between two panels ends where a
+  // third panel or the garment edge meets it).
+  std::set<int> junctions;
+  for (const PanelMesh& m : out.panels) {
+    const int n = static_cast<int>(m.boundary.size());
+    for (int i = 0; i < n; ++i)
+      if (m.boundaryNeighbour[(i + n - 1) % n] != m.boundaryNeighbour[i]) junctions.insert(m.pointId[m.boundary[i]]);
+  }
+  for (PanelMesh& m : out.panels) {
+    m.boundaryJunction.assign(m.boundary.size(), false);
+    for (size_t i = 0; i < m.boundary.size(); ++i)
+      m.boundaryJunction[i] = junctions.count(m.pointId[m.boundary[i]]) > 0;
+  }
   return out;
 }
 

@@ -41,6 +41,9 @@ struct PanelMesh {
   std::vector<int> domainVertex;      // #v: domain vertex, or -1 for a cut point
   std::vector<int> boundary;          // the single boundary loop, interior to the left (face orientation)
   std::vector<int> boundaryNeighbour; // per boundary edge boundary[i] -> boundary[i+1]: panel, kGarmentEdge, kCutEdge
+  std::vector<bool> boundaryJunction; // per boundary point: a seam starts here (the neighbour changes on this or
+                                      // another panel's boundary at this point); empty: where boundaryNeighbour
+                                      // changes
   int loopsBefore = 0;                // boundary loops before cutting (1 for a disc)
   std::vector<PanelCutPath> cuts;     // cuts made to open the panel (loopsBefore - 1 of them)
   double area = 0.0;                  // cm^2

@@ -39,9 +39,10 @@ const std::vector<std::unique_ptr<Built>>& patterns() {
       double worstArea = 0.0;
       for (const auto& p : b->pattern.pieces) worstArea = std::max(worstArea, std::abs(p.distortion.areaRatio - 1.0));
       for (const auto& p : b->pattern.pieces)
-        std::printf("  %-28s area %.4f max %.3f p95 %.3f flips %d spread %.1f\n", p.name.c_str(),
-                    p.distortion.areaRatio, p.distortion.maxStretch, p.distortion.p95Stretch,
-                    p.distortion.flippedTriangles, p.grainSpread);
+        std::printf("  %-28s area %.4f (free %.4f) max %.3f p95 %.3f flips %d (free %d) defect %.3f spread %.1f\n",
+                    p.name.c_str(), p.distortion.areaRatio, p.distortion.freeAreaRatio, p.distortion.maxStretch,
+                    p.distortion.p95Stretch, p.distortion.flippedTriangles, p.distortion.freeFlipped,
+                    p.distortion.angleDefect, p.grainSpread);
       int flips = 0, flagged = 0;
       double a2 = 0.0;
       for (const auto& p : b->pattern.pieces) {
@@ -51,8 +52,18 @@ const std::vector<std::unique_ptr<Built>>& patterns() {
       }
       std::printf("%-16s flips %d flagged %d area sum %.4f\n", info.name.c_str(), flips, flagged,
                   a2 / domain.surface.totalArea());
-      std::printf("%-16s %2zu pieces, marker %.1f cm, utilisation %.3f, worst area %.4f, %.2f s\n", info.name.c_str(),
-                  b->pattern.pieces.size(), b->pattern.layout.length, b->pattern.layout.utilisation, worstArea, sec);
+      double p95 = 0.0, seamError = 0.0;
+      int lscm = 0;
+      for (const auto& p : b->pattern.pieces) {
+        p95 = std::max(p95, p.distortion.p95Stretch);
+        lscm += p.distortion.freeFlipped;
+      }
+      for (const Seam& s : b->pattern.seams)
+        seamError =
+            std::max({seamError, std::abs(s.length2dA / s.length3d - 1.0), std::abs(s.length2dB / s.length3d - 1.0)});
+      std::printf("| %-16s | %2zu | %6d | %4d | %.4f | %.3f | %.5f | %6.1f | %.3f | %.2f |\n", info.name.c_str(),
+                  b->pattern.pieces.size(), flips, lscm, worstArea, p95, seamError, b->pattern.layout.length,
+                  b->pattern.layout.utilisation, sec);
       out.push_back(std::move(b));
     }
     return out;
@@ -67,7 +78,7 @@ TEST(PatternExemplars, FlippedOrDistortedPiecesAreFlagged) {
   for (const auto& b : patterns())
     for (const auto& p : b->pattern.pieces) {
       const bool bad = p.distortion.flippedTriangles > 0 || std::abs(p.distortion.areaRatio - 1.0) > 0.03;
-      if (bad || p.distortion.lscmFallback) {
+      if (bad) {
         EXPECT_TRUE(p.distortion.flagged) << b->pattern.designName << " " << p.name;
       }
     }
@@ -77,9 +88,6 @@ TEST(PatternExemplars, SeamSidesHaveEqualLengths) {
   for (const auto& b : patterns())
     for (const Seam& s : b->pattern.seams) {
       SCOPED_TRACE(b->pattern.designName);
-      // A piece whose flattening failed (flagged LSCM fallback) is not fitted reliably: reported, not sewn.
-      if (b->pattern.pieces[s.pieceA].distortion.lscmFallback || b->pattern.pieces[s.pieceB].distortion.lscmFallback)
-        continue;
       EXPECT_NEAR(s.length2dA, s.length3d, 0.005 * s.length3d);
       EXPECT_NEAR(s.length2dB, s.length3d, 0.005 * s.length3d);
       const PieceEdge& ea = b->pattern.pieces[s.pieceA].edges[s.edgeA];
