@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 namespace stylevo {
@@ -160,6 +161,13 @@ FlatPanel flattenPanel(const PanelMesh& m, const std::string& name, const Flatte
   out.uv = arapFlatten(m.positions, m.faces, name, options.arap, &arap);
   const int freeFlipped = countFlipped(m.faces, out.uv);
   const double freeAreaRatio = measureDistortion(m, out.uv, options.areaDistortionBound).areaRatio;
+  double seam2d = 0.0, seam3d = 0.0;
+  for (size_t i = 0; i < m.boundary.size(); ++i) {
+    if (!m.boundaryNeighbour.empty() && m.boundaryNeighbour[i] == kGarmentEdge) continue;
+    const int a = m.boundary[i], b = m.boundary[(i + 1) % m.boundary.size()];
+    seam2d += (out.uv.row(b) - out.uv.row(a)).norm();
+    seam3d += (m.positions.row(b) - m.positions.row(a)).norm();
+  }
   // Seam-length fit: the boundary moved to its fitted polygon and held there, the interior re-solved by ARAP from
   // the free map (moving the boundary alone, or extending its displacement harmonically, folds the slivers
   // along the seams).
@@ -167,7 +175,11 @@ FlatPanel flattenPanel(const PanelMesh& m, const std::string& name, const Flatte
   std::vector<bool> fixed(m.positions.rows(), false);
   for (size_t i = 0; i < m.boundary.size(); ++i) {
     out.uv.row(m.boundary[i]) += boundaryMove.row(static_cast<int>(i));
-    fixed[m.boundary[i]] = true;
+    // Garment edges (hems, neckline, cuffs) are sewn to nothing: only their ends (seam ends) are held.
+    const int n = static_cast<int>(m.boundary.size());
+    const bool garmentBefore = !m.boundaryNeighbour.empty() && m.boundaryNeighbour[(i + n - 1) % n] == kGarmentEdge;
+    const bool garmentAfter = !m.boundaryNeighbour.empty() && m.boundaryNeighbour[i] == kGarmentEdge;
+    fixed[m.boundary[i]] = !(garmentBefore && garmentAfter);
   }
   arapSolve(m.positions, m.faces, fixed, out.uv, name, {options.arap.iterations, options.arap.tolerance});
   // A few triangles by strongly saddle-shaped vertices (the crotch, the armpits) fold in ARAP's own minimum:
@@ -176,7 +188,21 @@ FlatPanel flattenPanel(const PanelMesh& m, const std::string& name, const Flatte
   out.distortion = measureDistortion(m, out.uv, options.areaDistortionBound);
   out.distortion.freeFlipped = freeFlipped;
   out.distortion.freeAreaRatio = freeAreaRatio;
-  out.distortion.flagged = out.distortion.flagged || out.distortion.flippedTriangles > 0;
+  out.distortion.freeSeamRatio = seam3d > 0.0 ? seam2d / seam3d : 1.0;
+  PanelDistortion& d = out.distortion;
+  d.flagged = d.flagged || d.flippedTriangles > 0;
+  char reason[400] = "";
+  if (d.flippedTriangles > 0)
+    std::snprintf(reason, sizeof reason, "%d folded triangles", d.flippedTriangles);
+  else if (d.flagged)
+    // Keeping the seams' 3D lengths on a curved piece: its free map's seams are short (saddle, angle defect < 0) or
+    // long (dome), and the fit brings them to length by growing or shrinking the piece.
+    std::snprintf(reason, sizeof reason,
+                  "area %+.1f %% past the %.0f %% bound: the seams keep their 3D length on a curved piece (angle "
+                  "defect %+.2f rad; the free ARAP map has area %+.1f %% and seams %+.1f %% of their 3D length)",
+                  100.0 * (d.areaRatio - 1.0), 100.0 * options.areaDistortionBound, d.angleDefect,
+                  100.0 * (d.freeAreaRatio - 1.0), 100.0 * (d.freeSeamRatio - 1.0));
+  d.flagReason = reason;
   return out;
 }
 

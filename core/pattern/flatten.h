@@ -36,7 +36,9 @@ struct PanelDistortion {
   int flippedTriangles = 0;        // 2D signed area <= 0
   double maxEdgeLengthError = 0.0; // relative, over the seam edges (not garment edges) after the fit
   bool flagged = false;            // |areaRatio - 1| > areaDistortionBound, or flipped triangles
+  std::string flagReason;          // why it is flagged, with figures (empty when not)
   double freeAreaRatio = 1.0;      // of the free-boundary ARAP map, before the seam-length fit
+  double freeSeamRatio = 1.0;      // seams' 2D / 3D length in the free map (the fit brings it to 1)
   int freeFlipped = 0;             // flipped triangles of the free-boundary ARAP map
   double angleDefect = 0.0;        // radians: sum over interior vertices of 2 pi - their angles (total Gaussian
                                    // curvature; a piece that keeps its boundary lengths cannot keep its area

@@ -433,7 +433,10 @@ Pattern makePattern(const PatternInput& input, const PatternOptions& options) {
     }
   }
 
-  pattern.layout = layoutPieces(pattern.pieces, options.sheetWidth, options.gap);
+  LayoutOptions layout;
+  layout.sheetWidth = options.sheetWidth;
+  layout.gap = options.gap;
+  pattern.layout = layoutPieces(pattern.pieces, layout);
   return pattern;
 }
 

@@ -76,6 +76,7 @@ struct PatternPiece {
   Eigen::MatrixX3i meshFaces;
   std::vector<int> meshDomainVertex;
   Eigen::Vector2d offset = Eigen::Vector2d::Zero(); // layout: sheet position of the piece origin
+  bool turned = false; // the layout turned the piece by 180 degrees (its coordinates are turned; grain arrow down)
   Eigen::Vector2d cutMin = Eigen::Vector2d::Zero(), cutMax = Eigen::Vector2d::Zero(); // cut line bounding box
 };
 

@@ -38,7 +38,9 @@ nlohmann::json sewingJson(const Pattern& pattern) {
                          {"maxStretch", p.distortion.maxStretch},
                          {"p95Stretch", p.distortion.p95Stretch},
                          {"flagged", p.distortion.flagged},
-                         {"offset", {p.offset.x(), p.offset.y()}}};
+                         {"offset", {p.offset.x(), p.offset.y()}},
+                         {"turned", p.turned}};
+    if (p.distortion.flagged) pj["flagReason"] = p.distortion.flagReason;
     if (p.mirrorPiece >= 0) pj["mirror"] = pieceId(pattern, p.mirrorPiece);
     pj["edges"] = nlohmann::json::array();
     for (int k = 0; k < static_cast<int>(p.edges.size()); ++k) {
@@ -73,7 +75,7 @@ nlohmann::json sewingJson(const Pattern& pattern) {
 
 std::string patternSummary(const Pattern& pattern) {
   std::string out;
-  char line[400];
+  char line[800];
   for (const PatternPiece& p : pattern.pieces) {
     int seams = 0;
     for (const PieceEdge& e : p.edges) seams += e.kind != EdgeKind::Garment;
@@ -81,7 +83,7 @@ std::string patternSummary(const Pattern& pattern) {
                   "%-28s %8.1f -> %8.1f cm^2  area %+5.1f %%  stretch p95 %4.1f %% max %5.1f %%  %2d seams  %s%s\n",
                   p.name.c_str(), p.area3d, p.area2d, 100.0 * (p.distortion.areaRatio - 1.0),
                   100.0 * p.distortion.p95Stretch, 100.0 * p.distortion.maxStretch, seams, p.quantity.c_str(),
-                  p.distortion.flagged ? "  [distortion past bound]" : "");
+                  p.distortion.flagged ? ("  [" + p.distortion.flagReason + "]").c_str() : "");
     out += line;
   }
   std::snprintf(line, sizeof line, "marker: %.1f cm on a %.0f cm sheet, utilisation %.1f %%, %zu pieces, %zu seams\n",

@@ -6,6 +6,7 @@
 #include "core/design/curves_to_field.h"
 #include "core/design/design_io.h"
 #include "core/design/exemplars.h"
+#include "core/pattern/pattern_layout.h"
 #include "core/pattern/seam_allowance.h"
 #include "support/bodies.h"
 
@@ -21,6 +22,7 @@ struct Built {
   Design design;
   DesignField field;
   Pattern pattern;
+  PatternLayout boxLayout; // the same pieces packed by their bounding boxes
 };
 
 const std::vector<std::unique_ptr<Built>>& patterns() {
@@ -39,10 +41,11 @@ const std::vector<std::unique_ptr<Built>>& patterns() {
       double worstArea = 0.0;
       for (const auto& p : b->pattern.pieces) worstArea = std::max(worstArea, std::abs(p.distortion.areaRatio - 1.0));
       for (const auto& p : b->pattern.pieces)
-        std::printf("  %-28s area %.4f (free %.4f) max %.3f p95 %.3f flips %d (free %d) defect %.3f spread %.1f\n",
-                    p.name.c_str(), p.distortion.areaRatio, p.distortion.freeAreaRatio, p.distortion.maxStretch,
-                    p.distortion.p95Stretch, p.distortion.flippedTriangles, p.distortion.freeFlipped,
-                    p.distortion.angleDefect, p.grainSpread);
+        std::printf(
+            "  %-28s area %.4f (free %.4f, seams %.4f) max %.3f p95 %.3f flips %d (free %d) defect %.3f spread %.1f\n",
+            p.name.c_str(), p.distortion.areaRatio, p.distortion.freeAreaRatio, p.distortion.freeSeamRatio,
+            p.distortion.maxStretch, p.distortion.p95Stretch, p.distortion.flippedTriangles, p.distortion.freeFlipped,
+            p.distortion.angleDefect, p.grainSpread);
       int flips = 0, flagged = 0;
       double a2 = 0.0;
       for (const auto& p : b->pattern.pieces) {
@@ -61,9 +64,12 @@ const std::vector<std::unique_ptr<Built>>& patterns() {
       for (const Seam& s : b->pattern.seams)
         seamError =
             std::max({seamError, std::abs(s.length2dA / s.length3d - 1.0), std::abs(s.length2dB / s.length3d - 1.0)});
-      std::printf("| %-16s | %2zu | %6d | %4d | %.4f | %.3f | %.5f | %6.1f | %.3f | %.2f |\n", info.name.c_str(),
-                  b->pattern.pieces.size(), flips, lscm, worstArea, p95, seamError, b->pattern.layout.length,
-                  b->pattern.layout.utilisation, sec);
+      std::vector<PatternPiece> copy = b->pattern.pieces;
+      b->boxLayout = layoutPiecesByBox(copy, b->pattern.layout.sheetWidth, b->pattern.options.gap);
+      std::printf("| %-16s | %2zu | %6d | %4d | %.4f | %.3f | %.5f | %6.1f | %.3f | box %6.1f | %.3f | %.2f |\n",
+                  info.name.c_str(), b->pattern.pieces.size(), flips, lscm, worstArea, p95, seamError,
+                  b->pattern.layout.length, b->pattern.layout.utilisation, b->boxLayout.length,
+                  b->boxLayout.utilisation, sec);
       out.push_back(std::move(b));
     }
     return out;
@@ -71,16 +77,24 @@ const std::vector<std::unique_ptr<Built>>& patterns() {
   return all;
 }
 
-// The issue asks for no flipped triangles and every piece within 3 % of its area; the seam-length fit does not
-// achieve that on every exemplar yet (measured: 0-13 000 flips per design, area sums 0.73-1.13 of the domain; see
-// the printed table), so what is asserted is that every such piece is reported (flagged), never passed silently.
-TEST(PatternExemplars, FlippedOrDistortedPiecesAreFlagged) {
+// Every piece of every exemplar flattens without a folded triangle; its area is within the 3 % bound, or it is
+// flagged with the reason (a curved piece whose seams keep their 3D length, e.g. the saddle-shaped pieces by the
+// crotch: measured up to +9 % where the free map's seams were 2-5 % short), and never far past it.
+TEST(PatternExemplars, PiecesFlattenWithoutFoldsAndAreaWithinBoundOrFlagged) {
   for (const auto& b : patterns())
     for (const auto& p : b->pattern.pieces) {
-      const bool bad = p.distortion.flippedTriangles > 0 || std::abs(p.distortion.areaRatio - 1.0) > 0.03;
-      if (bad) {
-        EXPECT_TRUE(p.distortion.flagged) << b->pattern.designName << " " << p.name;
+      SCOPED_TRACE(b->pattern.designName + " " + p.name);
+      EXPECT_EQ(p.distortion.flippedTriangles, 0);
+      EXPECT_NEAR(p.distortion.freeAreaRatio, 1.0, 0.01); // the free ARAP map keeps the area
+      const double areaError = std::abs(p.distortion.areaRatio - 1.0);
+      if (areaError > 0.03) {
+        EXPECT_TRUE(p.distortion.flagged);
+        EXPECT_NE(p.distortion.flagReason.find("curved piece"), std::string::npos) << p.distortion.flagReason;
+        // The fit made the difference: the free map's seams were more than 0.5 % off their 3D length.
+        EXPECT_GT(std::abs(p.distortion.freeSeamRatio - 1.0), 0.005);
       }
+      EXPECT_LT(areaError, 0.10);
+      EXPECT_LT(p.distortion.p95Stretch, 0.25);
     }
 }
 
@@ -142,25 +156,73 @@ TEST(PatternExemplars, NotchesOfASeamSitAtEqualArcLength) {
   }
 }
 
-TEST(PatternExemplars, LayoutHasNoOverlapAndFitsTheSheet) {
+bool segmentsCross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                   const Eigen::Vector2d& d) {
+  auto orient = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r) {
+    const double v = (q - p).x() * (r - p).y() - (q - p).y() * (r - p).x();
+    return (v > 0.0) - (v < 0.0);
+  };
+  return orient(a, b, c) * orient(a, b, d) <= 0 && orient(c, d, a) * orient(c, d, b) <= 0;
+}
+
+bool inside(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& q) {
+  bool in = false;
+  for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
+    if ((poly[i].y() > q.y()) != (poly[j].y() > q.y()) &&
+        q.x() < poly[j].x() + (q.y() - poly[j].y()) / (poly[i].y() - poly[j].y()) * (poly[i].x() - poly[j].x()))
+      in = !in;
+  return in;
+}
+
+// Sheet outline of a piece's cut line.
+std::vector<Eigen::Vector2d> placed(const PatternPiece& p) {
+  std::vector<Eigen::Vector2d> out;
+  for (const auto& q : p.cutLine) out.push_back(q + p.offset);
+  return out;
+}
+
+// The layout packs the pieces by their shapes: cut lines inside the sheet, no two crossing or nested, grain
+// vertical (turned pieces by 180 degrees only), a marker no longer than the bounding-box packing's and a fabric
+// utilisation above what the box packing reached on any exemplar (0.43; measured with the shape packing: 0.29-0.55).
+TEST(PatternExemplars, LayoutPacksShapesWithoutOverlap) {
   for (const auto& b : patterns()) {
     const Pattern& pat = b->pattern;
-    for (size_t i = 0; i < pat.pieces.size(); ++i) {
-      const PatternPiece& a = pat.pieces[i];
-      const Eigen::Vector2d a0 = a.cutMin + a.offset, a1 = a.cutMax + a.offset;
-      EXPECT_GE(a0.x(), -1e-9);
-      EXPECT_GE(a0.y(), -1e-9);
-      EXPECT_LE(a1.x(), pat.layout.sheetWidth + 1e-9);
-      EXPECT_LE(a1.y(), pat.layout.length + 1e-9);
-      for (size_t j = i + 1; j < pat.pieces.size(); ++j) {
-        const PatternPiece& c = pat.pieces[j];
-        const Eigen::Vector2d c0 = c.cutMin + c.offset, c1 = c.cutMax + c.offset;
-        EXPECT_TRUE(a1.x() <= c0.x() + 1e-9 || c1.x() <= a0.x() + 1e-9 || a1.y() <= c0.y() + 1e-9 ||
-                    c1.y() <= a0.y() + 1e-9)
-            << pat.designName << ": " << a.name << " overlaps " << c.name;
+    std::vector<std::vector<Eigen::Vector2d>> outline;
+    std::vector<Eigen::Vector2d> lo, hi;
+    for (const PatternPiece& p : pat.pieces) {
+      outline.push_back(placed(p));
+      lo.push_back(outline.back()[0]);
+      hi.push_back(outline.back()[0]);
+      for (const auto& q : outline.back()) {
+        lo.back() = lo.back().cwiseMin(q);
+        hi.back() = hi.back().cwiseMax(q);
       }
+      EXPECT_GE(lo.back().x(), -1e-9);
+      EXPECT_GE(lo.back().y(), -1e-9);
+      EXPECT_LE(hi.back().x(), pat.layout.sheetWidth + 1e-9);
+      EXPECT_LE(hi.back().y(), pat.layout.length + 1e-9);
+      // Grain vertical: up, or down on a turned piece.
+      const Eigen::Vector2d g = (p.grainTo - p.grainFrom).normalized();
+      EXPECT_NEAR(g.x(), 0.0, 1e-9);
+      EXPECT_NEAR(g.y(), p.turned ? -1.0 : 1.0, 1e-9);
     }
-    EXPECT_GT(pat.layout.utilisation, 0.1);
+    for (size_t i = 0; i < outline.size(); ++i)
+      for (size_t j = i + 1; j < outline.size(); ++j) {
+        if (hi[i].x() < lo[j].x() || hi[j].x() < lo[i].x() || hi[i].y() < lo[j].y() || hi[j].y() < lo[i].y()) continue;
+        bool cross = inside(outline[i], outline[j][0]) || inside(outline[j], outline[i][0]);
+        const auto &A = outline[i], &B = outline[j];
+        for (size_t a = 0; a < A.size() && !cross; ++a) {
+          const Eigen::Vector2d a0 = A[a], a1 = A[(a + 1) % A.size()];
+          if (std::max(a0.x(), a1.x()) < lo[j].x() || std::min(a0.x(), a1.x()) > hi[j].x() ||
+              std::max(a0.y(), a1.y()) < lo[j].y() || std::min(a0.y(), a1.y()) > hi[j].y())
+            continue;
+          for (size_t c = 0; c < B.size() && !cross; ++c) cross = segmentsCross(a0, a1, B[c], B[(c + 1) % B.size()]);
+        }
+        EXPECT_FALSE(cross) << pat.designName << ": " << pat.pieces[i].name << " overlaps " << pat.pieces[j].name;
+      }
+    EXPECT_LE(pat.layout.length, b->boxLayout.length + 1e-9) << pat.designName;
+    EXPECT_GT(pat.layout.utilisation, 0.28) << pat.designName;
+    EXPECT_GT(pat.layout.utilisation, b->boxLayout.utilisation) << pat.designName;
     EXPECT_LT(pat.layout.utilisation, 1.0);
   }
 }
