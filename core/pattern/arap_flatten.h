@@ -9,8 +9,8 @@
 // conformal map had area ratios 0.26-0.80 and, after the seam-length fit, 700-13 000 flipped triangles. This
 // solver's per-triangle formulation (area |J - R|^2, an SPD matrix whatever the angles, degenerate triangles
 // without weight) converges on every panel, from CGAL's LSCM start, to a map within 1 % of the 3D area; it is also
-// faster (the slow exemplar test, same machine: 30 s -> 16 s CPU). The CGAL headers are kept inside arap_flatten.cpp:
-// they take long to compile.
+// faster (the slow exemplar test, same machine: 30 s CPU before, 25 s now with 200 Anderson-accelerated iterations).
+// The CGAL headers are kept inside arap_flatten.cpp: they take long to compile.
 #include <Eigen/Dense>
 
 #include <string>
@@ -18,8 +18,8 @@
 namespace stylevo {
 
 struct ArapOptions {
-  int iterations = 60;     // local/global iterations at most
-  double tolerance = 1e-6; // stop when the energy changes by less than this, relative
+  int iterations = 200;    // local/global iterations at most (Anderson-accelerated)
+  double tolerance = 1e-7; // stop when the energy changes by less than this, relative
 };
 
 struct ArapReport {

@@ -153,23 +153,23 @@ ArapSolveResult arapSolve(const Eigen::MatrixX3d& P, const Eigen::MatrixX3i& F, 
     for (int k = 0; k < 3; ++k) J += uv.row(F(f, k)).transpose() * grad[f].col(k).transpose();
     return J;
   };
-  auto energy = [&]() {
+  // Local step: the rotation nearest each Jacobian (polar decomposition through the 2x2 SVD, det +1); returns the
+  // ARAP energy of the current map (with those rotations).
+  auto local = [&]() {
     double e = 0.0;
-    for (int f = 0; f < nf; ++f)
-      if (area[f] > 0.0) e += area[f] * (jacobian(f) - R[f]).squaredNorm();
-    return totalArea > 0.0 ? e / totalArea : 0.0;
-  };
-  double last = -1.0;
-  for (int it = 0; it < options.iterations; ++it) {
-    // Local step: the rotation nearest each Jacobian (polar decomposition through the 2x2 SVD, det +1).
     for (int f = 0; f < nf; ++f) {
       if (area[f] == 0.0) continue;
-      const Eigen::JacobiSVD<Eigen::Matrix2d> svd(jacobian(f), Eigen::ComputeFullU | Eigen::ComputeFullV);
+      const Eigen::Matrix2d J = jacobian(f);
+      const Eigen::JacobiSVD<Eigen::Matrix2d> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
       Eigen::Matrix2d U = svd.matrixU();
       if ((U * svd.matrixV().transpose()).determinant() < 0.0) U.col(1) = -U.col(1);
       R[f] = U * svd.matrixV().transpose();
+      e += area[f] * (J - R[f]).squaredNorm();
     }
-    // Global step.
+    return totalArea > 0.0 ? e / totalArea : 0.0;
+  };
+  // Global step: the free vertices minimising the energy for the current rotations.
+  auto global = [&]() {
     Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(nFree, 2);
     for (int f = 0; f < nf; ++f) {
       if (area[f] == 0.0) continue;
@@ -183,18 +183,76 @@ ArapSolveResult arapSolve(const Eigen::MatrixX3d& P, const Eigen::MatrixX3i& F, 
         rhs.row(i) += area[f] * b.transpose();
       }
     }
-    const Eigen::MatrixX2d x = solver.solve(rhs);
+    Eigen::MatrixX2d x = solver.solve(rhs);
     if (solver.info() != Eigen::Success || !x.allFinite()) throw Error(name + ": ARAP global step failed");
+    return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(x.data(), 2 * nFree));
+  };
+  auto freeOf = [&]() {
+    Eigen::VectorXd x(2 * nFree);
     for (int v = 0; v < nv; ++v)
-      if (index[v] >= 0) uv.row(v) = x.row(index[v]);
+      if (index[v] >= 0) x(index[v]) = uv(v, 0), x(nFree + index[v]) = uv(v, 1);
+    return x;
+  };
+  auto setFree = [&](const Eigen::VectorXd& x) {
+    for (int v = 0; v < nv; ++v)
+      if (index[v] >= 0) uv(v, 0) = x(index[v]), uv(v, 1) = x(nFree + index[v]);
+  };
+  // Anderson acceleration of the local/global fixed point x -> G(x) (Peng et al. 2018, "Anderson Acceleration for
+  // Geometry Optimization and Physics Simulation"): the next iterate mixes the last `depth` steps; an accelerated
+  // iterate that raises the energy is dropped for the plain step, so the energy never increases.
+  constexpr int depth = 5;
+  std::vector<Eigen::VectorXd> dG, dF; // differences of successive G(x) and of residuals G(x) - x
+  Eigen::VectorXd x = freeOf(), gPrev, fPrev, gPlain;
+  double accepted = std::numeric_limits<double>::infinity(), last = -1.0;
+  bool accelerated = false;
+  for (int it = 0; it < options.iterations; ++it) {
+    double e = local();
+    if (accelerated && e >= accepted) {
+      // Reject the accelerated iterate: back to the plain step, forget the history.
+      x = gPlain;
+      setFree(x);
+      e = local();
+      dG.clear();
+      dF.clear();
+      gPrev.resize(0);
+    }
     result.iterations = it + 1;
-    const double e = energy();
     if (last >= 0.0 && std::abs(last - e) <= options.tolerance * std::max(e, 1e-12)) {
       last = e;
       break;
     }
-    last = e;
+    last = accepted = e;
+    const Eigen::VectorXd g = global();
+    const Eigen::VectorXd f = g - x;
+    if (gPrev.size() > 0) {
+      dG.push_back(g - gPrev);
+      dF.push_back(f - fPrev);
+      if (static_cast<int>(dG.size()) > depth) {
+        dG.erase(dG.begin());
+        dF.erase(dF.begin());
+      }
+    }
+    gPrev = g;
+    fPrev = f;
+    gPlain = g;
+    accelerated = !dF.empty();
+    if (accelerated) {
+      const int m = static_cast<int>(dF.size());
+      Eigen::MatrixXd A(2 * nFree, m);
+      for (int j = 0; j < m; ++j) A.col(j) = dF[j];
+      const Eigen::VectorXd gamma = A.colPivHouseholderQr().solve(f);
+      x = g;
+      for (int j = 0; j < m; ++j) x -= gamma(j) * dG[j];
+      if (!x.allFinite()) {
+        x = g;
+        accelerated = false;
+      }
+    } else {
+      x = g;
+    }
+    setFree(x);
   }
+  if (accelerated && local() >= accepted) setFree(gPlain);
   result.energy = last;
   return result;
 }

@@ -15,7 +15,9 @@ namespace {
 // garment edges (hems, cuffs) are not sewn and keep their ARAP direction, taking up most of the closure gap
 // (weighted least squares: e_i = t_i - gap / (w_i sum 1/w), with 1/w_i the edge length, times 100 on garment
 // edges). Returns the displacement (#boundary by 2).
-Eigen::MatrixX2d fitBoundary(const PanelMesh& m, const Eigen::MatrixX2d& uv, const FlattenOptions& options) {
+Eigen::MatrixX2d fitBoundary(const PanelMesh& m, const Eigen::MatrixX2d& uv, const FlattenOptions& options,
+                             double& worstSeam) {
+  worstSeam = 0.0;
   const int n = static_cast<int>(m.boundary.size());
   std::vector<double> target(n), share(n);
   std::vector<bool> sewn(n);
@@ -55,6 +57,8 @@ Eigen::MatrixX2d fitBoundary(const PanelMesh& m, const Eigen::MatrixX2d& uv, con
         l2 += e[(start + k) % n].norm();
         ++k;
       } while (k < n && !breakAt((start + k) % n));
+      const int nb = m.boundaryNeighbour[(start + j) % n];
+      if (nb != kGarmentEdge && l3 > 0.0) worstSeam = std::max(worstSeam, std::abs(l2 / l3 - 1.0));
       if (l2 > 0.0)
         for (int q = j; q < k; ++q) target[(start + q) % n] = e[(start + q) % n].norm() * (l3 / l2);
       j = k;
@@ -161,17 +165,8 @@ FlatPanel flattenPanel(const PanelMesh& m, const std::string& name, const Flatte
   out.uv = arapFlatten(m.positions, m.faces, name, options.arap, &arap);
   const int freeFlipped = countFlipped(m.faces, out.uv);
   const double freeAreaRatio = measureDistortion(m, out.uv, options.areaDistortionBound).areaRatio;
-  double seam2d = 0.0, seam3d = 0.0;
-  for (size_t i = 0; i < m.boundary.size(); ++i) {
-    if (!m.boundaryNeighbour.empty() && m.boundaryNeighbour[i] == kGarmentEdge) continue;
-    const int a = m.boundary[i], b = m.boundary[(i + 1) % m.boundary.size()];
-    seam2d += (out.uv.row(b) - out.uv.row(a)).norm();
-    seam3d += (m.positions.row(b) - m.positions.row(a)).norm();
-  }
-  // Seam-length fit: the boundary moved to its fitted polygon and held there, the interior re-solved by ARAP from
-  // the free map (moving the boundary alone, or extending its displacement harmonically, folds the slivers
-  // along the seams).
-  const Eigen::MatrixX2d boundaryMove = fitBoundary(m, out.uv, options);
+  double worstSeam = 0.0;
+  const Eigen::MatrixX2d boundaryMove = fitBoundary(m, out.uv, options, worstSeam);
   std::vector<bool> fixed(m.positions.rows(), false);
   for (size_t i = 0; i < m.boundary.size(); ++i) {
     out.uv.row(m.boundary[i]) += boundaryMove.row(static_cast<int>(i));
@@ -188,7 +183,7 @@ FlatPanel flattenPanel(const PanelMesh& m, const std::string& name, const Flatte
   out.distortion = measureDistortion(m, out.uv, options.areaDistortionBound);
   out.distortion.freeFlipped = freeFlipped;
   out.distortion.freeAreaRatio = freeAreaRatio;
-  out.distortion.freeSeamRatio = seam3d > 0.0 ? seam2d / seam3d : 1.0;
+  out.distortion.freeSeamError = worstSeam;
   PanelDistortion& d = out.distortion;
   d.flagged = d.flagged || d.flippedTriangles > 0;
   char reason[400] = "";
@@ -199,9 +194,9 @@ FlatPanel flattenPanel(const PanelMesh& m, const std::string& name, const Flatte
     // long (dome), and the fit brings them to length by growing or shrinking the piece.
     std::snprintf(reason, sizeof reason,
                   "area %+.1f %% past the %.0f %% bound: the seams keep their 3D length on a curved piece (angle "
-                  "defect %+.2f rad; the free ARAP map has area %+.1f %% and seams %+.1f %% of their 3D length)",
+                  "defect %+.2f rad; the free ARAP map has area %+.1f %%, and a seam up to %.1f %% off its 3D length)",
                   100.0 * (d.areaRatio - 1.0), 100.0 * options.areaDistortionBound, d.angleDefect,
-                  100.0 * (d.freeAreaRatio - 1.0), 100.0 * (d.freeSeamRatio - 1.0));
+                  100.0 * (d.freeAreaRatio - 1.0), 100.0 * d.freeSeamError);
   d.flagReason = reason;
   return out;
 }

@@ -13,8 +13,9 @@
 //
 // Keeping the boundary lengths fixes the area a curved piece can have: a piece of total Gaussian curvature K
 // (angleDefect) flattened with its boundary length grows by about -K / (4 pi) of its area (a geodesic disc:
-// L^2 / 4 pi against its area), so the saddle-shaped pieces by the crotch and the armpits (K from -2 to -10) are
-// flagged past the 3 % bound while their free ARAP maps are within 1 %. Distortion is measured after the fit.
+// L^2 / 4 pi against its area), so saddle-shaped pieces by the crotch and the armpits (K from -2 to -10) can grow past
+// the 3 % bound (measured up to +5.7 % on the exemplars) while their free ARAP maps are within 1 %: flagged, with
+// the figures in flagReason. Distortion is measured after the fit.
 #include "core/pattern/arap_flatten.h"
 #include "core/pattern/panel_mesh.h"
 
@@ -38,7 +39,7 @@ struct PanelDistortion {
   bool flagged = false;            // |areaRatio - 1| > areaDistortionBound, or flipped triangles
   std::string flagReason;          // why it is flagged, with figures (empty when not)
   double freeAreaRatio = 1.0;      // of the free-boundary ARAP map, before the seam-length fit
-  double freeSeamRatio = 1.0;      // seams' 2D / 3D length in the free map (the fit brings it to 1)
+  double freeSeamError = 0.0;      // largest |2D / 3D length - 1| of a seam in the free map (the fit brings it to 0)
   int freeFlipped = 0;             // flipped triangles of the free-boundary ARAP map
   double angleDefect = 0.0;        // radians: sum over interior vertices of 2 pi - their angles (total Gaussian
                                    // curvature; a piece that keeps its boundary lengths cannot keep its area

@@ -41,11 +41,11 @@ const std::vector<std::unique_ptr<Built>>& patterns() {
       double worstArea = 0.0;
       for (const auto& p : b->pattern.pieces) worstArea = std::max(worstArea, std::abs(p.distortion.areaRatio - 1.0));
       for (const auto& p : b->pattern.pieces)
-        std::printf(
-            "  %-28s area %.4f (free %.4f, seams %.4f) max %.3f p95 %.3f flips %d (free %d) defect %.3f spread %.1f\n",
-            p.name.c_str(), p.distortion.areaRatio, p.distortion.freeAreaRatio, p.distortion.freeSeamRatio,
-            p.distortion.maxStretch, p.distortion.p95Stretch, p.distortion.flippedTriangles, p.distortion.freeFlipped,
-            p.distortion.angleDefect, p.grainSpread);
+        std::printf("  %-28s area %.4f (free %.4f, seam error %.4f) max %.3f p95 %.3f flips %d (free %d) defect %.3f "
+                    "spread %.1f\n",
+                    p.name.c_str(), p.distortion.areaRatio, p.distortion.freeAreaRatio, p.distortion.freeSeamError,
+                    p.distortion.maxStretch, p.distortion.p95Stretch, p.distortion.flippedTriangles,
+                    p.distortion.freeFlipped, p.distortion.angleDefect, p.grainSpread);
       int flips = 0, flagged = 0;
       double a2 = 0.0;
       for (const auto& p : b->pattern.pieces) {
@@ -79,7 +79,7 @@ const std::vector<std::unique_ptr<Built>>& patterns() {
 
 // Every piece of every exemplar flattens without a folded triangle; its area is within the 3 % bound, or it is
 // flagged with the reason (a curved piece whose seams keep their 3D length, e.g. the saddle-shaped pieces by the
-// crotch: measured up to +9 % where the free map's seams were 2-5 % short), and never far past it.
+// crotch: measured up to +5.7 %, where a seam of the free map was 2-6 % off its length), and never far past it.
 TEST(PatternExemplars, PiecesFlattenWithoutFoldsAndAreaWithinBoundOrFlagged) {
   for (const auto& b : patterns())
     for (const auto& p : b->pattern.pieces) {
@@ -91,7 +91,7 @@ TEST(PatternExemplars, PiecesFlattenWithoutFoldsAndAreaWithinBoundOrFlagged) {
         EXPECT_TRUE(p.distortion.flagged);
         EXPECT_NE(p.distortion.flagReason.find("curved piece"), std::string::npos) << p.distortion.flagReason;
         // The fit made the difference: the free map's seams were more than 0.5 % off their 3D length.
-        EXPECT_GT(std::abs(p.distortion.freeSeamRatio - 1.0), 0.005);
+        EXPECT_GT(p.distortion.freeSeamError, 0.005);
       }
       EXPECT_LT(areaError, 0.10);
       EXPECT_LT(p.distortion.p95Stretch, 0.25);
