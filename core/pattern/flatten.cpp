@@ -176,6 +176,7 @@ FlatPanel flattenPanel(const PanelMesh& m, const std::string& name, const Flatte
     const bool garmentAfter = !m.boundaryNeighbour.empty() && m.boundaryNeighbour[i] == kGarmentEdge;
     fixed[m.boundary[i]] = !(garmentBefore && garmentAfter);
   }
+  if (std::find(fixed.begin(), fixed.end(), true) == fixed.end()) fixed[m.boundary[0]] = true; // no seam at all
   arapSolve(m.positions, m.faces, fixed, out.uv, name, {options.arap.iterations, options.arap.tolerance});
   // A few triangles by strongly saddle-shaped vertices (the crotch, the armpits) fold in ARAP's own minimum:
   // their interior corners move into the kernel of their 1-ring (the boundary, and so the seam lengths, stays).
