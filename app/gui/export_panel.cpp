@@ -2,7 +2,11 @@
 
 #include "app/gui/design_export.h"
 #include "app/gui/ui_widgets.h"
+#include "core/pattern/pattern_export.h"
+#include "core/util/error.h"
 #include "render/body_geometry.h"
+
+#include <cstdio>
 
 namespace stylevo::gui {
 
@@ -45,6 +49,37 @@ void ExportPanel::draw(AppState& app) {
       }
       exportDesignGlb(p, app.design->design, app.design->panels, app.workspace->surface(), options);
     });
+  // Pattern pieces: flattening takes seconds, so it runs as a job ("pattern" lane) on the design as it is now.
+  const bool haveDomain = have && app.workspace->domain();
+  ImGui::BeginDisabled(!haveDomain || app.jobs().busy("pattern"));
+  if (ImGui::Button("Pattern (SVG / DXF / PDF)", ImVec2(-1, 0))) {
+    auto ws = app.design->workspace;
+    auto design = std::make_shared<const Design>(app.design->design);
+    auto field = std::make_shared<const DesignField>(app.design->field);
+    const std::string dir = base + "_pattern";
+    app.jobs().submit("pattern", "pattern -> " + dir, [&app, ws, design, field, dir]() -> JobScheduler::Work {
+      return [&app, ws, design, field, dir](const CancelToken&) -> JobScheduler::Apply {
+        const GarmentDomain* domain = ws->domain();
+        if (!domain) throw Error("pattern: the body has no garment domain");
+        Design named = *design;
+        if (named.name.empty()) named.name = dir;
+        const BodyMeasurements size = ws->measured() ? *ws->measured() : presetMeasurements(BodyPreset::Male);
+        const Pattern pattern = makePattern({domain, &named, field.get(), measurementsLabel(size)});
+        exportPattern(pattern, dir);
+        int flagged = 0;
+        for (const PatternPiece& p : pattern.pieces) flagged += p.distortion.flagged;
+        char text[300];
+        std::snprintf(text, sizeof text,
+                      "exported the pattern to %s/ (%zu pieces, %d flagged, marker %.0f cm, %.0f %%)", dir.c_str(),
+                      pattern.pieces.size(), flagged, pattern.layout.length, 100.0 * pattern.layout.utilisation);
+        return [&app, message = std::string(text)] { app.message(message, false); };
+      };
+    });
+  }
+  ImGui::EndDisabled();
+  helpMarker("<stem>_pattern/: pieces.svg, pieces.dxf (DXF-AAMA), pieces.pdf, pieces-tiled-a4.pdf, "
+             "pieces-tiled-letter.pdf, sewing.json (the design's panels flattened, 1 cm allowance, notches every "
+             "10 cm, packed on a 150 cm sheet; as stylevo-cli pattern).");
   ImGui::EndDisabled();
   if (!have) ImGui::TextDisabled("Open a design (or click a thumbnail) to export it.");
   ImGui::PopID();
