@@ -7,6 +7,7 @@
 #include "app/gui/app_state.h"
 #include "app/gui/body_panel.h"
 #include "app/gui/design_panel.h"
+#include "app/gui/evolution_panel.h"
 #include "app/gui/export_panel.h"
 #include "app/gui/population_panel.h"
 #include "app/gui/scene_builder.h"
@@ -16,6 +17,7 @@
 #include "core/mesh/bvh.h"
 #include "core/mesh/surface_path.h"
 #include "render/camera.h"
+#include "render/offscreen_target.h"
 #include "render/scene_renderer.h"
 
 #include <memory>
@@ -58,15 +60,25 @@ private:
   int pickStroke(const Eigen::Vector3d& position) const;
 
   void drawUi();
+  int evolvingFlags() const; // header flags of the sketching panels: folded during an evolution
+  void drawGridToggle();
   void frame(bool withUi);
+  // The 3D viewport into sceneCache_ (width x height framebuffer pixels), redrawn only when the scene, camera, viewport
+  // or render options changed since the last call: a frame where only the panels change (a run's progress) costs the
+  // UI alone, which on software GL is what keeps the frame time low while evolving.
+  void drawSceneCached(int width, int height);
   void showGrid(bool show);
   void updateThumbnails(int budget); // renders a few missing thumbnails of the shown population
 
   // screenshot harness (viewer_screenshot.cpp)
   int runScreenshot();
-  bool settle(const char* what); // polls the jobs until none is busy (5 minutes at most); false after a message
-  bool settleGrid();             // --grid: the population made and every thumbnail rendered
-  bool replayClick(int cell);    // --click-cell: a left click on a grid cell through ImGui's input
+  bool settle(const char* what);         // polls the jobs until none is busy (5 minutes at most); false after a message
+  bool settleGrid();                     // --grid: the population made and every thumbnail rendered
+  bool replayClick(int cell);            // --click-cell: a left click on a grid cell through ImGui's input
+  bool replayStar(int cell);             // --star: a left click on a grid cell's star toggle
+  bool replayButton(const ImVec4& rect); // hover, press, release over a rectangle (screen pixels)
+  bool runEvolutionHeadless();           // --evolve G: start or continue the run, draw frames until G is published
+  bool sessionGiven() const;             // --session names a folder with a session.json
   void uiFrame(const ImVec2* mouse, bool mouseDown); // one headless frame of the UI (optionally with the mouse)
   bool applyScreenshotMeasures();                    // --measure (and --measure-rebuild); false after printing an error
 
@@ -74,6 +86,8 @@ private:
   AppState app_;
   GLFWwindow* window_ = nullptr;
   std::unique_ptr<render::SceneRenderer> renderer_;
+  std::unique_ptr<render::OffscreenTarget> sceneCache_;
+  std::vector<float> sceneKey_; // what the cached frame was drawn with
   render::OrbitCamera camera_;
   render::RenderOptions renderOptions_;
   ViewSettings view_;
@@ -85,6 +99,7 @@ private:
   ViewPanel viewPanel_;
   StrokesPanel strokesPanel_;
   DesignPanel designPanel_;
+  EvolutionPanel evolutionPanel_;
   ExportPanel exportPanel_;
   PopulationPanel populationPanel_;
   ThumbnailCache thumbnails_;
