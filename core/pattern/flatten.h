@@ -7,15 +7,16 @@
 // the other side of a cut) takes its current direction, at a length scaled so each seam (a run between two
 // junctions) has its 3D length; the closure gap is spread over the edges by weighted least squares (garment edges,
 // which nothing is sewn to, take up most of it), repeated until every seam edge is within lengthTolerance. The
-// boundary is then held at the fitted polygon and the interior re-solved by ARAP (arap_solve.h) from the free map,
-// and the few triangles folded by strongly saddle-shaped vertices are untangled (interior vertices only). Moving the
-// boundary alone and following it harmonically, as before, folded 700-13 000 triangles on some exemplars.
+// seam and cut points are then held at the fitted polygon (points inside a garment edge stay free) and the rest
+// re-solved by ARAP (arap_solve.h) from the free map, and the few triangles folded by strongly saddle-shaped
+// vertices are untangled (free points only). Moving the boundary alone and following it harmonically, as before,
+// folded 700-13 000 triangles on some exemplars.
 //
 // Keeping the boundary lengths fixes the area a curved piece can have: a piece of total Gaussian curvature K
-// (angleDefect) flattened with its boundary length grows by about -K / (4 pi) of its area (a geodesic disc:
-// L^2 / 4 pi against its area), so saddle-shaped pieces by the crotch and the armpits (K from -2 to -10) can grow past
-// the 3 % bound (measured up to +5.7 % on the exemplars) while their free ARAP maps are within 1 %: flagged, with
-// the figures in flagReason. Distortion is measured after the fit.
+// (angleDefect) flattened with its boundary length grows by up to about -K / (4 pi) of its area (a geodesic disc: L^2 /
+// 4 pi against its area; less where the free garment edges take up the difference), so saddle-shaped pieces by the
+// crotch and the armpits (K from -2 to -10) can grow past the 3 % bound (measured up to +5.7 % on the exemplars) while
+// their free ARAP maps are within 1 %: flagged, with the figures in flagReason. Distortion is measured after the fit.
 #include "core/pattern/arap_flatten.h"
 #include "core/pattern/panel_mesh.h"
 
