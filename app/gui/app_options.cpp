@@ -45,7 +45,8 @@ std::string appUsage() {
          "                [--measure name=value[,name=value...] (repeatable) [--measure-rebuild]]\n"
          "                [--click-cell N (repeatable)] [--operator mutate|symmetrise|crossover:EXEMPLAR "
          "(repeatable)]\n"
-         "                [--seed N] [--star N (repeatable)] [--evolve-bench]] [--grid]\n"
+         "                [--seed N] [--star N (repeatable)] [--evolve-bench]] [--grid] [--design-space]\n"
+         "                [--contact-sheet OUT.png] [--show-generation G] [--pin-cell N]\n"
          "               [--session DIR] [--evolve G [--population N] [--scheme optimal|general] [--threads T]]\n";
 }
 
@@ -102,6 +103,8 @@ AppOptions parseAppOptions(const std::vector<std::string>& args) {
       o.seed = static_cast<int>(n);
     } else if (a == "--click-cell") {
       o.clickCells.push_back(integer(value(), 0, 100000, "a cell index (0, 1, ...)"));
+    } else if (a == "--pin-cell") {
+      o.pinCell = integer(value(), 0, 100000, "a cell index (0, 1, ...)");
     } else if (a == "--star") {
       o.starCells.push_back(integer(value(), 0, 100000, "a cell index (0, 1, ...)"));
     } else if (a == "--session") {
@@ -116,6 +119,12 @@ AppOptions parseAppOptions(const std::vector<std::string>& args) {
       o.scheme = value();
       if (o.scheme != "optimal" && o.scheme != "general")
         throw Error("--scheme: '" + o.scheme + "' is not optimal or general");
+    } else if (a == "--show-generation") {
+      o.showGeneration = integer(value(), 0, 100000, "a generation index");
+    } else if (a == "--contact-sheet") {
+      o.contactSheetPath = value();
+    } else if (a == "--design-space") {
+      o.designSpace = true;
     } else if (a == "--evolve-bench") {
       o.evolveBench = true;
     } else if (a == "--wireframe")
@@ -191,6 +200,8 @@ AppOptions parseAppOptions(const std::vector<std::string>& args) {
   }
   if (o.evolveBench && (o.evolveGenerations <= 0 || o.screenshotPath.empty()))
     throw Error("--evolve-bench: needs --evolve G and --screenshot (it measures the frames of a headless run)");
+  if (!o.contactSheetPath.empty() && o.screenshotPath.empty())
+    throw Error("--contact-sheet: written with a --screenshot (of the grid shown then)");
   if (!o.starCells.empty() && o.screenshotPath.empty()) throw Error("--star: replays clicks for a --screenshot");
   return o;
 }

@@ -2,7 +2,12 @@
 
 #include "app/gui/design_export.h"
 #include "app/gui/ui_widgets.h"
+#include "core/pattern/pattern_export.h"
+#include "core/util/error.h"
 #include "render/body_geometry.h"
+
+#include <cstdio>
+#include <filesystem>
 
 namespace stylevo::gui {
 
@@ -45,9 +50,77 @@ void ExportPanel::draw(AppState& app) {
       }
       exportDesignGlb(p, app.design->design, app.design->panels, app.workspace->surface(), options);
     });
+  // Pattern pieces: flattening takes seconds, so it runs as a job ("pattern" lane) on the design as it is now.
+  const bool haveDomain = have && app.workspace->domain();
+  ImGui::BeginDisabled(!haveDomain || app.jobs().busy("pattern"));
+  if (ImGui::Button("Pattern (SVG / DXF / PDF)", ImVec2(-1, 0))) {
+    auto ws = app.design->workspace;
+    auto design = std::make_shared<const Design>(app.design->design);
+    auto field = std::make_shared<const DesignField>(app.design->field);
+    const std::string dir = base + "_pattern";
+    app.jobs().submit("pattern", "pattern -> " + dir, [&app, ws, design, field, dir]() -> JobScheduler::Work {
+      return [&app, ws, design, field, dir](const CancelToken&) -> JobScheduler::Apply {
+        const GarmentDomain* domain = ws->domain();
+        if (!domain) throw Error("pattern: the body has no garment domain");
+        Design named = *design;
+        if (named.name.empty()) named.name = dir;
+        const BodyMeasurements size = ws->measured() ? *ws->measured() : presetMeasurements(BodyPreset::Male);
+        const Pattern pattern = makePattern({domain, &named, field.get(), measurementsLabel(size)});
+        exportPattern(pattern, dir);
+        int flagged = 0;
+        for (const PatternPiece& p : pattern.pieces) flagged += p.distortion.flagged;
+        char text[300];
+        std::snprintf(text, sizeof text,
+                      "exported the pattern to %s/ (%zu pieces, %d flagged, marker %.0f cm, %.0f %%)", dir.c_str(),
+                      pattern.pieces.size(), flagged, pattern.layout.length, 100.0 * pattern.layout.utilisation);
+        return [&app, message = std::string(text)] { app.message(message, false); };
+      };
+    });
+  }
+  ImGui::EndDisabled();
+  helpMarker("<stem>_pattern/: pieces.svg, pieces.dxf (DXF-AAMA), pieces.pdf, pieces-tiled-a4.pdf, "
+             "pieces-tiled-letter.pdf, sewing.json (the design's panels flattened, 1 cm allowance, notches every "
+             "10 cm, packed on a 150 cm sheet; as stylevo-cli pattern).");
   ImGui::EndDisabled();
   if (!have) ImGui::TextDisabled("Open a design (or click a thumbnail) to export it.");
+  if (app.evolution.active()) drawRun(app);
   ImGui::PopID();
+}
+
+void ExportPanel::drawRun(AppState& app) {
+  ImGui::Separator();
+  const EvolutionRun& run = app.evolution;
+  ImGui::SetNextItemWidth(-150);
+  ImGui::InputText("##starred", starredDir, sizeof starredDir);
+  ImGui::SameLine();
+  ImGui::BeginDisabled(run.steering.favourites.empty() || starredDir[0] == 0);
+  if (ImGui::Button("Starred designs", ImVec2(-1, 0))) {
+    try {
+      std::filesystem::create_directories(starredDir);
+      int written = 0;
+      for (const std::string& id : run.steering.favourites)
+        for (const auto& gen : run.generations) {
+          const int i = gen->find(id);
+          if (i < 0) continue;
+          exportDesignJson((std::filesystem::path(starredDir) / (id + ".json")).string(),
+                           gen->designs[static_cast<size_t>(i)], run.workspace->surface());
+          ++written;
+          break;
+        }
+      app.message("exported " + std::to_string(written) + " starred designs to " + starredDir, false);
+    } catch (const std::exception& e) {
+      app.message(e.what(), true);
+    }
+  }
+  ImGui::EndDisabled();
+  helpMarker("Every starred design of the session as a design file <folder>/<id>.json (F and lineage inside).");
+  ImGui::SetNextItemWidth(-150);
+  ImGui::InputText("##sheet", sheetPath, sizeof sheetPath);
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!app.population || sheetPath[0] == 0);
+  if (ImGui::Button("Contact sheet", ImVec2(-1, 0))) contactSheetWanted = sheetPath;
+  ImGui::EndDisabled();
+  helpMarker("The shown generation's thumbnails in the grid's order on one PNG, each with its id, F and panels.");
 }
 
 } // namespace stylevo::gui

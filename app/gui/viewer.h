@@ -60,6 +60,8 @@ private:
   int pickStroke(const Eigen::Vector3d& position) const;
 
   void drawUi();
+  // The shown generation's thumbnails (grid order) on one PNG with labels (contact_sheet.h). Throws Error / InputError.
+  void writeContactSheet(const std::string& path);
   int evolvingFlags() const; // header flags of the sketching panels: folded during an evolution
   void drawGridToggle();
   void frame(bool withUi);
@@ -88,6 +90,9 @@ private:
   std::unique_ptr<render::SceneRenderer> renderer_;
   std::unique_ptr<render::OffscreenTarget> sceneCache_;
   std::vector<float> sceneKey_; // what the cached frame was drawn with
+  // Compare mode: the pinned design's colours and curves, drawn in the right half of the viewport.
+  std::unique_ptr<render::SurfacePaint> comparePaint_;
+  const DesignView* comparePaintFor_ = nullptr;
   render::OrbitCamera camera_;
   render::RenderOptions renderOptions_;
   ViewSettings view_;

@@ -298,9 +298,33 @@ int Viewer::runScreenshot() {
     if (options_.evolveGenerations >= 0) {
       if (!runEvolutionHeadless() || !settleGrid()) return 1;
     }
+    if (options_.showGeneration >= 0) {
+      if (!app_.evolution.active() || options_.showGeneration > app_.evolution.newest()) {
+        std::cerr << "error: --show-generation " << options_.showGeneration << ": the session has generations 0-"
+                  << app_.evolution.newest() << "\n";
+        return 1;
+      }
+      app_.showGeneration(options_.showGeneration);
+      if (!settleGrid()) return 1;
+    }
+    if (options_.pinCell >= 0) {
+      if (!replayClick(options_.pinCell)) return 1;
+      app_.compared = std::make_shared<const DesignView>(*app_.design);
+      app_.compare = true;
+    }
     for (int cell : options_.clickCells)
       if (!replayClick(cell)) return 1;
+    if (app_.compare && app_.compared && app_.design)
+      std::cout << "compare: pinned " << app_.compared->design.name << ", shown " << app_.design->design.name << "\n";
     uiFrame(nullptr, false);
+    if (!options_.contactSheetPath.empty()) {
+      try {
+        writeContactSheet(options_.contactSheetPath);
+      } catch (const std::exception& e) {
+        std::cerr << "error: --contact-sheet: " << e.what() << "\n";
+        return 1;
+      }
+    }
   }
   render::OffscreenTarget target(options_.width, options_.height, 4);
   for (int i = 0; i < 3; ++i) {
@@ -309,12 +333,11 @@ int Viewer::runScreenshot() {
     ImGui::NewFrame();
     if (options_.withUi) drawUi();
     syncScene();
-    if (options_.measures.empty()) fitView(); // with --measure: the default body's framing, to compare with it
+    if (options_.measures.empty()) fitView();         // with --measure: the default body's framing, to compare with it
+    drawSceneCached(options_.width, options_.height); // as the window draws it (split when comparing)
+    sceneCache_->blitTo(target.framebuffer());
     target.bind();
     glViewport(0, 0, options_.width, options_.height);
-    glClearColor(0.105f, 0.11f, 0.125f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    renderer_->draw(camera_, viewportRect(), renderOptions_);
     ImGui::Render();
     if (options_.withUi) ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     glFinish();
