@@ -146,7 +146,9 @@ TEST(GuiEvolution, SessionGridStarSurvivesAndCorruptSessionIsRefused) {
     int left = 0, right = 0, seam = 0;
     for (int y = 100; y < img.height - 100; y += 2)
       for (int x = vx0; x < vx1; x += 2) {
-        const bool panel = isPanelColor(img.at(x, y));
+        // Panel pastels are bright; the background gradient (at most ~120) is not.
+        const unsigned char* p = img.at(x, y);
+        const bool panel = isPanelColor(p) && std::max({p[0], p[1], p[2]}) >= 140;
         (x < mid ? left : right) += panel;
         seam += panel && std::abs(x - mid) < 6;
       }
