@@ -190,9 +190,10 @@ private:
   void requestCarry();
   void requestGenerationPopulation(int g);
   void endEvolution(const std::string& why); // hands the engine to a worker to be joined there
-  int pendingEvolveTo_ = -1;                 // evolveTo's target until a run exists
-  std::string pendingSelect_;                // goToDesign's id until its generation's grid is ready
-  bool showBestOnArrival_ = false;           // an opened session shows its best design when its grid is ready
+  void toggleSteering(const std::string& id, bool favourite);
+  int pendingEvolveTo_ = -1;       // evolveTo's target until a run exists
+  std::string pendingSelect_;      // goToDesign's id until its generation's grid is ready
+  bool showBestOnArrival_ = false; // an opened session shows its best design when its grid is ready
 
   AppOptions options_;
   JobScheduler jobs_;

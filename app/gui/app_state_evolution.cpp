@@ -184,42 +184,33 @@ void AppState::goToDesign(const std::string& id) {
 }
 
 void AppState::toggleFavourite(const std::string& id) {
-  if (!evolution.active()) return;
-  Steering s = evolution.steering;
-  auto& f = s.favourites;
-  auto it = std::find(f.begin(), f.end(), id);
-  const bool starring = it == f.end();
-  if (starring) {
-    f.push_back(id);
-    s.bans.erase(std::remove(s.bans.begin(), s.bans.end(), id), s.bans.end());
-  } else {
-    f.erase(it);
-  }
-  try {
-    evolution.engine->setSteering(s);
-    evolution.steering = s;
-    message(starring ? id + " starred: it survives into every next generation" : id + " unstarred", false);
-  } catch (const std::exception& e) {
-    message(e.what(), true);
-  }
+  toggleSteering(id, true);
 }
 
 void AppState::toggleBan(const std::string& id) {
+  toggleSteering(id, false);
+}
+
+void AppState::toggleSteering(const std::string& id, bool favourite) {
   if (!evolution.active()) return;
   Steering s = evolution.steering;
-  auto& b = s.bans;
-  auto it = std::find(b.begin(), b.end(), id);
-  const bool banning = it == b.end();
-  if (banning) {
-    b.push_back(id);
-    s.favourites.erase(std::remove(s.favourites.begin(), s.favourites.end(), id), s.favourites.end());
+  // A design is a favourite or banned, never both: setting one clears the other.
+  std::vector<std::string>& list = favourite ? s.favourites : s.bans;
+  std::vector<std::string>& other = favourite ? s.bans : s.favourites;
+  auto it = std::find(list.begin(), list.end(), id);
+  const bool on = it == list.end();
+  if (on) {
+    list.push_back(id);
+    other.erase(std::remove(other.begin(), other.end(), id), other.end());
   } else {
-    b.erase(it);
+    list.erase(it);
   }
   try {
     evolution.engine->setSteering(s);
     evolution.steering = s;
-    message(banning ? id + " banned: never a parent again" : id + " no longer banned", false);
+    const char* what = favourite ? (on ? " starred: it survives into every next generation" : " unstarred")
+                                 : (on ? " banned: never a parent again" : " no longer banned");
+    message(id + what, false);
   } catch (const std::exception& e) {
     message(e.what(), true);
   }

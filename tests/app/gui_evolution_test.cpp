@@ -7,6 +7,7 @@
 // has the 4 thumbnails; a corrupt session
 // is refused with a message naming the file. One TEST: the session is made once (~1 min of CPU in all).
 #include "support/cli_run.h"
+#include "support/gui_pixels.h"
 #include "support/meshes.h"
 #include "support/png_image.h"
 
@@ -26,18 +27,13 @@ namespace {
 
 namespace fs = std::filesystem;
 using stylevo::test::Image;
+using stylevo::test::isCurveColor;
+using stylevo::test::isPanelColor;
 using stylevo::test::loadPng;
+using stylevo::test::readText;
 
 int runApp(const std::string& args, const std::string& log) {
-  const std::string cmd =
-      std::string("xvfb-run -a -s \"-screen 0 1920x1200x24\" ") + STYLEVO_APP_PATH + " " + args + " > " + log + " 2>&1";
-  const int rc = std::system(cmd.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return stylevo::test::runAppLogged(args, log);
 }
 
 struct Cell {
@@ -57,25 +53,6 @@ std::vector<Cell> parseCells(const std::string& log) {
                      std::stoi(m[7]), m[8]});
   }
   return cells;
-}
-
-// Panel colours are soft and saturated; the body's skin is orange (~23 degrees) and excluded.
-bool isPanelColor(const unsigned char* p) {
-  const int mx = std::max({p[0], p[1], p[2]}), mn = std::min({p[0], p[1], p[2]});
-  if (mx < 70 || mx - mn < 0.18 * mx) return false;
-  double h = 0;
-  const double d = mx - mn;
-  if (mx == p[0])
-    h = 60.0 * std::fmod((p[1] - p[2]) / d + 6.0, 6.0);
-  else if (mx == p[1])
-    h = 60.0 * ((p[2] - p[0]) / d + 2.0);
-  else
-    h = 60.0 * ((p[0] - p[1]) / d + 4.0);
-  return h < 5.0 || h > 40.0;
-}
-
-bool isCurveColor(const unsigned char* p) {
-  return p[0] > 140 && p[1] < 80 && p[2] < 100 && p[0] - p[1] > 90;
 }
 
 void expectThumbnails(const Image& img, const std::vector<Cell>& cells) {

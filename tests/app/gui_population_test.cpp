@@ -2,6 +2,7 @@
 // body shows the ten exemplars as offscreen-rendered thumbnails, each with panel colours and curve colour inside
 // its cell; a replayed click on a thumbnail (--click-cell, through ImGui's input) opens that design in the viewport.
 #include "support/cli_run.h"
+#include "support/gui_pixels.h"
 #include "support/meshes.h"
 #include "support/png_image.h"
 
@@ -19,17 +20,13 @@
 namespace {
 
 using stylevo::test::Image;
+using stylevo::test::isCurveColor;
+using stylevo::test::isPanelColor;
 using stylevo::test::loadPng;
+using stylevo::test::readText;
 
 int runApp(const std::string& args, const std::string& log) {
-  const std::string cmd =
-      std::string("xvfb-run -a -s \"-screen 0 1920x1200x24\" ") + STYLEVO_APP_PATH + " " + args + " > " + log + " 2>&1";
-  return std::system(cmd.c_str());
-}
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return stylevo::test::runAppLogged(args, log);
 }
 
 struct Cell {
@@ -48,26 +45,6 @@ std::vector<Cell> parseCells(const std::string& log) {
         {std::stoi(m[1]), std::stoi(m[2]), std::stoi(m[3]), std::stoi(m[4]), m[5], std::stod(m[6]), std::stoi(m[7])});
   }
   return cells;
-}
-
-// A soft panel colour: saturated enough and not the skin's orange hue (skin is ~23 degrees).
-bool isPanelColor(const unsigned char* p) {
-  const int mx = std::max({p[0], p[1], p[2]}), mn = std::min({p[0], p[1], p[2]});
-  if (mx < 70 || mx - mn < 0.18 * mx) return false;
-  double h = 0;
-  const double d = mx - mn;
-  if (mx == p[0])
-    h = 60.0 * std::fmod((p[1] - p[2]) / d + 6.0, 6.0);
-  else if (mx == p[1])
-    h = 60.0 * ((p[2] - p[0]) / d + 2.0);
-  else
-    h = 60.0 * ((p[0] - p[1]) / d + 4.0);
-  return h < 5.0 || h > 40.0;
-}
-
-// The design curves' crimson (204, 13, 41), drawn thin in thumbnails (anti-aliased).
-bool isCurveColor(const unsigned char* p) {
-  return p[0] > 140 && p[1] < 80 && p[2] < 100 && p[0] - p[1] > 90;
 }
 
 TEST(GuiPopulation, GridShowsTheExemplarThumbnailsAndAClickOpensOne) {

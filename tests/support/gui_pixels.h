@@ -1,0 +1,46 @@
+#pragma once
+// What the GUI tests share: running the app under Xvfb with its output in a log, reading the log, and the colour
+// classes they count in screenshots (panel pastels, the design curves' crimson).
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+namespace stylevo::test {
+
+// `stylevo ARGS > LOG 2>&1` under xvfb-run; the shell's exit status (the app's exit code when it exited).
+inline int runAppLogged(const std::string& args, const std::string& log) {
+  const std::string cmd =
+      std::string("xvfb-run -a -s \"-screen 0 1920x1200x24\" ") + STYLEVO_APP_PATH + " " + args + " > " + log + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+inline std::string readText(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// A soft panel colour: saturated enough and not the skin's orange hue (skin is ~23 degrees).
+inline bool isPanelColor(const unsigned char* p) {
+  const int mx = std::max({p[0], p[1], p[2]}), mn = std::min({p[0], p[1], p[2]});
+  if (mx < 70 || mx - mn < 0.18 * mx) return false;
+  double h = 0;
+  const double d = mx - mn;
+  if (mx == p[0])
+    h = 60.0 * std::fmod((p[1] - p[2]) / d + 6.0, 6.0);
+  else if (mx == p[1])
+    h = 60.0 * ((p[2] - p[0]) / d + 2.0);
+  else
+    h = 60.0 * ((p[0] - p[1]) / d + 4.0);
+  return h < 5.0 || h > 40.0;
+}
+
+// The design curves' crimson (204, 13, 41), drawn thin in thumbnails (anti-aliased).
+inline bool isCurveColor(const unsigned char* p) {
+  return p[0] > 140 && p[1] < 80 && p[2] < 100 && p[0] - p[1] > 90;
+}
+
+} // namespace stylevo::test
