@@ -32,28 +32,9 @@ using stylevo::test::isPanelColor;
 using stylevo::test::loadPng;
 using stylevo::test::readText;
 
-int runApp(const std::string& args, const std::string& log) {
-  return stylevo::test::runAppLogged(args, log);
-}
-
-struct Cell {
-  int x0, y0, x1, y1;
-  std::string name;
-  double F;
-  int panels;
-  std::string origin;
-};
-
-std::vector<Cell> parseCells(const std::string& log) {
-  std::vector<Cell> cells;
-  const std::regex re(R"(cell \d+: (\d+) (\d+) (\d+) (\d+) (\S+) F=(-?[0-9.]+) panels=(\d+) origin=(\S+))");
-  for (auto it = std::sregex_iterator(log.begin(), log.end(), re); it != std::sregex_iterator(); ++it) {
-    const std::smatch& m = *it;
-    cells.push_back({std::stoi(m[1]), std::stoi(m[2]), std::stoi(m[3]), std::stoi(m[4]), m[5], std::stod(m[6]),
-                     std::stoi(m[7]), m[8]});
-  }
-  return cells;
-}
+using stylevo::test::parseGridCells;
+using stylevo::test::runApp;
+using Cell = stylevo::test::GridCell;
 
 void expectThumbnails(const Image& img, const std::vector<Cell>& cells) {
   for (const Cell& c : cells) {
@@ -109,7 +90,7 @@ TEST(GuiEvolution, SessionGridStarSurvivesAndCorruptSessionIsRefused) {
     ASSERT_EQ(runApp("--session " + dir + " --pin-cell 0 --click-cell 1 --screenshot " + png, log), 0) << readText(log);
     const std::string out = readText(log);
     EXPECT_NE(out.find("grid: generation 1, 4 designs"), std::string::npos) << out;
-    const std::vector<Cell> cells = parseCells(out);
+    const std::vector<Cell> cells = parseGridCells(out);
     ASSERT_EQ(cells.size(), 4u) << out;
     const Image img = loadPng(png);
     expectThumbnails(img, cells);
@@ -150,7 +131,7 @@ TEST(GuiEvolution, SessionGridStarSurvivesAndCorruptSessionIsRefused) {
     const std::string starred = m[1].str();
     EXPECT_NE(out.find("grid: generation 2, 4 designs"), std::string::npos) << out;
     EXPECT_NE(out.find("frames while evolving:"), std::string::npos) << out;
-    const std::vector<Cell> cells = parseCells(out);
+    const std::vector<Cell> cells = parseGridCells(out);
     ASSERT_EQ(cells.size(), 4u) << out;
     const auto kept = std::find_if(cells.begin(), cells.end(), [&](const Cell& c) { return c.name == starred; });
     ASSERT_NE(kept, cells.end()) << "the starred design is in generation 2's grid\n" << out;

@@ -25,27 +25,9 @@ using stylevo::test::isPanelColor;
 using stylevo::test::loadPng;
 using stylevo::test::readText;
 
-int runApp(const std::string& args, const std::string& log) {
-  return stylevo::test::runAppLogged(args, log);
-}
-
-struct Cell {
-  int x0, y0, x1, y1;
-  std::string name;
-  double F;
-  int panels;
-};
-
-std::vector<Cell> parseCells(const std::string& log) {
-  std::vector<Cell> cells;
-  const std::regex re(R"(cell \d+: (\d+) (\d+) (\d+) (\d+) (\S+) F=(-?[0-9.]+) panels=(\d+))");
-  for (auto it = std::sregex_iterator(log.begin(), log.end(), re); it != std::sregex_iterator(); ++it) {
-    const std::smatch& m = *it;
-    cells.push_back(
-        {std::stoi(m[1]), std::stoi(m[2]), std::stoi(m[3]), std::stoi(m[4]), m[5], std::stod(m[6]), std::stoi(m[7])});
-  }
-  return cells;
-}
+using stylevo::test::parseGridCells;
+using stylevo::test::runApp;
+using Cell = stylevo::test::GridCell;
 
 TEST(GuiPopulation, GridShowsTheExemplarThumbnailsAndAClickOpensOne) {
   if (!stylevo::test::onPath("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed";
@@ -54,7 +36,7 @@ TEST(GuiPopulation, GridShowsTheExemplarThumbnailsAndAClickOpensOne) {
   ASSERT_EQ(runApp("--grid --click-cell 2 --screenshot " + png + " --size 1600x1000", log), 0) << "see " << log;
   const std::string out = readText(log);
   EXPECT_NE(out.find("grid: exemplars (S^0), 10 designs"), std::string::npos) << out;
-  const std::vector<Cell> cells = parseCells(out);
+  const std::vector<Cell> cells = parseGridCells(out);
   ASSERT_EQ(cells.size(), 10u) << out;
   const Image img = loadPng(png);
   ASSERT_EQ(img.width, 1600);

@@ -6,16 +6,38 @@
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <regex>
 #include <string>
+#include <vector>
 
 namespace stylevo::test {
 
 // `stylevo ARGS > LOG 2>&1` under xvfb-run; the shell's exit status (the app's exit code when it exited).
-inline int runAppLogged(const std::string& args, const std::string& log) {
+inline int runApp(const std::string& args, const std::string& log) {
   const std::string cmd =
       std::string("xvfb-run -a -s \"-screen 0 1920x1200x24\" ") + STYLEVO_APP_PATH + " " + args + " > " + log + " 2>&1";
   const int rc = std::system(cmd.c_str());
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+// The app's log lines "cell K: x0 y0 x1 y1 NAME F=F panels=P [origin=O]" (a grid cell in screen pixels), in order.
+struct GridCell {
+  int x0, y0, x1, y1;
+  std::string name;
+  double F;
+  int panels;
+  std::string origin; // empty when the log gives none
+};
+
+inline std::vector<GridCell> parseGridCells(const std::string& log) {
+  std::vector<GridCell> cells;
+  const std::regex re(R"(cell \d+: (\d+) (\d+) (\d+) (\d+) (\S+) F=(-?[0-9.]+) panels=(\d+)(?: origin=(\S+))?)");
+  for (auto it = std::sregex_iterator(log.begin(), log.end(), re); it != std::sregex_iterator(); ++it) {
+    const std::smatch& m = *it;
+    cells.push_back({std::stoi(m[1]), std::stoi(m[2]), std::stoi(m[3]), std::stoi(m[4]), m[5], std::stod(m[6]),
+                     std::stoi(m[7]), m[8].matched ? m[8].str() : std::string()});
+  }
+  return cells;
 }
 
 inline std::string readText(const std::string& path) {

@@ -13,6 +13,7 @@
 #include "core/mesh/primitives.h"
 #include "core/util/error.h"
 #include "support/bodies.h"
+#include "support/body_variants.h"
 #include "support/meshes.h"
 #include "support/reposed_obj.h"
 
@@ -41,48 +42,8 @@ struct TPoseBody {
   double armStretch = 1.0;
 };
 
-bool isArm(Region r, bool left) {
-  return left ? (r == Region::LeftUpperArm || r == Region::LeftForearm || r == Region::LeftHand)
-              : (r == Region::RightUpperArm || r == Region::RightForearm || r == Region::RightHand);
-}
-
-// Geodesic (edge-path) distance inside one arm from the arm's boundary with the rest of the body.
-std::vector<double> distanceFromArmRoot(const Body& b, const std::vector<Region>& reg, bool left) {
-  const int nv = b.numVertices();
-  std::vector<std::vector<int>> nb(static_cast<size_t>(nv));
-  for (int f = 0; f < b.numFaces(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      int u = b.faces()(f, k), v = b.faces()(f, (k + 1) % 3);
-      nb[static_cast<size_t>(u)].push_back(v);
-      nb[static_cast<size_t>(v)].push_back(u);
-    }
-  std::vector<double> d(static_cast<size_t>(nv), INFINITY);
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
-  for (int v = 0; v < nv; ++v) {
-    if (!isArm(reg[static_cast<size_t>(v)], left)) continue;
-    for (int w : nb[static_cast<size_t>(v)])
-      if (!isArm(reg[static_cast<size_t>(w)], left)) {
-        d[static_cast<size_t>(v)] = 0;
-        q.emplace(0.0, v);
-        break;
-      }
-  }
-  while (!q.empty()) {
-    auto [dv, v] = q.top();
-    q.pop();
-    if (dv > d[static_cast<size_t>(v)]) continue;
-    for (int w : nb[static_cast<size_t>(v)]) {
-      if (!isArm(reg[static_cast<size_t>(w)], left)) continue;
-      double dw = dv + (b.positions().row(v) - b.positions().row(w)).norm();
-      if (dw < d[static_cast<size_t>(w)]) {
-        d[static_cast<size_t>(w)] = dw;
-        q.emplace(dw, w);
-      }
-    }
-  }
-  return d;
-}
+using stylevo::test::armRootDistance;
+using stylevo::test::isArmRegion;
 
 // Each arm rotated about its shoulder joint (about the front axis) until the shoulder -> wrist axis is
 // horizontal, and stretched along that axis by `stretch`. The weight ramps smoothly (smoothstep) from 0 at the
@@ -98,9 +59,9 @@ TPoseBody makeTPose(const Body& b, const Anatomy& anatomy, double stretch, doubl
     const Eigen::Vector3d d = (wr - js).normalized();
     // angle lifting the axis to horizontal: counter-clockwise (seen from the front) for the left arm
     const double lift = std::atan2(-d.y(), std::abs(d.x())) * (left ? 1.0 : -1.0);
-    std::vector<double> dist = distanceFromArmRoot(b, reg, left);
+    std::vector<double> dist = armRootDistance(b, reg, left);
     for (int v = 0; v < b.numVertices(); ++v) {
-      if (!isArm(reg[static_cast<size_t>(v)], left)) continue;
+      if (!isArmRegion(reg[static_cast<size_t>(v)], left)) continue;
       double t = std::clamp(dist[static_cast<size_t>(v)] / ramp, 0.0, 1.0);
       double w = t * t * (3.0 - 2.0 * t);
       Eigen::Vector3d r = b.positions().row(v).transpose() - js;

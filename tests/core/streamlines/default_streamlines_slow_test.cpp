@@ -77,13 +77,14 @@ TEST(DefaultStreamlines, FieldFollowsThemWithinTwoDegrees) {
   EXPECT_LT(edited.maxStrokeErrorDegrees, 2.0);
   EXPECT_LT(restored.maxStrokeErrorDegrees, 2.0);
   EXPECT_LT(edited.iterations, field.iterations);
-  // The same edit by solveEdit (multigrid, no back-substitution of A's factor): measured 5 and 4 CG iterations, mean angle
-  // to the full solve 0.24° (the full solve's own distance to a converged one: 0.23° mean), 99% of faces within 2°.
+  // The same edit by solveEdit (multigrid, no back-substitution of A's factor): measured 5 and 4 CG iterations, mean
+  // angle to the full solve 0.24° (the full solve's own distance to a converged one: 0.23° mean), 99% of faces within
+  // 2°.
   const DirectionField fastLess = solver.solveEdit(less, field);
   const DirectionField fastRestored = solver.solveEdit(set, fastLess);
   Eigen::VectorXd diff = fieldAngleDifferenceDegrees(fastRestored, field);
-  std::printf("solveEdit: %d and %d CG iterations, restored vs full solve: mean %.4f max %.3f deg\n", fastLess.iterations,
-              fastRestored.iterations, diff.mean(), diff.maxCoeff());
+  std::printf("solveEdit: %d and %d CG iterations, restored vs full solve: mean %.4f max %.3f deg\n",
+              fastLess.iterations, fastRestored.iterations, diff.mean(), diff.maxCoeff());
   EXPECT_LT(fastRestored.maxStrokeErrorDegrees, 1e-6);
   EXPECT_LT(diff.mean(), 0.5);
   std::sort(diff.data(), diff.data() + diff.size());
