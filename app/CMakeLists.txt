@@ -3,9 +3,10 @@ add_executable(stylevo-cli ${STYLEVO_CLI_SOURCES})
 target_link_libraries(stylevo-cli PRIVATE stylevo_core stylevo_warnings)
 
 # stylevo_app: the GL-free part of the desktop app (workspace, stroke history, job scheduler, design and field
-# preparation, the population list, design exports), linked by the app and by its tests.
+# preparation, the population list, design exports, the drawing tool's editor), linked by the app and by its tests.
 set(STYLEVO_APP_LIB_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/gui/contact_sheet.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/gui/curve_drawing.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/gui/design_export.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/gui/design_view.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/gui/evolution_state.cpp

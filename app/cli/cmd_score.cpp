@@ -1,7 +1,8 @@
 // stylevo-cli score DESIGN [--streamlines FILE] [body options]: the fitness of a design (Eqs. (1), (2), (4)) on the
 // work surface against the field of the streamlines (default: the default streamlines), left/right halves split at
 // the fitted sagittal plane. Prints JSON:
-// {"F": .., "histogram": [m values], "curves": [E(C) per curve], "left_F": .., "right_F": .., "total_length_cm": ..}.
+// {"F": .., "histogram": [m values], "curves": [E(C) per curve], "left_F": .., "right_F": .., "total_length_cm": ..,
+//  "junctions": .., "free_ends": .., "boundary_ends": ..} (the junction graph as rebuilt on reading the file).
 #include "app/cli/commands.h"
 
 #include "core/design/design_io.h"
@@ -19,7 +20,8 @@ using namespace stylevo;
 
 int cmdScore(const cli::Args& args) {
   auto app = cli::makeParser("score", "Prints the fitness of a design as JSON: F, histogram (m values), curves "
-                                      "(per-curve E), left_F, right_F, total_length_cm.");
+                                      "(per-curve E), left_F, right_F, total_length_cm, junctions, free_ends, "
+                                      "boundary_ends.");
   std::string file, streamlines;
   cli::SurfaceArgs surfaceArgs;
   app->add_option("DESIGN", file, "design file")->required();
@@ -41,6 +43,9 @@ int cmdScore(const cli::Args& args) {
   j["left_F"] = r.leftF;
   j["right_F"] = r.rightF;
   j["total_length_cm"] = r.totalLength;
+  j["junctions"] = design.curves.numJunctions();
+  j["free_ends"] = design.curves.numTerminals();
+  j["boundary_ends"] = design.curves.count(CurveNodeKind::Boundary);
   std::cout << j.dump(2) << "\n";
   return 0;
 }

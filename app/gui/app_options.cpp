@@ -42,6 +42,7 @@ std::string appUsage() {
          "               [--screenshot OUT.png [--view front|back|side|top] [--size WxH] [--with-ui] [--wireframe] "
          "[--crosses]\n"
          "                [--color domain|panels|field] [--sketch x,y,x,y,... (repeatable)]\n"
+         "                [--draw x,y,x,y,... (repeatable: one curve each) [--draw-empty] [--save-drawn FILE]]\n"
          "                [--measure name=value[,name=value...] (repeatable) [--measure-rebuild]]\n"
          "                [--click-cell N (repeatable)] [--operator mutate|symmetrise|crossover:EXEMPLAR "
          "(repeatable)]\n"
@@ -49,6 +50,30 @@ std::string appUsage() {
          "                [--contact-sheet OUT.png] [--show-generation G] [--pin-cell N]\n"
          "               [--session DIR] [--evolve G [--population N] [--scheme optimal|general] [--threads T]]\n";
 }
+
+namespace {
+
+// "x,y,x,y,..." image pixels; throws Error naming the flag for anything else.
+std::vector<float> pixelList(const std::string& flag, const std::string& text) {
+  std::vector<float> xy;
+  size_t start = 0;
+  while (start < text.size()) {
+    size_t end = text.find(',', start);
+    if (end == std::string::npos) end = text.size();
+    try {
+      size_t used = 0;
+      xy.push_back(std::stof(text.substr(start, end - start), &used));
+      if (used != end - start) throw std::invalid_argument("tail");
+    } catch (const std::exception&) {
+      throw Error(flag + ": '" + text + "' is not a comma-separated list of pixel coordinates");
+    }
+    start = end + 1;
+  }
+  if (xy.empty() || xy.size() % 2 != 0) throw Error(flag + ": '" + text + "' is not a list of x,y points");
+  return xy;
+}
+
+} // namespace
 
 AppOptions parseAppOptions(const std::vector<std::string>& args) {
   AppOptions o;
@@ -151,22 +176,15 @@ AppOptions parseAppOptions(const std::vector<std::string>& args) {
       o.height = h;
     } else if (a == "--sketch") {
       const std::string& text = value();
-      std::vector<float> xy;
-      size_t start = 0;
-      while (start < text.size()) {
-        size_t end = text.find(',', start);
-        if (end == std::string::npos) end = text.size();
-        try {
-          size_t used = 0;
-          xy.push_back(std::stof(text.substr(start, end - start), &used));
-          if (used != end - start) throw std::invalid_argument("tail");
-        } catch (const std::exception&) {
-          throw Error("--sketch: '" + text + "' is not a comma-separated list of pixel coordinates");
-        }
-        start = end + 1;
-      }
-      if (xy.size() < 4 || xy.size() % 2 != 0) throw Error("--sketch: '" + text + "' needs at least two x,y points");
+      std::vector<float> xy = pixelList("--sketch", text);
+      if (xy.size() < 4) throw Error("--sketch: '" + text + "' needs at least two x,y points");
       o.sketches.push_back(std::move(xy));
+    } else if (a == "--draw") {
+      o.drawClicks.push_back(pixelList("--draw", value()));
+    } else if (a == "--draw-empty") {
+      o.drawEmpty = true;
+    } else if (a == "--save-drawn") {
+      o.saveDrawnPath = value();
     } else if (a == "--measure") {
       const std::string& text = value();
       o.measures.emplace_back();
@@ -203,6 +221,9 @@ AppOptions parseAppOptions(const std::vector<std::string>& args) {
   if (!o.contactSheetPath.empty() && o.screenshotPath.empty())
     throw Error("--contact-sheet: written with a --screenshot (of the grid shown then)");
   if (!o.starCells.empty() && o.screenshotPath.empty()) throw Error("--star: replays clicks for a --screenshot");
+  if ((!o.drawClicks.empty() || o.drawEmpty || !o.saveDrawnPath.empty()) && o.screenshotPath.empty())
+    throw Error("--draw / --draw-empty / --save-drawn: replay the drawing tool for a --screenshot");
+  if (!o.saveDrawnPath.empty() && o.drawClicks.empty()) throw Error("--save-drawn: needs the --draw clicks to save");
   return o;
 }
 

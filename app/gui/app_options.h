@@ -4,6 +4,7 @@
 //           [--streamlines FILE] [--design FILE | --exemplar NAME] [--no-default-streamlines] [--no-default-design]
 //           [--screenshot OUT.png [--view front|back|side|top] [--size WxH] [--with-ui] [--wireframe] [--crosses]
 //            [--color domain|panels|field] [--sketch x,y,x,y,... (repeatable)]
+//            [--draw x,y,x,y,... (repeatable) [--draw-empty] [--save-drawn FILE]]
 //            [--measure name=value[,name=value...] (repeatable) [--measure-rebuild]]
 //            [--click-cell N (repeatable)] [--star N (repeatable)] [--evolve-bench]] [--grid]
 //           [--session DIR] [--evolve G [--population N] [--scheme optimal|general] [--threads T]]
@@ -36,6 +37,12 @@ struct AppOptions {
   SurfaceColoring coloring = SurfaceColoring::Panels;
   // Strokes to draw before the screenshot, as if dragged with the mouse: image pixels (origin top-left).
   std::vector<std::vector<float>> sketches;
+  // Screenshot: the drawing tool replayed by left clicks in the viewport (image pixels, origin top-left), one --draw
+  // per curve (a curve not ended by snapping is finished after its clicks); it starts from the open design's curves
+  // unless --draw-empty. --save-drawn writes the drawn design there.
+  std::vector<std::vector<float>> drawClicks;
+  bool drawEmpty = false;
+  std::string saveDrawnPath;
   // Measurement changes (cm) applied to the generated body through the live preview, as if the sliders were dragged:
   // before the screenshot (each --measure one step of the drag, a frame apart), or once the first body is ready in
   // the interactive app (which then also rebuilds).

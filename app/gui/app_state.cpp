@@ -95,6 +95,9 @@ void AppState::onWorkspaceReady(std::shared_ptr<const Workspace> ws) {
   }
   if (liveMeasurements() && !sameMeasurements(bodySource.measurements, shownRequest())) requestPreview();
   if (!sameSurface) {
+    drawing.clear();
+    drawn.reset();
+    jobs_.cancel("drawing");
     strokes.reset();
     field.reset();
     strokePreview.reset();
@@ -102,7 +105,10 @@ void AppState::onWorkspaceReady(std::shared_ptr<const Workspace> ws) {
     fitness.reset();
     jobs_.cancel("design");
     jobs_.cancel("operator");
-  } else if (design) {
+  } else if (drawing.started()) {
+    drawing.rebase(workspace);
+  }
+  if (sameSurface && design) {
     // Strokes stay as they are (barycentric on the same faces); the old streamlines stay shown until the field
     // is solved again on the new body; the design's curves move over and get their field and panels there.
     requestCarry();

@@ -14,6 +14,7 @@
 // every overlay that is a surface point onto them. When the drag ends the workspace is rebuilt, and strokes and the
 // open design carry over by their barycentric coordinates (same connectivity), then the field is solved again.
 #include "app/gui/app_options.h"
+#include "app/gui/curve_drawing.h"
 #include "app/gui/design_view.h"
 #include "app/gui/display_mesh.h"
 #include "app/gui/evolution_state.h"
@@ -125,6 +126,15 @@ public:
   void undoOperator(); // back to the design before the last operator
   void evaluateDesignFitness();
 
+  // --- drawing tool (app_state_drawing.cpp): the designer's own styling curves, as the open design
+  // Starts a drawing on the current body: from the open design's curves, or empty.
+  void startDrawing(bool fromOpenDesign);
+  // After every edit of `drawing`: its network becomes the open design ("drawing" lane, newest wins): field from the
+  // curves, panels, F; `drawn` summarises it.
+  void drawingEdited();
+  // Writes the drawn design (curves; F when scored) as a design file; false (and a message) when it cannot.
+  bool saveDrawing(const std::string& path);
+
   // --- population (the grid): the ten exemplars for now, re-made on every new body and re-scored with the field
   void requestExemplarPopulation();
   void showPopulationDesign(size_t entry); // opens an entry of the population in the viewport
@@ -177,6 +187,13 @@ public:
   std::shared_ptr<const DesignView> compared;
   bool compare = false;
   GarmentKind garment = GarmentKind::FullSuit;
+  CurveDrawing drawing;
+  // What the drawing's network is, for the Draw panel: counts of the revision last made into the open design.
+  struct DrawnSummary {
+    std::uint64_t revision = 0;
+    int curves = 0, junctions = 0, freeEnds = 0, boundaryEnds = 0, panels = 0;
+  };
+  std::optional<DrawnSummary> drawn;
   EvolutionSettings evolutionSettings;
   EvolutionRun evolution;
   SceneDirty dirty;

@@ -4,6 +4,7 @@
 #include "render/body_geometry.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace stylevo::gui {
 
@@ -15,6 +16,11 @@ constexpr glm::vec4 kSketchColor{1.00f, 0.75f, 0.30f, 0.9f};
 constexpr glm::vec4 kStreamlineColor{0.16f, 0.20f, 0.30f, 1.0f};
 constexpr glm::vec4 kBoundaryColor{0.96f, 0.97f, 1.00f, 0.95f};
 constexpr glm::vec4 kCrossColor{0.12f, 0.16f, 0.26f, 0.55f};
+constexpr glm::vec4 kDrawingColor{0.20f, 0.85f, 0.95f, 1.0f};
+constexpr glm::vec4 kDrawingActiveColor{1.00f, 0.90f, 0.15f, 1.0f};
+constexpr glm::vec4 kSnapCurveColor{0.25f, 1.00f, 0.35f, 1.0f};
+constexpr glm::vec4 kSnapBoundaryColor{0.40f, 0.55f, 1.00f, 1.0f};
+constexpr glm::vec4 kSnapNoneColor{1.00f, 1.00f, 1.00f, 1.0f};
 
 glm::vec3 toGlm(const Eigen::Vector3d& v) {
   return glm::vec3(float(v.x()), float(v.y()), float(v.z()));
@@ -33,6 +39,50 @@ std::vector<render::Polyline> boundaryLines(const Body& s, const render::MeshPos
       render::Polyline p{{toGlm(pose.corner(f, k) + n), toGlm(pose.corner(f, (k + 1) % 3) + n)}, color, width};
       out.push_back(std::move(p));
     }
+  }
+  return out;
+}
+
+// A ring of `radius` around a surface point, in its face's tangent plane, lifted off the surface.
+render::Polyline pointMarker(const render::MeshPose& pose, const SurfacePoint& p, double radius, float lift,
+                             const glm::vec4& color, float width) {
+  const Eigen::Vector3d n = pose.faceNormals.row(p.face).transpose();
+  const Eigen::Vector3d c = p.bary[0] * pose.corner(p.face, 0) + p.bary[1] * pose.corner(p.face, 1) +
+                            p.bary[2] * pose.corner(p.face, 2) + n * (2.0 * lift);
+  Eigen::Vector3d u = (pose.corner(p.face, 1) - pose.corner(p.face, 0)).normalized();
+  const Eigen::Vector3d v = n.cross(u).normalized();
+  u = v.cross(n);
+  render::Polyline ring{{}, color, width};
+  for (int k = 0; k <= 12; ++k) {
+    const double a = 2.0 * M_PI * k / 12.0;
+    ring.points.push_back(toGlm(c + radius * (std::cos(a) * u + std::sin(a) * v)));
+  }
+  return ring;
+}
+
+// The drawing tool's sketch: its spans, control points (the curve being drawn in yellow, the selected point large)
+// and the snap marker under the mouse.
+std::vector<render::Polyline> drawingLines(const CurveDrawing& d, const render::MeshPose& pose, float lift,
+                                           double markerRadius) {
+  std::vector<render::Polyline> out;
+  const auto& curves = d.sketch().curves;
+  for (int c = 0; c < static_cast<int>(curves.size()); ++c) {
+    const bool drawn = c == d.activeCurve();
+    for (const SurfacePolyline& span : curves[c].spans)
+      for (auto& p :
+           render::polylinesOnSurface(pose, span, drawn ? kDrawingActiveColor : kDrawingColor, 2.5f, lift * 1.8f))
+        out.push_back(p);
+    for (int i = 0; i < static_cast<int>(curves[c].points.size()); ++i) {
+      const bool selected = c == d.selectedCurve() && i == d.selectedPoint();
+      out.push_back(pointMarker(pose, curves[c].points[i], selected ? 2.0 * markerRadius : markerRadius, lift,
+                                selected || drawn ? kDrawingActiveColor : kDrawingColor, selected ? 3.5f : 2.5f));
+    }
+  }
+  if (d.hover) {
+    const glm::vec4 color = d.hover->kind == SnapKind::None       ? kSnapNoneColor
+                            : d.hover->kind == SnapKind::Boundary ? kSnapBoundaryColor
+                                                                  : kSnapCurveColor;
+    out.push_back(pointMarker(pose, d.hover->point, 1.4 * markerRadius, lift, color, 3.0f));
   }
   return out;
 }
@@ -150,6 +200,8 @@ bool syncScene(AppState& app, const ViewSettings& view, const std::vector<Eigen:
       }
       renderer.setLineLayer("40_strokes", lines);
     }
+    if (app.drawing.started() && app.drawing.workspace() == app.workspace)
+      renderer.setLineLayer("60_drawing", drawingLines(app.drawing, pose, lift, 0.5));
     if (!sketch.empty()) {
       render::Polyline p{{}, kSketchColor, 5.0f};
       for (const Eigen::Vector3d& x : sketch) p.points.push_back(toGlm(x));

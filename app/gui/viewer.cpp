@@ -248,6 +248,8 @@ void Viewer::drawUi() {
                     [this](const render::ViewPreset* preset) { setView(preset); });
   if (ImGui::CollapsingHeader("Anchor streamlines", sketching)) strokesPanel_.draw(app_);
   if (ImGui::CollapsingHeader("Design", sketching)) designPanel_.draw(app_);
+  if (ImGui::CollapsingHeader("Draw curves", app_.drawing.started() ? ImGuiTreeNodeFlags_DefaultOpen : sketching))
+    drawPanel_.draw(app_);
   if (!evolving && ImGui::CollapsingHeader("Evolution")) {
     drawGridToggle();
     evolutionPanel_.draw(app_);

@@ -7,6 +7,7 @@
 #include "app/gui/app_state.h"
 #include "app/gui/body_panel.h"
 #include "app/gui/design_panel.h"
+#include "app/gui/draw_panel.h"
 #include "app/gui/evolution_panel.h"
 #include "app/gui/export_panel.h"
 #include "app/gui/population_panel.h"
@@ -58,6 +59,14 @@ private:
   bool sketchAlong(const std::vector<float>& xy);
   std::optional<RayHit> pickSurface(float px, float py) const;
   int pickStroke(const Eigen::Vector3d& position) const;
+  void handleStrokeKeys();
+  // The drawing tool (Draw curves panel): keys, the snap marker under the mouse, a press and its release.
+  void handleDrawingKeys();
+  void updateDrawingHover(float mx, float my);
+  void beginDrawingGesture(float mx, float my);
+  void endDrawingGesture(float mx, float my, bool click);
+  // How many cm `pixels` screen pixels span at the surface point `at` seen at viewport pixel (px, py).
+  double pixelsToCm(float px, float py, const Eigen::Vector3d& at, float pixels) const;
 
   void drawUi();
   // The shown generation's thumbnails (grid order) on one PNG with labels (contact_sheet.h). Throws Error / InputError.
@@ -79,6 +88,7 @@ private:
   bool replayClick(int cell);            // --click-cell: a left click on a grid cell through ImGui's input
   bool replayStar(int cell);             // --star: a left click on a grid cell's star toggle
   bool replayButton(const ImVec4& rect); // hover, press, release over a rectangle (screen pixels)
+  bool replayDrawing();                  // --draw: left clicks in the viewport with the drawing tool on
   bool runEvolutionHeadless();           // --evolve G: start or continue the run, draw frames until G is published
   bool sessionGiven() const;             // --session names a folder with a session.json
   void uiFrame(const ImVec2* mouse, bool mouseDown); // one headless frame of the UI (optionally with the mouse)
@@ -104,6 +114,7 @@ private:
   ViewPanel viewPanel_;
   StrokesPanel strokesPanel_;
   DesignPanel designPanel_;
+  DrawPanel drawPanel_;
   EvolutionPanel evolutionPanel_;
   ExportPanel exportPanel_;
   PopulationPanel populationPanel_;
@@ -112,7 +123,7 @@ private:
   float gridWidth_ = 400.0f;
 
   // sketching and camera gestures
-  enum class Drag { None, Orbit, Pan, Sketch } drag_ = Drag::None;
+  enum class Drag { None, Orbit, Pan, Sketch, Draw } drag_ = Drag::None;
   float pressX_ = 0, pressY_ = 0, lastX_ = 0, lastY_ = 0;
   std::vector<SurfacePoint> sketchPoints_;
   std::vector<Eigen::Vector3d> sketchPositions_;

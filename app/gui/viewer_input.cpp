@@ -103,6 +103,9 @@ void Viewer::handleInput() {
   const bool inside = mx >= 0 && my >= 0 && mx < vp.width && my < vp.height;
   StrokeHistory& strokes = app_.strokes;
   bool& sketchMode = strokesPanel_.sketchMode;
+  // The drawing tool takes the left button while it is on (and drawn on this body, not on a preview).
+  const bool drawing =
+      app_.drawing.active && app_.drawing.started() && app_.drawing.workspace() == app_.workspace && !app_.shownPreview;
 
   if (!io.WantCaptureKeyboard) {
     const std::pair<int, render::ViewPreset> keys[] = {{GLFW_KEY_1, render::ViewPreset::Front},
@@ -113,15 +116,11 @@ void Viewer::handleInput() {
     for (const auto& [key, preset] : keys)
       if (ImGui::IsKeyPressed(key)) setView(&preset);
     if (ImGui::IsKeyPressed(GLFW_KEY_W)) renderOptions_.wireframe = !renderOptions_.wireframe;
-    if (ImGui::IsKeyPressed(GLFW_KEY_D)) sketchMode = !sketchMode;
-    if (ImGui::IsKeyPressed(GLFW_KEY_DELETE) || ImGui::IsKeyPressed(GLFW_KEY_BACKSPACE)) {
-      if (strokes.selected() >= 0) strokes.remove(strokes.selected()), app_.strokesEdited();
-    }
-    if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Z)) {
-      if (io.KeyShift ? strokes.redo() : strokes.undo()) app_.strokesEdited();
-    }
-    if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Y)) {
-      if (strokes.redo()) app_.strokesEdited();
+    if (drawing) {
+      handleDrawingKeys();
+    } else {
+      if (ImGui::IsKeyPressed(GLFW_KEY_D)) sketchMode = !sketchMode;
+      handleStrokeKeys();
     }
   }
 
@@ -139,6 +138,8 @@ void Viewer::handleInput() {
         drag_ = Drag::Pan;
       else if (right)
         drag_ = Drag::Orbit;
+      else if (drawing && left)
+        beginDrawingGesture(mx, my);
       else if (sketchMode && app_.workspace && !app_.shownPreview && pick(mx, my)) // no drawing on a preview
         drag_ = Drag::Sketch;
       else
@@ -146,7 +147,17 @@ void Viewer::handleInput() {
     }
   }
   const float dx = mx - lastX_, dy = my - lastY_;
+  if (drawing && inside && !io.WantCaptureMouse && (drag_ == Drag::None || drag_ == Drag::Draw) &&
+      (dx != 0.0f || dy != 0.0f || !app_.drawing.hover))
+    updateDrawingHover(mx, my);
   switch (drag_) {
+  case Drag::Draw:
+    // An Add-mode press that moves is an orbit after all; an Edit-mode drag moves the selected point on release.
+    if (app_.drawing.mode == DrawMode::Add && std::hypot(mx - pressX_, my - pressY_) >= 3.0f) {
+      drag_ = Drag::Orbit;
+      camera_.orbit(mx - pressX_, my - pressY_);
+    }
+    break;
   case Drag::Orbit:
     camera_.orbit(dx, dy);
     break;
@@ -177,7 +188,9 @@ void Viewer::handleInput() {
   const bool anyDown = io.MouseDown[0] || io.MouseDown[1] || io.MouseDown[2];
   if (drag_ != Drag::None && !anyDown) {
     const bool click = std::hypot(mx - pressX_, my - pressY_) < 3.0f;
-    if (drag_ == Drag::Sketch && sketchPoints_.size() >= 2 && !click) {
+    if (drag_ == Drag::Draw) {
+      endDrawingGesture(mx, my, click);
+    } else if (drag_ == Drag::Sketch && sketchPoints_.size() >= 2 && !click) {
       finishSketch();
     } else {
       if (drag_ == Drag::Sketch) app_.endStrokePreview(false);
@@ -194,6 +207,90 @@ void Viewer::handleInput() {
     }
     drag_ = Drag::None;
   }
+}
+
+void Viewer::handleStrokeKeys() {
+  ImGuiIO& io = ImGui::GetIO();
+  StrokeHistory& strokes = app_.strokes;
+  if (ImGui::IsKeyPressed(GLFW_KEY_DELETE) || ImGui::IsKeyPressed(GLFW_KEY_BACKSPACE)) {
+    if (strokes.selected() >= 0) strokes.remove(strokes.selected()), app_.strokesEdited();
+  }
+  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Z)) {
+    if (io.KeyShift ? strokes.redo() : strokes.undo()) app_.strokesEdited();
+  }
+  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Y)) {
+    if (strokes.redo()) app_.strokesEdited();
+  }
+}
+
+void Viewer::handleDrawingKeys() {
+  ImGuiIO& io = ImGui::GetIO();
+  CurveDrawing& d = app_.drawing;
+  std::string error;
+  if (ImGui::IsKeyPressed(GLFW_KEY_ENTER) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE))
+    d.finishCurve(), app_.drawingEdited();
+  if (ImGui::IsKeyPressed(GLFW_KEY_TAB)) d.mode = d.mode == DrawMode::Add ? DrawMode::Edit : DrawMode::Add;
+  if (ImGui::IsKeyPressed(GLFW_KEY_DELETE) || ImGui::IsKeyPressed(GLFW_KEY_BACKSPACE)) {
+    if (d.deleteSelected(&error))
+      app_.drawingEdited();
+    else if (!error.empty())
+      app_.message("drawing: " + error, true);
+  }
+  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Z)) {
+    if (io.KeyShift ? d.redo() : d.undo()) app_.drawingEdited();
+  }
+  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Y)) {
+    if (d.redo()) app_.drawingEdited();
+  }
+}
+
+double Viewer::pixelsToCm(float px, float py, const Eigen::Vector3d& at, float pixels) const {
+  const render::Viewport vp = viewportRect();
+  const render::Ray a = camera_.ray(px, py, vp), b = camera_.ray(px + pixels, py, vp);
+  const Eigen::Vector3d oa(a.origin.x, a.origin.y, a.origin.z), ob(b.origin.x, b.origin.y, b.origin.z);
+  const Eigen::Vector3d db = Eigen::Vector3d(b.direction.x, b.direction.y, b.direction.z).normalized();
+  // The second ray at the same distance from the eye as the picked point.
+  return (ob + db * (at - oa).norm() - at).norm();
+}
+
+void Viewer::updateDrawingHover(float mx, float my) {
+  CurveDrawing& d = app_.drawing;
+  std::optional<Snap> hover;
+  if (auto hit = pickSurface(mx, my)) {
+    if (d.mode == DrawMode::Add || drag_ == Drag::Draw)
+      hover = d.snap(hit->point, pixelsToCm(mx, my, hit->position, d.snapPixels));
+  }
+  const bool was = d.hover.has_value();
+  if (hover || was) {
+    d.hover = hover;
+    app_.dirty.overlays = true;
+  }
+}
+
+void Viewer::beginDrawingGesture(float mx, float my) {
+  drag_ = Drag::Draw;
+  CurveDrawing& d = app_.drawing;
+  if (d.mode != DrawMode::Edit) return;
+  if (auto hit = pickSurface(mx, my))
+    d.select(hit->point, pixelsToCm(mx, my, hit->position, d.snapPixels));
+  else
+    d.select(SurfacePoint(), 0.0);
+  app_.dirty.overlays = true;
+}
+
+void Viewer::endDrawingGesture(float mx, float my, bool click) {
+  CurveDrawing& d = app_.drawing;
+  const auto hit = pickSurface(mx, my);
+  std::string error;
+  bool edited = false;
+  if (hit && d.mode == DrawMode::Add && click)
+    edited = d.addPoint(hit->point, pixelsToCm(mx, my, hit->position, d.snapPixels), &error);
+  else if (hit && d.mode == DrawMode::Edit && !click && d.selectedCurve() >= 0)
+    edited = d.moveSelected(hit->point, pixelsToCm(mx, my, hit->position, d.snapPixels), &error);
+  if (edited) app_.drawingEdited();
+  if (!error.empty()) app_.message("drawing: " + error, true);
+  d.hover.reset();
+  app_.dirty.overlays = true;
 }
 
 } // namespace stylevo::gui

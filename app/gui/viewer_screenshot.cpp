@@ -106,9 +106,54 @@ void Viewer::uiFrame(const ImVec2* mouse, bool mouseDown) {
     io.MouseDown[0] = mouseDown;
   }
   ImGui::NewFrame();
+  if (mouse) handleInput(); // replayed mouse input goes through the viewport's gestures too
   drawUi();
   ImGui::Render();
   app_.poll();
+}
+
+bool Viewer::replayDrawing() {
+  app_.startDrawing(!options_.drawEmpty);
+  if (!app_.drawing.started()) return false;
+  app_.drawing.active = true;
+  {
+    const CurveNetwork start = app_.drawing.network();
+    std::printf("drawing started: %zu sketch curves, %d points; network %d curves, %d junctions\n",
+                app_.drawing.sketch().curves.size(), app_.drawing.sketch().numPoints(), start.numCurves(),
+                start.numJunctions());
+  }
+  uiFrame(nullptr, false); // lays out the side panel, so the viewport knows which pixels are not its own
+  for (const std::vector<float>& xy : options_.drawClicks) {
+    for (size_t i = 0; i + 1 < xy.size(); i += 2) {
+      const ImVec2 at(xy[i], xy[i + 1]);
+      uiFrame(&at, false);
+      uiFrame(&at, true);
+      uiFrame(&at, false);
+    }
+    if (app_.drawing.activeCurve() >= 0) {
+      app_.drawing.finishCurve();
+      app_.drawingEdited();
+    }
+  }
+  const ImVec2 away(-1000.0f, -1000.0f);
+  uiFrame(&away, false);
+  app_.drawing.hover.reset();
+  if (!settle("--draw")) return false;
+  if (!app_.drawn) {
+    std::cerr << "error: --draw: the clicks made no curve\n";
+    return false;
+  }
+  const AppState::DrawnSummary& d = *app_.drawn;
+  std::printf("drawn design: %zu sketch curves, %d points; network %d curves, %d junctions, %d free ends, %d boundary "
+              "ends, %d panels, F %.6f\n",
+              app_.drawing.sketch().curves.size(), app_.drawing.sketch().numPoints(), d.curves, d.junctions, d.freeEnds,
+              d.boundaryEnds, d.panels, app_.fitness ? app_.fitness->F : -1.0);
+  if (!options_.saveDrawnPath.empty() && !app_.saveDrawing(options_.saveDrawnPath)) {
+    std::cerr << "error: --save-drawn: " << app_.status.text << "\n";
+    return false;
+  }
+  app_.dirty.overlays = true;
+  return true;
 }
 
 bool Viewer::settleGrid() {
@@ -271,6 +316,7 @@ int Viewer::runScreenshot() {
     std::cout << "sketched " << options_.sketches.size() << " strokes, " << app_.strokes.count() << " in all\n";
     if (!settle("sketch")) return 1;
   }
+  if (!options_.drawClicks.empty() && !replayDrawing()) return 1;
   if (!options_.measures.empty() && !applyScreenshotMeasures()) return 1;
   for (const std::string& op : options_.operators) {
     if (op == "mutate")

@@ -213,8 +213,14 @@ CurveNetwork sketchNetwork(const Body& surface, const CurveSketch& sketch, const
     SurfacePolyline line = curvePolyline(c);
     if (!line.empty()) lines.push_back(std::move(line));
   }
-  return CurveNetwork::fromPolylines(surface, splitAtJunctions(surface, lines, options.junctionTolerance),
-                                     options.graph);
+  // A split within the junction tolerance of a curve's own end (where another curve's end was welded to it) leaves a
+  // stub shorter than the weld distance: dropped, the piece beside it still ends within the weld distance of the node.
+  std::vector<SurfacePolyline> pieces = splitAtJunctions(surface, lines, options.junctionTolerance);
+  pieces.erase(
+      std::remove_if(pieces.begin(), pieces.end(),
+                     [&](const SurfacePolyline& p) { return polylineLength(surface, p) < options.graph.weldDistance; }),
+      pieces.end());
+  return CurveNetwork::fromPolylines(surface, pieces, options.graph);
 }
 
 } // namespace stylevo

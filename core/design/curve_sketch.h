@@ -3,8 +3,10 @@
 // surface, consecutive control points joined by surface paths (SurfacePathTracer::path). A value type, so an editor
 // keeps its undo / redo history as copies. The network it stands for is built by `sketchNetwork`: every curve with
 // two or more points, split where a curve's end lies on another curve or two curves cross (splitAtJunctions), then
-// the junction graph (CurveNetwork::fromPolylines) — so a point snapped onto a curve makes a T junction, one snapped
-// onto a curve end or junction joins there, and one snapped onto the domain boundary makes a Boundary end.
+// the junction graph (CurveNetwork::fromPolylines; split pieces shorter than the weld distance — a curve split right
+// beside its own end, where another end was welded to it — are dropped) — so a point snapped onto a curve makes a T
+// junction, one snapped onto a curve end or junction joins there, and one snapped onto the domain boundary makes a
+// Boundary end.
 //
 // Snapping is by distance on the surface's 3D positions (cm); the app turns its few-pixel tolerance into cm at the
 // picked point's depth. Priority: a control point (a curve end or junction first), then the nearest point on a

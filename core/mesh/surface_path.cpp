@@ -390,6 +390,63 @@ SurfacePoint normalised(const SurfacePoint& p) {
   return SurfacePoint(p.face, clampBary(p.bary));
 }
 
+// The faces holding p: its own, and for a point on an edge the face across it, on a vertex every face around it.
+std::vector<int> holdingFaces(const Body& body, const SurfacePoint& p) {
+  std::vector<int> faces = {p.face};
+  int zeros = 0, nonzero = -1;
+  for (int k = 0; k < 3; ++k) {
+    if (p.bary(k) <= kZero)
+      ++zeros;
+    else
+      nonzero = k;
+  }
+  if (zeros == 2) {
+    for (auto fh : body.mesh().vf_range(TriMesh::VertexHandle(body.faces()(p.face, nonzero))))
+      if (fh.idx() != p.face) faces.push_back(fh.idx());
+  } else if (zeros == 1) {
+    for (int k = 0; k < 3; ++k)
+      if (p.bary((k + 2) % 3) <= kZero && body.faceAdjacency()(p.face, k) >= 0)
+        faces.push_back(body.faceAdjacency()(p.face, k));
+  }
+  return faces;
+}
+
+// p in the face among `faces` that has corner v, preferring one that also has corner w (the path's next vertex):
+// where the corridor of a path through v should start. p itself when none has v.
+SurfacePoint startFace(const Body& body, const SurfacePoint& p, const std::vector<int>& faces, int v, int w) {
+  std::optional<SurfacePoint> withV;
+  for (int f : faces) {
+    if (cornerOf(body, f, v) < 0) continue;
+    const auto in = inFace(body, p, f);
+    if (!in) continue;
+    if (w >= 0 && cornerOf(body, f, w) >= 0) return SurfacePoint(f, *in);
+    if (!withV) withV = SurfacePoint(f, *in);
+  }
+  return withV ? *withV : p;
+}
+
+// The corridor starts in a's face and ends in b's; when a (or b) lies on an edge or a vertex, the taut path may
+// leave through that face and come back past the point in a face that also holds it (a hairpin of up to a face's
+// size). Such a detour is cut: from a straight to where the path last is in a face holding a (one segment inside that
+// convex face, shorter by the triangle inequality), and the same at b's end.
+SurfacePolyline shortcutEnds(const Body& body, const SurfacePoint& a, const SurfacePoint& b, SurfacePolyline path) {
+  for (int j = static_cast<int>(path.size()) - 1; j > 0; --j) {
+    if (auto in = inFace(body, a, path[j].face)) {
+      path[j].a = *in;
+      path.erase(path.begin(), path.begin() + j);
+      break;
+    }
+  }
+  for (int j = 0; j + 1 < static_cast<int>(path.size()); ++j) {
+    if (auto in = inFace(body, b, path[j].face)) {
+      path[j].b = *in;
+      path.erase(path.begin() + j + 1, path.end());
+      break;
+    }
+  }
+  return path;
+}
+
 } // namespace
 
 SurfacePathTracer::SurfacePathTracer(const Body& body, SurfacePathOptions options) : body_(body), options_(options) {}
@@ -414,25 +471,7 @@ std::optional<SurfacePolyline> SurfacePathTracer::straightWalk(const SurfacePoin
   if ((body_.position(a) - target).norm() <= tiny) return out;
 
   // Candidate faces for a point on a vertex or an edge: all faces holding it.
-  auto facesHolding = [&](const SurfacePoint& p) {
-    std::vector<int> faces = {p.face};
-    int zeros = 0, nonzero = -1;
-    for (int k = 0; k < 3; ++k) {
-      if (p.bary(k) <= kZero)
-        ++zeros;
-      else
-        nonzero = k;
-    }
-    if (zeros == 2) {
-      for (auto fh : body_.mesh().vf_range(TriMesh::VertexHandle(body_.faces()(p.face, nonzero))))
-        if (fh.idx() != p.face) faces.push_back(fh.idx());
-    } else if (zeros == 1) {
-      for (int k = 0; k < 3; ++k)
-        if (p.bary((k + 2) % 3) <= kZero && body_.faceAdjacency()(p.face, k) >= 0)
-          faces.push_back(body_.faceAdjacency()(p.face, k));
-    }
-    return faces;
-  };
+  auto facesHolding = [&](const SurfacePoint& p) { return holdingFaces(body_, p); };
   // Enter one of `faces` at point p heading for the target: the face where the direction points inside.
   struct State {
     int face = -1;
@@ -509,37 +548,53 @@ std::optional<SurfacePolyline> SurfacePathTracer::straightWalk(const SurfacePoin
   return std::nullopt;
 }
 
-SurfacePolyline SurfacePathTracer::shortestPath(const SurfacePoint& a0, const SurfacePoint& b0) const {
-  checkPoint(body_, a0, "start");
-  checkPoint(body_, b0, "end");
-  const SurfacePoint a = normalised(a0), b = normalised(b0);
-  const Eigen::Vector3d pa = body_.position(a), pb = body_.position(b);
-  const double tiny = 1e-12 * body_.meanEdgeLength();
-  if ((pa - pb).norm() <= tiny) return {};
-  if (a.face == b.face) {
-    FaceSegment s;
-    s.face = a.face;
-    s.a = a.bary;
-    s.b = b.bary;
-    return {s};
-  }
+namespace {
 
+SurfacePolyline reversedPath(SurfacePolyline p) {
+  std::reverse(p.begin(), p.end());
+  for (FaceSegment& s : p) std::swap(s.a, s.b);
+  return p;
+}
+
+// The shortest path from a to b along the corridor of faces the A* vertex path runs through, pulled taut.
+SurfacePolyline corridorPath(const Body& body, const SurfacePoint& a0, const SurfacePoint& b0) {
+  SurfacePoint a = normalised(a0), b = normalised(b0);
+  const Eigen::Vector3d pa = body.position(a), pb = body.position(b);
+  const double tiny = 1e-12 * body.meanEdgeLength();
+  if ((pa - pb).norm() <= tiny) return {};
+  // A point on an edge or a vertex is in several faces: the search starts from the corners of all of them and ends
+  // at the corners of all of b's, and the corridor then starts and ends in the faces the path actually leaves by.
+  const std::vector<int> facesA = holdingFaces(body, a), facesB = holdingFaces(body, b);
+  for (int f : facesA)
+    if (auto in = inFace(body, b, f)) {
+      FaceSegment s;
+      s.face = f;
+      s.a = *inFace(body, a, f);
+      s.b = *in;
+      return {s};
+    }
   // A* over vertices from a's corners to b's corners; heuristic |x - pb| (consistent).
-  const int nv = body_.numVertices();
+  const int nv = body.numVertices();
   std::vector<double> g(nv, std::numeric_limits<double>::infinity());
   std::vector<int> parent(nv, -1);
   std::vector<char> closed(nv, 0);
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-  auto pos = [&](int v) { return Eigen::Vector3d(body_.positions().row(v).transpose()); };
-  for (int k = 0; k < 3; ++k) {
-    const int v = body_.faces()(a.face, k);
-    const double d = (pos(v) - pa).norm();
-    if (d < g[v]) {
-      g[v] = d;
-      open.emplace(d + (pos(v) - pb).norm(), v);
+  auto pos = [&](int v) { return Eigen::Vector3d(body.positions().row(v).transpose()); };
+  for (int f : facesA)
+    for (int k = 0; k < 3; ++k) {
+      const int v = body.faces()(f, k);
+      const double d = (pos(v) - pa).norm();
+      if (d < g[v]) {
+        g[v] = d;
+        open.emplace(d + (pos(v) - pb).norm(), v);
+      }
     }
-  }
+  auto cornerOfB = [&](int v) {
+    for (int f : facesB)
+      if (cornerOf(body, f, v) >= 0) return true;
+    return false;
+  };
   double goalCost = std::numeric_limits<double>::infinity();
   int goal = -1;
   while (!open.empty()) {
@@ -548,15 +603,14 @@ SurfacePolyline SurfacePathTracer::shortestPath(const SurfacePoint& a0, const Su
     if (closed[v]) continue;
     if (fcost >= goalCost) break;
     closed[v] = 1;
-    const int kb = cornerOf(body_, b.face, v);
-    if (kb >= 0) {
+    if (cornerOfB(v)) {
       const double total = g[v] + (pos(v) - pb).norm();
       if (total < goalCost) {
         goalCost = total;
         goal = v;
       }
     }
-    for (auto vh : body_.mesh().vv_range(TriMesh::VertexHandle(v))) {
+    for (auto vh : body.mesh().vv_range(TriMesh::VertexHandle(v))) {
       const int w = vh.idx();
       if (closed[w]) continue;
       const double gw = g[v] + (pos(w) - pos(v)).norm();
@@ -568,11 +622,13 @@ SurfacePolyline SurfacePathTracer::shortestPath(const SurfacePoint& a0, const Su
     }
   }
   if (goal < 0)
-    throw Error(body_.name() + ": no surface path between faces " + std::to_string(a.face) + " and " +
+    throw Error(body.name() + ": no surface path between faces " + std::to_string(a.face) + " and " +
                 std::to_string(b.face) + " (different connected components)");
   std::vector<int> verts;
   for (int v = goal; v >= 0; v = parent[v]) verts.push_back(v);
   std::reverse(verts.begin(), verts.end());
+  a = startFace(body, a, facesA, verts.front(), verts.size() > 1 ? verts[1] : -1);
+  b = startFace(body, b, facesB, verts.back(), verts.size() > 1 ? verts[verts.size() - 2] : -1);
 
   // Corridor: rotate around each path vertex from the current face to one holding the next path vertex (or b's face).
   std::vector<int> strip = {a.face};
@@ -580,16 +636,48 @@ SurfacePolyline SurfacePathTracer::shortestPath(const SurfacePoint& a0, const Su
     const int v = verts[k];
     const int cur = strip.back();
     const bool last = k + 1 == verts.size();
-    auto done = [&](int f) { return last ? f == b.face : cornerOf(body_, f, verts[k + 1]) >= 0; };
+    auto done = [&](int f) { return last ? f == b.face : cornerOf(body, f, verts[k + 1]) >= 0; };
     if (done(cur)) continue;
-    auto fan = rotateUntil(body_, cur, v, done);
+    auto fan = rotateUntil(body, cur, v, done);
     if (!fan)
-      throw Error(body_.name() + ": surface path corridor broken around vertex " + std::to_string(v) +
+      throw Error(body.name() + ": surface path corridor broken around vertex " + std::to_string(v) +
                   " (non-manifold mesh?)");
     strip.insert(strip.end(), fan->begin(), fan->end());
   }
-  StripSolver solver(body_, a, b);
-  return solver.solve(strip);
+  // A corridor that passes through further faces holding a (a point on an edge or vertex) starts at the last of them,
+  // and ends at the first face holding b: the point then lies inside its end face, never on a portal of the strip.
+  size_t first = 0, last = strip.size() - 1;
+  while (first < last && inFace(body, a, strip[first + 1])) ++first;
+  while (last > first && inFace(body, b, strip[last - 1])) --last;
+  a = SurfacePoint(strip[first], *inFace(body, a, strip[first]));
+  b = SurfacePoint(strip[last], *inFace(body, b, strip[last]));
+  if (first == last) {
+    FaceSegment s;
+    s.face = a.face;
+    s.a = a.bary;
+    s.b = b.bary;
+    return {s};
+  }
+  strip = std::vector<int>(strip.begin() + first, strip.begin() + last + 1);
+  StripSolver solver(body, a, b);
+  return shortcutEnds(body, a, b, solver.solve(strip));
+}
+
+} // namespace
+
+SurfacePolyline SurfacePathTracer::shortestPath(const SurfacePoint& a0, const SurfacePoint& b0) const {
+  checkPoint(body_, a0, "start");
+  checkPoint(body_, b0, "end");
+  // From a point on an edge or a vertex the corridor's first faces may go round it the long way (a path up to a few
+  // per cent longer, measured on a sphere), while a corridor that ends at such a point is tight: a path from one is
+  // traced from the other end and reversed, and between two such points both ways are traced and the shorter kept.
+  if (holdingFaces(body_, normalised(a0)).size() > 1) {
+    SurfacePolyline back = reversedPath(corridorPath(body_, b0, a0));
+    if (holdingFaces(body_, normalised(b0)).size() == 1) return back;
+    SurfacePolyline forward = corridorPath(body_, a0, b0);
+    return polylineLength(body_, forward) <= polylineLength(body_, back) ? forward : back;
+  }
+  return corridorPath(body_, a0, b0);
 }
 
 double polylineLength(const Body& body, const SurfacePolyline& segments) {

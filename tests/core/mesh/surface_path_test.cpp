@@ -212,6 +212,48 @@ TEST(SurfacePath, FlatGridPathsAreExactStraightLines) {
   }
 }
 
+TEST(SurfacePath, PointsOnEdgesOfTheSphereHaveNoDetourWhicheverFaceHoldsThem) {
+  // A point on an edge, given in either face beside it: the corridor starts in that face, and the path must not run
+  // out through it and back past the point (a hairpin) when the way to b leaves through the other face.
+  const double r = 20.0;
+  const Body s = makeIcosphere(r, 4);
+  const SurfacePathTracer tracer(s);
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> face(0, s.numFaces() - 1);
+  std::uniform_real_distribution<double> along(0.2, 0.8);
+  int checked = 0;
+  for (int i = 0; i < 60; ++i) {
+    const int f = face(rng), k = i % 3;
+    const int g = s.faceAdjacency()(f, k), kg = s.faceAdjacencyEdge()(f, k);
+    const double t = along(rng);
+    Eigen::Vector3d bf = Eigen::Vector3d::Zero(), bg = Eigen::Vector3d::Zero();
+    bf[k] = 1.0 - t, bf[(k + 1) % 3] = t;
+    // The same edge in g runs the other way: from g's corner kg (f's corner k + 1) to kg + 1 (f's corner k).
+    bg[kg] = t, bg[(kg + 1) % 3] = 1.0 - t;
+    const SurfacePoint inF(f, bf), inG(g, bg);
+    ASSERT_LT((s.position(inF) - s.position(inG)).norm(), 1e-9);
+    const SurfacePoint b = randomPoint(s, rng);
+    const double gc = greatCircle(r, s.position(inF), s.position(b));
+    if (gc < 2.0) continue;
+    for (const SurfacePoint& a : {inF, inG}) {
+      for (const auto& [from, to] : {std::pair{a, b}, std::pair{b, a}}) {
+        const SurfacePolyline p = tracer.shortestPath(from, to);
+        ASSERT_EQ(checkPath(s, p, from, to), "") << "pair " << i;
+        EXPECT_LT(polylineLength(s, p) / gc, 1.02) << "pair " << i;
+        // After its first segment the path keeps away from the edge point (no hairpin back past it).
+        const Eigen::Vector3d x = s.position(a);
+        const size_t n = p.size();
+        for (size_t j = 1; j + 1 < n; ++j) {
+          const Eigen::Vector3d q = s.position(p[j].end());
+          EXPECT_GT((q - x).norm(), 1e-6) << "pair " << i << " segment " << j << " returns to the edge point";
+        }
+      }
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 40);
+}
+
 TEST(SurfacePath, PointsOnVerticesAndEdges) {
   const Body g = makeGrid(10, 10, 1.0);
   const SurfacePathTracer tracer(g);
