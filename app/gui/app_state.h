@@ -156,6 +156,9 @@ public:
   // Shows the design `id` of the run (any generation, e.g. a parent in the lineage): the grid moves to its generation
   // and the viewport opens it once that generation is prepared.
   void goToDesign(const std::string& id);
+  // The parents of the open design (a design of the run), prepared in the "lineage" lane for their thumbnails; called
+  // from pollEvolution whenever the open design's parents are not the ones prepared.
+  void requestLineage();
   void toggleFavourite(const std::string& id);
   void toggleBan(const std::string& id);
   // Once a frame (from poll): copies the engine's snapshots and progress, prepares the shown generation's grid.
@@ -181,7 +184,8 @@ public:
   std::string measurementError;
   std::optional<OperatorOutcome> lastOperator;
   std::optional<Population> population;
-  bool populationWanted = false;                   // re-make the exemplar population on a new body
+  std::optional<Population> lineage; // the open design's parents (title: the design's id), see requestLineage
+  bool populationWanted = false;     // re-make the exemplar population on a new body
   std::shared_ptr<const DesignView> selectedEntry; // the population entry shown in the viewport, if any
   // Compare mode: the pinned design beside the open one, in split viewports with a shared camera.
   std::shared_ptr<const DesignView> compared;
@@ -208,6 +212,7 @@ private:
   void requestGenerationPopulation(int g);
   void endEvolution(const std::string& why); // hands the engine to a worker to be joined there
   void toggleSteering(const std::string& id, bool favourite);
+  std::string lineageFor_;         // the design whose parents are in `lineage` or being prepared
   int pendingEvolveTo_ = -1;       // evolveTo's target until a run exists
   std::string pendingSelect_;      // goToDesign's id until its generation's grid is ready
   bool showBestOnArrival_ = false; // an opened session shows its best design when its grid is ready

@@ -171,6 +171,46 @@ void AppState::showGeneration(int g) {
   evolution.shown = (g < 0 || g >= evolution.newest()) ? -1 : g;
 }
 
+void AppState::requestLineage() {
+  const bool wanted =
+      evolution.active() && design && design->workspace == workspace && !design->design.lineage.parents.empty();
+  const std::string id = wanted ? design->design.name : std::string();
+  if (id == lineageFor_) return;
+  lineageFor_ = id;
+  lineage.reset();
+  if (!wanted) {
+    jobs_.cancel("lineage");
+    return;
+  }
+  // The parents' snapshots, newest generation first (an id is unique within a session).
+  std::vector<std::pair<std::shared_ptr<const Generation>, int>> parents;
+  for (const std::string& parent : design->design.lineage.parents)
+    for (auto it = evolution.generations.rbegin(); it != evolution.generations.rend(); ++it)
+      if (const int k = (*it)->find(parent); k >= 0) {
+        parents.emplace_back(*it, k);
+        break;
+      }
+  if (parents.empty() || !evolution.field) return;
+  jobs_.submit(
+      "lineage", "Preparing the parents ...",
+      [this, id, parents, field = evolution.field]() -> JobScheduler::Work {
+        if (lineageFor_ != id || !workspace) return {};
+        return [this, ws = workspace, id, parents, field](const CancelToken& cancel) -> JobScheduler::Apply {
+          auto p = std::make_shared<Population>();
+          p->workspace = ws;
+          p->title = id;
+          for (const auto& [gen, k] : parents) {
+            if (cancel.cancelled()) return {};
+            p->entries.push_back(generationEntry(ws, *gen, k, *field));
+          }
+          return [this, p] {
+            if (p->workspace == workspace && lineageFor_ == p->title) lineage = std::move(*p);
+          };
+        };
+      },
+      JobScheduler::Running::Cancel);
+}
+
 void AppState::goToDesign(const std::string& id) {
   if (!evolution.active()) return;
   for (const auto& gen : evolution.generations)
@@ -223,6 +263,7 @@ void AppState::evolveTo(int g) {
 }
 
 void AppState::pollEvolution() {
+  requestLineage();
   if (!evolution.active()) return;
   EvolutionEngine& engine = *evolution.engine;
   if (pendingEvolveTo_ >= 0) {

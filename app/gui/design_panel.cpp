@@ -1,5 +1,7 @@
 #include "app/gui/design_panel.h"
 
+#include <cstdint>
+
 #include "app/gui/ui_widgets.h"
 #include "core/design/exemplars.h"
 
@@ -94,11 +96,34 @@ void DesignPanel::drawLineage(AppState& app, const Design& d) {
   if (!ops.empty()) ImGui::TextWrapped("by %s", ops.c_str());
   if (d.lineage.parents.empty()) return;
   ImGui::TextUnformatted("Parents:");
-  for (const std::string& parent : d.lineage.parents) {
-    ImGui::SameLine();
+  const Population* parents = app.lineage && app.lineage->title == d.name ? &*app.lineage : nullptr;
+  for (size_t i = 0; i < d.lineage.parents.size(); ++i) {
+    const std::string& parent = d.lineage.parents[i];
+    ImGui::PushID(static_cast<int>(i));
+    const int entry = parents ? parents->find(parent) : -1;
+    const unsigned texture =
+        entry >= 0 && parentThumbnails ? parentThumbnails->texture(parents->entries[entry].view.get()) : 0;
+    if (i > 0) ImGui::SameLine();
+    ImGui::BeginGroup();
+    bool clicked = false;
     ImGui::BeginDisabled(!app.evolution.active());
-    if (ImGui::SmallButton(parent.c_str())) app.goToDesign(parent);
+    if (texture) {
+      const float w = float(parentThumbnails->width()), h = float(parentThumbnails->height());
+      // The offscreen texture is bottom-up: flip it.
+      clicked = ImGui::ImageButton(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(texture)), ImVec2(w, h),
+                                   ImVec2(0, 1), ImVec2(1, 0), 1);
+    } else {
+      clicked = ImGui::SmallButton(parent.c_str());
+    }
     ImGui::EndDisabled();
+    if (texture) {
+      const auto& f = parents->entries[entry].fitness;
+      ImGui::Text("%s", parent.c_str());
+      if (f) ImGui::TextDisabled("F %.3f", f->F);
+    }
+    ImGui::EndGroup();
+    if (clicked) app.goToDesign(parent);
+    ImGui::PopID();
   }
   helpMarker("Click a parent to show its generation in the grid and open it.");
 }

@@ -1,9 +1,10 @@
 #pragma once
 // The Design panel: open a design file or an exemplar, the open design's curves, panels and fitness (F, the
-// Fig. 4 histogram, left / right F), its panels (area, compactness), its lineage (parents, clickable during a run,
-// and the operators that made it), and the evolution operators tried by hand on it: crossover with an
-// exemplar, mutation, symmetrisation (background jobs), with F and panels before / after.
+// Fig. 4 histogram, left / right F), its panels (area, compactness), its lineage (parents as thumbnails with their
+// F, clickable during a run, and the operators that made it), and the evolution operators tried by hand on it:
+// crossover with an exemplar, mutation, symmetrisation (background jobs), with F and panels before / after.
 #include "app/gui/app_state.h"
+#include "app/gui/thumbnails.h"
 
 namespace stylevo::gui {
 
@@ -18,6 +19,8 @@ struct DesignPanel {
   int exemplarIndex = 0;
   int partnerIndex = 1; // crossover partner (exemplar)
   int seed = 1;         // seeds the operators' generator
+  // The parents' thumbnails (AppState::lineage, rendered by the viewer); parents without one are buttons.
+  const ThumbnailCache* parentThumbnails = nullptr;
 };
 
 } // namespace stylevo::gui

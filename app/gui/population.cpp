@@ -33,15 +33,20 @@ Population generationPopulation(std::shared_ptr<const Workspace> ws, std::shared
   p.source = generation;
   for (size_t i = 0; i < generation->designs.size(); ++i) {
     if (cancel && cancel->load(std::memory_order_relaxed)) break;
-    const Design& d = generation->designs[i];
-    PopulationEntry e;
-    e.label = d.name;
-    e.origin = i < generation->origins.size() ? generation->origins[i] : Origin::Offspring;
-    e.view = std::make_shared<DesignView>(finishDesign(ws, d, d.name));
-    e.fitness = ws->work().score(field, d.curves);
-    p.entries.push_back(std::move(e));
+    p.entries.push_back(generationEntry(ws, *generation, static_cast<int>(i), field));
   }
   return p;
+}
+
+PopulationEntry generationEntry(std::shared_ptr<const Workspace> ws, const Generation& generation, int k,
+                                const DirectionField& field) {
+  const Design& d = generation.designs.at(k);
+  PopulationEntry e;
+  e.label = d.name;
+  e.origin = k < static_cast<int>(generation.origins.size()) ? generation.origins[k] : Origin::Offspring;
+  e.view = std::make_shared<DesignView>(finishDesign(ws, d, d.name));
+  e.fitness = ws->work().score(field, d.curves);
+  return e;
 }
 
 int Population::find(const std::string& label) const {

@@ -41,6 +41,10 @@ Population exemplarPopulation(std::shared_ptr<const Workspace> ws, const Directi
 Population generationPopulation(std::shared_ptr<const Workspace> ws, std::shared_ptr<const Generation> generation,
                                 const DirectionField& field, const std::atomic<bool>* cancel = nullptr);
 
+// Design k of a generation as an entry: its field and panels on ws, scored against `field`.
+PopulationEntry generationEntry(std::shared_ptr<const Workspace> ws, const Generation& generation, int k,
+                                const DirectionField& field);
+
 // Re-scores every entry against `field` (after the streamlines changed).
 void rescore(Population& population, const DirectionField& field);
 

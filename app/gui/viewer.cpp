@@ -53,6 +53,7 @@ void applyStyle() {
 Viewer::Viewer(AppOptions options)
     : options_(std::move(options)), app_(options_), bodyPanel_(options_), strokesPanel_(options_),
       designPanel_(options_) {
+  designPanel_.parentThumbnails = &parentThumbnails_;
   view_.coloring = options_.coloring;
   view_.showCrosses = options_.crosses;
   renderOptions_.wireframe = options_.wireframe;
@@ -203,8 +204,11 @@ void Viewer::showGrid(bool show) {
 }
 
 void Viewer::updateThumbnails(int budget) {
-  if (!showGrid_ || !app_.population || !app_.workspace) return;
-  thumbnails_.update(*app_.population, app_.displayMesh, *renderer_, budget);
+  if (!app_.workspace) return;
+  if (showGrid_ && app_.population)
+    budget -= thumbnails_.update(*app_.population, app_.displayMesh, *renderer_, budget);
+  if (app_.lineage && app_.lineage->workspace == app_.workspace && budget > 0)
+    parentThumbnails_.update(*app_.lineage, app_.displayMesh, *renderer_, budget);
 }
 
 int Viewer::evolvingFlags() const {

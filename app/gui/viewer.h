@@ -119,6 +119,7 @@ private:
   ExportPanel exportPanel_;
   PopulationPanel populationPanel_;
   ThumbnailCache thumbnails_;
+  ThumbnailCache parentThumbnails_{132, 112}; // the open design's parents (Design panel's lineage)
   bool showGrid_ = false;
   float gridWidth_ = 400.0f;
 

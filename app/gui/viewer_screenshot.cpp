@@ -360,6 +360,23 @@ int Viewer::runScreenshot() {
     }
     for (int cell : options_.clickCells)
       if (!replayClick(cell)) return 1;
+    if (!options_.clickCells.empty() && app_.design && !app_.design->design.lineage.parents.empty()) {
+      // The opened design's parents: prepared in the lineage lane, then their thumbnails rendered a few per frame.
+      const auto start = std::chrono::steady_clock::now();
+      auto ready = [this] {
+        return !app_.busy() && app_.lineage && app_.lineage->title == app_.design->design.name &&
+               parentThumbnails_.complete(*app_.lineage);
+      };
+      while (!ready() && std::chrono::steady_clock::now() - start < std::chrono::minutes(2)) {
+        uiFrame(nullptr, false);
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      }
+      int textures = 0;
+      if (app_.lineage)
+        for (const PopulationEntry& e : app_.lineage->entries) textures += parentThumbnails_.texture(e.view.get()) != 0;
+      std::cout << "lineage of " << app_.design->design.name << ": " << app_.design->design.lineage.parents.size()
+                << " parents, " << textures << " thumbnails\n";
+    }
     if (app_.compare && app_.compared && app_.design)
       std::cout << "compare: pinned " << app_.compared->design.name << ", shown " << app_.design->design.name << "\n";
     uiFrame(nullptr, false);

@@ -96,6 +96,14 @@ TEST(GuiEvolution, SessionGridStarSurvivesAndCorruptSessionIsRefused) {
     expectThumbnails(img, cells);
     for (size_t i = 1; i < cells.size(); ++i) EXPECT_GE(cells[i - 1].F, cells[i].F) << "sorted by F";
     EXPECT_NE(out.find("clicked cell 1: " + cells[1].name), std::string::npos) << out;
+    // An offspring's parents (the exemplars it was made from) are shown as thumbnails in its lineage.
+    const std::regex lineageRe("lineage of " + cells[1].name + R"(: (\d+) parents, (\d+) thumbnails)");
+    std::smatch lm;
+    if (cells[1].origin == "offspring") {
+      ASSERT_TRUE(std::regex_search(out, lm, lineageRe)) << out;
+      EXPECT_GE(std::stoi(lm[1]), 1);
+      EXPECT_EQ(std::stoi(lm[2]), std::stoi(lm[1])) << "every parent has its thumbnail";
+    }
     expectPlot(img, out, 2);
     // Compare mode: cell 0 pinned, cell 1 opened; the viewport (between the side panel and the grid) is split in two
     // halves, each showing a body with panel colours.
