@@ -43,6 +43,7 @@ std::string appUsage() {
          "[--crosses]\n"
          "                [--color domain|panels|field] [--sketch x,y,x,y,... (repeatable)]\n"
          "                [--draw x,y,x,y,... (repeatable: one curve each) [--draw-empty] [--save-drawn FILE]]\n"
+         "                [--size-run]\n"
          "                [--measure name=value[,name=value...] (repeatable) [--measure-rebuild]]\n"
          "                [--click-cell N (repeatable)] [--operator mutate|symmetrise|crossover:EXEMPLAR "
          "(repeatable)]\n"
@@ -185,6 +186,8 @@ AppOptions parseAppOptions(const std::vector<std::string>& args) {
       o.drawEmpty = true;
     } else if (a == "--save-drawn") {
       o.saveDrawnPath = value();
+    } else if (a == "--size-run") {
+      o.sizeRun = true;
     } else if (a == "--measure") {
       const std::string& text = value();
       o.measures.emplace_back();
@@ -223,6 +226,7 @@ AppOptions parseAppOptions(const std::vector<std::string>& args) {
   if (!o.starCells.empty() && o.screenshotPath.empty()) throw Error("--star: replays clicks for a --screenshot");
   if ((!o.drawClicks.empty() || o.drawEmpty || !o.saveDrawnPath.empty()) && o.screenshotPath.empty())
     throw Error("--draw / --draw-empty / --save-drawn: replay the drawing tool for a --screenshot");
+  if (o.sizeRun && o.screenshotPath.empty()) throw Error("--size-run: shown in a --screenshot (with --with-ui)");
   if (!o.saveDrawnPath.empty() && o.drawClicks.empty()) throw Error("--save-drawn: needs the --draw clicks to save");
   return o;
 }

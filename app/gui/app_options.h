@@ -4,7 +4,7 @@
 //           [--streamlines FILE] [--design FILE | --exemplar NAME] [--no-default-streamlines] [--no-default-design]
 //           [--screenshot OUT.png [--view front|back|side|top] [--size WxH] [--with-ui] [--wireframe] [--crosses]
 //            [--color domain|panels|field] [--sketch x,y,x,y,... (repeatable)]
-//            [--draw x,y,x,y,... (repeatable) [--draw-empty] [--save-drawn FILE]]
+//            [--draw x,y,x,y,... (repeatable) [--draw-empty] [--save-drawn FILE]] [--size-run]
 //            [--measure name=value[,name=value...] (repeatable) [--measure-rebuild]]
 //            [--click-cell N (repeatable)] [--star N (repeatable)] [--evolve-bench]] [--grid]
 //           [--session DIR] [--evolve G [--population N] [--scheme optimal|general] [--threads T]]
@@ -43,6 +43,7 @@ struct AppOptions {
   std::vector<std::vector<float>> drawClicks;
   bool drawEmpty = false;
   std::string saveDrawnPath;
+  bool sizeRun = false; // screenshot: the open design at every size of the default chart, in the Size run window
   // Measurement changes (cm) applied to the generated body through the live preview, as if the sliders were dragged:
   // before the screenshot (each --measure one step of the drag, a frame apart), or once the first body is ready in
   // the interactive app (which then also rebuilds).

@@ -40,6 +40,7 @@ bool sameMeasurements(const BodyMeasurements& a, const BodyMeasurements& b) {
 AppState::AppState(const AppOptions& options)
     : options_(options), jobs_([this](const std::string& text) { message(text, true); }) {
   garment = parseGarmentKind(options_.garment);
+  sizeChart = defaultSizeChart(parsePreset(options_.preset));
 }
 
 void AppState::message(const std::string& text, bool error) {
@@ -94,6 +95,11 @@ void AppState::onWorkspaceReady(std::shared_ptr<const Workspace> ws) {
     }
   }
   if (liveMeasurements() && !sameMeasurements(bodySource.measurements, shownRequest())) requestPreview();
+  sizeRun.reset(); // made for the body that was replaced
+  jobs_.cancel("size-run");
+  if (workspace->source().kind == BodySource::Kind::Generated &&
+      workspace->source().measurements.preset != sizeChart.preset)
+    sizeChart = defaultSizeChart(workspace->source().measurements.preset);
   if (!sameSurface) {
     drawing.clear();
     drawn.reset();

@@ -23,6 +23,7 @@
 #include "app/gui/stroke_history.h"
 #include "app/gui/workspace.h"
 #include "core/anatomy/body_generator.h"
+#include "core/anatomy/size_chart.h"
 #include "core/design/fitness.h"
 #include "render/body_geometry.h"
 
@@ -135,6 +136,13 @@ public:
   // Writes the drawn design (curves; F when scored) as a design file; false (and a message) when it cannot.
   bool saveDrawing(const std::string& path);
 
+  // --- size run (app_state_sizes.cpp): the open design on the generated body at every size of `sizeChart`
+  // Builds each size's body in the "size-run" lane (a few seconds each), carries the design and the strokes there
+  // (core/work/size_run.h) and re-scores F; `sizeRun` holds the results. Needs a generated body and an open design.
+  void runSizes();
+  bool openSizeChart(const std::string& path); // false (and a message naming the file) when it cannot be used
+  bool saveSizeChart(const std::string& path);
+
   // --- population (the grid): the ten exemplars for now, re-made on every new body and re-scored with the field
   void requestExemplarPopulation();
   void showPopulationDesign(size_t entry); // opens an entry of the population in the viewport
@@ -191,6 +199,22 @@ public:
   std::shared_ptr<const DesignView> compared;
   bool compare = false;
   GarmentKind garment = GarmentKind::FullSuit;
+  // One size of a size run: its body, the design there (field, panels), F, and the display posed on that body.
+  struct SizeRunEntry {
+    SizeChart::Size size;
+    std::shared_ptr<const Workspace> workspace;
+    std::shared_ptr<const DesignView> view;
+    FitnessReport fitness;
+    DisplayPose pose;
+    double seconds = 0.0; // body build + carry + score
+  };
+  struct SizeRun {
+    std::shared_ptr<const Workspace> base; // the body the design was made on
+    std::string design;                    // the design's name or path
+    std::vector<SizeRunEntry> entries;
+  };
+  SizeChart sizeChart = defaultSizeChart(BodyPreset::Male);
+  std::optional<SizeRun> sizeRun;
   CurveDrawing drawing;
   // What the drawing's network is, for the Draw panel: counts of the revision last made into the open design.
   struct DrawnSummary {

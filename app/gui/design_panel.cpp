@@ -195,6 +195,11 @@ void DesignPanel::draw(AppState& app) {
                                                                           : app.compared->design.name.c_str());
     }
     drawOperators(app);
+    if (sizeRunOpen) {
+      ImGui::Checkbox("Size run window", sizeRunOpen);
+      helpMarker("The design on the body at other sizes (S, M, L, XL from an editable size chart), side by side, each "
+                 "with its F re-scored on that body.");
+    }
     if (ImGui::Button("Close design", ImVec2(-1, 0))) app.closeDesign();
   } else {
     ImGui::TextDisabled("No design open.");

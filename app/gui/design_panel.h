@@ -21,6 +21,7 @@ struct DesignPanel {
   int seed = 1;         // seeds the operators' generator
   // The parents' thumbnails (AppState::lineage, rendered by the viewer); parents without one are buttons.
   const ThumbnailCache* parentThumbnails = nullptr;
+  bool* sizeRunOpen = nullptr; // the Size run window's toggle
 };
 
 } // namespace stylevo::gui

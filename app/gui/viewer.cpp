@@ -54,6 +54,7 @@ Viewer::Viewer(AppOptions options)
     : options_(std::move(options)), app_(options_), bodyPanel_(options_), strokesPanel_(options_),
       designPanel_(options_) {
   designPanel_.parentThumbnails = &parentThumbnails_;
+  designPanel_.sizeRunOpen = &sizeRunPanel_.open;
   view_.coloring = options_.coloring;
   view_.showCrosses = options_.crosses;
   renderOptions_.wireframe = options_.wireframe;
@@ -208,7 +209,44 @@ void Viewer::updateThumbnails(int budget) {
   if (showGrid_ && app_.population)
     budget -= thumbnails_.update(*app_.population, app_.displayMesh, *renderer_, budget);
   if (app_.lineage && app_.lineage->workspace == app_.workspace && budget > 0)
-    parentThumbnails_.update(*app_.lineage, app_.displayMesh, *renderer_, budget);
+    budget -= parentThumbnails_.update(*app_.lineage, app_.displayMesh, *renderer_, budget);
+  if (!app_.sizeRun || app_.sizeRun->base != app_.workspace) {
+    sizeThumbnails_.clear();
+    return;
+  }
+  const auto& entries = app_.sizeRun->entries;
+  sizeThumbnails_.resize(entries.size());
+  bool moved = false;
+  for (size_t i = 0; i < entries.size() && budget > 0; ++i) {
+    if (!sizeThumbnails_[i]) sizeThumbnails_[i] = std::make_unique<ThumbnailCache>();
+    Population one;
+    one.workspace = entries[i].workspace;
+    one.entries.push_back(PopulationEntry{entries[i].view, entries[i].fitness, entries[i].size.name});
+    if (sizeThumbnails_[i]->complete(one)) continue;
+    // The same display mesh (one template) at that size's positions.
+    renderer_->setSurfacePositions(entries[i].pose.positions, entries[i].pose.normals);
+    moved = true;
+    budget -= sizeThumbnails_[i]->update(one, app_.displayMesh, *renderer_, 1);
+  }
+  if (moved) restoreShownPositions();
+}
+
+void Viewer::restoreShownPositions() {
+  if (app_.shownPreview && app_.shownPreview->pose)
+    renderer_->setSurfacePositions(app_.shownPreview->pose->positions, app_.shownPreview->pose->normals);
+  else
+    renderer_->setSurfacePositions(app_.displayMesh.geometry.positions, app_.displayMesh.geometry.normals);
+}
+
+std::map<const DesignView*, unsigned> Viewer::sizeTextures() const {
+  std::map<const DesignView*, unsigned> out;
+  if (!app_.sizeRun) return out;
+  for (size_t i = 0; i < app_.sizeRun->entries.size() && i < sizeThumbnails_.size(); ++i)
+    if (sizeThumbnails_[i]) {
+      const DesignView* v = app_.sizeRun->entries[i].view.get();
+      out[v] = sizeThumbnails_[i]->texture(v);
+    }
+  return out;
 }
 
 int Viewer::evolvingFlags() const {
@@ -263,6 +301,11 @@ void Viewer::drawUi() {
   if (showGrid_)
     populationPanel_.draw(app_, thumbnails_, io.DisplaySize.x - gridWidth_, 0, gridWidth_,
                           io.DisplaySize.y - statusHeight_);
+  if (sizeRunPanel_.open) {
+    const float w = 380.0f;
+    sizeRunPanel_.draw(app_, sizeTextures(), io.DisplaySize.x - w - (showGrid_ ? gridWidth_ : 0.0f), 0.0f, w,
+                       io.DisplaySize.y - statusHeight_);
+  }
   drawStatusBar(app_, panelWidth_, statusHeight_);
   if (!exportPanel_.contactSheetWanted.empty()) {
     const std::string path = std::move(exportPanel_.contactSheetWanted);

@@ -12,6 +12,7 @@
 #include "app/gui/export_panel.h"
 #include "app/gui/population_panel.h"
 #include "app/gui/scene_builder.h"
+#include "app/gui/size_run_panel.h"
 #include "app/gui/strokes_panel.h"
 #include "app/gui/thumbnails.h"
 #include "app/gui/view_panel.h"
@@ -21,6 +22,7 @@
 #include "render/offscreen_target.h"
 #include "render/scene_renderer.h"
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -120,6 +122,12 @@ private:
   PopulationPanel populationPanel_;
   ThumbnailCache thumbnails_;
   ThumbnailCache parentThumbnails_{132, 112}; // the open design's parents (Design panel's lineage)
+  // The size run: one thumbnail cache per size (each renders with the display posed on that size's body).
+  SizeRunPanel sizeRunPanel_;
+  std::vector<std::unique_ptr<ThumbnailCache>> sizeThumbnails_;
+  std::map<const DesignView*, unsigned> sizeTextures() const;
+  void restoreShownPositions(); // the renderer's surface back at what the viewport shows
+  bool replaySizeRun();         // --size-run: the open design at every size, thumbnails rendered, cells logged
   bool showGrid_ = false;
   float gridWidth_ = 400.0f;
 

@@ -112,6 +112,34 @@ void Viewer::uiFrame(const ImVec2* mouse, bool mouseDown) {
   app_.poll();
 }
 
+bool Viewer::replaySizeRun() {
+  sizeRunPanel_.open = true;
+  app_.runSizes();
+  if (!settle("--size-run")) return false;
+  if (!app_.sizeRun) {
+    std::cerr << "error: --size-run: no size run was made (" << app_.status.text << ")\n";
+    return false;
+  }
+  // Thumbnails a few per frame, then a frame that lays the window out with all of them.
+  const auto start = std::chrono::steady_clock::now();
+  auto done = [this] {
+    const auto textures = sizeTextures();
+    for (const auto& e : app_.sizeRun->entries) {
+      auto it = textures.find(e.view.get());
+      if (it == textures.end() || it->second == 0) return false;
+    }
+    return true;
+  };
+  while (!done() && std::chrono::steady_clock::now() - start < std::chrono::minutes(2)) uiFrame(nullptr, false);
+  uiFrame(nullptr, false);
+  for (const SizeRunPanel::Cell& c : sizeRunPanel_.cells)
+    for (const auto& e : app_.sizeRun->entries)
+      if (e.size.name == c.size)
+        std::printf("size cell %s: %d %d %d %d F=%.6f panels=%d height=%.1f\n", c.size.c_str(), int(c.x0), int(c.y0),
+                    int(c.x1), int(c.y1), e.fitness.F, e.view->panels.count(), e.size.measurements.height);
+  return done();
+}
+
 bool Viewer::replayDrawing() {
   app_.startDrawing(!options_.drawEmpty);
   if (!app_.drawing.started()) return false;
@@ -317,6 +345,7 @@ int Viewer::runScreenshot() {
     if (!settle("sketch")) return 1;
   }
   if (!options_.drawClicks.empty() && !replayDrawing()) return 1;
+  if (options_.sizeRun && !replaySizeRun()) return 1;
   if (!options_.measures.empty() && !applyScreenshotMeasures()) return 1;
   for (const std::string& op : options_.operators) {
     if (op == "mutate")

@@ -1,7 +1,8 @@
 // The styling-curve drawing tool (app/gui/curve_drawing.h, draw_panel.h) driven by replayed left clicks in the
 // viewport, through the same gesture code as the mouse: on the default body with the princess_lines exemplar open, a
 // curve clicked from one front princess line, across the chest, to the other snaps onto both (two T junctions), the
-// front panel is cut in two, and the saved design reloads (stylevo-cli score) with the same junctions and F.
+// front panel is cut in two, and the saved design reloads (stylevo-cli score) with the same junctions and F. The same
+// run makes the drawn design's size run (S, M, L, XL side by side in the Size run window).
 // The click positions are found in a first screenshot of the exemplar: the crimson curve pixels on a chest row.
 #include "support/cli_run.h"
 #include "support/gui_pixels.h"
@@ -35,7 +36,7 @@ std::vector<int> curveRuns(const Image& img, int y, int x0, int x1) {
   return centres;
 }
 
-TEST(GuiDrawing, ClickedCurveSnapsOntoTwoCurvesAndTheSavedDesignScoresTheSame) {
+TEST(GuiDrawing, ClickedCurveSnapsOntoTwoCurvesTheSavedDesignScoresTheSameAndSizesRun) {
   if (!stylevo::test::onPath("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed";
   const std::string base = stylevo::test::outputPath("gui_drawing_base.png");
   const std::string png = stylevo::test::outputPath("gui_drawing.png");
@@ -67,7 +68,7 @@ TEST(GuiDrawing, ClickedCurveSnapsOntoTwoCurvesAndTheSavedDesignScoresTheSame) {
   // Each click 4 px off a line, inside the 8 px snap tolerance; the middle one a little higher.
   const std::string clicks = std::to_string(left + 4) + "," + std::to_string(row) + "," + std::to_string(centre) + "," +
                              std::to_string(row - 20) + "," + std::to_string(right - 4) + "," + std::to_string(row);
-  ASSERT_EQ(runApp(common + "--draw " + clicks + " --save-drawn " + saved + " --screenshot " + png, log), 0)
+  ASSERT_EQ(runApp(common + "--draw " + clicks + " --save-drawn " + saved + " --size-run --screenshot " + png, log), 0)
       << "see " << log;
   out = readText(log);
   const std::regex startRe(
@@ -108,6 +109,33 @@ TEST(GuiDrawing, ClickedCurveSnapsOntoTwoCurvesAndTheSavedDesignScoresTheSame) {
       cyan += p[2] > 170 && p[1] > 150 && p[0] < 120;
     }
   EXPECT_GT(cyan, 40) << "drawing overlay pixels near the chest in " << png;
+
+  // The size run of the drawn design (the Size run window): S, M, L, XL side by side, each thumbnail with panel
+  // colours; the same panels at every size, F re-scored on each body, and size M is the default body itself.
+  const std::regex cellRe(R"(size cell (\S+): (\d+) (\d+) (\d+) (\d+) F=(-?[0-9.]+) panels=(\d+) height=([0-9.]+))");
+  std::vector<std::smatch> sizes;
+  for (auto it = std::sregex_iterator(out.begin(), out.end(), cellRe); it != std::sregex_iterator(); ++it)
+    sizes.push_back(*it);
+  ASSERT_EQ(sizes.size(), 4u) << out;
+  for (size_t i = 0; i < sizes.size(); ++i) {
+    const std::smatch& c = sizes[i];
+    SCOPED_TRACE(c[1].str());
+    EXPECT_EQ(std::stoi(c[7]), panels) << "the drawn design's panels at every size";
+    EXPECT_GT(std::stod(c[6]), 0.0);
+    if (i > 0) {
+      EXPECT_GT(std::stod(c[8]), std::stod(sizes[i - 1][8]));
+    }
+    const int x0 = std::stoi(c[2]), y0 = std::stoi(c[3]), x1 = std::stoi(c[4]), y1 = std::stoi(c[5]);
+    ASSERT_GT(x1 - x0, 100);
+    ASSERT_LE(x1, drawn.width);
+    ASSERT_LE(y1, drawn.height);
+    int panelPixels = 0;
+    for (int y = y0 + 2; y < y1 - 2; ++y)
+      for (int x = x0 + 2; x < x1 - 2; ++x) panelPixels += stylevo::test::isPanelColor(drawn.at(x, y));
+    EXPECT_GT(panelPixels, (x1 - x0) * (y1 - y0) / 40) << "panel colours in the thumbnail";
+  }
+  EXPECT_EQ(sizes[1][1].str(), "M");
+  EXPECT_NEAR(std::stod(sizes[1][6]), F, 1e-4) << "size M is the default body the design was drawn on";
 }
 
 } // namespace
