@@ -47,7 +47,8 @@ std::string appUsage() {
          "(repeatable)]\n"
          "                [--seed N] [--star N (repeatable)] [--evolve-bench]] [--grid] [--design-space]\n"
          "                [--contact-sheet OUT.png] [--show-generation G] [--pin-cell N]\n"
-         "               [--session DIR] [--evolve G [--population N] [--scheme optimal|general] [--threads T]]\n";
+         "               [--session DIR] [--evolve G [--population N] [--scheme optimal|general] [--threads T]]\n"
+         "               [--pattern-view [--hover-piece N] [--hover-body X,Y]]\n";
 }
 
 AppOptions parseAppOptions(const std::vector<std::string>& args) {
@@ -125,6 +126,16 @@ AppOptions parseAppOptions(const std::vector<std::string>& args) {
       o.contactSheetPath = value();
     } else if (a == "--design-space") {
       o.designSpace = true;
+    } else if (a == "--pattern-view") {
+      o.patternView = true;
+    } else if (a == "--hover-piece") {
+      o.hoverPiece = integer(value(), 0, 100000, "a piece index (0, 1, ...)");
+    } else if (a == "--hover-body") {
+      const std::string& v = value();
+      float x = 0, y = 0;
+      char tail = 0;
+      if (std::sscanf(v.c_str(), "%f,%f%c", &x, &y, &tail) != 2) throw Error("--hover-body: '" + v + "' is not X,Y");
+      o.hoverBody = {x, y};
     } else if (a == "--evolve-bench") {
       o.evolveBench = true;
     } else if (a == "--wireframe")
@@ -203,6 +214,8 @@ AppOptions parseAppOptions(const std::vector<std::string>& args) {
   if (!o.contactSheetPath.empty() && o.screenshotPath.empty())
     throw Error("--contact-sheet: written with a --screenshot (of the grid shown then)");
   if (!o.starCells.empty() && o.screenshotPath.empty()) throw Error("--star: replays clicks for a --screenshot");
+  if ((o.hoverPiece >= 0 || !o.hoverBody.empty()) && (o.screenshotPath.empty() || !o.patternView))
+    throw Error("--hover-piece / --hover-body: hover for a --screenshot with --pattern-view");
   return o;
 }
 

@@ -7,6 +7,7 @@
 //            [--measure name=value[,name=value...] (repeatable) [--measure-rebuild]]
 //            [--click-cell N (repeatable)] [--star N (repeatable)] [--evolve-bench]] [--grid]
 //           [--session DIR] [--evolve G [--population N] [--scheme optimal|general] [--threads T]]
+//           [--pattern-view [--hover-piece N] [--hover-body X,Y]]
 #include "core/anatomy/body_measurements.h"
 #include "render/camera.h"
 
@@ -63,6 +64,12 @@ struct AppOptions {
   std::string contactSheetPath; // screenshot: also write the shown grid's contact sheet here
   bool designSpace = false;     // the population window opens on the design-space view (during a run)
   bool evolveBench = false;     // screenshot with --evolve: draw frames while evolving, print their times
+  // The 2D pattern view (pattern_view.h) open beside the viewport. Screenshot: --hover-piece N puts the mouse on
+  // piece N of the view and --hover-body X,Y on the body at image pixel X,Y, each written as its own PNG beside the
+  // screenshot (OUT-hover-piece.png, OUT-hover-body.png) after the one without hover.
+  bool patternView = false;
+  int hoverPiece = -1;
+  std::vector<float> hoverBody; // x, y (image pixels, origin top-left); empty: none
   bool help = false;
 };
 

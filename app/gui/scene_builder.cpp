@@ -43,11 +43,17 @@ float overlayLift(const Body& surface) {
   return float(0.08 * surface.meanEdgeLength());
 }
 
-std::vector<glm::vec4> panelVertexColors(const Body& surface, const DesignView& design) {
+std::vector<glm::vec4> panelVertexColors(const Body& surface, const DesignView& design, int highlight) {
   std::vector<glm::vec4> colors(static_cast<size_t>(surface.numVertices()), kBandColor);
   const std::vector<int> labels = spreadPanelLabels(surface, design.panels.vertexPanel);
   for (int v = 0; v < surface.numVertices(); ++v)
     if (labels[v] >= 0) colors[v] = render::panelColor(labels[v]);
+  if (highlight >= 0) {
+    const glm::vec4 grey(0.30f, 0.31f, 0.34f, 1.0f);
+    for (int v = 0; v < surface.numVertices(); ++v)
+      colors[v] = labels[v] == highlight ? colors[v] + (glm::vec4(1.0f) - colors[v]) * 0.35f
+                                         : colors[v] + (grey - colors[v]) * 0.75f;
+  }
   return colors;
 }
 
@@ -90,7 +96,7 @@ bool syncScene(AppState& app, const ViewSettings& view, const std::vector<Eigen:
     std::vector<glm::vec4> colors;
     Eigen::VectorXd scalars;
     if (design && view.coloring == SurfaceColoring::Panels) {
-      colors = panelVertexColors(surface, *design);
+      colors = panelVertexColors(surface, *design, view.highlightPanel);
     } else if (design && view.coloring == SurfaceColoring::DesignField) {
       colors.resize(static_cast<size_t>(surface.numVertices()));
       const double dMax = std::max(1e-9, design->field.maxCoeff());

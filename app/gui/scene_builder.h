@@ -16,6 +16,7 @@ namespace stylevo::gui {
 struct ViewSettings {
   SurfaceColoring coloring = SurfaceColoring::Panels;
   bool showStrokes = true, showStreamlines = true, showCurves = true, showBoundary = true, showCrosses = false;
+  int highlightPanel = -1; // panel colouring: this panel brightened, the others dimmed (the pattern view's hover)
 };
 
 // Uploads what is dirty. `sketch`: the stroke being drawn (3D points, already lifted). Returns true when a new
@@ -24,7 +25,8 @@ bool syncScene(AppState& app, const ViewSettings& view, const std::vector<Eigen:
                render::SceneRenderer& renderer, render::RenderOptions& options);
 
 // Per work-surface-vertex panel colours of a design (the band between panels takes the nearest panel's colour).
-std::vector<glm::vec4> panelVertexColors(const Body& surface, const DesignView& design);
+// With `highlight` >= 0 that panel is brightened and the others dimmed towards grey.
+std::vector<glm::vec4> panelVertexColors(const Body& surface, const DesignView& design, int highlight = -1);
 // The design's curves as lifted polylines on `pose`.
 std::vector<render::Polyline> designCurveLines(const render::MeshPose& pose, const Design& design, float lift,
                                                float width = 5.0f);

@@ -60,6 +60,8 @@ Viewer::Viewer(AppOptions options)
   const bool evolving = options_.evolveGenerations >= 0 || !options_.sessionPath.empty();
   if (evolving) options_.grid = true;        // a session is shown as its grid
   if (options_.grid) options_.withUi = true; // the grid is part of the UI
+  patternView_.open = options_.patternView;
+  if (options_.patternView) options_.withUi = true;
   populationPanel_.designSpace = options_.designSpace;
   EvolutionSettings& s = app_.evolutionSettings;
   s.seed = static_cast<std::uint64_t>(options_.seed);
@@ -247,7 +249,18 @@ void Viewer::drawUi() {
     viewPanel_.draw(app_, view_, renderOptions_, strokesPanel_.sketchMode,
                     [this](const render::ViewPreset* preset) { setView(preset); });
   if (ImGui::CollapsingHeader("Anchor streamlines", sketching)) strokesPanel_.draw(app_);
-  if (ImGui::CollapsingHeader("Design", sketching)) designPanel_.draw(app_);
+  if (ImGui::CollapsingHeader("Design", sketching)) {
+    designPanel_.draw(app_);
+    bool pattern = patternView_.open;
+    if (ImGui::Checkbox("Show the pattern pieces", &pattern)) {
+      if (pattern)
+        patternView_.open = true;
+      else
+        patternView_.close(app_, view_);
+    }
+    helpMarker("The open design's panels flattened into pattern pieces, as laid on the fabric, beside the viewport; "
+               "hover a piece to find its panel on the body, and the other way round.");
+  }
   if (!evolving && ImGui::CollapsingHeader("Evolution")) {
     drawGridToggle();
     evolutionPanel_.draw(app_);
@@ -257,6 +270,9 @@ void Viewer::drawUi() {
   if (showGrid_)
     populationPanel_.draw(app_, thumbnails_, io.DisplaySize.x - gridWidth_, 0, gridWidth_,
                           io.DisplaySize.y - statusHeight_);
+  if (patternView_.open)
+    patternView_.draw(app_, view_, io.DisplaySize.x - (showGrid_ ? gridWidth_ : 0.0f) - patternView_.width, 0,
+                      patternView_.width, io.DisplaySize.y - statusHeight_);
   drawStatusBar(app_, panelWidth_, statusHeight_);
   if (!exportPanel_.contactSheetWanted.empty()) {
     const std::string path = std::move(exportPanel_.contactSheetWanted);
@@ -416,7 +432,10 @@ render::Viewport Viewer::viewportRect() const {
   const float scale = ww > 0 ? float(fbw) / float(ww) : 1.0f;
   const int panel = screenshotWithoutUi ? 0 : int(panelWidth_ * scale);
   const int status = screenshotWithoutUi ? 0 : int(statusHeight_ * scale);
-  const int grid = screenshotWithoutUi || !showGrid_ ? 0 : int(gridWidth_ * scale);
+  const int grid =
+      screenshotWithoutUi
+          ? 0
+          : int(((showGrid_ ? gridWidth_ : 0.0f) + (patternView_.open ? patternView_.width : 0.0f)) * scale);
   return render::Viewport{panel, status, std::max(1, fbw - panel - grid), std::max(1, fbh - status)};
 }
 

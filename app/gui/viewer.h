@@ -9,6 +9,7 @@
 #include "app/gui/design_panel.h"
 #include "app/gui/evolution_panel.h"
 #include "app/gui/export_panel.h"
+#include "app/gui/pattern_view.h"
 #include "app/gui/population_panel.h"
 #include "app/gui/scene_builder.h"
 #include "app/gui/strokes_panel.h"
@@ -83,6 +84,7 @@ private:
   bool sessionGiven() const;             // --session names a folder with a session.json
   void uiFrame(const ImVec2* mouse, bool mouseDown); // one headless frame of the UI (optionally with the mouse)
   bool applyScreenshotMeasures();                    // --measure (and --measure-rebuild); false after printing an error
+  bool settlePatternView();                          // --pattern-view: open, the pattern made and laid out
 
   AppOptions options_;
   AppState app_;
@@ -107,6 +109,7 @@ private:
   EvolutionPanel evolutionPanel_;
   ExportPanel exportPanel_;
   PopulationPanel populationPanel_;
+  PatternView patternView_;
   ThumbnailCache thumbnails_;
   bool showGrid_ = false;
   float gridWidth_ = 400.0f;

@@ -126,6 +126,10 @@ void Viewer::handleInput() {
   }
 
   auto pick = [&](float px, float py) { return pickSurface(px, py); };
+  if (patternView_.open) { // the panel under the mouse finds its piece in the pattern view
+    const auto hit = inside && drag_ == Drag::None && !io.WantCaptureMouse ? pick(mx, my) : std::nullopt;
+    patternView_.hoverBody(app_, hit ? hit->point.face : -1);
+  }
 
   if (drag_ == Drag::None && inside && !io.WantCaptureMouse) {
     if (io.MouseWheel != 0.0f) camera_.zoom(io.MouseWheel);

@@ -2,6 +2,7 @@
 // here stalls no UI), then a few frames offscreen and the PNG.
 #include "app/gui/viewer.h"
 
+#include "render/body_geometry.h"
 #include "render/gl.h"
 #include "render/offscreen_target.h"
 
@@ -224,6 +225,39 @@ bool Viewer::runEvolutionHeadless() {
   return true;
 }
 
+bool Viewer::settlePatternView() {
+  patternView_.open = true;
+  const auto start = std::chrono::steady_clock::now();
+  do {
+    uiFrame(nullptr, false); // starts the pattern job for the open design, then applies it
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    if (std::chrono::steady_clock::now() - start > std::chrono::minutes(5)) {
+      std::cerr << "error: --pattern-view: the pattern was not made within 5 minutes\n";
+      return false;
+    }
+  } while (app_.busy() || (!patternView_.pattern && patternView_.error.empty() && app_.design));
+  uiFrame(nullptr, false); // lays the pieces out
+  if (!patternView_.pattern) {
+    std::cerr << "error: --pattern-view: no pattern: "
+              << (patternView_.error.empty() ? std::string("no design open") : patternView_.error) << "\n";
+    return false;
+  }
+  // Where the pieces are (image pixels) and what they are, for tests.
+  const Pattern& pat = *patternView_.pattern;
+  const ImVec4 c = patternView_.canvas;
+  std::printf("pattern canvas: %d %d %d %d pieces=%zu panels=%d\n", int(c.x), int(c.y), int(c.z), int(c.w),
+              pat.pieces.size(), app_.design ? app_.design->panels.count() : 0);
+  for (size_t i = 0; i < pat.pieces.size() && i < patternView_.pieceRects.size(); ++i) {
+    const ImVec4 r = patternView_.pieceRects[i];
+    const PatternPiece& p = pat.pieces[i];
+    std::printf("pattern piece %zu: %d %d %d %d panel=%d flagged=%d area=%+.2f%% name=%s\n", i, int(r.x), int(r.y),
+                int(r.z), int(r.w), p.panel, int(p.distortion.flagged), 100.0 * (p.distortion.areaRatio - 1.0),
+                p.name.c_str());
+  }
+  std::fflush(stdout);
+  return true;
+}
+
 bool Viewer::replayClick(int cell) {
   if (cell < 0 || cell >= static_cast<int>(populationPanel_.cells.size())) {
     std::cerr << "error: --click-cell: no cell " << cell << " (the grid has " << populationPanel_.cells.size() << ")\n";
@@ -326,32 +360,72 @@ int Viewer::runScreenshot() {
       }
     }
   }
+  if (options_.patternView && !settlePatternView()) return 1;
+  // The shot: a few frames offscreen as the window draws them, with the mouse at `mouse` (ImGui's input).
   render::OffscreenTarget target(options_.width, options_.height, 4);
-  for (int i = 0; i < 3; ++i) {
-    ImGui_ImplOpenGL3_NewFrame();
-    ImGui_ImplGlfw_NewFrame();
-    ImGui::NewFrame();
-    if (options_.withUi) drawUi();
-    syncScene();
-    if (options_.measures.empty()) fitView();         // with --measure: the default body's framing, to compare with it
-    drawSceneCached(options_.width, options_.height); // as the window draws it (split when comparing)
-    sceneCache_->blitTo(target.framebuffer());
-    target.bind();
-    glViewport(0, 0, options_.width, options_.height);
-    ImGui::Render();
-    if (options_.withUi) ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    glFinish();
+  auto shoot = [&](const std::string& path, const ImVec2* mouse) {
+    for (int i = 0; i < 3; ++i) {
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui_ImplGlfw_NewFrame();
+      if (mouse) ImGui::GetIO().MousePos = *mouse;
+      ImGui::NewFrame();
+      if (options_.withUi) drawUi();
+      syncScene();
+      if (options_.measures.empty()) fitView(); // with --measure: the default body's framing, to compare with it
+      drawSceneCached(options_.width, options_.height); // as the window draws it (split when comparing)
+      sceneCache_->blitTo(target.framebuffer());
+      target.bind();
+      glViewport(0, 0, options_.width, options_.height);
+      ImGui::Render();
+      if (options_.withUi) ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      glFinish();
+    }
+    const std::vector<std::uint8_t> rgba = target.readRgba();
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    std::vector<std::uint8_t> rgb(rgba.size() / 4 * 3); // opaque image: drop the blended alpha
+    for (size_t i = 0, n = rgba.size() / 4; i < n; ++i)
+      for (int c = 0; c < 3; ++c) rgb[3 * i + c] = rgba[4 * i + c];
+    if (!stbi_write_png(path.c_str(), options_.width, options_.height, 3, rgb.data(), options_.width * 3)) {
+      std::cerr << "error: " << path << ": cannot write the PNG\n";
+      return false;
+    }
+    return true;
+  };
+  const ImVec2 away(-1000.0f, -1000.0f);
+  if (!shoot(options_.screenshotPath, options_.patternView ? &away : nullptr)) return 1;
+  // Hovers of the pattern view, each its own PNG beside the screenshot.
+  const std::string stem = options_.screenshotPath.size() > 4 &&
+                                   options_.screenshotPath.compare(options_.screenshotPath.size() - 4, 4, ".png") == 0
+                               ? options_.screenshotPath.substr(0, options_.screenshotPath.size() - 4)
+                               : options_.screenshotPath;
+  if (options_.hoverPiece >= 0) {
+    const std::optional<ImVec2> at = patternView_.pointInPiece(options_.hoverPiece);
+    if (!at) {
+      std::cerr << "error: --hover-piece: no piece " << options_.hoverPiece << " in the pattern view\n";
+      return 1;
+    }
+    const std::string path = stem + "-hover-piece.png";
+    if (!shoot(path, &*at)) return 1;
+    const glm::vec4 c = render::panelColor(view_.highlightPanel);
+    std::printf("hover piece %d at %d %d: hovered piece %d, highlighted panel %d rgb %d %d %d; wrote %s\n",
+                options_.hoverPiece, int(at->x), int(at->y), patternView_.hoveredPiece, view_.highlightPanel,
+                int(255 * c.r), int(255 * c.g), int(255 * c.b), path.c_str());
   }
-  const std::vector<std::uint8_t> rgba = target.readRgba();
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  std::vector<std::uint8_t> rgb(rgba.size() / 4 * 3); // opaque image: drop the blended alpha
-  for (size_t i = 0, n = rgba.size() / 4; i < n; ++i)
-    for (int c = 0; c < 3; ++c) rgb[3 * i + c] = rgba[4 * i + c];
-  if (!stbi_write_png(options_.screenshotPath.c_str(), options_.width, options_.height, 3, rgb.data(),
-                      options_.width * 3)) {
-    std::cerr << "error: " << options_.screenshotPath << ": cannot write the PNG\n";
-    return 1;
+  if (!options_.hoverBody.empty()) {
+    // Image pixels to viewport pixels (origin top-left), as the mouse over the viewport.
+    int fbw = 1, fbh = 1;
+    glfwGetFramebufferSize(window_, &fbw, &fbh);
+    const render::Viewport vp = viewportRect();
+    const auto hit =
+        pickSurface(options_.hoverBody[0] - float(vp.x), options_.hoverBody[1] - float(fbh - vp.y - vp.height));
+    patternView_.hoverBody(app_, hit ? hit->point.face : -1);
+    const std::string path = stem + "-hover-body.png";
+    if (!shoot(path, &away)) return 1;
+    std::printf("hover body %d %d: face %d, hovered piece %d, highlighted panel %d; wrote %s\n",
+                int(options_.hoverBody[0]), int(options_.hoverBody[1]), hit ? hit->point.face : -1,
+                patternView_.hoveredPiece, view_.highlightPanel, path.c_str());
   }
+  std::fflush(stdout);
   if (showGrid_ && app_.population) {
     // Where each cell is (image pixels, the grid's order) and what it shows, for tests.
     const Population& pop = *app_.population;
