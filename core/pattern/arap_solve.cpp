@@ -99,7 +99,8 @@ int untangle(const Eigen::MatrixX3i& F, const std::vector<bool>& fixed, Eigen::M
 }
 
 ArapSolveResult arapSolve(const Eigen::MatrixX3d& P, const Eigen::MatrixX3i& F, const std::vector<bool>& fixed,
-                          Eigen::MatrixX2d& uv, const std::string& name, const ArapSolveOptions& options) {
+                          Eigen::MatrixX2d& uv, const std::string& name, const ArapSolveOptions& options,
+                          const EdgeSprings* springs) {
   const int nv = static_cast<int>(P.rows()), nf = static_cast<int>(F.rows());
   // Per triangle: area and the gradients g0, g1, g2 of its hat functions in a local frame of its plane
   // (J = sum_k uv_k g_k^T).
@@ -142,12 +143,24 @@ ArapSolveResult arapSolve(const Eigen::MatrixX3d& P, const Eigen::MatrixX3i& F, 
       for (int j = 0; j < 3; ++j)
         if (index[F(f, i)] >= 0 && index[F(f, j)] >= 0) triplets.emplace_back(index[F(f, i)], index[F(f, j)], K(i, j));
   }
+  const int ns = springs ? static_cast<int>(springs->edges.size()) : 0;
+  for (int e = 0; e < ns; ++e) {
+    const int i = index[springs->edges[e][0]], j = index[springs->edges[e][1]];
+    const double w = springs->weights[e];
+    if (i >= 0) triplets.emplace_back(i, i, w);
+    if (j >= 0) triplets.emplace_back(j, j, w);
+    if (i >= 0 && j >= 0) {
+      triplets.emplace_back(i, j, -w);
+      triplets.emplace_back(j, i, -w);
+    }
+  }
   Eigen::SparseMatrix<double> L(nFree, nFree);
   L.setFromTriplets(triplets.begin(), triplets.end());
   const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(L);
   if (solver.info() != Eigen::Success) throw Error(name + ": ARAP system cannot be factorised");
 
   std::vector<Eigen::Matrix2d> R(nf, Eigen::Matrix2d::Identity());
+  std::vector<Eigen::Vector2d> targets(static_cast<size_t>(ns), Eigen::Vector2d::Zero());
   auto jacobian = [&](int f) {
     Eigen::Matrix2d J = Eigen::Matrix2d::Zero();
     for (int k = 0; k < 3; ++k) J += uv.row(F(f, k)).transpose() * grad[f].col(k).transpose();
@@ -166,6 +179,13 @@ ArapSolveResult arapSolve(const Eigen::MatrixX3d& P, const Eigen::MatrixX3i& F, 
       R[f] = U * svd.matrixV().transpose();
       e += area[f] * (J - R[f]).squaredNorm();
     }
+    if (ns > 0) {
+      springs->project(uv, targets);
+      for (int k = 0; k < ns; ++k) {
+        const Eigen::Vector2d d = (uv.row(springs->edges[k][1]) - uv.row(springs->edges[k][0])).transpose();
+        e += springs->weights[k] * (d - targets[k]).squaredNorm();
+      }
+    }
     return totalArea > 0.0 ? e / totalArea : 0.0;
   };
   // Global step: the free vertices minimising the energy for the current rotations.
@@ -182,6 +202,18 @@ ArapSolveResult arapSolve(const Eigen::MatrixX3d& P, const Eigen::MatrixX3i& F, 
           if (index[F(f, j)] < 0) b -= grad[f].col(k).dot(grad[f].col(j)) * uv.row(F(f, j)).transpose();
         rhs.row(i) += area[f] * b.transpose();
       }
+    }
+    // Springs: d/du_b of w |u_b - u_a - t|^2 = 0  ->  w u_b - w u_a = w t (and the negative for a).
+    for (int k = 0; k < ns; ++k) {
+      const int a = springs->edges[k][0], b = springs->edges[k][1];
+      const double w = springs->weights[k];
+      const int ia = index[a], ib = index[b];
+      if (ib >= 0)
+        rhs.row(ib) +=
+            w * targets[k].transpose() + (ia < 0 ? Eigen::RowVector2d(w * uv.row(a)) : Eigen::RowVector2d::Zero());
+      if (ia >= 0)
+        rhs.row(ia) +=
+            -w * targets[k].transpose() + (ib < 0 ? Eigen::RowVector2d(w * uv.row(b)) : Eigen::RowVector2d::Zero());
     }
     Eigen::MatrixX2d x = solver.solve(rhs);
     if (solver.info() != Eigen::Success || !x.allFinite()) throw Error(name + ": ARAP global step failed");

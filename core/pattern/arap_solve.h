@@ -10,6 +10,8 @@
 // boundary held at its seam-length fit (the interior re-solved so it follows the fitted boundary without folding).
 #include <Eigen/Dense>
 
+#include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,11 +27,23 @@ struct ArapSolveResult {
   int iterations = 0;
 };
 
+// Edge springs added to the ARAP energy (the seam-length-constrained solve of flatten.h): sum_e weight_e |uv_b -
+// uv_a - t_e|^2 over edges a -> b, with targets t_e that the local step takes from the current map (`project`, e.g.
+// the nearest edge vectors whose runs have their 3D lengths), as it takes the rotations. One factorisation still
+// serves every iteration (the springs add a constant graph Laplacian).
+struct EdgeSprings {
+  std::vector<std::array<int, 2>> edges; // vertex a, vertex b
+  std::vector<double> weights;           // per edge, > 0 (cm^2-like: compare with the triangles' areas)
+  // Targets for the current map: `targets` (one per edge) is filled from uv.
+  std::function<void(const Eigen::MatrixX2d& uv, std::vector<Eigen::Vector2d>& targets)> project;
+};
+
 // Updates uv (#v by 2) in place; vertices with fixed[v] keep their coordinates (at least one must be fixed).
 // Throws Error(name + ...) when the system cannot be factorised (a vertex set not connected to a fixed vertex).
+// `springs` (optional) adds the edge springs above; the reported energy then includes them.
 ArapSolveResult arapSolve(const Eigen::MatrixX3d& positions, const Eigen::MatrixX3i& faces,
                           const std::vector<bool>& fixed, Eigen::MatrixX2d& uv, const std::string& name,
-                          const ArapSolveOptions& options = {});
+                          const ArapSolveOptions& options = {}, const EdgeSprings* springs = nullptr);
 
 // Untangling: every free vertex of a flipped triangle moves to the centre of the kernel of its 1-ring (the points
 // from which every incident triangle is counter-clockwise: the intersection of the half-planes left of the incident

@@ -89,6 +89,77 @@ Eigen::MatrixX2d fitBoundary(const PanelMesh& m, const Eigen::MatrixX2d& uv, con
   return displacement;
 }
 
+// The seam arcs of a panel's boundary: runs of boundary edges (boundary[i] -> boundary[i + 1]) with one neighbour,
+// split at junctions, sewn to something (not garment edges), with their 3D length.
+struct SeamArc {
+  int start = 0, count = 0;
+  double length3d = 0.0;
+};
+
+std::vector<SeamArc> seamArcs(const PanelMesh& m) {
+  std::vector<SeamArc> arcs;
+  const int n = static_cast<int>(m.boundary.size());
+  auto length3 = [&](int i) {
+    return (m.positions.row(m.boundary[(i + 1) % n]) - m.positions.row(m.boundary[i])).norm();
+  };
+  if (m.boundaryNeighbour.empty()) { // one arc: the whole loop
+    SeamArc a{0, n, 0.0};
+    for (int i = 0; i < n; ++i) a.length3d += length3(i);
+    arcs.push_back(a);
+    return arcs;
+  }
+  auto breakAt = [&](int i) {
+    return m.boundaryNeighbour[(i + n - 1) % n] != m.boundaryNeighbour[i] ||
+           (!m.boundaryJunction.empty() && m.boundaryJunction[i]);
+  };
+  int start = 0;
+  while (start < n && !breakAt(start)) ++start;
+  if (start == n) start = 0;
+  for (int j = 0; j < n;) {
+    SeamArc a{(start + j) % n, 0, 0.0};
+    do {
+      a.length3d += length3((start + j) % n);
+      ++a.count;
+      ++j;
+    } while (j < n && !breakAt((start + j) % n));
+    if (m.boundaryNeighbour[a.start] != kGarmentEdge) arcs.push_back(a);
+  }
+  return arcs;
+}
+
+// Seam-length-constrained ARAP: all points free but one, each seam arc's edges pulled (springs of `weight`) towards
+// the nearest edge vectors whose arc has its 3D length (same directions, every edge lengthened by the same amount:
+// the projection onto that arc length), so the map distributes a seam's length change over the piece instead of
+// scaling the boundary afterwards. Garment edges stay free.
+void seamConstrainedArap(const PanelMesh& m, const std::vector<SeamArc>& arcs, double weight, const ArapOptions& arap,
+                         const std::string& name, Eigen::MatrixX2d& uv) {
+  const int n = static_cast<int>(m.boundary.size());
+  EdgeSprings springs;
+  for (const SeamArc& a : arcs)
+    for (int q = 0; q < a.count; ++q) {
+      const int i = (a.start + q) % n;
+      springs.edges.push_back({m.boundary[i], m.boundary[(i + 1) % n]});
+      springs.weights.push_back(weight);
+    }
+  springs.project = [&](const Eigen::MatrixX2d& x, std::vector<Eigen::Vector2d>& targets) {
+    size_t k = 0;
+    for (const SeamArc& a : arcs) {
+      double l2 = 0.0;
+      for (int q = 0; q < a.count; ++q) l2 += (x.row(springs.edges[k + q][1]) - x.row(springs.edges[k + q][0])).norm();
+      const double shift = (a.length3d - l2) / a.count;
+      for (int q = 0; q < a.count; ++q, ++k) {
+        const Eigen::Vector2d d = (x.row(springs.edges[k][1]) - x.row(springs.edges[k][0])).transpose();
+        const double len = d.norm();
+        targets[k] =
+            len > 0.0 ? Eigen::Vector2d(d * (std::max(len + shift, 0.1 * len) / len)) : Eigen::Vector2d::Zero();
+      }
+    }
+  };
+  std::vector<bool> fixed(m.positions.rows(), false);
+  fixed[m.boundary[0]] = true;
+  arapSolve(m.positions, m.faces, fixed, uv, name, {arap.iterations, arap.tolerance}, &springs);
+}
+
 } // namespace
 
 PanelDistortion measureDistortion(const PanelMesh& m, const Eigen::MatrixX2d& uv, double bound) {
@@ -166,21 +237,47 @@ FlatPanel flattenPanel(const PanelMesh& m, const std::string& name, const Flatte
   const int freeFlipped = countFlipped(m.faces, out.uv);
   const double freeAreaRatio = measureDistortion(m, out.uv, options.areaDistortionBound).areaRatio;
   double worstSeam = 0.0;
-  const Eigen::MatrixX2d boundaryMove = fitBoundary(m, out.uv, options, worstSeam);
-  std::vector<bool> fixed(m.positions.rows(), false);
-  for (size_t i = 0; i < m.boundary.size(); ++i) {
-    out.uv.row(m.boundary[i]) += boundaryMove.row(static_cast<int>(i));
-    // Garment edges (hems, neckline, cuffs) are sewn to nothing: only their ends (seam ends) are held.
+  // The seam fit from a start map: the boundary moved so every seam has its 3D length, held (but inside garment
+  // edges), the interior re-solved, folds untangled. Returns the folded triangles left.
+  auto fit = [&](Eigen::MatrixX2d& uv, double& startSeamError) {
+    const Eigen::MatrixX2d boundaryMove = fitBoundary(m, uv, options, startSeamError);
+    std::vector<bool> fixed(m.positions.rows(), false);
     const int n = static_cast<int>(m.boundary.size());
-    const bool garmentBefore = !m.boundaryNeighbour.empty() && m.boundaryNeighbour[(i + n - 1) % n] == kGarmentEdge;
-    const bool garmentAfter = !m.boundaryNeighbour.empty() && m.boundaryNeighbour[i] == kGarmentEdge;
-    fixed[m.boundary[i]] = !(garmentBefore && garmentAfter);
+    for (int i = 0; i < n; ++i) {
+      uv.row(m.boundary[i]) += boundaryMove.row(i);
+      // Garment edges (hems, neckline, cuffs) are sewn to nothing: only their ends (seam ends) are held.
+      const bool garmentBefore = !m.boundaryNeighbour.empty() && m.boundaryNeighbour[(i + n - 1) % n] == kGarmentEdge;
+      const bool garmentAfter = !m.boundaryNeighbour.empty() && m.boundaryNeighbour[i] == kGarmentEdge;
+      fixed[m.boundary[i]] = !(garmentBefore && garmentAfter);
+    }
+    if (std::find(fixed.begin(), fixed.end(), true) == fixed.end()) fixed[m.boundary[0]] = true; // no seam at all
+    arapSolve(m.positions, m.faces, fixed, uv, name, {options.arap.iterations, options.arap.tolerance});
+    // A few triangles by strongly saddle-shaped vertices (the crotch, the armpits) fold in ARAP's own minimum:
+    // their interior corners move into the kernel of their 1-ring (the boundary, and so the seam lengths, stays).
+    return untangle(m.faces, fixed, uv);
+  };
+  const std::vector<SeamArc> arcs = options.seamSpringWeight > 0.0 ? seamArcs(m) : std::vector<SeamArc>{};
+  bool done = false;
+  if (!arcs.empty()) {
+    // The free map's seam error (what the constrained solve and the fit take away).
+    for (const SeamArc& a : arcs) {
+      double l2 = 0.0;
+      for (int q = 0; q < a.count; ++q) {
+        const int i = (a.start + q) % static_cast<int>(m.boundary.size());
+        l2 += (out.uv.row(m.boundary[(i + 1) % m.boundary.size()]) - out.uv.row(m.boundary[i])).norm();
+      }
+      if (a.length3d > 0.0) worstSeam = std::max(worstSeam, std::abs(l2 / a.length3d - 1.0));
+    }
+    Eigen::MatrixX2d constrained = out.uv;
+    seamConstrainedArap(m, arcs, options.seamSpringWeight, options.arap, name, constrained);
+    double ignored = 0.0;
+    if (fit(constrained, ignored) == 0) {
+      out.uv = std::move(constrained);
+      done = true;
+    }
+    // else: the constrained map folds where the fit cannot untangle it: the fit from the free map instead.
   }
-  if (std::find(fixed.begin(), fixed.end(), true) == fixed.end()) fixed[m.boundary[0]] = true; // no seam at all
-  arapSolve(m.positions, m.faces, fixed, out.uv, name, {options.arap.iterations, options.arap.tolerance});
-  // A few triangles by strongly saddle-shaped vertices (the crotch, the armpits) fold in ARAP's own minimum:
-  // their interior corners move into the kernel of their 1-ring (the boundary, and so the seam lengths, stays).
-  untangle(m.faces, fixed, out.uv);
+  if (!done) fit(out.uv, worstSeam);
   out.distortion = measureDistortion(m, out.uv, options.areaDistortionBound);
   out.distortion.freeFlipped = freeFlipped;
   out.distortion.freeAreaRatio = freeAreaRatio;

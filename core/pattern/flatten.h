@@ -27,6 +27,7 @@ struct FlattenOptions {
   double lengthTolerance = 1e-4;     // relative: stop fitting when every boundary edge is this close to its 3D length
   int boundaryIterations = 400;      // at most
   double areaDistortionBound = 0.03; // flag a panel whose |area 2D / area 3D - 1| exceeds this
+  double seamSpringWeight = 100.0;   // seam-length-constrained ARAP before the fit (springs on the seam edges); 0: off
 };
 
 // Per panel, over its triangles: the singular values s1 >= s2 of the 3D -> 2D map; stretch = max(s1 - 1, 1 - s2).
