@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <vector>
 
 namespace stylevo {
@@ -131,8 +132,8 @@ std::vector<SeamArc> seamArcs(const PanelMesh& m) {
 // the nearest edge vectors whose arc has its 3D length (same directions, every edge lengthened by the same amount:
 // the projection onto that arc length), so the map distributes a seam's length change over the piece instead of
 // scaling the boundary afterwards. Garment edges stay free.
-void seamConstrainedArap(const PanelMesh& m, const std::vector<SeamArc>& arcs, double weight, const ArapOptions& arap,
-                         const std::string& name, Eigen::MatrixX2d& uv) {
+void seamConstrainedArap(const PanelMesh& m, const std::vector<SeamArc>& arcs, double weight, int iterations,
+                         const ArapOptions& arap, const std::string& name, Eigen::MatrixX2d& uv) {
   const int n = static_cast<int>(m.boundary.size());
   EdgeSprings springs;
   for (const SeamArc& a : arcs)
@@ -157,7 +158,7 @@ void seamConstrainedArap(const PanelMesh& m, const std::vector<SeamArc>& arcs, d
   };
   std::vector<bool> fixed(m.positions.rows(), false);
   fixed[m.boundary[0]] = true;
-  arapSolve(m.positions, m.faces, fixed, uv, name, {arap.iterations, arap.tolerance}, &springs);
+  arapSolve(m.positions, m.faces, fixed, uv, name, {iterations, arap.tolerance}, &springs);
 }
 
 } // namespace
@@ -232,17 +233,13 @@ PanelDistortion measureDistortion(const PanelMesh& m, const Eigen::MatrixX2d& uv
 
 FlatPanel flattenPanel(const PanelMesh& m, const std::string& name, const FlattenOptions& options) {
   FlatPanel out;
-  ArapReport arap;
-  out.uv = arapFlatten(m.positions, m.faces, name, options.arap, &arap);
-  const int freeFlipped = countFlipped(m.faces, out.uv);
-  const double freeAreaRatio = measureDistortion(m, out.uv, options.areaDistortionBound).areaRatio;
-  double worstSeam = 0.0;
+  const int n = static_cast<int>(m.boundary.size());
   // The seam fit from a start map: the boundary moved so every seam has its 3D length, held (but inside garment
   // edges), the interior re-solved, folds untangled. Returns the folded triangles left.
-  auto fit = [&](Eigen::MatrixX2d& uv, double& startSeamError) {
-    const Eigen::MatrixX2d boundaryMove = fitBoundary(m, uv, options, startSeamError);
+  auto fit = [&](Eigen::MatrixX2d& uv) {
+    double startError = 0.0;
+    const Eigen::MatrixX2d boundaryMove = fitBoundary(m, uv, options, startError);
     std::vector<bool> fixed(m.positions.rows(), false);
-    const int n = static_cast<int>(m.boundary.size());
     for (int i = 0; i < n; ++i) {
       uv.row(m.boundary[i]) += boundaryMove.row(i);
       // Garment edges (hems, neckline, cuffs) are sewn to nothing: only their ends (seam ends) are held.
@@ -256,32 +253,49 @@ FlatPanel flattenPanel(const PanelMesh& m, const std::string& name, const Flatte
     // their interior corners move into the kernel of their 1-ring (the boundary, and so the seam lengths, stays).
     return untangle(m.faces, fixed, uv);
   };
+  // The free-boundary ARAP map, made when it is needed: as the start of the fit when the seam-constrained solve
+  // folds, and for a flagged piece's reason.
+  std::optional<Eigen::MatrixX2d> freeMap;
+  auto freeArap = [&]() -> const Eigen::MatrixX2d& {
+    if (!freeMap) freeMap = arapFlatten(m.positions, m.faces, name, options.arap);
+    return *freeMap;
+  };
   const std::vector<SeamArc> arcs = options.seamSpringWeight > 0.0 ? seamArcs(m) : std::vector<SeamArc>{};
-  bool done = false;
+  bool constrained = false;
   if (!arcs.empty()) {
-    // The free map's seam error (what the constrained solve and the fit take away).
-    for (const SeamArc& a : arcs) {
+    // From CGAL's LSCM map straight into the seam-constrained ARAP (no free ARAP map first); where that folds
+    // beyond what the fit untangles (large saddle-shaped pieces), again from the free ARAP map.
+    for (int start = 0; start < 2 && !constrained; ++start) {
+      Eigen::MatrixX2d uv = start == 0 ? lscmFlatten(m.positions, m.faces, name) : freeArap();
+      seamConstrainedArap(m, arcs, options.seamSpringWeight, options.seamSpringIterations, options.arap, name, uv);
+      if (fit(uv) == 0) {
+        out.uv = std::move(uv);
+        constrained = true;
+      }
+    }
+    // else: the constrained maps fold where the fit cannot untangle them: the fit from the free map instead.
+  }
+  if (!constrained) {
+    out.uv = freeArap();
+    fit(out.uv);
+  }
+  out.distortion = measureDistortion(m, out.uv, options.areaDistortionBound);
+  out.distortion.seamConstrained = constrained;
+  if (out.distortion.flagged || out.distortion.flippedTriangles > 0 || !constrained) {
+    const Eigen::MatrixX2d& free = freeArap();
+    out.distortion.freeFlipped = countFlipped(m.faces, free);
+    out.distortion.freeAreaRatio = measureDistortion(m, free, options.areaDistortionBound).areaRatio;
+    for (const SeamArc& a : seamArcs(m)) {
       double l2 = 0.0;
       for (int q = 0; q < a.count; ++q) {
-        const int i = (a.start + q) % static_cast<int>(m.boundary.size());
-        l2 += (out.uv.row(m.boundary[(i + 1) % m.boundary.size()]) - out.uv.row(m.boundary[i])).norm();
+        const int i = (a.start + q) % n;
+        l2 += (free.row(m.boundary[(i + 1) % n]) - free.row(m.boundary[i])).norm();
       }
-      if (a.length3d > 0.0) worstSeam = std::max(worstSeam, std::abs(l2 / a.length3d - 1.0));
+      if (a.length3d > 0.0)
+        out.distortion.freeSeamError = std::max(out.distortion.freeSeamError, std::abs(l2 / a.length3d - 1.0));
     }
-    Eigen::MatrixX2d constrained = out.uv;
-    seamConstrainedArap(m, arcs, options.seamSpringWeight, options.arap, name, constrained);
-    double ignored = 0.0;
-    if (fit(constrained, ignored) == 0) {
-      out.uv = std::move(constrained);
-      done = true;
-    }
-    // else: the constrained map folds where the fit cannot untangle it: the fit from the free map instead.
+    out.distortion.freeMeasured = true;
   }
-  if (!done) fit(out.uv, worstSeam);
-  out.distortion = measureDistortion(m, out.uv, options.areaDistortionBound);
-  out.distortion.freeFlipped = freeFlipped;
-  out.distortion.freeAreaRatio = freeAreaRatio;
-  out.distortion.freeSeamError = worstSeam;
   PanelDistortion& d = out.distortion;
   d.flagged = d.flagged || d.flippedTriangles > 0;
   char reason[400] = "";
@@ -292,9 +306,12 @@ FlatPanel flattenPanel(const PanelMesh& m, const std::string& name, const Flatte
     // long (dome), and the fit brings them to length by growing or shrinking the piece.
     std::snprintf(reason, sizeof reason,
                   "area %+.1f %% past the %.0f %% bound: the seams keep their 3D length on a curved piece (angle "
-                  "defect %+.2f rad; the free ARAP map has area %+.1f %%, and a seam up to %.1f %% off its 3D length)",
+                  "defect %+.2f rad; the free ARAP map has area %+.1f %%, and a seam up to %.1f %% off its 3D "
+                  "length%s)",
                   100.0 * (d.areaRatio - 1.0), 100.0 * options.areaDistortionBound, d.angleDefect,
-                  100.0 * (d.freeAreaRatio - 1.0), 100.0 * d.freeSeamError);
+                  100.0 * (d.freeAreaRatio - 1.0), 100.0 * d.freeSeamError,
+                  d.seamConstrained ? ""
+                                    : "; the seam-constrained solve folded, so the free map's boundary was fitted");
   d.flagReason = reason;
   return out;
 }

@@ -27,7 +27,8 @@ struct FlattenOptions {
   double lengthTolerance = 1e-4;     // relative: stop fitting when every boundary edge is this close to its 3D length
   int boundaryIterations = 400;      // at most
   double areaDistortionBound = 0.03; // flag a panel whose |area 2D / area 3D - 1| exceeds this
-  double seamSpringWeight = 100.0;   // seam-length-constrained ARAP before the fit (springs on the seam edges); 0: off
+  double seamSpringWeight = 30.0;    // seam-length-constrained ARAP before the fit (springs on the seam edges); 0: off
+  int seamSpringIterations = 60;     // its local/global iterations at most
 };
 
 // Per panel, over its triangles: the singular values s1 >= s2 of the 3D -> 2D map; stretch = max(s1 - 1, 1 - s2).
@@ -40,9 +41,13 @@ struct PanelDistortion {
   double maxEdgeLengthError = 0.0; // relative, over the seam edges (not garment edges) after the fit
   bool flagged = false;            // |areaRatio - 1| > areaDistortionBound, or flipped triangles
   std::string flagReason;          // why it is flagged, with figures (empty when not)
-  double freeAreaRatio = 1.0;      // of the free-boundary ARAP map, before the seam-length fit
-  double freeSeamError = 0.0;      // largest |2D / 3D length - 1| of a seam in the free map (the fit brings it to 0)
-  int freeFlipped = 0;             // flipped triangles of the free-boundary ARAP map
+  bool seamConstrained = false;    // flattened by the seam-constrained ARAP (else: fitted from the free map)
+  // The free-boundary ARAP map (no seam lengths kept), measured for flagged pieces and when the seam-constrained
+  // solve folded (freeMeasured); 1 / 0 / 0 otherwise.
+  bool freeMeasured = false;
+  double freeAreaRatio = 1.0; // its area / the 3D area
+  double freeSeamError = 0.0; // largest |2D / 3D length - 1| of a seam in it (the seam fit brings it to 0)
+  int freeFlipped = 0;        // its flipped triangles
   double angleDefect = 0.0;        // radians: sum over interior vertices of 2 pi - their angles (total Gaussian
                                    // curvature; a piece that keeps its boundary lengths cannot keep its area
                                    // unless this is near 0)

@@ -85,7 +85,9 @@ TEST(PatternExemplars, PiecesFlattenWithoutFoldsAndAreaWithinBoundOrFlagged) {
     for (const auto& p : b->pattern.pieces) {
       SCOPED_TRACE(b->pattern.designName + " " + p.name);
       EXPECT_EQ(p.distortion.flippedTriangles, 0);
-      EXPECT_NEAR(p.distortion.freeAreaRatio, 1.0, 0.01); // the free ARAP map keeps the area
+      if (p.distortion.freeMeasured) {
+        EXPECT_NEAR(p.distortion.freeAreaRatio, 1.0, 0.01); // the free ARAP map keeps the area
+      }
       const double areaError = std::abs(p.distortion.areaRatio - 1.0);
       if (areaError > 0.03) {
         EXPECT_TRUE(p.distortion.flagged);
