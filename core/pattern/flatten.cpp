@@ -268,7 +268,13 @@ FlatPanel flattenPanel(const PanelMesh& m, const std::string& name, const Flatte
     for (int start = 0; start < 2 && !constrained; ++start) {
       Eigen::MatrixX2d uv = start == 0 ? lscmFlatten(m.positions, m.faces, name) : freeArap();
       seamConstrainedArap(m, arcs, options.seamSpringWeight, options.seamSpringIterations, options.arap, name, uv);
-      if (fit(uv) == 0) {
+      int left = fit(uv);
+      if (left > 0 && untangle(m.faces, std::vector<bool>(m.positions.rows(), false), uv) == 0) {
+        // Folds with every corner held (a corner triangle of the fitted boundary at a sharp seam junction):
+        // untangled with the seam points free too, then fitted again from there.
+        left = fit(uv);
+      }
+      if (left == 0) {
         out.uv = std::move(uv);
         constrained = true;
       }

@@ -1,22 +1,30 @@
 #pragma once
-// Flattening one panel (issue 15, paper §5.5): ARAP (arap_flatten.h), then the boundary is fitted so every
-// boundary edge keeps its 3D length ("when the boundary lengths have been kept, there is no difficulty in
-// stitching"), so each seam's 2D length equals its 3D length and both sides of a seam match.
+// Flattening one panel (issue 15, paper §5.5): a seam-length-constrained ARAP, then the boundary is fitted so every
+// seam keeps its 3D length ("when the boundary lengths have been kept, there is no difficulty in stitching"), so
+// each seam's 2D length equals its 3D length and both sides of a seam match.
 //
-// Boundary fit: local/global iterations on the boundary polygon alone: each seam edge (sewn to a neighbour or to
-// the other side of a cut) takes its current direction, at a length scaled so each seam (a run between two
-// junctions) has its 3D length; the closure gap is spread over the edges by weighted least squares (garment edges,
-// which nothing is sewn to, take up most of it), repeated until every seam edge is within lengthTolerance. The
-// seam and cut points are then held at the fitted polygon (points inside a garment edge stay free) and the rest
-// re-solved by ARAP (arap_solve.h) from the free map, and the few triangles folded by strongly saddle-shaped
-// vertices are untangled (free points only). Moving the boundary alone and following it harmonically, as before,
-// folded 700-13 000 triangles on some exemplars.
+// Seam-constrained ARAP: from CGAL's LSCM map (arap_flatten.h), ARAP local/global iterations with every point free
+// but one and springs on the seam edges (arap_solve.h EdgeSprings): the local step also takes, per seam (a run of
+// edges between two junctions sewn to one neighbour or to the other side of a cut), the nearest edge vectors whose
+// run has its 3D length (same directions, every edge lengthened by the same amount), so the piece itself finds the
+// shape that keeps its seams' lengths with the least stretch; garment edges (hems, neckline, cuffs) stay free.
 //
-// Keeping the boundary lengths fixes the area a curved piece can have: a piece of total Gaussian curvature K
-// (angleDefect) flattened with its boundary length grows by up to about -K / (4 pi) of its area (a geodesic disc: L^2 /
-// 4 pi against its area; less where the free garment edges take up the difference), so saddle-shaped pieces by the
-// crotch and the armpits (K from -2 to -10) can grow past the 3 % bound (measured up to +5.7 % on the exemplars) while
-// their free ARAP maps are within 1 %: flagged, with the figures in flagReason. Distortion is measured after the fit.
+// Boundary fit: local/global iterations on the boundary polygon alone: each seam edge takes its current direction,
+// at a length scaled so each seam has its 3D length; the closure gap is spread over the edges by weighted least
+// squares (garment edges, which nothing is sewn to, take up most of it), repeated until every seam edge is within
+// lengthTolerance. The seam and cut points are then held at the fitted polygon (points inside a garment edge stay
+// free), the rest re-solved by ARAP, and the few triangles folded by strongly saddle-shaped vertices untangled
+// (free points; a fold with every corner held is untangled with the seam points free and fitted again). After the
+// constrained solve the seams are within about 1 % of their length, so the fit moves the boundary very little.
+// Where the constrained map still folds, it starts again from the free-boundary ARAP map, and last the free map's
+// boundary is fitted alone (as before the constrained solve).
+//
+// Why: fitting the free ARAP map's boundary alone grows saddle-shaped pieces (the crotch, the armpits; total
+// Gaussian curvature, angleDefect, -2 to -10): their free maps keep the area within 1 % but have seams 2-18 % short,
+// and scaling those seams out to length grew the pieces by up to +5.7 % and spiral_legs' area sum to +3.4 %. The
+// constrained solve spreads the length change as stretch along the seams instead: measured on the ten exemplars,
+// worst piece 1.3 %, area sums -0.5 ... +0.6 % (pattern_exemplars_slow_test). A piece past the bound is flagged
+// with its figures in flagReason. Distortion is measured after the fit.
 #include "core/pattern/arap_flatten.h"
 #include "core/pattern/panel_mesh.h"
 
@@ -48,9 +56,9 @@ struct PanelDistortion {
   double freeAreaRatio = 1.0; // its area / the 3D area
   double freeSeamError = 0.0; // largest |2D / 3D length - 1| of a seam in it (the seam fit brings it to 0)
   int freeFlipped = 0;        // its flipped triangles
-  double angleDefect = 0.0;        // radians: sum over interior vertices of 2 pi - their angles (total Gaussian
-                                   // curvature; a piece that keeps its boundary lengths cannot keep its area
-                                   // unless this is near 0)
+  double angleDefect = 0.0;   // radians: sum over interior vertices of 2 pi - their angles (total Gaussian
+                              // curvature; a piece that keeps its boundary lengths cannot keep its area
+                              // unless this is near 0)
 };
 
 struct FlatPanel {

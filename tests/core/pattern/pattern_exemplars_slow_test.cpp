@@ -77,27 +77,32 @@ const std::vector<std::unique_ptr<Built>>& patterns() {
   return all;
 }
 
-// Every piece of every exemplar flattens without a folded triangle; its area is within the 3 % bound, or it is
-// flagged with the reason (a curved piece whose seams keep their 3D length, e.g. the saddle-shaped pieces by the
-// crotch: measured up to +5.7 %, where a seam of the free map was 2-6 % off its length), and never far past it.
-TEST(PatternExemplars, PiecesFlattenWithoutFoldsAndAreaWithinBoundOrFlagged) {
+// Every piece of every exemplar flattens without a folded triangle, within the 3 % area bound (measured: worst
+// 1.3 %; fitting the free ARAP map's boundary alone, before the seam-constrained solve, grew saddle-shaped pieces by
+// up to +5.7 %), so none is flagged. Where the free ARAP map was measured (the constrained solve's fallback) it keeps
+// the area.
+TEST(PatternExemplars, PiecesFlattenWithoutFoldsWithinTheAreaBound) {
   for (const auto& b : patterns())
     for (const auto& p : b->pattern.pieces) {
       SCOPED_TRACE(b->pattern.designName + " " + p.name);
       EXPECT_EQ(p.distortion.flippedTriangles, 0);
       if (p.distortion.freeMeasured) {
-        EXPECT_NEAR(p.distortion.freeAreaRatio, 1.0, 0.01); // the free ARAP map keeps the area
+        EXPECT_NEAR(p.distortion.freeAreaRatio, 1.0, 0.01);
       }
-      const double areaError = std::abs(p.distortion.areaRatio - 1.0);
-      if (areaError > 0.03) {
-        EXPECT_TRUE(p.distortion.flagged);
-        EXPECT_NE(p.distortion.flagReason.find("curved piece"), std::string::npos) << p.distortion.flagReason;
-        // The fit made the difference: the free map's seams were more than 0.5 % off their 3D length.
-        EXPECT_GT(p.distortion.freeSeamError, 0.005);
-      }
-      EXPECT_LT(areaError, 0.10);
+      EXPECT_LE(std::abs(p.distortion.areaRatio - 1.0), 0.03);
+      EXPECT_FALSE(p.distortion.flagged) << p.distortion.flagReason;
       EXPECT_LT(p.distortion.p95Stretch, 0.25);
     }
+}
+
+// The pieces' flat areas sum to the garment domain's area within 3 % (measured -0.5 ... +0.6 %; +3.4 % on
+// spiral_legs before the seam-constrained solve).
+TEST(PatternExemplars, AreaSumWithinThreePercentOfTheDomain) {
+  for (const auto& b : patterns()) {
+    double area2d = 0.0;
+    for (const auto& p : b->pattern.pieces) area2d += p.area2d;
+    EXPECT_NEAR(area2d / b->pattern.domainArea, 1.0, 0.03) << b->pattern.designName;
+  }
 }
 
 TEST(PatternExemplars, SeamSidesHaveEqualLengths) {
