@@ -261,6 +261,8 @@ void Viewer::drawUi() {
     helpMarker("The open design's panels flattened into pattern pieces, as laid on the fabric, beside the viewport; "
                "hover a piece to find its panel on the body, and the other way round.");
   }
+  if (ImGui::CollapsingHeader("Draw curves", app_.drawing.started() ? ImGuiTreeNodeFlags_DefaultOpen : sketching))
+    drawPanel_.draw(app_);
   if (!evolving && ImGui::CollapsingHeader("Evolution")) {
     drawGridToggle();
     evolutionPanel_.draw(app_);
