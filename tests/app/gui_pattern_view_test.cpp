@@ -1,5 +1,6 @@
 // The 2D pattern view (app/gui/pattern_view.h) on the default exemplar and body, one app run with three shots: the
-// view shows one connected region of piece colour per panel of the design, a flagged piece has a red sew line;
+// view shows one connected region of piece colour per panel of the design, a flagged piece (none on chest_yoke
+// since the seam-constrained flattening) has a red sew line;
 // hovering piece 1 in the view brightens that panel on the body and dims the others (the body pixels that brighten
 // had the piece's colour); hovering the body at the chest highlights the piece of that panel in the view and
 // nothing else there.
