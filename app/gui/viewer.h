@@ -10,6 +10,7 @@
 #include "app/gui/draw_panel.h"
 #include "app/gui/evolution_panel.h"
 #include "app/gui/export_panel.h"
+#include "app/gui/pattern_view.h"
 #include "app/gui/population_panel.h"
 #include "app/gui/scene_builder.h"
 #include "app/gui/size_run_panel.h"
@@ -95,6 +96,7 @@ private:
   bool sessionGiven() const;             // --session names a folder with a session.json
   void uiFrame(const ImVec2* mouse, bool mouseDown); // one headless frame of the UI (optionally with the mouse)
   bool applyScreenshotMeasures();                    // --measure (and --measure-rebuild); false after printing an error
+  bool settlePatternView();                          // --pattern-view: open, the pattern made and laid out
 
   AppOptions options_;
   AppState app_;
@@ -120,6 +122,7 @@ private:
   EvolutionPanel evolutionPanel_;
   ExportPanel exportPanel_;
   PopulationPanel populationPanel_;
+  PatternView patternView_;
   ThumbnailCache thumbnails_;
   ThumbnailCache parentThumbnails_{132, 112}; // the open design's parents (Design panel's lineage)
   // The size run: one thumbnail cache per size (each renders with the display posed on that size's body).
