@@ -97,7 +97,7 @@ AnatomyResult findAnatomy(const stylevo::Body& body, const std::string& landmark
   AnatomyResult out;
   try {
     stylevo::AnatomyOptions opt;
-    if (!landmarksFile.empty()) opt.landmarks = stylevo::readLandmarksJson(landmarksFile, body);
+    if (!landmarksFile.empty()) opt.landmarks = stylevo::readPartialLandmarksJson(landmarksFile, body);
     opt.checkPlausibility = false; // checked here, to report every landmark's status
     stylevo::Anatomy a = stylevo::detectAnatomy(body, opt);
     out.checks = stylevo::checkLandmarks(body, a);

@@ -47,7 +47,8 @@ std::string appUsage() {
          "(repeatable)]\n"
          "                [--seed N] [--star N (repeatable)] [--evolve-bench]] [--grid] [--design-space]\n"
          "                [--contact-sheet OUT.png] [--show-generation G] [--pin-cell N]\n"
-         "               [--session DIR] [--evolve G [--population N] [--scheme optimal|general] [--threads T]]\n";
+         "               [--session DIR] [--evolve G [--population N] [--scheme optimal|general] [--threads T]]\n"
+         "               [--landmarks FILE] [--place-landmark NAME=X,Y,Z (repeatable)] [--save-landmarks OUT]\n";
 }
 
 AppOptions parseAppOptions(const std::vector<std::string>& args) {
@@ -66,7 +67,21 @@ AppOptions parseAppOptions(const std::vector<std::string>& args) {
     };
     if (a == "--body")
       o.bodyPath = value();
-    else if (a == "--sphere")
+    else if (a == "--landmarks")
+      o.landmarksPath = value();
+    else if (a == "--save-landmarks")
+      o.saveLandmarksPath = value();
+    else if (a == "--place-landmark") {
+      const std::string& text = value();
+      const size_t eq = text.find('=');
+      Eigen::Vector3d p;
+      const bool ok = eq != std::string::npos && eq > 0 &&
+                      std::sscanf(text.c_str() + eq + 1, "%lf,%lf,%lf", &p.x(), &p.y(), &p.z()) == 3;
+      if (!ok) throw Error("--place-landmark: '" + text + "' is not NAME=X,Y,Z (body cm)");
+      const std::string name = text.substr(0, eq);
+      landmarkIndex(name); // throws Error naming an unknown landmark
+      o.placeLandmarks.emplace_back(name, p);
+    } else if (a == "--sphere")
       o.sphere = true;
     else if (a == "--preset")
       o.preset = value();

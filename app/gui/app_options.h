@@ -7,10 +7,13 @@
 //            [--measure name=value[,name=value...] (repeatable) [--measure-rebuild]]
 //            [--click-cell N (repeatable)] [--star N (repeatable)] [--evolve-bench]] [--grid]
 //           [--session DIR] [--evolve G [--population N] [--scheme optimal|general] [--threads T]]
+#include "core/anatomy/anatomy.h"
 #include "core/anatomy/body_measurements.h"
 #include "render/camera.h"
 
+#include <Eigen/Core>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace stylevo::gui {
@@ -63,6 +66,13 @@ struct AppOptions {
   std::string contactSheetPath; // screenshot: also write the shown grid's contact sheet here
   bool designSpace = false;     // the population window opens on the design-space view (during a run)
   bool evolveBench = false;     // screenshot with --evolve: draw frames while evolving, print their times
+  // Landmarks by hand (Anatomy panel). --landmarks FILE: the landmarks JSON of --body (may name only some; the rest
+  // are detected). Screenshot: --place-landmark NAME=X,Y,Z (repeatable) clicks the landmark's Place button in the
+  // Anatomy panel, then the viewport where the point (body cm) is seen, as a designer would; --save-landmarks OUT then
+  // saves the landmarks JSON through the panel.
+  std::string landmarksPath;
+  std::vector<std::pair<std::string, Eigen::Vector3d>> placeLandmarks;
+  std::string saveLandmarksPath;
   bool help = false;
 };
 

@@ -113,6 +113,11 @@ void AppState::onWorkspaceReady(std::shared_ptr<const Workspace> ws) {
   population.reset();
   selectedEntry.reset();
   if (populationWanted) requestExemplarPopulation();
+  if (defaultsOnDomain && workspace->domain()) {
+    defaultsOnDomain = false;
+    if (options_.defaultStreamlines && options_.streamlinesPath.empty()) loadDefaultStrokes();
+    openDefaultDesign();
+  }
   if (!workspace->domainError().empty() && workspace->source().kind != BodySource::Kind::Sphere) {
     message("no garment domain: " + workspace->domainError(), true);
   } else {

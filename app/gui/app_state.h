@@ -171,7 +171,10 @@ public:
   std::string measurementError;
   std::optional<OperatorOutcome> lastOperator;
   std::optional<Population> population;
-  bool populationWanted = false;                   // re-make the exemplar population on a new body
+  bool populationWanted = false; // re-make the exemplar population on a new body
+  // The next workspace with a domain gets the default streamlines and design (a loaded body whose anatomy the
+  // Anatomy panel completed: the command line's defaults could not be applied to it without one).
+  bool defaultsOnDomain = false;
   std::shared_ptr<const DesignView> selectedEntry; // the population entry shown in the viewport, if any
   // Compare mode: the pinned design beside the open one, in split viewports with a shared camera.
   std::shared_ptr<const DesignView> compared;

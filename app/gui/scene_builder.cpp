@@ -1,5 +1,6 @@
 #include "app/gui/scene_builder.h"
 
+#include "app/gui/anatomy_panel.h"
 #include "app/gui/design_export.h"
 #include "render/body_geometry.h"
 
@@ -150,6 +151,7 @@ bool syncScene(AppState& app, const ViewSettings& view, const std::vector<Eigen:
       }
       renderer.setLineLayer("40_strokes", lines);
     }
+    if (auto marks = landmarkMarkers(app); !marks.empty()) renderer.setLineLayer("45_landmarks", marks);
     if (!sketch.empty()) {
       render::Polyline p{{}, kSketchColor, 5.0f};
       for (const Eigen::Vector3d& x : sketch) p.points.push_back(toGlm(x));

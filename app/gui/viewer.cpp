@@ -52,7 +52,7 @@ void applyStyle() {
 
 Viewer::Viewer(AppOptions options)
     : options_(std::move(options)), app_(options_), bodyPanel_(options_), strokesPanel_(options_),
-      designPanel_(options_) {
+      designPanel_(options_), anatomyPanel_(options_) {
   view_.coloring = options_.coloring;
   view_.showCrosses = options_.crosses;
   renderOptions_.wireframe = options_.wireframe;
@@ -134,6 +134,7 @@ BodySource Viewer::initialSource() const {
   } else if (!options_.bodyPath.empty()) {
     source.kind = BodySource::Kind::File;
     source.path = options_.bodyPath;
+    source.landmarksPath = options_.landmarksPath;
   } else {
     source.kind = BodySource::Kind::Generated;
     source.measurements = presetMeasurements(parsePreset(options_.preset));
@@ -234,6 +235,7 @@ void Viewer::drawUi() {
   ImGui::SameLine();
   ImGui::TextDisabled("styling curves for tight-fitting garments");
   if (ImGui::CollapsingHeader("Body", evolvingFlags())) bodyPanel_.draw(app_);
+  anatomyPanel_.drawSection(app_);
   // With a run, the evolution comes first and the sketching panels fold (they stay one click away).
   const bool evolving = app_.evolution.active() || options_.evolveGenerations >= 0 || !options_.sessionPath.empty();
   if (evolving) {

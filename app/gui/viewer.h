@@ -3,6 +3,7 @@
 // renderer, the camera, the input gestures and the panels; what the app works on (workspace, strokes, field,
 // design, background jobs) is the AppState, turned into renderer buffers by the scene builder. In screenshot mode
 // it draws offscreen headless, after the jobs have settled (the screenshot harness, viewer_screenshot.cpp).
+#include "app/gui/anatomy_panel.h"
 #include "app/gui/app_options.h"
 #include "app/gui/app_state.h"
 #include "app/gui/body_panel.h"
@@ -83,6 +84,8 @@ private:
   bool sessionGiven() const;             // --session names a folder with a session.json
   void uiFrame(const ImVec2* mouse, bool mouseDown); // one headless frame of the UI (optionally with the mouse)
   bool applyScreenshotMeasures();                    // --measure (and --measure-rebuild); false after printing an error
+  bool replayPlaceLandmarks(); // --place-landmark, --save-landmarks: Place button, then a click on the body
+  void inputFrame(const ImVec2& mouse, bool mouseDown); // one headless frame with the viewport's input handling
 
   AppOptions options_;
   AppState app_;
@@ -107,6 +110,7 @@ private:
   EvolutionPanel evolutionPanel_;
   ExportPanel exportPanel_;
   PopulationPanel populationPanel_;
+  AnatomyPanel anatomyPanel_;
   ThumbnailCache thumbnails_;
   bool showGrid_ = false;
   float gridWidth_ = 400.0f;

@@ -139,7 +139,8 @@ void Viewer::handleInput() {
         drag_ = Drag::Pan;
       else if (right)
         drag_ = Drag::Orbit;
-      else if (sketchMode && app_.workspace && !app_.shownPreview && pick(mx, my)) // no drawing on a preview
+      else if (sketchMode && anatomyPanel_.placing < 0 && app_.workspace && !app_.shownPreview &&
+               pick(mx, my)) // no drawing on a preview nor while placing a landmark
         drag_ = Drag::Sketch;
       else
         drag_ = Drag::Orbit;
@@ -185,7 +186,9 @@ void Viewer::handleInput() {
       if (!sketchPositions_.empty()) app_.dirty.overlays = true;
       sketchPositions_.clear();
       if (click && inside) {
-        if (auto hit = pick(mx, my))
+        if (auto hit = pick(mx, my); hit && anatomyPanel_.placing >= 0)
+          anatomyPanel_.place(app_, *hit); // the Anatomy panel's chosen landmark goes where the body was clicked
+        else if (hit)
           strokes.select(pickStroke(hit->position));
         else
           strokes.select(-1);

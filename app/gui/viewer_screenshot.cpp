@@ -111,6 +111,81 @@ void Viewer::uiFrame(const ImVec2* mouse, bool mouseDown) {
   app_.poll();
 }
 
+void Viewer::inputFrame(const ImVec2& mouse, bool mouseDown) {
+  syncScene();
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGuiIO& io = ImGui::GetIO();
+  io.MousePos = mouse;
+  io.MouseDown[0] = mouseDown;
+  ImGui::NewFrame();
+  handleInput(); // as the interactive loop: the viewport's gestures and clicks, then the panels
+  drawUi();
+  ImGui::Render();
+  app_.poll();
+}
+
+bool Viewer::replayPlaceLandmarks() {
+  auto report = [this](const char* when) {
+    for (const LandmarkView& v : landmarkViews(app_)) {
+      char line[320];
+      std::snprintf(line, sizeof line, "anatomy %s: %s %s confidence %.2f", when, v.name.c_str(),
+                    v.placed ? (v.pending ? "placed-pending" : "placed") : landmarkSourceName(v.source).c_str(),
+                    v.confidence);
+      std::cout << line << (v.fault.empty() ? "" : " (" + v.fault + ")") << "\n";
+    }
+  };
+  uiFrame(nullptr, false); // lays out the Anatomy panel
+  if (anatomyPanel_.placeButtons.size() != static_cast<size_t>(kLandmarkCount)) {
+    std::cerr << "error: --place-landmark: no Anatomy panel (the landmarks are placed on a body loaded with --body)\n";
+    return false;
+  }
+  report("before");
+  for (const auto& [name, p] : options_.placeLandmarks) {
+    const int i = landmarkIndex(name);
+    uiFrame(nullptr, false);
+    replayButton(anatomyPanel_.placeButtons[static_cast<size_t>(i)]);
+    if (anatomyPanel_.placing != i) {
+      std::cerr << "error: --place-landmark " << name << ": its Place button did not choose it\n";
+      return false;
+    }
+    // Where the point is seen in the viewport, in window coordinates (as the mouse reports them).
+    const render::Viewport vp = viewportRect();
+    const glm::vec4 c =
+        camera_.projection(vp.aspect()) * camera_.view() * glm::vec4(float(p.x()), float(p.y()), float(p.z()), 1.0f);
+    int ww = 1, wh = 1, fbw = 1, fbh = 1;
+    glfwGetWindowSize(window_, &ww, &wh);
+    glfwGetFramebufferSize(window_, &fbw, &fbh);
+    if (c.w <= 0.0f) {
+      std::cerr << "error: --place-landmark " << name << ": the point is behind the camera\n";
+      return false;
+    }
+    const float px = (c.x / c.w + 1.0f) * 0.5f * float(vp.width), py = (1.0f - c.y / c.w) * 0.5f * float(vp.height);
+    const ImVec2 mouse((px + float(vp.x)) * float(ww) / float(fbw),
+                       (py + float(fbh - vp.y - vp.height)) * float(wh) / float(fbh));
+    inputFrame(mouse, false);
+    inputFrame(mouse, true);
+    inputFrame(mouse, false);
+    inputFrame(ImVec2(-1000.0f, -1000.0f), false);
+    const auto placed = app_.bodySource.placedLandmarks.find(name);
+    if (anatomyPanel_.placing >= 0 || placed == app_.bodySource.placedLandmarks.end()) {
+      std::cerr << "error: --place-landmark " << name << ": the click at (" << mouse.x << ", " << mouse.y
+                << ") did not place it (not on the body?)\n";
+      return false;
+    }
+    std::printf("placed %s by a click at (%.0f, %.0f): (%.1f, %.1f, %.1f) cm\n", name.c_str(), mouse.x, mouse.y,
+                placed->second.x(), placed->second.y(), placed->second.z());
+    if (!settle("--place-landmark")) return false;
+  }
+  uiFrame(nullptr, false);
+  if (!options_.placeLandmarks.empty()) report("after");
+  if (app_.workspace->domain())
+    std::cout << "anatomy complete: D_s " << app_.workspace->work().shoulderWidth() << " cm, " << app_.strokes.count()
+              << " strokes, " << (app_.field ? app_.field->streamlines.size() : 0) << " streamlines\n";
+  if (!options_.saveLandmarksPath.empty() && !saveLandmarks(app_, options_.saveLandmarksPath)) return false;
+  return true;
+}
+
 bool Viewer::settleGrid() {
   const auto start = std::chrono::steady_clock::now();
   // During a run the grid must show the generation chosen (the newest unless browsing).
@@ -260,6 +335,7 @@ int Viewer::runScreenshot() {
   camera_.setView(options_.view);
   syncScene();
   fitView();
+  if ((!options_.placeLandmarks.empty() || !options_.saveLandmarksPath.empty()) && !replayPlaceLandmarks()) return 1;
   for (const std::vector<float>& xy : options_.sketches) {
     if (!sketchAlong(xy)) {
       std::cerr << "error: --sketch: the stroke does not hit the surface\n";

@@ -6,8 +6,10 @@
 #include "core/mesh/bvh.h"
 #include "core/util/error.h"
 
+#include <algorithm>
 #include <array>
 #include <fstream>
+#include <map>
 
 namespace stylevo {
 
@@ -123,6 +125,55 @@ std::string cutName(CutName c) {
   return names[static_cast<int>(c)];
 }
 
+int landmarkIndex(const std::string& name) {
+  const auto& n = landmarkNames();
+  const auto it = std::find(n.begin(), n.end(), name);
+  if (it == n.end()) throw Error("landmark name '" + name + "' is unknown");
+  return static_cast<int>(it - n.begin());
+}
+
+PartialLandmarks PartialLandmarks::of(const Landmarks& l) {
+  PartialLandmarks p;
+  for (const auto& n : landmarkNames()) p[n] = landmarkByName(l, n);
+  return p;
+}
+
+int PartialLandmarks::count() const {
+  return static_cast<int>(std::count_if(at.begin(), at.end(), [](const auto& x) { return x.has_value(); }));
+}
+
+Landmarks PartialLandmarks::full() const {
+  Landmarks l;
+  std::string missing;
+  for (const auto& n : landmarkNames()) {
+    if (const auto& x = (*this)[n])
+      landmarkByName(l, n) = *x;
+    else
+      missing += (missing.empty() ? "" : ", ") + n;
+  }
+  if (!missing.empty()) throw Error("landmarks missing: " + missing);
+  return l;
+}
+
+void PartialLandmarks::update(const PartialLandmarks& other) {
+  for (size_t i = 0; i < at.size(); ++i)
+    if (other.at[i]) at[i] = other.at[i];
+}
+
+std::string landmarkSourceName(LandmarkSource s) {
+  switch (s) {
+  case LandmarkSource::Given:
+    return "given";
+  case LandmarkSource::Detected:
+    return "detected";
+  case LandmarkSource::Missing:
+    return "missing";
+  case LandmarkSource::Implausible:
+    return "implausible";
+  }
+  return "missing";
+}
+
 const CutLoop& Anatomy::cut(CutName c) const {
   for (const auto& x : cuts)
     if (x.name == c) return x;
@@ -141,33 +192,24 @@ nlohmann::json landmarksToJson(const Landmarks& l) {
   return j;
 }
 
-Landmarks landmarksFromJson(const nlohmann::json& j, const Body& body, const std::string& source) {
+namespace {
+
+// One landmark's point of a landmarks JSON.
+Eigen::Vector3d landmarkPointFromJson(const nlohmann::json& v, const std::string& n, const std::string& source) {
+  if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number())
+    throw InputError(source, "landmark '" + n + "' must be an array of three numbers (cm)");
+  Eigen::Vector3d p(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
+  if (!p.allFinite()) throw InputError(source, "landmark '" + n + "' is not finite");
+  return p;
+}
+
+const nlohmann::json& landmarksObject(const nlohmann::json& j, const std::string& source) {
   if (!j.is_object() || !j.contains("landmarks") || !j["landmarks"].is_object())
     throw InputError(source, "expected an object with a \"landmarks\" object");
-  const auto& lm = j["landmarks"];
-  FaceBvh bvh(body);
-  Landmarks out;
-  for (const auto& n : landmarkNames()) {
-    if (!lm.contains(n)) throw InputError(source, "landmark '" + n + "' is missing");
-    const auto& v = lm[n];
-    if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number())
-      throw InputError(source, "landmark '" + n + "' must be an array of three numbers (cm)");
-    Eigen::Vector3d p(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
-    if (!p.allFinite()) throw InputError(source, "landmark '" + n + "' is not finite");
-    ClosestPoint c = bvh.closestPoint(p);
-    if (!c.point.valid()) throw InputError(source, "landmark '" + n + "' cannot be projected onto the body");
-    Landmark& l = landmarkByName(out, n);
-    l.point = c.point;
-    l.position = c.position;
-  }
-  return out;
+  return j["landmarks"];
 }
 
-void writeLandmarksJson(const std::string& path, const Landmarks& l) {
-  writeFileAtomically(path, landmarksToJson(l).dump(2) + "\n");
-}
-
-Landmarks readLandmarksJson(const std::string& path, const Body& body) {
+nlohmann::json readJsonFile(const std::string& path) {
   std::ifstream f(path);
   if (!f) throw InputError(path, "cannot open landmarks file");
   nlohmann::json j;
@@ -176,7 +218,78 @@ Landmarks readLandmarksJson(const std::string& path, const Body& body) {
   } catch (const std::exception& e) {
     throw InputError(path, std::string("not valid JSON: ") + e.what());
   }
-  return landmarksFromJson(j, body, path);
+  return j;
+}
+
+} // namespace
+
+Landmarks landmarksFromJson(const nlohmann::json& j, const Body& body, const std::string& source) {
+  const auto& lm = landmarksObject(j, source);
+  for (const auto& n : landmarkNames())
+    if (!lm.contains(n)) throw InputError(source, "landmark '" + n + "' is missing");
+  return partialLandmarksFromJson(j, body, source).full();
+}
+
+std::map<std::string, Eigen::Vector3d> landmarkPositionsFromJson(const nlohmann::json& j, const std::string& source) {
+  const auto& lm = landmarksObject(j, source);
+  const auto& names = landmarkNames();
+  std::map<std::string, Eigen::Vector3d> out;
+  for (auto it = lm.begin(); it != lm.end(); ++it) {
+    if (std::find(names.begin(), names.end(), it.key()) == names.end())
+      throw InputError(source, "landmark '" + it.key() + "' is unknown");
+    out[it.key()] = landmarkPointFromJson(it.value(), it.key(), source);
+  }
+  return out;
+}
+
+std::map<std::string, Eigen::Vector3d> readLandmarkPositions(const std::string& path) {
+  return landmarkPositionsFromJson(readJsonFile(path), path);
+}
+
+PartialLandmarks projectLandmarks(const std::map<std::string, Eigen::Vector3d>& positions, const Body& body,
+                                  const std::string& source) {
+  FaceBvh bvh(body);
+  PartialLandmarks out;
+  for (const auto& [n, p] : positions) {
+    landmarkIndex(n); // throws for an unknown name
+    ClosestPoint c = bvh.closestPoint(p);
+    if (!c.point.valid()) throw InputError(source, "landmark '" + n + "' cannot be projected onto the body");
+    Landmark l;
+    l.point = c.point;
+    l.position = c.position;
+    out[n] = l;
+  }
+  return out;
+}
+
+PartialLandmarks partialLandmarksFromJson(const nlohmann::json& j, const Body& body, const std::string& source) {
+  return projectLandmarks(landmarkPositionsFromJson(j, source), body, source);
+}
+
+nlohmann::json landmarksToJson(const PartialLandmarks& l) {
+  nlohmann::json j;
+  j["units"] = "cm";
+  nlohmann::json lm = nlohmann::json::object();
+  for (const auto& n : landmarkNames())
+    if (const auto& x = l[n]) lm[n] = {x->position.x(), x->position.y(), x->position.z()};
+  j["landmarks"] = lm;
+  return j;
+}
+
+void writeLandmarksJson(const std::string& path, const PartialLandmarks& l) {
+  writeFileAtomically(path, landmarksToJson(l).dump(2) + "\n");
+}
+
+PartialLandmarks readPartialLandmarksJson(const std::string& path, const Body& body) {
+  return partialLandmarksFromJson(readJsonFile(path), body, path);
+}
+
+void writeLandmarksJson(const std::string& path, const Landmarks& l) {
+  writeFileAtomically(path, landmarksToJson(l).dump(2) + "\n");
+}
+
+Landmarks readLandmarksJson(const std::string& path, const Body& body) {
+  return landmarksFromJson(readJsonFile(path), body, path);
 }
 
 } // namespace stylevo

@@ -10,6 +10,8 @@
 #include "core/mesh/surface_point.h"
 
 #include <Eigen/Dense>
+#include <array>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -74,6 +76,28 @@ struct Landmarks {
 const std::vector<std::string>& landmarkNames();
 Landmark& landmarkByName(Landmarks& l, const std::string& name);             // throws Error for unknown names
 const Landmark& landmarkByName(const Landmarks& l, const std::string& name); // throws Error for unknown names
+constexpr int kLandmarkCount = 11;
+int landmarkIndex(const std::string& name); // position in landmarkNames(); throws Error for unknown names
+
+// Landmarks of which some may be unknown: the ones placed by hand so far in the app, a partial landmarks JSON.
+// Indexed in landmarkNames() order.
+struct PartialLandmarks {
+  std::array<std::optional<Landmark>, kLandmarkCount> at;
+
+  PartialLandmarks() = default;
+  static PartialLandmarks of(const Landmarks& l); // all known
+  std::optional<Landmark>& operator[](const std::string& name) { return at[static_cast<size_t>(landmarkIndex(name))]; }
+  const std::optional<Landmark>& operator[](const std::string& name) const {
+    return at[static_cast<size_t>(landmarkIndex(name))];
+  }
+  int count() const; // how many are known
+  bool complete() const { return count() == kLandmarkCount; }
+  bool empty() const { return count() == 0; }
+  // The full set; throws Error naming the unknown ones.
+  Landmarks full() const;
+  // The known ones of `other` replace these.
+  void update(const PartialLandmarks& other);
+};
 
 // Internal joint centres (inside the body), from which limb axes and cut planes are built.
 struct Skeleton {
@@ -142,19 +166,59 @@ struct AnatomyOptions {
   std::optional<Eigen::Vector3d> up;
   // Facing direction; unset = detect (the feet point forward).
   std::optional<Eigen::Vector3d> front;
-  // Use these landmarks instead of detecting them (from readLandmarksJson; manual override in the app).
-  std::optional<Landmarks> landmarks;
+  // Given landmarks (a landmarks JSON, placed by hand in the app's Anatomy panel): used instead of detecting them, and
+  // guiding the detection of the others (the crotch and armpit heights, the wrist section of the arm); the rest are
+  // detected. All given: nothing is detected.
+  PartialLandmarks landmarks;
   int icpIterations = 5; // sagittal plane refinement steps (reflect, closest point, refit)
   // Check every landmark (detected or given) against the body's height (landmark_check.h) and throw an Error naming
   // the implausible ones instead of using them. false: use them as they are (a caller that reports the checks).
   bool checkPlausibility = true;
 };
 
-// Anatomy of a loaded body in a standing A- or T-pose: orientation, landmarks by slicing, regions, trunk line,
-// D_s, the left<->right map (reflect across the fitted sagittal plane, closest point). Throws Error naming the
-// landmark and why when detection fails (e.g. "crotch: no height where the legs split into two components") or
-// when a landmark is implausible for the body's height (checkLandmarks, unless options.checkPlausibility is off).
+// Where each landmark of a body came from, or why there is none.
+enum class LandmarkSource {
+  Given,       // options.landmarks (a file, placed by hand)
+  Detected,    // found on the body
+  Missing,     // not given, and detection failed (fault says why)
+  Implausible, // given or found, but outside its plausibility range (fault says why; not used)
+};
+std::string landmarkSourceName(LandmarkSource s); // "given", "detected", "missing", "implausible"
+
+struct LandmarkStatus {
+  std::string name; // a landmarkNames() entry
+  LandmarkSource source = LandmarkSource::Missing;
+  bool given = false;               // it came from options.landmarks (also when implausible)
+  std::optional<Landmark> landmark; // given or found (also when implausible: where it is)
+  std::string fault;                // Missing: why detection failed; Implausible: the check's fault
+  double confidence = 0.0;          // the plausibility check's (landmark_check.h); 0 when missing or implausible
+};
+
+// The landmark stage of detectAnatomy on its own: the frame, the skeleton estimate and every landmark's status.
+// Never throws for a body it cannot read: a failure of the frame or the skeleton leaves the landmarks that were not
+// given Missing with that error.
+struct LandmarkSearch {
+  Anatomy frame;                      // up / front / left / floor (and the usable landmarks), when frameError is empty
+  std::optional<Skeleton> skeleton;   // the skeleton estimate (body coordinates), when it could be made
+  std::vector<LandmarkStatus> status; // landmarkNames() order
+  std::string error;                  // the frame or skeleton failure, "" when none
+
+  // Given or detected, and plausible (or not checked).
+  PartialLandmarks usable() const;
+  bool complete() const { return usable().complete(); }
+  // "left_wrist: no narrowing of the arm before the hand; implausible landmarks, not used: ..." for the unusable ones.
+  std::string faults() const;
+};
+LandmarkSearch searchLandmarks(const Body& body, const AnatomyOptions& options = {});
+
+// Anatomy of a loaded body in a standing A- or T-pose: orientation, landmarks by slicing (those not given), regions,
+// trunk line, D_s, the left<->right map (reflect across the fitted sagittal plane, closest point). Throws Error
+// naming the landmark and why when detection fails (e.g. "crotch: no height where the legs split into two
+// components") or when a landmark is implausible for the body's height (checkLandmarks, unless
+// options.checkPlausibility is off).
 Anatomy detectAnatomy(const Body& body, const AnatomyOptions& options = {});
+// The same from a search already made (searchLandmarks with the same body and options).
+Anatomy completeSearch(const Body& body, const LandmarkSearch& search, int icpIterations = 5);
 
 // Everything but the landmarks: regions, cuts, midlines, D_s, mirror, from given landmarks and frame (used by
 // detectAnatomy after landmark detection, and for manual landmarks). `anatomy` holds up/front/left/floor and
@@ -167,5 +231,19 @@ nlohmann::json landmarksToJson(const Landmarks& l);
 Landmarks landmarksFromJson(const nlohmann::json& j, const Body& body, const std::string& source = "landmarks json");
 void writeLandmarksJson(const std::string& path, const Landmarks& l);
 Landmarks readLandmarksJson(const std::string& path, const Body& body);
+// The same with landmarks left out (the others are detected): only the known ones are written; reading accepts any
+// subset of the names (an unknown name or a bad point is an InputError naming it).
+nlohmann::json landmarksToJson(const PartialLandmarks& l);
+PartialLandmarks partialLandmarksFromJson(const nlohmann::json& j, const Body& body,
+                                          const std::string& source = "landmarks json");
+void writeLandmarksJson(const std::string& path, const PartialLandmarks& l);
+PartialLandmarks readPartialLandmarksJson(const std::string& path, const Body& body);
+// The points of a landmarks JSON as written (cm, body coordinates, not projected); any subset of the names.
+std::map<std::string, Eigen::Vector3d> landmarkPositionsFromJson(const nlohmann::json& j,
+                                                                 const std::string& source = "landmarks json");
+std::map<std::string, Eigen::Vector3d> readLandmarkPositions(const std::string& path);
+// Points onto the body (closest point), e.g. landmarks placed by hand; InputError(source, ...) when one cannot be.
+PartialLandmarks projectLandmarks(const std::map<std::string, Eigen::Vector3d>& positions, const Body& body,
+                                  const std::string& source);
 
 } // namespace stylevo

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <string>
 
@@ -268,8 +269,11 @@ int wristSection(const std::vector<ArmSection>& track, double H) {
   return w;
 }
 
-// Skeleton estimate in the canonical frame from horizontal slices and the arm vertices.
-Skeleton estimateSkeleton(const MeshArrays& m) {
+// Skeleton estimate in the canonical frame from horizontal slices and the arm vertices. Given landmarks (canonical)
+// stand in for what would be searched: the crotch height, the armpit heights, the wrist section of the arm. An arm
+// that does not narrow before the hand leaves its wrist's fault set and the joint guessed 0.1 H up from the hand tip;
+// other failures throw.
+Skeleton estimateSkeleton(const MeshArrays& m, const PartialLandmarks& given, LandmarkFaults& faults) {
   const auto& Q = *m.positions;
   const double H = Q.col(1).maxCoeff();
   Skeleton k;
@@ -290,8 +294,8 @@ Skeleton estimateSkeleton(const MeshArrays& m) {
   }
   if (!legL || !legR) throw Error("crotch: the body does not split into two legs at 35 % of its height");
   const double zLegs = 0.5 * (legL->centroid.z() + legR->centroid.z());
-  double yCrotch = -1;
-  for (double y = 0.35 * H; y < 0.65 * H; y += 0.5) {
+  double yCrotch = given["crotch"] ? given["crotch"]->position.y() : -1;
+  for (double y = 0.35 * H; yCrotch < 0 && y < 0.65 * H; y += 0.5) {
     Slab s = slab(m, y);
     for (const auto& l : s.loops)
       if (loopEncloses(l, kY, Eigen::Vector3d(x0, y, zLegs))) {
@@ -355,8 +359,9 @@ Skeleton estimateSkeleton(const MeshArrays& m) {
       if (loopEncloses(*i.loop, kY, Eigen::Vector3d(x0, y, z0))) return &i;
     return nullptr;
   };
-  double yArm[2] = {-1, -1};
-  {
+  double yArm[2] = {given["left_armpit"] ? given["left_armpit"]->position.y() : -1,
+                    given["right_armpit"] ? given["right_armpit"]->position.y() : -1};
+  if (yArm[0] < 0 || yArm[1] < 0) {
     Slab s;
     double prevExt[2] = {-1, -1};
     for (double y = yCrotch + 0.2 * (H - yCrotch); y < 0.9 * H; y += 0.5) {
@@ -407,9 +412,21 @@ Skeleton estimateSkeleton(const MeshArrays& m) {
     for (auto& p : pts)
       if ((p - root).squaredNorm() > (tip - root).squaredNorm()) tip = p;
     const std::vector<ArmSection> track = followArm(m, tip, d, H);
-    const int wb = wristSection(track, H);
-    if (wb < 0) throw Error(std::string(wname) + ": no narrowing of the arm before the hand");
-    Eigen::Vector3d wrist = track[static_cast<size_t>(wb)].centre;
+    Eigen::Vector3d wrist = tip;
+    if (const auto& gw = given[wname]) {
+      // the arm's section nearest the given wrist
+      wrist = gw->position;
+      double bd = std::numeric_limits<double>::infinity();
+      for (const auto& sec : track)
+        if ((sec.centre - gw->position).norm() < bd) bd = (sec.centre - gw->position).norm(), wrist = sec.centre;
+    } else if (const int wb = wristSection(track, H); wb >= 0) {
+      wrist = track[static_cast<size_t>(wb)].centre;
+    } else {
+      faults[static_cast<size_t>(landmarkIndex(wname))] =
+          std::string(wname) + ": no narrowing of the arm before the hand";
+      for (const auto& sec : track)
+        if (sec.s <= 0.10 * H) wrist = sec.centre;
+    }
     // shoulder joint: on the arm axis (through the wrist) 7 % of the height above the armpit
     const double yJs = yArm[side] + 0.05 * H;
     Eigen::Vector3d js = wrist + (yJs - wrist.y()) / std::min(d.y(), -0.05) * d;
@@ -603,35 +620,126 @@ void completeAnatomy(const Body& body, Anatomy& a, int icpIterations) {
   findMidlines(m, L, sk, sagX, a.frontMidline, a.backMidline);
 }
 
-Anatomy detectAnatomy(const Body& body, const AnatomyOptions& options) {
-  Anatomy a;
-  detectFrame(body, options, a);
-  const Frame f = frameOf(a);
-  Eigen::MatrixX3d Q = canonicalPositions(body.positions(), f);
-  MeshArrays m{&Q, &body.faces(), &body.faceAdjacency()};
-  Skeleton sk = estimateSkeleton(m);
-  Landmarks L;
-  if (options.landmarks) {
-    L = transformLandmarks(*options.landmarks, [&](const Eigen::Vector3d& p) { return f.toCanonical(p); });
-  } else {
-    L = findLandmarks(m, sk);
-    // a raised arm (T-pose): the highest point of the gap is out along the arm's underside; take the corner,
-    // and the shoulder point above it (the top contour does not turn down at the shoulder)
-    if (armRaised(sk.leftShoulder, sk.leftElbow)) {
-      L.leftArmpit = raisedArmpit(m, sk, 0);
-      L.leftShoulder = raisedShoulder(m, sk, L.leftArmpit, L.neckBase.position.y(), 0);
+PartialLandmarks LandmarkSearch::usable() const {
+  PartialLandmarks p;
+  for (size_t i = 0; i < status.size() && i < p.at.size(); ++i)
+    if (status[i].source == LandmarkSource::Given || status[i].source == LandmarkSource::Detected)
+      p.at[i] = status[i].landmark;
+  return p;
+}
+
+std::string LandmarkSearch::faults() const {
+  std::string missing, implausible;
+  for (const auto& st : status) {
+    if (st.source == LandmarkSource::Missing)
+      missing += (missing.empty() ? "" : "; ") + (st.fault.empty() ? st.name + ": not found" : st.fault);
+    if (st.source == LandmarkSource::Implausible)
+      implausible += (implausible.empty() ? "" : "; ") + st.name + ": " + st.fault;
+  }
+  std::string out = missing;
+  if (!implausible.empty())
+    out += (out.empty() ? "" : "; ") + std::string("implausible landmarks, not used: ") + implausible;
+  if (!out.empty()) out += " (place them by hand: a landmarks JSON, or the app's Anatomy panel)";
+  return out;
+}
+
+LandmarkSearch searchLandmarks(const Body& body, const AnatomyOptions& options) {
+  LandmarkSearch out;
+  const PartialLandmarks& given = options.landmarks;
+  LandmarkFaults faults;
+  PartialLandmarks found; // canonical
+  try {
+    detectFrame(body, options, out.frame);
+    const Frame f = frameOf(out.frame);
+    Eigen::MatrixX3d Q = canonicalPositions(body.positions(), f);
+    MeshArrays m{&Q, &body.faces(), &body.faceAdjacency()};
+    found = transformLandmarks(given, [&](const Eigen::Vector3d& p) { return f.toCanonical(p); });
+    Skeleton sk = estimateSkeleton(m, found, faults);
+    out.skeleton = transformSkeleton(sk, [&](const Eigen::Vector3d& q) { return f.toBody(q); });
+    if (!found.complete()) {
+      findLandmarks(m, sk, found, faults);
+      // a raised arm (T-pose): the highest point of the gap is out along the arm's underside; take the corner,
+      // and the shoulder point above it (the top contour does not turn down at the shoulder)
+      const double neckBaseY = found["neck_base"] ? found["neck_base"]->position.y() : sk.neck.y();
+      for (int side = 0; side < 2; ++side) {
+        if (!armRaised(side == 0 ? sk.leftShoulder : sk.rightShoulder, side == 0 ? sk.leftElbow : sk.rightElbow))
+          continue;
+        const char* ap = side == 0 ? "left_armpit" : "right_armpit";
+        const char* sp = side == 0 ? "left_shoulder" : "right_shoulder";
+        auto retry = [&](const char* n, const std::function<Landmark()>& find) {
+          if (given[n]) return;
+          const size_t i = static_cast<size_t>(landmarkIndex(n));
+          try {
+            found[n] = find();
+            faults[i].clear();
+          } catch (const Error& e) {
+            found[n].reset();
+            faults[i] = e.what();
+          }
+        };
+        retry(ap, [&] { return raisedArmpit(m, sk, side); });
+        retry(sp, [&] {
+          if (!found[ap]) throw Error(std::string(sp) + ": found from the " + ap + ", which is missing");
+          return raisedShoulder(m, sk, *found[ap], neckBaseY, side);
+        });
+      }
     }
-    if (armRaised(sk.rightShoulder, sk.rightElbow)) {
-      L.rightArmpit = raisedArmpit(m, sk, 1);
-      L.rightShoulder = raisedShoulder(m, sk, L.rightArmpit, L.neckBase.position.y(), 1);
+    found = transformLandmarks(found, [&](const Eigen::Vector3d& q) { return f.toBody(q); });
+  } catch (const Error& e) {
+    out.error = e.what();
+    found = given;
+  }
+  out.status.resize(static_cast<size_t>(kLandmarkCount));
+  for (int i = 0; i < kLandmarkCount; ++i) {
+    LandmarkStatus& st = out.status[static_cast<size_t>(i)];
+    st.name = landmarkNames()[static_cast<size_t>(i)];
+    st.given = given.at[static_cast<size_t>(i)].has_value();
+    st.landmark = found.at[static_cast<size_t>(i)];
+    st.source = st.given ? LandmarkSource::Given : st.landmark ? LandmarkSource::Detected : LandmarkSource::Missing;
+    if (st.source == LandmarkSource::Missing)
+      st.fault = faults[static_cast<size_t>(i)].empty() ? out.error : faults[static_cast<size_t>(i)];
+  }
+  if (out.error.empty() && found.count() > 0) {
+    const std::vector<LandmarkCheck> checks = checkLandmarks(body, out.frame, found);
+    PartialLandmarks plausible = found;
+    for (size_t i = 0; i < checks.size(); ++i) {
+      LandmarkStatus& st = out.status[i];
+      if (!st.landmark) continue;
+      st.confidence = checks[i].confidence;
+      if (!checks[i].plausible) {
+        st.fault = checks[i].fault;
+        if (options.checkPlausibility) st.source = LandmarkSource::Implausible;
+        plausible.at[i].reset();
+      }
+    }
+    // the confidence of the plausible ones without the implausible ones (a wrist found at the elbow is no reason to
+    // doubt the other wrist's symmetry)
+    if (options.checkPlausibility && plausible.count() < found.count() && plausible.count() > 0) {
+      const std::vector<LandmarkCheck> again = checkLandmarks(body, out.frame, plausible);
+      for (size_t i = 0; i < again.size(); ++i)
+        if (plausible.at[i]) out.status[i].confidence = again[i].confidence;
     }
   }
-  auto back = [&](const Eigen::Vector3d& q) { return f.toBody(q); };
-  a.landmarks = transformLandmarks(L, back);
-  if (options.checkPlausibility) requirePlausible(checkLandmarks(body, a, a.landmarks));
-  a.skeleton = transformSkeleton(sk, back);
-  completeAnatomy(body, a, options.icpIterations);
+  out.frame.landmarks = Landmarks();
+  return out;
+}
+
+Anatomy completeSearch(const Body& body, const LandmarkSearch& search, int icpIterations) {
+  const PartialLandmarks usable = search.usable();
+  if (!search.error.empty() && !usable.complete()) throw Error(search.error);
+  if (!usable.complete()) throw Error(search.faults());
+  if (!search.skeleton)
+    throw Error("skeleton: " + search.error +
+                " (the landmarks are all given, but the body's limbs cannot be followed)");
+  Anatomy a = search.frame;
+  a.landmarks = usable.full();
+  a.skeleton = *search.skeleton;
+  completeAnatomy(body, a, icpIterations);
   return a;
+}
+
+Anatomy detectAnatomy(const Body& body, const AnatomyOptions& options) {
+  return completeSearch(body, searchLandmarks(body, options), options.icpIterations);
 }
 
 } // namespace stylevo

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <initializer_list>
 #include <limits>
 #include <map>
 
@@ -102,20 +104,42 @@ Landmarks transformLandmarks(const Landmarks& l, const std::function<Eigen::Vect
   return r;
 }
 
-Landmarks findLandmarks(const MeshArrays& m, const Skeleton& sk) {
-  Landmarks L;
+PartialLandmarks transformLandmarks(const PartialLandmarks& l,
+                                    const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& fn) {
+  PartialLandmarks r = l;
+  for (auto& x : r.at)
+    if (x) x->position = fn(x->position);
+  return r;
+}
+
+void findLandmarks(const MeshArrays& m, const Skeleton& sk, PartialLandmarks& L, LandmarkFaults& faults) {
+  // Runs `find` when one of `names` is unknown; an Error it throws is the fault of each of them still unknown.
+  auto attempt = [&](std::initializer_list<const char*> names, const std::function<void()>& find) {
+    bool needed = false; // unknown, and no earlier stage (the skeleton's) said why already
+    for (const char* n : names) needed = needed || (!L[n] && faults[static_cast<size_t>(landmarkIndex(n))].empty());
+    if (!needed) return;
+    try {
+      find();
+    } catch (const Error& e) {
+      for (const char* n : names)
+        if (!L[n]) faults[static_cast<size_t>(landmarkIndex(n))] = e.what();
+    }
+  };
+  auto set = [&](const char* n, const Landmark& l) {
+    if (!L[n]) L[n] = l;
+  };
   const double sagX = 0.5 * (sk.leftHip.x() + sk.rightHip.x());
   // ---- sagittal section: crotch, neck base, neck back
   std::vector<SliceLoop> sag = slice(m, X, sagX);
-  int si = loopAround(sag, X, Eigen::Vector3d(sagX, sk.chest.y(), sk.chest.z()));
-  if (si < 0) throw Error("crotch: the sagittal plane does not cut the body");
-  const SliceLoop& S = sag[static_cast<size_t>(si)];
-  {
+  const int si = loopAround(sag, X, Eigen::Vector3d(sagX, sk.chest.y(), sk.chest.z()));
+  const SliceLoop* S = si < 0 ? nullptr : &sag[static_cast<size_t>(si)];
+  attempt({"crotch"}, [&] {
+    if (!S) throw Error("crotch: the sagittal plane does not cut the body");
     size_t best = 0;
     double by = std::numeric_limits<double>::infinity();
     const double yMin = sk.leftKnee.y();
-    for (size_t i = 0; i < S.points.size(); ++i) {
-      const auto& p = S.points[i];
+    for (size_t i = 0; i < S->points.size(); ++i) {
+      const auto& p = S->points[i];
       if (p.y() < yMin || p.y() > sk.chest.y()) continue;
       if (p.y() < by) {
         by = p.y();
@@ -126,10 +150,11 @@ Landmarks findLandmarks(const MeshArrays& m, const Skeleton& sk) {
       throw Error("crotch: the sagittal section has no point between the knees and the chest (legs not apart?)");
     if (by < sk.leftKnee.y() + 0.3 * (sk.pelvis.y() - sk.leftKnee.y()))
       throw Error("crotch: the sagittal section reaches down to the knees; the legs are not apart");
-    L.crotch = landmarkAt(S, best);
-  }
+    set("crotch", landmarkAt(*S, best));
+  });
   // ---- neck: narrowest horizontal section above the shoulders; neck base where it widens by 30 %
-  {
+  attempt({"neck_base", "neck_back"}, [&] {
+    if (!S) throw Error("neck_base: the sagittal plane does not cut the body");
     std::vector<Eigen::Vector3d> sp = spine(sk);
     const double y0 = std::max(sk.leftShoulder.y(), sk.rightShoulder.y());
     const double y1 = sk.head.y();
@@ -152,8 +177,8 @@ Landmarks findLandmarks(const MeshArrays& m, const Skeleton& sk) {
     Eigen::Vector3d nc = chainAt(sp, yNb);
     size_t bf = 0, bb = 0;
     double df = std::numeric_limits<double>::infinity(), db = df;
-    for (size_t i = 0; i < S.points.size(); ++i) {
-      const auto& p = S.points[i];
+    for (size_t i = 0; i < S->points.size(); ++i) {
+      const auto& p = S->points[i];
       double dy = std::abs(p.y() - yNb), dyb = std::abs(p.y() - (yNb + 2.0));
       if (p.z() > nc.z() && dy < df) {
         df = dy;
@@ -165,102 +190,103 @@ Landmarks findLandmarks(const MeshArrays& m, const Skeleton& sk) {
       }
     }
     if (df > 2.0 || db > 2.0) throw Error("neck_base: the sagittal section does not pass the neck base height");
-    L.neckBase = landmarkAt(S, bf);
-    L.neckBack = landmarkAt(S, bb);
-  }
+    set("neck_base", landmarkAt(*S, bf));
+    set("neck_back", landmarkAt(*S, bb));
+  });
+  // the shoulder contour ends below the neck base (the skeleton's neck when it is unknown)
+  const double neckBaseY = L["neck_base"] ? L["neck_base"]->position.y() : sk.neck.y();
   // ---- coronal section through the shoulder joints: armpits and shoulder points
   const double Happrox = (sk.head.y() - std::min(sk.leftAnkle.y(), sk.rightAnkle.y())) / 0.89;
   for (int side = 0; side < 2; ++side) {
     const Eigen::Vector3d js = side == 0 ? sk.leftShoulder : sk.rightShoulder;
     const Eigen::Vector3d el = side == 0 ? sk.leftElbow : sk.rightElbow;
     const double sx = side == 0 ? 1.0 : -1.0;
-    std::vector<SliceLoop> cor = slice(m, Z, js.z());
-    int ci = loopAround(cor, Z, Eigen::Vector3d(sagX, sk.chest.y(), js.z()));
     const char* apName = side == 0 ? "left_armpit" : "right_armpit";
-    if (ci < 0) throw Error(std::string(apName) + ": the coronal plane through the shoulders does not cut the body");
-    const SliceLoop& C = cor[static_cast<size_t>(ci)];
+    const char* spName = side == 0 ? "left_shoulder" : "right_shoulder";
+    std::vector<SliceLoop> cor = slice(m, Z, js.z());
+    const int ci = loopAround(cor, Z, Eigen::Vector3d(sagX, sk.chest.y(), js.z()));
+    const SliceLoop* C = ci < 0 ? nullptr : &cor[static_cast<size_t>(ci)];
     const double jx = sx * (js.x() - sagX);
-    Eigen::Vector3d ad = el - js;
-    ad.z() = 0;
-    ad.normalize();
-    Eigen::Vector3d medial(sx * ad.y(), -sx * ad.x(), 0); // the arm axis turned towards the torso and down
-    if (medial.y() > 0) medial = -medial;
-    size_t best = 0;
-    double by = -std::numeric_limits<double>::infinity();
-    for (size_t i = 0; i < C.points.size(); ++i) {
-      const auto& p = C.points[i];
-      double x = sx * (p.x() - sagX);
-      if (x < 0.3 * jx) continue;
-      if (p.y() < sk.chest.y() - 15.0 || p.y() > std::min(js.y() - 2.0, sk.chest.y() + 0.065 * Happrox)) continue;
-      // on the medial-down side of the arm axis (not the outer arm contour)
-      if ((p - js).dot(medial) < 0.5) continue;
-      if (p.y() > by) {
-        by = p.y();
-        best = i;
-      }
-    }
-    if (!std::isfinite(by))
-      throw Error(std::string(apName) + ": no arm-torso gap under the shoulder (arms not apart from the torso?)");
-    Landmark ap = landmarkAt(C, best);
-    // shoulder point: on the top contour outward from the neck, where it turns down steeper than 40 degrees
-    std::map<int, double> top; // x bin (0.5 cm) -> max y
-    for (auto& p : C.points) {
-      double x = sx * (p.x() - sagX);
-      if (p.y() < ap.position.y() + 2.0 || p.y() > L.neckBase.position.y() + 1.0 || x < 0.25 * jx || x > jx + 15.0)
-        continue;
-      int b = static_cast<int>(std::floor(x / 0.5));
-      auto it = top.find(b);
-      if (it == top.end() || p.y() > it->second) top[b] = p.y();
-    }
-    double spX = sx * (ap.position.x() - sagX) + 3.0;
-    std::vector<std::pair<double, double>> tv(top.begin(), top.end());
-    double prevSlope = 0;
-    bool havePrev = false;
-    for (size_t i = 2; i + 2 < tv.size(); ++i) {
-      double x0 = tv[i - 2].first * 0.5, x1 = tv[i + 2].first * 0.5;
-      double slope = (tv[i + 2].second - tv[i - 2].second) / std::max(x1 - x0, 1e-6);
-      const double thr = -0.84;
-      if (tv[i].first * 0.5 > 0.5 * jx) {
-        if (slope < thr) {
-          double xi = (tv[i].first + 0.5) * 0.5;
-          if (havePrev && prevSlope >= thr) xi -= 0.5 * (thr - slope) / (prevSlope - slope);
-          spX = xi;
-          break;
+    attempt({apName}, [&] {
+      if (!C) throw Error(std::string(apName) + ": the coronal plane through the shoulders does not cut the body");
+      Eigen::Vector3d ad = el - js;
+      ad.z() = 0;
+      ad.normalize();
+      Eigen::Vector3d medial(sx * ad.y(), -sx * ad.x(), 0); // the arm axis turned towards the torso and down
+      if (medial.y() > 0) medial = -medial;
+      size_t best = 0;
+      double by = -std::numeric_limits<double>::infinity();
+      for (size_t i = 0; i < C->points.size(); ++i) {
+        const auto& p = C->points[i];
+        double x = sx * (p.x() - sagX);
+        if (x < 0.3 * jx) continue;
+        if (p.y() < sk.chest.y() - 15.0 || p.y() > std::min(js.y() - 2.0, sk.chest.y() + 0.065 * Happrox)) continue;
+        // on the medial-down side of the arm axis (not the outer arm contour)
+        if ((p - js).dot(medial) < 0.5) continue;
+        if (p.y() > by) {
+          by = p.y();
+          best = i;
         }
-        prevSlope = slope;
-        havePrev = true;
       }
-    }
-    // the top contour point at x = spX: interpolate along the loop segment crossing it (highest such crossing)
-    Landmark shp;
-    double bestY = -std::numeric_limits<double>::infinity();
-    const size_t nC = C.points.size();
-    for (size_t i = 0; i < nC; ++i) {
-      const Eigen::Vector3d& a0 = C.points[i];
-      const Eigen::Vector3d& a1 = C.points[(i + 1) % nC];
-      double xa = sx * (a0.x() - sagX), xb = sx * (a1.x() - sagX);
-      if ((xa - spX) * (xb - spX) > 0 || xa == xb) continue;
-      double t = (spX - xa) / (xb - xa);
-      Eigen::Vector3d p = a0 + t * (a1 - a0);
-      if (p.y() < ap.position.y() + 2.0 || p.y() > L.neckBase.position.y() + 1.0 || p.y() <= bestY) continue;
-      bestY = p.y();
-      shp.position = p;
-      const int face = C.faces[i];
-      shp.point = SurfacePoint(face, baryOf(*m.positions, *m.faces, face, p));
-    }
-    if (!std::isfinite(bestY))
-      throw Error(std::string(side == 0 ? "left_shoulder" : "right_shoulder") +
-                  ": no shoulder contour between the armpit (height " + std::to_string(ap.position.y()) +
-                  ") and the neck base (height " + std::to_string(L.neckBase.position.y()) + ") at " +
-                  std::to_string(spX) + " cm from the midline");
-
-    if (side == 0) {
-      L.leftArmpit = ap;
-      L.leftShoulder = shp;
-    } else {
-      L.rightArmpit = ap;
-      L.rightShoulder = shp;
-    }
+      if (!std::isfinite(by))
+        throw Error(std::string(apName) + ": no arm-torso gap under the shoulder (arms not apart from the torso?)");
+      set(apName, landmarkAt(*C, best));
+    });
+    attempt({spName}, [&] {
+      if (!C) throw Error(std::string(spName) + ": the coronal plane through the shoulders does not cut the body");
+      if (!L[apName]) throw Error(std::string(spName) + ": found from the " + apName + ", which is missing");
+      const Landmark ap = *L[apName];
+      // shoulder point: on the top contour outward from the neck, where it turns down steeper than 40 degrees
+      std::map<int, double> top; // x bin (0.5 cm) -> max y
+      for (auto& p : C->points) {
+        double x = sx * (p.x() - sagX);
+        if (p.y() < ap.position.y() + 2.0 || p.y() > neckBaseY + 1.0 || x < 0.25 * jx || x > jx + 15.0) continue;
+        int b = static_cast<int>(std::floor(x / 0.5));
+        auto it = top.find(b);
+        if (it == top.end() || p.y() > it->second) top[b] = p.y();
+      }
+      double spX = sx * (ap.position.x() - sagX) + 3.0;
+      std::vector<std::pair<double, double>> tv(top.begin(), top.end());
+      double prevSlope = 0;
+      bool havePrev = false;
+      for (size_t i = 2; i + 2 < tv.size(); ++i) {
+        double x0 = tv[i - 2].first * 0.5, x1 = tv[i + 2].first * 0.5;
+        double slope = (tv[i + 2].second - tv[i - 2].second) / std::max(x1 - x0, 1e-6);
+        const double thr = -0.84;
+        if (tv[i].first * 0.5 > 0.5 * jx) {
+          if (slope < thr) {
+            double xi = (tv[i].first + 0.5) * 0.5;
+            if (havePrev && prevSlope >= thr) xi -= 0.5 * (thr - slope) / (prevSlope - slope);
+            spX = xi;
+            break;
+          }
+          prevSlope = slope;
+          havePrev = true;
+        }
+      }
+      // the top contour point at x = spX: interpolate along the loop segment crossing it (highest such crossing)
+      Landmark shp;
+      double bestY = -std::numeric_limits<double>::infinity();
+      const size_t nC = C->points.size();
+      for (size_t i = 0; i < nC; ++i) {
+        const Eigen::Vector3d& a0 = C->points[i];
+        const Eigen::Vector3d& a1 = C->points[(i + 1) % nC];
+        double xa = sx * (a0.x() - sagX), xb = sx * (a1.x() - sagX);
+        if ((xa - spX) * (xb - spX) > 0 || xa == xb) continue;
+        double t = (spX - xa) / (xb - xa);
+        Eigen::Vector3d p = a0 + t * (a1 - a0);
+        if (p.y() < ap.position.y() + 2.0 || p.y() > neckBaseY + 1.0 || p.y() <= bestY) continue;
+        bestY = p.y();
+        shp.position = p;
+        const int face = C->faces[i];
+        shp.point = SurfacePoint(face, baryOf(*m.positions, *m.faces, face, p));
+      }
+      if (!std::isfinite(bestY))
+        throw Error(std::string(spName) + ": no shoulder contour between the armpit (height " +
+                    std::to_string(ap.position.y()) + ") and the neck base (height " + std::to_string(neckBaseY) +
+                    ") at " + std::to_string(spX) + " cm from the midline");
+      set(spName, shp);
+    });
   }
   // ---- wrists and ankles: loops of the cut planes
   auto loopPoint = [&](const Eigen::Vector3d& n, const Eigen::Vector3d& anchor, const Eigen::Vector3d& dir,
@@ -284,27 +310,34 @@ Landmarks findLandmarks(const MeshArrays& m, const Skeleton& sk) {
     return landmarkAt(l, best);
   };
   for (int side = 0; side < 2; ++side) {
-    const Eigen::Vector3d el = side == 0 ? sk.leftElbow : sk.rightElbow;
-    const Eigen::Vector3d wr = side == 0 ? sk.leftWrist : sk.rightWrist;
-    Eigen::Vector3d ax = (wr - el).normalized();
-    Eigen::Vector3d upd = (Y - Y.dot(ax) * ax).normalized();
-    Landmark w = loopPoint(ax, wr, upd, side == 0 ? "left_wrist" : "right_wrist");
-    const Eigen::Vector3d kn = side == 0 ? sk.leftKnee : sk.rightKnee;
-    const Eigen::Vector3d an = side == 0 ? sk.leftAnkle : sk.rightAnkle;
-    Eigen::Vector3d lx = (an - kn).normalized();
-    Eigen::Vector3d at = an - 3.0 * lx;
-    Eigen::Vector3d lat = (side == 0 ? X : Eigen::Vector3d(-X));
-    lat = (lat - lat.dot(lx) * lx).normalized();
-    Landmark a = loopPoint(lx, at, lat, side == 0 ? "left_ankle" : "right_ankle");
-    if (side == 0) {
-      L.leftWrist = w;
-      L.leftAnkle = a;
-    } else {
-      L.rightWrist = w;
-      L.rightAnkle = a;
-    }
+    const char* wName = side == 0 ? "left_wrist" : "right_wrist";
+    const char* aName = side == 0 ? "left_ankle" : "right_ankle";
+    attempt({wName}, [&] {
+      const Eigen::Vector3d el = side == 0 ? sk.leftElbow : sk.rightElbow;
+      const Eigen::Vector3d wr = side == 0 ? sk.leftWrist : sk.rightWrist;
+      Eigen::Vector3d ax = (wr - el).normalized();
+      Eigen::Vector3d upd = (Y - Y.dot(ax) * ax).normalized();
+      set(wName, loopPoint(ax, wr, upd, wName));
+    });
+    attempt({aName}, [&] {
+      const Eigen::Vector3d kn = side == 0 ? sk.leftKnee : sk.rightKnee;
+      const Eigen::Vector3d an = side == 0 ? sk.leftAnkle : sk.rightAnkle;
+      Eigen::Vector3d lx = (an - kn).normalized();
+      Eigen::Vector3d at = an - 3.0 * lx;
+      Eigen::Vector3d lat = (side == 0 ? X : Eigen::Vector3d(-X));
+      lat = (lat - lat.dot(lx) * lx).normalized();
+      set(aName, loopPoint(lx, at, lat, aName));
+    });
   }
-  return L;
+}
+
+Landmarks findLandmarks(const MeshArrays& m, const Skeleton& sk) {
+  PartialLandmarks L;
+  LandmarkFaults faults;
+  findLandmarks(m, sk, L, faults);
+  for (const std::string& f : faults)
+    if (!f.empty()) throw Error(f);
+  return L.full();
 }
 
 TrunkLevels trunkLevels(const Landmarks& l, double height) {

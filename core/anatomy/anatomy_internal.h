@@ -6,6 +6,8 @@
 #include "core/anatomy/mesh_slice.h"
 
 #include <Eigen/Dense>
+#include <array>
+#include <string>
 #include <vector>
 
 namespace stylevo::anatomy_detail {
@@ -22,9 +24,18 @@ Frame frameOf(const Anatomy& a);
 Eigen::MatrixX3d canonicalPositions(const Eigen::MatrixX3d& P, const Frame& f);
 Skeleton transformSkeleton(const Skeleton& s, const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& fn);
 Landmarks transformLandmarks(const Landmarks& l, const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& fn);
+PartialLandmarks transformLandmarks(const PartialLandmarks& l,
+                                    const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& fn);
 
-// Landmarks of a body in the canonical frame, guided by an (approximate) skeleton. Throws Error naming the
-// landmark that could not be found.
+// Why a landmark could not be found ("" = found or given), landmarkNames() order.
+using LandmarkFaults = std::array<std::string, kLandmarkCount>;
+
+// Landmarks of a body in the canonical frame, guided by an (approximate) skeleton. The known landmarks of `L` are
+// kept and guide the others (a given armpit starts the shoulder point's search, a given neck base bounds it); each
+// that cannot be found stays unknown and its fault is the Error naming it ("left_armpit: no arm-torso gap ..."); one
+// whose fault is set on entry (an earlier stage could not find it) is not searched.
+void findLandmarks(const MeshArrays& m, const Skeleton& sk, PartialLandmarks& L, LandmarkFaults& faults);
+// All of them (the generator's template): throws the first landmark's fault when one cannot be found.
 Landmarks findLandmarks(const MeshArrays& m, const Skeleton& sk);
 
 // Heights derived from the landmarks (shared by cuts, regions and measurements).

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 #include <map>
 
 namespace stylevo {
@@ -44,14 +45,22 @@ double rangeMargin(double v, double lo, double hi) {
 
 } // namespace
 
-std::vector<LandmarkCheck> checkLandmarks(const Body& body, const Anatomy& frame, const Landmarks& landmarks,
+std::vector<LandmarkCheck> checkLandmarks(const Body& body, const Anatomy& frame, const PartialLandmarks& landmarks,
                                           const LandmarkRanges& r) {
   const Frame f = frameOf(frame);
   const Eigen::MatrixX3d Q = canonicalPositions(body.positions(), f);
   const double H = Q.col(1).maxCoeff() - Q.col(1).minCoeff();
   const double floorY = Q.col(1).minCoeff();
-  const Landmarks L = transformLandmarks(landmarks, [&](const Eigen::Vector3d& p) { return f.toCanonical(p); });
-  auto up = [&](const Landmark& l) { return (l.position.y() - floorY) / H; };
+  // canonical positions of the known landmarks
+  std::map<std::string, Eigen::Vector3d> L;
+  for (const auto& n : landmarkNames())
+    if (const auto& x = landmarks[n]) L[n] = f.toCanonical(x->position);
+  auto has = [&](std::initializer_list<const char*> names) {
+    for (const char* n : names)
+      if (!L.count(n)) return false;
+    return true;
+  };
+  auto up = [&](const std::string& n) { return (L.at(n).y() - floorY) / H; };
   Tally t;
   // a height range
   auto range = [&](const std::string& n, const char* what, double v, double lo, double hi) {
@@ -67,68 +76,82 @@ std::vector<LandmarkCheck> checkLandmarks(const Body& body, const Anatomy& frame
     else
       t.margin(n, (a - b) / (0.02 * H));
   };
-  // the midline: crotch and neck points lie on the sagittal section by construction when detected
-  const double sagX = (L.crotch.position.x() + L.neckBase.position.x() + L.neckBack.position.x()) / 3.0;
-  auto onSide = [&](const std::string& n, const Landmark& l, double sx) {
-    if (sx * (l.position.x() - sagX) <= 0)
-      t.fail(n, format("on the wrong side of the midline (%.1f cm from it)", sx * (l.position.x() - sagX)));
+  // the midline: crotch and neck points lie on the sagittal section by construction when detected; without them, the
+  // middle of the known pairs
+  double sagX = 0;
+  {
+    int k = 0;
+    for (const char* n : {"crotch", "neck_base", "neck_back"})
+      if (L.count(n)) sagX += L[n].x(), ++k;
+    if (k == 0)
+      for (const char* kind : {"armpit", "shoulder", "wrist", "ankle"}) {
+        const std::string a = std::string("left_") + kind, b = std::string("right_") + kind;
+        if (L.count(a) && L.count(b)) sagX += 0.5 * (L[a].x() + L[b].x()), ++k;
+      }
+    sagX = k > 0 ? sagX / k : 0.0;
+  }
+  auto onSide = [&](const std::string& n, double sx) {
+    if (!L.count(n)) return;
+    if (sx * (L[n].x() - sagX) <= 0)
+      t.fail(n, format("on the wrong side of the midline (%.1f cm from it)", sx * (L[n].x() - sagX)));
   };
-  range("crotch", "crotch height", up(L.crotch), r.crotchMin, r.crotchMax);
-  range("neck_base", "neck base height", up(L.neckBase), r.neckMin, r.neckMax);
-  range("neck_back", "neck back height", up(L.neckBack), r.neckMin, r.neckMax);
+  if (has({"crotch"})) range("crotch", "crotch height", up("crotch"), r.crotchMin, r.crotchMax);
+  if (has({"neck_base"})) range("neck_base", "neck base height", up("neck_base"), r.neckMin, r.neckMax);
+  if (has({"neck_back"})) range("neck_back", "neck back height", up("neck_back"), r.neckMin, r.neckMax);
   for (const char* n : {"crotch", "neck_base", "neck_back"})
-    t.margin(n, 1.0 - std::abs(landmarkByName(L, n).position.x() - sagX) / (0.03 * H));
-  const double ds = (L.leftShoulder.position - L.rightShoulder.position).norm() / H;
-  for (const char* n : {"left_shoulder", "right_shoulder"})
-    range(n, format("shoulder width %.1f cm is", ds * H).c_str(), ds, r.shoulderWidthMin, r.shoulderWidthMax);
+    if (L.count(n)) t.margin(n, 1.0 - std::abs(L[n].x() - sagX) / (0.03 * H));
+  if (has({"left_shoulder", "right_shoulder"})) {
+    const double ds = (L["left_shoulder"] - L["right_shoulder"]).norm() / H;
+    for (const char* n : {"left_shoulder", "right_shoulder"})
+      range(n, format("shoulder width %.1f cm is", ds * H).c_str(), ds, r.shoulderWidthMin, r.shoulderWidthMax);
+  }
   for (int side = 0; side < 2; ++side) {
-    const bool left = side == 0;
-    const double sx = left ? 1.0 : -1.0;
-    const std::string pre = left ? "left_" : "right_";
-    const Landmark& sp = left ? L.leftShoulder : L.rightShoulder;
-    const Landmark& ap = left ? L.leftArmpit : L.rightArmpit;
-    const Landmark& wr = left ? L.leftWrist : L.rightWrist;
-    const Landmark& an = left ? L.leftAnkle : L.rightAnkle;
-    range(pre + "shoulder", "shoulder point height", up(sp), r.shoulderMin, r.shoulderMax);
-    above(pre + "armpit", "armpit not below the shoulder point", sp.position.y(), ap.position.y());
-    above(pre + "armpit", format("armpit not above the chest line (%.2f x the height)", r.chestLine),
-          ap.position.y() - floorY, r.chestLine * H);
+    const double sx = side == 0 ? 1.0 : -1.0;
+    const std::string pre = side == 0 ? "left_" : "right_";
+    const std::string sp = pre + "shoulder", ap = pre + "armpit", wr = pre + "wrist", an = pre + "ankle";
+    if (L.count(sp)) range(sp, "shoulder point height", up(sp), r.shoulderMin, r.shoulderMax);
+    if (L.count(sp) && L.count(ap)) above(ap, "armpit not below the shoulder point", L[sp].y(), L[ap].y());
+    if (L.count(ap))
+      above(ap, format("armpit not above the chest line (%.2f x the height)", r.chestLine), L[ap].y() - floorY,
+            r.chestLine * H);
     // the wrist at the end of the arm: its distance from the shoulder point, and how far the body reaches beyond
     // it along the arm (vertices within 0.08 H of the shoulder -> wrist line)
-    const Eigen::Vector3d axis = wr.position - sp.position;
-    const double arm = axis.norm() / H;
-    range(pre + "wrist", "shoulder point to wrist", arm, r.armMin, r.armMax);
-    if (arm > 0) {
-      const Eigen::Vector3d d = axis.normalized();
-      double beyond = 0;
-      for (int v = 0; v < Q.rows(); ++v) {
-        const Eigen::Vector3d p = Q.row(v).transpose() - wr.position;
-        const double s = p.dot(d);
-        if (s > beyond && (p - s * d).norm() < 0.08 * H) beyond = s;
+    if (L.count(sp) && L.count(wr)) {
+      const Eigen::Vector3d axis = L[wr] - L[sp];
+      const double arm = axis.norm() / H;
+      range(wr, "shoulder point to wrist", arm, r.armMin, r.armMax);
+      if (arm > 0) {
+        const Eigen::Vector3d d = axis.normalized();
+        double beyond = 0;
+        for (int v = 0; v < Q.rows(); ++v) {
+          const Eigen::Vector3d p = Q.row(v).transpose() - L[wr];
+          const double s = p.dot(d);
+          if (s > beyond && (p - s * d).norm() < 0.08 * H) beyond = s;
+        }
+        if (beyond > r.beyondWristMax * H)
+          t.fail(wr, format("not at the end of the arm: the body reaches %.1f cm beyond it (at most %.2f x "
+                            "the height)",
+                            beyond, r.beyondWristMax));
       }
-      if (beyond > r.beyondWristMax * H)
-        t.fail(pre + "wrist", format("not at the end of the arm: the body reaches %.1f cm beyond it (at most %.2f x "
-                                     "the height)",
-                                     beyond, r.beyondWristMax));
     }
-    const double ah = up(an);
-    if (ah > r.ankleMax)
-      t.fail(pre + "ankle", format("not at the end of the leg: %.3f x the height up (at most %.2f)", ah, r.ankleMax));
-    else
-      t.margin(pre + "ankle", (r.ankleMax - ah) / 0.02);
-    for (const Landmark* l : {&sp, &ap, &wr, &an}) {
-      const char* kind = l == &sp ? "shoulder" : l == &ap ? "armpit" : l == &wr ? "wrist" : "ankle";
-      onSide(pre + kind, *l, sx);
+    if (L.count(an)) {
+      const double ah = up(an);
+      if (ah > r.ankleMax)
+        t.fail(an, format("not at the end of the leg: %.3f x the height up (at most %.2f)", ah, r.ankleMax));
+      else
+        t.margin(an, (r.ankleMax - ah) / 0.02);
     }
+    for (const std::string& n : {sp, ap, wr, an}) onSide(n, sx);
   }
   // symmetry: one of a pair against the mirror image of the other
   for (const char* kind : {"armpit", "shoulder", "wrist", "ankle"}) {
-    const Eigen::Vector3d a = landmarkByName(L, std::string("left_") + kind).position;
-    const Eigen::Vector3d b = landmarkByName(L, std::string("right_") + kind).position;
+    const std::string na = std::string("left_") + kind, nb = std::string("right_") + kind;
+    if (!L.count(na) || !L.count(nb)) continue;
+    const Eigen::Vector3d a = L[na], b = L[nb];
     const Eigen::Vector3d bm(2.0 * sagX - b.x(), b.y(), b.z());
     const double s = 1.0 - (a - bm).norm() / (0.05 * H);
-    t.margin(std::string("left_") + kind, s);
-    t.margin(std::string("right_") + kind, s);
+    t.margin(na, s);
+    t.margin(nb, s);
   }
   std::vector<LandmarkCheck> out;
   for (const auto& n : landmarkNames()) {
@@ -140,10 +163,15 @@ std::vector<LandmarkCheck> checkLandmarks(const Body& body, const Anatomy& frame
       c.fault = it->second;
     }
     auto s = t.score.find(n);
-    c.confidence = c.plausible ? (s == t.score.end() ? 1.0 : s->second) : 0.0;
+    c.confidence = !L.count(n) ? 0.0 : c.plausible ? (s == t.score.end() ? 1.0 : s->second) : 0.0;
     out.push_back(c);
   }
   return out;
+}
+
+std::vector<LandmarkCheck> checkLandmarks(const Body& body, const Anatomy& frame, const Landmarks& landmarks,
+                                          const LandmarkRanges& ranges) {
+  return checkLandmarks(body, frame, PartialLandmarks::of(landmarks), ranges);
 }
 
 std::vector<LandmarkCheck> checkLandmarks(const Body& body, const Anatomy& anatomy) {

@@ -46,6 +46,10 @@ struct LandmarkCheck {
 // `landmarks`, in body coordinates); H is the body's extent along up.
 std::vector<LandmarkCheck> checkLandmarks(const Body& body, const Anatomy& frame, const Landmarks& landmarks,
                                           const LandmarkRanges& ranges = {});
+// The same for a partial set: the checks that need an unknown landmark are left out (an unknown landmark's check is
+// plausible with confidence 0); the midline is the crotch and neck points' when known, else the middle of the pairs.
+std::vector<LandmarkCheck> checkLandmarks(const Body& body, const Anatomy& frame, const PartialLandmarks& landmarks,
+                                          const LandmarkRanges& ranges = {});
 // The same for an anatomy's own landmarks.
 std::vector<LandmarkCheck> checkLandmarks(const Body& body, const Anatomy& anatomy);
 

@@ -127,6 +127,12 @@ json sessionToJson(const SessionInfo& info) {
     body["kind"] = "file";
     body["path"] = info.body.path;
     body["landmarks"] = info.body.landmarksPath;
+    // landmarks placed by hand in the app's Anatomy panel (the body's anatomy needs them again on resuming)
+    if (!info.body.placedLandmarks.empty()) {
+      json placed = json::object();
+      for (const auto& [name, p] : info.body.placedLandmarks) placed[name] = {p.x(), p.y(), p.z()};
+      body["placed_landmarks"] = placed;
+    }
   } else {
     throw Error("a session needs a generated or loaded body (the sphere has no garment domain)");
   }
@@ -307,6 +313,8 @@ SessionInfo readSessionInfo(const std::string& dir) {
     } else if (kind == "file") {
       info.body = BodySource::file(b.at("path").get<std::string>());
       info.body.landmarksPath = b.at("landmarks").get<std::string>();
+      if (b.contains("placed_landmarks"))
+        info.body.placedLandmarks = landmarkPositionsFromJson(json{{"landmarks", b.at("placed_landmarks")}}, path);
     } else {
       throw InputError(path, "unknown body kind '" + kind + "'");
     }

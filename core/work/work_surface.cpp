@@ -47,6 +47,13 @@ std::string BodySource::describe() const {
   return s.str();
 }
 
+PartialLandmarks givenLandmarks(const BodySource& source, const Body& body) {
+  PartialLandmarks given;
+  if (!source.landmarksPath.empty()) given = readPartialLandmarksJson(source.landmarksPath, body);
+  if (!source.placedLandmarks.empty()) given.update(projectLandmarks(source.placedLandmarks, body, "placed landmarks"));
+  return given;
+}
+
 WorkSurface::~WorkSurface() = default;
 
 std::shared_ptr<const WorkSurface> WorkSurface::build(const BodySource& source) {
@@ -80,13 +87,15 @@ std::shared_ptr<const WorkSurface> WorkSurface::build(const BodySource& source) 
     ws->body_ = std::make_unique<Body>(std::move(loaded.body));
     for (const std::string& w : loaded.report.warnings) ws->notes_.push_back(w);
     ws->loadReport_ = std::move(loaded.report);
-    AnatomyOptions options;
     // A bad landmarks file is the user's fault: it throws (naming the file) rather than falling back.
-    if (!source.landmarksPath.empty()) options.landmarks = readLandmarksJson(source.landmarksPath, *ws->body_);
+    AnatomyOptions options;
+    options.landmarks = givenLandmarks(source, *ws->body_);
+    ws->landmarkSearch_ = searchLandmarks(*ws->body_, options);
     try {
-      ws->bodyAnatomy_.emplace(detectAnatomy(*ws->body_, options));
+      ws->bodyAnatomy_.emplace(completeSearch(*ws->body_, *ws->landmarkSearch_, options.icpIterations));
       ws->domain_ = std::make_unique<GarmentDomain>(makeGarmentDomain(*ws->body_, *ws->bodyAnatomy_, source.garment));
     } catch (const Error& e) {
+      ws->bodyAnatomy_.reset();
       ws->domain_.reset();
       ws->domainError_ = e.what();
     }

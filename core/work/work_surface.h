@@ -22,6 +22,7 @@
 #include "core/streamlines/anchor_stroke.h"
 #include "core/streamlines/direction_field.h"
 
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -40,7 +41,10 @@ struct BodySource {
   BodyFitState fit;          // Generated: warm start (e.g. the last live preview's fit); may be invalid
   std::string path;          // File
   LoadOptions load;          // File: group, units, remeshing
-  std::string landmarksPath; // File: landmarks JSON used instead of detection ("" = detect)
+  std::string landmarksPath; // File: landmarks JSON used instead of detecting them (may name only some; "" = detect)
+  // File: landmarks placed by hand (body coordinates, cm; projected onto the loaded body), over landmarksPath's. The
+  // landmarks neither names are detected (AnatomyOptions::landmarks).
+  std::map<std::string, Eigen::Vector3d> placedLandmarks;
   // File: keep the mesh's triangles as they are; otherwise a mesh whose mean edge is outside 0.7-1.4 cm is remeshed
   // to 1 cm (LoadOptions::remeshToWorkScale) and the load report says so.
   bool keepMesh = false;
@@ -52,6 +56,10 @@ struct BodySource {
   static BodySource generated(const BodyMeasurements& m, GarmentKind garment = GarmentKind::FullSuit);
   std::string describe() const; // "generated male, 175 cm, full_suit" / "<path>, full_suit"
 };
+
+// The landmarks a file body's source gives (its landmarks JSON, then the placed ones over it), projected onto `body`.
+// Throws InputError naming the file (or "placed landmarks") and the bad landmark.
+PartialLandmarks givenLandmarks(const BodySource& source, const Body& body);
 
 // Geodesic distance (heat method, on surface()) from the interface between two adjacent level-3 regions.
 struct RegionInterface {
@@ -78,6 +86,9 @@ public:
   // Throws Error (with domainError()) when there is no domain: for commands that need one.
   const GarmentDomain& requireDomain() const;
   const std::string& domainError() const { return domainError_; }
+  // File bodies: where each landmark came from (given, detected, missing or implausible, with the fault and the
+  // plausibility check's confidence); the anatomy is built when they are all usable. Absent for other bodies.
+  const std::optional<LandmarkSearch>& landmarkSearch() const { return landmarkSearch_; }
   // File bodies: what loading found and fixed.
   const std::optional<LoadReport>& loadReport() const { return loadReport_; }
   // Generated bodies: the measurements measured on the result and where the fit ended.
@@ -130,6 +141,7 @@ private:
   BodySource source_;
   std::unique_ptr<Body> body_;
   std::optional<Anatomy> bodyAnatomy_;
+  std::optional<LandmarkSearch> landmarkSearch_;
   std::unique_ptr<GarmentDomain> domain_;
   std::string domainError_;
   std::optional<LoadReport> loadReport_;

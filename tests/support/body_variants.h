@@ -206,4 +206,57 @@ inline Body subdivided(const Body& b, int n) {
   return Body(std::move(P), std::move(F), b.name() + "_subdivided");
 }
 
+// The body without the vertices of the `removed` level-3 regions (`regions`: one per vertex), as a tool that exports
+// no hands or feet, or a body cut at the neck, would hand it over. Each hole left is closed by a fan around its
+// centroid when `close` (a capped stump), else left open (a boundary loop).
+inline Body withoutRegions(const Body& b, const std::vector<Region>& regions, const std::vector<Region>& removed,
+                           bool close, const std::string& tag) {
+  auto gone = [&](int v) {
+    return std::find(removed.begin(), removed.end(), regions[static_cast<size_t>(v)]) != removed.end();
+  };
+  const auto& F0 = b.faces();
+  std::vector<Eigen::Vector3i> faces;
+  for (int f = 0; f < F0.rows(); ++f)
+    if (!gone(F0(f, 0)) && !gone(F0(f, 1)) && !gone(F0(f, 2))) faces.push_back(F0.row(f).transpose());
+  std::vector<Eigen::Vector3d> pts;
+  for (int v = 0; v < b.numVertices(); ++v) pts.push_back(b.positions().row(v).transpose());
+  if (close) {
+    // boundary edges u -> v of the kept faces (no face has v -> u); each hole is one loop of them
+    std::map<std::pair<int, int>, int> directed;
+    for (const auto& t : faces)
+      for (int k = 0; k < 3; ++k) directed[{t[k], t[(k + 1) % 3]}] = 1;
+    std::map<int, int> next;
+    for (const auto& [e, one] : directed)
+      if (!directed.count({e.second, e.first})) next[e.first] = e.second;
+    while (!next.empty()) {
+      std::vector<int> loop;
+      int u = next.begin()->first;
+      while (next.count(u)) {
+        loop.push_back(u);
+        const int v = next[u];
+        next.erase(u);
+        u = v;
+      }
+      Eigen::Vector3d c = Eigen::Vector3d::Zero();
+      for (int v : loop) c += pts[static_cast<size_t>(v)];
+      pts.push_back(c / static_cast<double>(loop.size()));
+      const int ci = static_cast<int>(pts.size()) - 1;
+      for (size_t k = 0; k < loop.size(); ++k) faces.emplace_back(loop[(k + 1) % loop.size()], loop[k], ci);
+    }
+  }
+  // drop the unreferenced vertices
+  std::vector<int> index(pts.size(), -1);
+  int n = 0;
+  for (const auto& t : faces)
+    for (int k = 0; k < 3; ++k)
+      if (index[static_cast<size_t>(t[k])] < 0) index[static_cast<size_t>(t[k])] = n++;
+  Eigen::MatrixX3d P(n, 3);
+  for (size_t v = 0; v < pts.size(); ++v)
+    if (index[v] >= 0) P.row(index[v]) = pts[v].transpose();
+  Eigen::MatrixX3i F(static_cast<int>(faces.size()), 3);
+  for (size_t f = 0; f < faces.size(); ++f)
+    for (int k = 0; k < 3; ++k) F(static_cast<int>(f), k) = index[static_cast<size_t>(faces[f][k])];
+  return Body(std::move(P), std::move(F), b.name() + "_" + tag);
+}
+
 } // namespace stylevo::test

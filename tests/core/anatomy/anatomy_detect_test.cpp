@@ -8,6 +8,7 @@
 #include "core/mesh/primitives.h"
 #include "core/util/error.h"
 #include "support/bodies.h"
+#include "support/body_variants.h"
 #include "support/meshes.h"
 #include "support/reposed_obj.h"
 
@@ -219,7 +220,7 @@ TEST(AnatomyDetect, ManualLandmarksFromJson) {
   for (const auto& n : landmarkNames())
     EXPECT_LT((landmarkByName(l, n).position - landmarkByName(src.anatomy.landmarks, n).position).norm(), 1e-6) << n;
   AnatomyOptions o;
-  o.landmarks = l;
+  o.landmarks = PartialLandmarks::of(l);
   Anatomy a = detectAnatomy(src.body, o);
   EXPECT_NEAR(a.shoulderWidth, src.anatomy.shoulderWidth, 1e-6);
   // a landmark missing from the file is named
@@ -232,6 +233,71 @@ TEST(AnatomyDetect, ManualLandmarksFromJson) {
   }
   std::ofstream(path) << "not json";
   EXPECT_THROW(readLandmarksJson(path, src.body), InputError);
+}
+
+TEST(AnatomyDetect, PartialLandmarksJson) {
+  const DefaultBody& src = test::defaultBody();
+  PartialLandmarks some;
+  some["crotch"] = src.anatomy.landmarks.crotch;
+  some["left_wrist"] = src.anatomy.landmarks.leftWrist;
+  const std::string path = test::outputPath("partial_landmarks.json");
+  writeLandmarksJson(path, some);
+  const PartialLandmarks back = readPartialLandmarksJson(path, src.body);
+  EXPECT_EQ(back.count(), 2);
+  ASSERT_TRUE(back["left_wrist"].has_value());
+  EXPECT_LT((back["left_wrist"]->position - src.anatomy.landmarks.leftWrist.position).norm(), 1e-6);
+  EXPECT_FALSE(back["right_wrist"].has_value());
+  EXPECT_EQ(readLandmarkPositions(path).size(), 2u);
+  // the strict reader still wants them all
+  EXPECT_THROW(readLandmarksJson(path, src.body), InputError);
+  // an unknown name or a bad point is refused, naming the file and the landmark
+  std::ofstream(path) << R"({"units":"cm","landmarks":{"left_elbow":[0,80,0]}})";
+  try {
+    readPartialLandmarksJson(path, src.body);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("left_elbow"), std::string::npos) << e.what();
+  }
+  std::ofstream(path) << R"({"units":"cm","landmarks":{"crotch":[0,"x",0]}})";
+  EXPECT_THROW(readLandmarkPositions(path), InputError);
+}
+
+// A body without its left hand (capped stump): the arm does not narrow before its end, so the left wrist is missing
+// with the reason, and every other landmark is still found (within 3 cm of the generator's) and plausible. Given by
+// hand, the wrist completes the anatomy: detection keeps it and finds the rest.
+TEST(AnatomyDetect, GivenLandmarkCompletesAFailedDetection) {
+  const DefaultBody& src = test::defaultBody();
+  const Body body = test::withoutRegions(src.body, src.anatomy.vertexRegion, {Region::LeftHand}, true, "no_left_hand");
+  const LandmarkSearch s = searchLandmarks(body);
+  ASSERT_TRUE(s.error.empty()) << s.error;
+  for (const LandmarkStatus& st : s.status) {
+    if (st.name == "left_wrist") {
+      EXPECT_NE(st.source, LandmarkSource::Detected) << st.fault;
+      EXPECT_FALSE(st.fault.empty());
+      continue;
+    }
+    EXPECT_EQ(st.source, LandmarkSource::Detected) << st.name << ": " << st.fault;
+    ASSERT_TRUE(st.landmark) << st.name;
+    EXPECT_LT((st.landmark->position - landmarkByName(src.anatomy.landmarks, st.name).position).norm(), 3.0) << st.name;
+    EXPECT_GT(st.confidence, 0.0) << st.name;
+  }
+  try {
+    detectAnatomy(body);
+    FAIL() << "expected the left wrist's failure";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("left_wrist"), std::string::npos) << e.what();
+  }
+  AnatomyOptions o;
+  o.landmarks["left_wrist"] = src.anatomy.landmarks.leftWrist;
+  const LandmarkSearch g = searchLandmarks(body, o);
+  EXPECT_EQ(g.status[static_cast<size_t>(landmarkIndex("left_wrist"))].source, LandmarkSource::Given);
+  ASSERT_TRUE(g.complete()) << g.faults();
+  const Anatomy a = completeSearch(body, g);
+  EXPECT_NEAR(a.shoulderWidth, src.anatomy.shoulderWidth, 2.0);
+  EXPECT_LT((a.landmarks.leftWrist.position - src.anatomy.landmarks.leftWrist.position).norm(), 1e-6);
+  const GarmentDomain dom = makeGarmentDomain(body, a, GarmentKind::FullSuit);
+  EXPECT_EQ(countBoundaryLoops(dom.surface), 5);
 }
 
 TEST(AnatomyDetect, FailureNamesTheLandmark) {

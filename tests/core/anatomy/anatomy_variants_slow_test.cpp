@@ -174,7 +174,7 @@ TEST(AnatomyVariantsPlausibility, CorruptedLandmarksAreNamed) {
     // detection itself refuses them (each refusal runs the frame and skeleton estimates: two are enough)
     if (&c != &corruptions[0] && &c != &corruptions[1]) continue;
     AnatomyOptions o;
-    o.landmarks = l;
+    o.landmarks = PartialLandmarks::of(l);
     try {
       detectAnatomy(src.body, o);
       ADD_FAILURE() << "expected an Error naming " << c.expect;
