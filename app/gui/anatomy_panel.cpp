@@ -209,6 +209,10 @@ void AnatomyPanel::draw(AppState& app) {
       ImGui::BeginDisabled(building);
       if (ImGui::SmallButton(chosen ? "click body" : "Place")) placing = chosen ? -1 : static_cast<int>(i);
       ImGui::EndDisabled();
+      if (reveal == static_cast<int>(i)) {
+        ImGui::SetScrollHereY(0.5f);
+        reveal = -1;
+      }
       const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
       placeButtons[i] = ImVec4(a.x, a.y, b.x, b.y);
       if (chosen) ImGui::PopStyleColor();

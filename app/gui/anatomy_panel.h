@@ -33,6 +33,7 @@ struct AnatomyPanel {
   std::vector<ImVec4> placeButtons; // screen rectangles of the rows' Place buttons, landmarkNames() order
   char path[512] = "landmarks.json";
   bool opened = false; // the section was opened for a body without anatomy
+  int reveal = -1;     // scroll the side panel to this row on the next draw (-1: none)
 };
 
 // Actions (also for the screenshot harness). placeLandmark rebuilds the body once every landmark is usable.

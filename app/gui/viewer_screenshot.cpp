@@ -143,6 +143,8 @@ bool Viewer::replayPlaceLandmarks() {
   report("before");
   for (const auto& [name, p] : options_.placeLandmarks) {
     const int i = landmarkIndex(name);
+    anatomyPanel_.reveal = i; // the row in view (the side panel scrolls on a small window)
+    uiFrame(nullptr, false);
     uiFrame(nullptr, false);
     replayButton(anatomyPanel_.placeButtons[static_cast<size_t>(i)]);
     if (anatomyPanel_.placing != i) {

@@ -1,7 +1,7 @@
 // Landmarks by hand in the app (issue 14): a loaded body whose anatomy detection fails shows the Anatomy panel with
 // the failing landmark and its reason; a replayed click (the landmark's Place button, then the body where it is)
 // places it; the body is rebuilt with it and the screenshot shows the garment domain and the default streamlines.
-// The landmarks saved from the panel load back through --landmarks; a bad landmarks file is refused naming it.
+// The landmarks saved from the panel name all eleven.
 // Runs the app headless under Xvfb.
 #include "core/mesh/mesh_loader.h"
 #include "support/bodies.h"
@@ -49,7 +49,7 @@ TEST(GuiAnatomy, PlacedLandmarkCompletesTheAnatomy) {
   const Eigen::Vector3d wrist = sk.leftWrist + 2.0 * (sk.leftElbow - sk.leftWrist).normalized();
   const int rc =
       test::runApp("--body " + obj + " --no-default-design --place-landmark left_wrist=" + point(wrist) +
-                       " --save-landmarks " + savedPath + " --screenshot " + png + " --with-ui --size 1280x800",
+                       " --save-landmarks " + savedPath + " --screenshot " + png + " --with-ui --size 960x640",
                    log);
   const std::string out = test::readText(log);
   ASSERT_EQ(rc, 0) << out;
@@ -63,20 +63,22 @@ TEST(GuiAnatomy, PlacedLandmarkCompletesTheAnatomy) {
   EXPECT_NE(out.find("anatomy complete"), std::string::npos) << out;
   // The screenshot: the garment domain (its boundary loops drawn near-white at the neck, wrists and ankles), the
   // default streamlines' strokes (vivid orange) and their traced streamlines (navy) in the viewport (right of the
-  // 420-pixel side panel, above the status bar). Without a domain there are none of the three.
+  // 420-pixel side panel, above the status bar). Without a domain there are none of the three (the same counts on
+  // the app's screenshot of this body before the click: 0, 0, 0).
   const test::Image img = test::loadPng(png);
-  ASSERT_EQ(img.width, 1280) << out;
+  ASSERT_EQ(img.width, 960) << out;
   int boundary = 0, strokes = 0, streamlines = 0;
   for (int y = 0; y < img.height - 30; ++y)
     for (int x = 430; x < img.width; ++x) {
       const unsigned char* p = img.at(x, y);
       boundary += p[0] > 225 && p[1] > 225 && p[2] > 230 ? 1 : 0;
       strokes += p[0] > 225 && p[1] > 95 && p[1] < 150 && p[2] < 45 ? 1 : 0;
-      streamlines += std::abs(p[0] - 41) <= 10 && std::abs(p[1] - 51) <= 10 && std::abs(p[2] - 76) <= 12 ? 1 : 0;
+      // navy (41, 51, 76): bluer than the backdrop's grey gradient ever is (its blue exceeds its red by 9-25)
+      streamlines += std::abs(p[0] - 41) <= 8 && std::abs(p[1] - 51) <= 8 && p[2] - p[0] >= 28 ? 1 : 0;
     }
   EXPECT_GT(boundary, 60) << "domain boundary";
   EXPECT_GT(strokes, 1000) << "default strokes";
-  EXPECT_GT(streamlines, 3000) << "streamlines";
+  EXPECT_GT(streamlines, 1500) << "streamlines";
   // The saved landmarks JSON names all eleven, the left wrist where the click put it.
   const auto saved = readLandmarkPositions(savedPath);
   EXPECT_EQ(saved.size(), 11u);

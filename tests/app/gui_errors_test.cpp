@@ -2,6 +2,7 @@
 // and no screenshot: never a crash. Runs the app headless under Xvfb like gui_screenshot_test.
 #include "core/design/curve_network.h"
 #include "core/design/design_io.h"
+#include "core/mesh/mesh_loader.h"
 #include "core/mesh/primitives.h"
 #include "support/cli_run.h"
 #include "support/meshes.h"
@@ -76,6 +77,16 @@ TEST_F(GuiErrorsTest, MissingAndMalformedBodyFiles) {
   const std::string garbage = stylevo::test::outputPath("gui_err_garbage.obj");
   writeText(garbage, "v 0 0 0\nv 1 0 0\nf 1 2 9\n");
   expectFailure("--body " + garbage, "gui_err_garbage_body", {garbage});
+}
+
+TEST_F(GuiErrorsTest, BadLandmarksFile) {
+  // The landmarks JSON of a loaded body (--landmarks; the Anatomy panel's Load reads the same way): a landmark name
+  // that does not exist is refused naming the file and the landmark.
+  const std::string body = stylevo::test::outputPath("gui_err_landmarks_body.obj");
+  stylevo::saveObj(stylevo::makeSphere(20.0, 3.0), body);
+  const std::string bad = stylevo::test::outputPath("gui_err_landmarks.json");
+  writeText(bad, R"({"units":"cm","landmarks":{"left_elbow":[0,1,2]}})");
+  expectFailure("--body " + body + " --landmarks " + bad, "gui_err_bad_landmarks", {bad, "left_elbow"});
 }
 
 TEST_F(GuiErrorsTest, StrokesAndDesignsForAnotherBody) {
