@@ -106,20 +106,7 @@ void Viewer::uiFrame(const ImVec2* mouse, bool mouseDown) {
     io.MouseDown[0] = mouseDown;
   }
   ImGui::NewFrame();
-  drawUi();
-  ImGui::Render();
-  app_.poll();
-}
-
-void Viewer::inputFrame(const ImVec2& mouse, bool mouseDown) {
-  syncScene();
-  ImGui_ImplOpenGL3_NewFrame();
-  ImGui_ImplGlfw_NewFrame();
-  ImGuiIO& io = ImGui::GetIO();
-  io.MousePos = mouse;
-  io.MouseDown[0] = mouseDown;
-  ImGui::NewFrame();
-  handleInput(); // as the interactive loop: the viewport's gestures and clicks, then the panels
+  if (mouse) handleInput(); // replayed mouse input goes through the viewport's gestures too
   drawUi();
   ImGui::Render();
   app_.poll();
@@ -165,10 +152,12 @@ bool Viewer::replayPlaceLandmarks() {
     const float px = (c.x / c.w + 1.0f) * 0.5f * float(vp.width), py = (1.0f - c.y / c.w) * 0.5f * float(vp.height);
     const ImVec2 mouse((px + float(vp.x)) * float(ww) / float(fbw),
                        (py + float(fbh - vp.y - vp.height)) * float(wh) / float(fbh));
-    inputFrame(mouse, false);
-    inputFrame(mouse, true);
-    inputFrame(mouse, false);
-    inputFrame(ImVec2(-1000.0f, -1000.0f), false);
+    // hover, press, release over the body: a click through the viewport's input handling (uiFrame runs it)
+    uiFrame(&mouse, false);
+    uiFrame(&mouse, true);
+    uiFrame(&mouse, false);
+    const ImVec2 away(-1000.0f, -1000.0f);
+    uiFrame(&away, false);
     const auto placed = app_.bodySource.placedLandmarks.find(name);
     if (anatomyPanel_.placing >= 0 || placed == app_.bodySource.placedLandmarks.end()) {
       std::cerr << "error: --place-landmark " << name << ": the click at (" << mouse.x << ", " << mouse.y
@@ -185,6 +174,50 @@ bool Viewer::replayPlaceLandmarks() {
     std::cout << "anatomy complete: D_s " << app_.workspace->work().shoulderWidth() << " cm, " << app_.strokes.count()
               << " strokes, " << (app_.field ? app_.field->streamlines.size() : 0) << " streamlines\n";
   if (!options_.saveLandmarksPath.empty() && !saveLandmarks(app_, options_.saveLandmarksPath)) return false;
+  return true;
+}
+
+bool Viewer::replayDrawing() {
+  app_.startDrawing(!options_.drawEmpty);
+  if (!app_.drawing.started()) return false;
+  app_.drawing.active = true;
+  {
+    const CurveNetwork start = app_.drawing.network();
+    std::printf("drawing started: %zu sketch curves, %d points; network %d curves, %d junctions\n",
+                app_.drawing.sketch().curves.size(), app_.drawing.sketch().numPoints(), start.numCurves(),
+                start.numJunctions());
+  }
+  uiFrame(nullptr, false); // lays out the side panel, so the viewport knows which pixels are not its own
+  for (const std::vector<float>& xy : options_.drawClicks) {
+    for (size_t i = 0; i + 1 < xy.size(); i += 2) {
+      const ImVec2 at(xy[i], xy[i + 1]);
+      uiFrame(&at, false);
+      uiFrame(&at, true);
+      uiFrame(&at, false);
+    }
+    if (app_.drawing.activeCurve() >= 0) {
+      app_.drawing.finishCurve();
+      app_.drawingEdited();
+    }
+  }
+  const ImVec2 away(-1000.0f, -1000.0f);
+  uiFrame(&away, false);
+  app_.drawing.hover.reset();
+  if (!settle("--draw")) return false;
+  if (!app_.drawn) {
+    std::cerr << "error: --draw: the clicks made no curve\n";
+    return false;
+  }
+  const AppState::DrawnSummary& d = *app_.drawn;
+  std::printf("drawn design: %zu sketch curves, %d points; network %d curves, %d junctions, %d free ends, %d boundary "
+              "ends, %d panels, F %.6f\n",
+              app_.drawing.sketch().curves.size(), app_.drawing.sketch().numPoints(), d.curves, d.junctions, d.freeEnds,
+              d.boundaryEnds, d.panels, app_.fitness ? app_.fitness->F : -1.0);
+  if (!options_.saveDrawnPath.empty() && !app_.saveDrawing(options_.saveDrawnPath)) {
+    std::cerr << "error: --save-drawn: " << app_.status.text << "\n";
+    return false;
+  }
+  app_.dirty.overlays = true;
   return true;
 }
 
@@ -349,6 +382,7 @@ int Viewer::runScreenshot() {
     std::cout << "sketched " << options_.sketches.size() << " strokes, " << app_.strokes.count() << " in all\n";
     if (!settle("sketch")) return 1;
   }
+  if (!options_.drawClicks.empty() && !replayDrawing()) return 1;
   if (!options_.measures.empty() && !applyScreenshotMeasures()) return 1;
   for (const std::string& op : options_.operators) {
     if (op == "mutate")
