@@ -7,6 +7,7 @@
 
 #include "core/anatomy/anatomy_report.h"
 #include "core/anatomy/body_generator.h"
+#include "core/anatomy/garment_domain.h"
 #include "core/anatomy/landmark_check.h"
 #include "core/mesh/mesh_loader.h"
 #include "core/util/error.h"
@@ -83,66 +84,81 @@ void printBodyInfo(std::ostream& os, const stylevo::Body& body, const stylevo::L
 }
 
 // The anatomy of a body, or why it could not be found: detection failure is reported, not fatal, since a body
-// without anatomy still loads (it just cannot run crossover, symmetrisation or the default streamlines).
-// Landmarks found but implausible for the body's height are a failure too: the anatomy is not used, and the
-// per-landmark checks say which (and their confidence).
+// without anatomy still loads (it just cannot run crossover, symmetrisation or the default streamlines). Every
+// landmark's status is reported (given by --landmarks, detected, missing with the reason, implausible for the body's
+// height with the check's fault, each with its confidence), and with an anatomy the full-suit domain's loops.
 struct AnatomyResult {
+  stylevo::LandmarkSearch search;
   std::optional<stylevo::Anatomy> anatomy;
   std::string error;
-  std::vector<stylevo::LandmarkCheck> checks; // also when the checks failed
-  std::optional<stylevo::Landmarks> rejected; // the implausible landmarks' set
+  int domainVertices = 0, domainLoops = -1; // -1: no domain
+  std::string domainError;
 };
 
 AnatomyResult findAnatomy(const stylevo::Body& body, const std::string& landmarksFile) {
   AnatomyResult out;
+  stylevo::AnatomyOptions opt;
+  // a bad landmarks file is the user's fault: it throws (fail loudly)
+  if (!landmarksFile.empty()) opt.landmarks = stylevo::readPartialLandmarksJson(landmarksFile, body);
+  out.search = stylevo::searchLandmarks(body, opt);
   try {
-    stylevo::AnatomyOptions opt;
-    if (!landmarksFile.empty()) opt.landmarks = stylevo::readPartialLandmarksJson(landmarksFile, body);
-    opt.checkPlausibility = false; // checked here, to report every landmark's status
-    stylevo::Anatomy a = stylevo::detectAnatomy(body, opt);
-    out.checks = stylevo::checkLandmarks(body, a);
-    try {
-      stylevo::requirePlausible(out.checks);
-      out.anatomy = std::move(a);
-    } catch (const stylevo::Error& e) {
-      out.error = e.what();
-      out.rejected = a.landmarks;
-    }
-  } catch (const stylevo::InputError&) {
-    throw; // a bad landmarks file is the user's fault: fail loudly
+    out.anatomy = stylevo::completeSearch(body, out.search, opt.icpIterations);
   } catch (const std::exception& e) {
     out.error = e.what();
+  }
+  if (out.anatomy) {
+    try {
+      const stylevo::GarmentDomain d = stylevo::makeGarmentDomain(body, *out.anatomy, stylevo::GarmentKind::FullSuit);
+      out.domainVertices = d.surface.numVertices();
+      out.domainLoops = stylevo::countBoundaryLoops(d.surface);
+    } catch (const std::exception& e) {
+      out.domainError = e.what();
+    }
   }
   return out;
 }
 
 void printAnatomy(std::ostream& os, const stylevo::Body& body, const AnatomyResult& a, nlohmann::json* j) {
   if (j) {
+    nlohmann::json st = nlohmann::json::object();
+    for (const auto& s : a.search.status) {
+      nlohmann::json e = {{"source", stylevo::landmarkSourceName(s.source)}, {"confidence", s.confidence}};
+      if (s.landmark) e["position"] = {s.landmark->position.x(), s.landmark->position.y(), s.landmark->position.z()};
+      if (!s.fault.empty()) e["fault"] = s.fault;
+      st[s.name] = e;
+    }
+    (*j)["landmark_status"] = st;
     if (a.anatomy) {
       (*j)["anatomy"] = stylevo::anatomyReportJson(body, *a.anatomy);
+      if (a.domainLoops >= 0)
+        (*j)["domain"] = {{"kind", "full suit"}, {"vertices", a.domainVertices}, {"boundary_loops", a.domainLoops}};
+      else
+        (*j)["domain_error"] = a.domainError;
     } else {
       (*j)["anatomy_error"] = a.error;
-      if (a.rejected) {
-        (*j)["rejected_landmarks"] = stylevo::landmarksToJson(*a.rejected)["landmarks"];
-        (*j)["landmark_checks"] = stylevo::landmarkChecksJson(a.checks);
-      }
     }
     return;
   }
   if (a.anatomy) {
     stylevo::printAnatomyReport(os, body, *a.anatomy);
+    if (a.domainLoops >= 0)
+      os << "garment domain: full suit, " << a.domainVertices << " vertices, " << a.domainLoops << " boundary loops\n";
+    else
+      os << "garment domain: not made: " << a.domainError << "\n";
     return;
   }
   os << "anatomy: not detected: " << a.error << "\n";
-  if (a.rejected) {
-    os << "landmarks found (cm, confidence):\n";
-    for (const auto& c : a.checks) {
-      const Eigen::Vector3d p = stylevo::landmarkByName(*a.rejected, c.name).position;
-      char line[160];
-      std::snprintf(line, sizeof line, "  %-16s%8.1f%8.1f%8.1f%7.2f", c.name.c_str(), p.x(), p.y(), p.z(),
-                    c.confidence);
-      os << line << (c.plausible ? "" : "  implausible: " + c.fault) << "\n";
+  os << "landmarks (cm, confidence, status):\n";
+  for (const auto& s : a.search.status) {
+    char line[200];
+    if (s.landmark) {
+      const Eigen::Vector3d p = s.landmark->position;
+      std::snprintf(line, sizeof line, "  %-16s%8.1f%8.1f%8.1f%7.2f  ", s.name.c_str(), p.x(), p.y(), p.z(),
+                    s.confidence);
+    } else {
+      std::snprintf(line, sizeof line, "  %-16s%8s%8s%8s%7s  ", s.name.c_str(), "-", "-", "-", "-");
     }
+    os << line << stylevo::landmarkSourceName(s.source) << (s.fault.empty() ? "" : ": " + s.fault) << "\n";
   }
 }
 
