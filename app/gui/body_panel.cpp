@@ -129,6 +129,10 @@ void BodyPanel::draw(AppState& app) {
     ImGui::BeginDisabled(bodyPath[0] == 0);
     if (ImGui::Button("Open")) {
       BodySource src = app.bodySource;
+      if (src.kind != BodySource::Kind::File || src.path != bodyPath) {
+        src.landmarksPath.clear(); // another body: the landmarks placed on this one are not its own
+        src.placedLandmarks.clear();
+      }
       src.kind = BodySource::Kind::File;
       src.path = bodyPath;
       src.garment = kGarmentKinds[garmentIndex];
