@@ -283,7 +283,7 @@ TEST(AnatomyDetect, GivenLandmarkCompletesAFailedDetection) {
     EXPECT_GT(st.confidence, 0.0) << st.name;
   }
   try {
-    detectAnatomy(body);
+    completeSearch(body, s); // what detectAnatomy(body) does after the search
     FAIL() << "expected the left wrist's failure";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("left_wrist"), std::string::npos) << e.what();
