@@ -23,6 +23,7 @@
 #include "app/gui/stroke_history.h"
 #include "app/gui/workspace.h"
 #include "core/anatomy/body_generator.h"
+#include "core/anatomy/size_chart.h"
 #include "core/design/fitness.h"
 #include "render/body_geometry.h"
 
@@ -135,6 +136,13 @@ public:
   // Writes the drawn design (curves; F when scored) as a design file; false (and a message) when it cannot.
   bool saveDrawing(const std::string& path);
 
+  // --- size run (app_state_sizes.cpp): the open design on the generated body at every size of `sizeChart`
+  // Builds each size's body in the "size-run" lane (a few seconds each), carries the design and the strokes there
+  // (core/work/size_run.h) and re-scores F; `sizeRun` holds the results. Needs a generated body and an open design.
+  void runSizes();
+  bool openSizeChart(const std::string& path); // false (and a message naming the file) when it cannot be used
+  bool saveSizeChart(const std::string& path);
+
   // --- population (the grid): the ten exemplars for now, re-made on every new body and re-scored with the field
   void requestExemplarPopulation();
   void showPopulationDesign(size_t entry); // opens an entry of the population in the viewport
@@ -156,6 +164,9 @@ public:
   // Shows the design `id` of the run (any generation, e.g. a parent in the lineage): the grid moves to its generation
   // and the viewport opens it once that generation is prepared.
   void goToDesign(const std::string& id);
+  // The parents of the open design (a design of the run), prepared in the "lineage" lane for their thumbnails; called
+  // from pollEvolution whenever the open design's parents are not the ones prepared.
+  void requestLineage();
   void toggleFavourite(const std::string& id);
   void toggleBan(const std::string& id);
   // Once a frame (from poll): copies the engine's snapshots and progress, prepares the shown generation's grid.
@@ -181,7 +192,8 @@ public:
   std::string measurementError;
   std::optional<OperatorOutcome> lastOperator;
   std::optional<Population> population;
-  bool populationWanted = false; // re-make the exemplar population on a new body
+  std::optional<Population> lineage; // the open design's parents (title: the design's id), see requestLineage
+  bool populationWanted = false;     // re-make the exemplar population on a new body
   // The next workspace with a domain gets the default streamlines and design (a loaded body whose anatomy the
   // Anatomy panel completed: the command line's defaults could not be applied to it without one).
   bool defaultsOnDomain = false;
@@ -190,6 +202,22 @@ public:
   std::shared_ptr<const DesignView> compared;
   bool compare = false;
   GarmentKind garment = GarmentKind::FullSuit;
+  // One size of a size run: its body, the design there (field, panels), F, and the display posed on that body.
+  struct SizeRunEntry {
+    SizeChart::Size size;
+    std::shared_ptr<const Workspace> workspace;
+    std::shared_ptr<const DesignView> view;
+    FitnessReport fitness;
+    DisplayPose pose;
+    double seconds = 0.0; // body build + carry + score
+  };
+  struct SizeRun {
+    std::shared_ptr<const Workspace> base; // the body the design was made on
+    std::string design;                    // the design's name or path
+    std::vector<SizeRunEntry> entries;
+  };
+  SizeChart sizeChart = defaultSizeChart(BodyPreset::Male);
+  std::optional<SizeRun> sizeRun;
   CurveDrawing drawing;
   // What the drawing's network is, for the Draw panel: counts of the revision last made into the open design.
   struct DrawnSummary {
@@ -211,6 +239,7 @@ private:
   void requestGenerationPopulation(int g);
   void endEvolution(const std::string& why); // hands the engine to a worker to be joined there
   void toggleSteering(const std::string& id, bool favourite);
+  std::string lineageFor_;         // the design whose parents are in `lineage` or being prepared
   int pendingEvolveTo_ = -1;       // evolveTo's target until a run exists
   std::string pendingSelect_;      // goToDesign's id until its generation's grid is ready
   bool showBestOnArrival_ = false; // an opened session shows its best design when its grid is ready

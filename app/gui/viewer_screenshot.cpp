@@ -177,6 +177,34 @@ bool Viewer::replayPlaceLandmarks() {
   return true;
 }
 
+bool Viewer::replaySizeRun() {
+  sizeRunPanel_.open = true;
+  app_.runSizes();
+  if (!settle("--size-run")) return false;
+  if (!app_.sizeRun) {
+    std::cerr << "error: --size-run: no size run was made (" << app_.status.text << ")\n";
+    return false;
+  }
+  // Thumbnails a few per frame, then a frame that lays the window out with all of them.
+  const auto start = std::chrono::steady_clock::now();
+  auto done = [this] {
+    const auto textures = sizeTextures();
+    for (const auto& e : app_.sizeRun->entries) {
+      auto it = textures.find(e.view.get());
+      if (it == textures.end() || it->second == 0) return false;
+    }
+    return true;
+  };
+  while (!done() && std::chrono::steady_clock::now() - start < std::chrono::minutes(2)) uiFrame(nullptr, false);
+  uiFrame(nullptr, false);
+  for (const SizeRunPanel::Cell& c : sizeRunPanel_.cells)
+    for (const auto& e : app_.sizeRun->entries)
+      if (e.size.name == c.size)
+        std::printf("size cell %s: %d %d %d %d F=%.6f panels=%d height=%.1f\n", c.size.c_str(), int(c.x0), int(c.y0),
+                    int(c.x1), int(c.y1), e.fitness.F, e.view->panels.count(), e.size.measurements.height);
+  return done();
+}
+
 bool Viewer::replayDrawing() {
   app_.startDrawing(!options_.drawEmpty);
   if (!app_.drawing.started()) return false;
@@ -383,6 +411,7 @@ int Viewer::runScreenshot() {
     if (!settle("sketch")) return 1;
   }
   if (!options_.drawClicks.empty() && !replayDrawing()) return 1;
+  if (options_.sizeRun && !replaySizeRun()) return 1;
   if (!options_.measures.empty() && !applyScreenshotMeasures()) return 1;
   for (const std::string& op : options_.operators) {
     if (op == "mutate")
@@ -426,6 +455,23 @@ int Viewer::runScreenshot() {
     }
     for (int cell : options_.clickCells)
       if (!replayClick(cell)) return 1;
+    if (!options_.clickCells.empty() && app_.design && !app_.design->design.lineage.parents.empty()) {
+      // The opened design's parents: prepared in the lineage lane, then their thumbnails rendered a few per frame.
+      const auto start = std::chrono::steady_clock::now();
+      auto ready = [this] {
+        return !app_.busy() && app_.lineage && app_.lineage->title == app_.design->design.name &&
+               parentThumbnails_.complete(*app_.lineage);
+      };
+      while (!ready() && std::chrono::steady_clock::now() - start < std::chrono::minutes(2)) {
+        uiFrame(nullptr, false);
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      }
+      int textures = 0;
+      if (app_.lineage)
+        for (const PopulationEntry& e : app_.lineage->entries) textures += parentThumbnails_.texture(e.view.get()) != 0;
+      std::cout << "lineage of " << app_.design->design.name << ": " << app_.design->design.lineage.parents.size()
+                << " parents, " << textures << " thumbnails\n";
+    }
     if (app_.compare && app_.compared && app_.design)
       std::cout << "compare: pinned " << app_.compared->design.name << ", shown " << app_.design->design.name << "\n";
     uiFrame(nullptr, false);
