@@ -9,10 +9,13 @@
 //            [--click-cell N (repeatable)] [--star N (repeatable)] [--evolve-bench]] [--grid]
 //           [--session DIR] [--evolve G [--population N] [--scheme optimal|general] [--threads T]]
 //           [--pattern-view [--hover-piece N] [--hover-body X,Y]]
+#include "core/anatomy/anatomy.h"
 #include "core/anatomy/body_measurements.h"
 #include "render/camera.h"
 
+#include <Eigen/Core>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace stylevo::gui {
@@ -78,6 +81,13 @@ struct AppOptions {
   bool patternView = false;
   int hoverPiece = -1;
   std::vector<float> hoverBody; // x, y (image pixels, origin top-left); empty: none
+  // Landmarks by hand (Anatomy panel). --landmarks FILE: the landmarks JSON of --body (may name only some; the rest
+  // are detected). Screenshot: --place-landmark NAME=X,Y,Z (repeatable) clicks the landmark's Place button in the
+  // Anatomy panel, then the viewport where the point (body cm) is seen, as a designer would; --save-landmarks OUT then
+  // saves the landmarks JSON through the panel.
+  std::string landmarksPath;
+  std::vector<std::pair<std::string, Eigen::Vector3d>> placeLandmarks;
+  std::string saveLandmarksPath;
   bool help = false;
 };
 

@@ -1,5 +1,6 @@
 #include "app/gui/scene_builder.h"
 
+#include "app/gui/anatomy_panel.h"
 #include "app/gui/design_export.h"
 #include "render/body_geometry.h"
 
@@ -206,6 +207,7 @@ bool syncScene(AppState& app, const ViewSettings& view, const std::vector<Eigen:
       }
       renderer.setLineLayer("40_strokes", lines);
     }
+    if (auto marks = landmarkMarkers(app); !marks.empty()) renderer.setLineLayer("45_landmarks", marks);
     if (app.drawing.started() && app.drawing.workspace() == app.workspace)
       renderer.setLineLayer("60_drawing", drawingLines(app.drawing, pose, lift, 0.5));
     if (!sketch.empty()) {

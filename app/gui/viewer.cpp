@@ -52,7 +52,7 @@ void applyStyle() {
 
 Viewer::Viewer(AppOptions options)
     : options_(std::move(options)), app_(options_), bodyPanel_(options_), strokesPanel_(options_),
-      designPanel_(options_) {
+      designPanel_(options_), anatomyPanel_(options_) {
   designPanel_.parentThumbnails = &parentThumbnails_;
   designPanel_.sizeRunOpen = &sizeRunPanel_.open;
   view_.coloring = options_.coloring;
@@ -138,6 +138,7 @@ BodySource Viewer::initialSource() const {
   } else if (!options_.bodyPath.empty()) {
     source.kind = BodySource::Kind::File;
     source.path = options_.bodyPath;
+    source.landmarksPath = options_.landmarksPath;
   } else {
     source.kind = BodySource::Kind::Generated;
     source.measurements = presetMeasurements(parsePreset(options_.preset));
@@ -278,6 +279,7 @@ void Viewer::drawUi() {
   ImGui::SameLine();
   ImGui::TextDisabled("styling curves for tight-fitting garments");
   if (ImGui::CollapsingHeader("Body", evolvingFlags())) bodyPanel_.draw(app_);
+  anatomyPanel_.drawSection(app_);
   // With a run, the evolution comes first and the sketching panels fold (they stay one click away).
   const bool evolving = app_.evolution.active() || options_.evolveGenerations >= 0 || !options_.sessionPath.empty();
   if (evolving) {

@@ -3,6 +3,7 @@
 // renderer, the camera, the input gestures and the panels; what the app works on (workspace, strokes, field,
 // design, background jobs) is the AppState, turned into renderer buffers by the scene builder. In screenshot mode
 // it draws offscreen headless, after the jobs have settled (the screenshot harness, viewer_screenshot.cpp).
+#include "app/gui/anatomy_panel.h"
 #include "app/gui/app_options.h"
 #include "app/gui/app_state.h"
 #include "app/gui/body_panel.h"
@@ -97,6 +98,7 @@ private:
   void uiFrame(const ImVec2* mouse, bool mouseDown); // one headless frame of the UI (optionally with the mouse)
   bool applyScreenshotMeasures();                    // --measure (and --measure-rebuild); false after printing an error
   bool settlePatternView();                          // --pattern-view: open, the pattern made and laid out
+  bool replayPlaceLandmarks(); // --place-landmark, --save-landmarks: Place button, then a click on the body
 
   AppOptions options_;
   AppState app_;
@@ -123,6 +125,7 @@ private:
   ExportPanel exportPanel_;
   PopulationPanel populationPanel_;
   PatternView patternView_;
+  AnatomyPanel anatomyPanel_;
   ThumbnailCache thumbnails_;
   ThumbnailCache parentThumbnails_{132, 112}; // the open design's parents (Design panel's lineage)
   // The size run: one thumbnail cache per size (each renders with the display posed on that size's body).
