@@ -1,5 +1,6 @@
 #include "app/gui/app_options.h"
 
+#include "core/anatomy/size_chart.h"
 #include "core/util/error.h"
 
 #include <cstdio>
@@ -17,19 +18,8 @@ render::ViewPreset parseView(const std::string& text) {
 }
 
 double BodyMeasurements::*measurementMember(const std::string& name) {
-  static const std::pair<const char*, double BodyMeasurements::*> kNames[] = {
-      {"height", &BodyMeasurements::height},
-      {"chest", &BodyMeasurements::chest},
-      {"waist", &BodyMeasurements::waist},
-      {"hip", &BodyMeasurements::hip},
-      {"thigh", &BodyMeasurements::thigh},
-      {"neck", &BodyMeasurements::neck},
-      {"shoulder_width", &BodyMeasurements::shoulderWidth},
-      {"arm_length", &BodyMeasurements::armLength},
-      {"inseam", &BodyMeasurements::inseam},
-  };
-  for (const auto& [n, member] : kNames)
-    if (name == n) return member;
+  for (const MeasurementName& n : measurementNames())
+    if (name == n.name) return n.member;
   throw Error("--measure: unknown measurement '" + name +
               "' (height, chest, waist, hip, thigh, neck, shoulder_width, arm_length, inseam)");
 }
