@@ -103,7 +103,9 @@ TEST_F(CylinderSketch, ACurveDrawnFromOneCurveToTheOtherMakesTwoJunctions) {
   EXPECT_EQ(net.numTerminals(), 0);
   EXPECT_EQ(net.count(CurveNodeKind::Boundary), 4);
   for (const CurveNode& n : net.nodes) {
-    if (n.kind == CurveNodeKind::Junction) EXPECT_EQ(n.curves.size(), 3u);
+    if (n.kind == CurveNodeKind::Junction) {
+      EXPECT_EQ(n.curves.size(), 3u);
+    }
   }
   // The new curve runs half way round, about pi * 5 cm plus the detour to y = 11.
   EXPECT_GT(net.totalLength(body) - base.totalLength(body), M_PI * 5.0);
