@@ -66,11 +66,12 @@ int cmdSizeRun(const cli::Args& args) {
     std::printf("size %s: height %.1f chest %.1f waist %.1f hip %.1f cm; %d panels, F %.4f (left %.4f, right %.4f), "
                 "seams %.1f cm\n",
                 size.name.c_str(), size.measurements.height, size.measurements.chest, size.measurements.waist,
-                size.measurements.hip, r.panels, r.fitness.F, r.fitness.leftF, r.fitness.rightF, r.fitness.totalLength);
+                size.measurements.hip, r.panels.count(), r.fitness.F, r.fitness.leftF, r.fitness.rightF,
+                r.fitness.totalLength);
     nlohmann::json e;
     e["name"] = size.name;
     for (const MeasurementName& n : measurementNames()) e[n.name] = size.measurements.*n.member;
-    e["panels"] = r.panels;
+    e["panels"] = r.panels.count();
     e["F"] = r.fitness.F;
     e["total_length_cm"] = r.fitness.totalLength;
     if (!outDir.empty()) {

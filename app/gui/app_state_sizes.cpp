@@ -41,7 +41,14 @@ void AppState::runSizes() {
             e.workspace = Workspace::build(source, ws, true);
             const SizedDesign sized = carryToSize(ws->work(), e.workspace->workPtr(), d, strokeSet, size.name);
             e.fitness = sized.fitness;
-            e.view = std::make_shared<DesignView>(finishDesign(e.workspace, sized.design, size.name));
+            // The field and panels carryToSize made: not computed again.
+            auto view = std::make_shared<DesignView>();
+            view->workspace = e.workspace;
+            view->path = size.name;
+            view->design = sized.design;
+            view->field = *sized.design.field;
+            view->panels = sized.panels;
+            e.view = std::move(view);
             e.pose = poseDisplayMesh(*ws, e.workspace->body().positions());
             e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             run->entries.push_back(std::move(e));

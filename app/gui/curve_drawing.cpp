@@ -142,26 +142,23 @@ bool CurveDrawing::deleteSelectedCurve() {
   return ok;
 }
 
-bool CurveDrawing::undo() {
-  if (undo_.empty()) return false;
-  redo_.push_back(State{std::move(sketch_), active_});
-  sketch_ = std::move(undo_.back().sketch);
-  active_ = undo_.back().active;
-  undo_.pop_back();
+bool CurveDrawing::step(std::vector<State>& from, std::vector<State>& to) {
+  if (from.empty()) return false;
+  to.push_back(State{std::move(sketch_), active_});
+  sketch_ = std::move(from.back().sketch);
+  active_ = from.back().active;
+  from.pop_back();
   selectedCurve_ = selectedPoint_ = -1;
   changed();
   return true;
 }
 
+bool CurveDrawing::undo() {
+  return step(undo_, redo_);
+}
+
 bool CurveDrawing::redo() {
-  if (redo_.empty()) return false;
-  undo_.push_back(State{std::move(sketch_), active_});
-  sketch_ = std::move(redo_.back().sketch);
-  active_ = redo_.back().active;
-  redo_.pop_back();
-  selectedCurve_ = selectedPoint_ = -1;
-  changed();
-  return true;
+  return step(redo_, undo_);
 }
 
 CurveNetwork CurveDrawing::network() const {

@@ -69,6 +69,7 @@ private:
   template <class Edit>
   bool edit(Edit&& change, std::string* error);
   void changed();
+  bool step(std::vector<State>& from, std::vector<State>& to); // undo (undo_ -> redo_) or redo
 
   std::shared_ptr<const Workspace> workspace_;
   CurveSketch sketch_;

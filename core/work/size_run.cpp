@@ -28,7 +28,7 @@ SizedDesign carryToSize(const WorkSurface& base, std::shared_ptr<const WorkSurfa
   if (out.design.curves.empty()) throw Error("size run: the design has no curves to carry");
   for (CurveNode& n : out.design.curves.nodes) n.position = to.position(n.point);
   out.design.field = out.surface->fieldOf(out.design);
-  out.panels = computePanels(to, *out.design.field).count();
+  out.panels = computePanels(to, *out.design.field);
   const DirectionField field = out.surface->solveField(strokes);
   out.fitness = out.surface->score(field, out.design.curves);
   out.design.fitness = out.fitness.F;

@@ -7,6 +7,7 @@
 #include "core/anatomy/size_chart.h"
 #include "core/design/design.h"
 #include "core/design/fitness.h"
+#include "core/design/panels.h"
 #include "core/streamlines/anchor_stroke.h"
 #include "core/work/work_surface.h"
 
@@ -20,7 +21,7 @@ struct SizedDesign {
   std::shared_ptr<const WorkSurface> surface; // the body at that size
   Design design;                              // curves carried over, field recomputed there, fitness = F there
   FitnessReport fitness;
-  int panels = 0;
+  PanelSet panels;      // of the recomputed field
   double seconds = 0.0; // carrying, field, panels and scoring (not the body build)
 };
 
