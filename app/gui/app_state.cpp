@@ -234,12 +234,13 @@ void AppState::requestField() {
                 trace = traceOptions,
                 previous = warmStart(workspace, {&strokePreview})](const CancelToken&) -> JobScheduler::Apply {
           auto result = std::make_shared<FieldResult>(solveField(ws, set, revision, trace, previous.get()));
-          return [this, result] {
+          return [this, result, set] {
             if (result->workspace != workspace) return;
             field = std::move(*result);
             if (!sketching_) strokePreview.reset();
             dirty.overlays = true;
             evaluateDesignFitness();
+            steerRunStreamlines(set);
           };
         };
       },

@@ -171,6 +171,10 @@ public:
   void toggleBan(const std::string& id);
   // Once a frame (from poll): copies the engine's snapshots and progress, prepares the shown generation's grid.
   void pollEvolution();
+  // The field of edited streamlines is ready: a run on this body scores against it from now on (§5.3, "changing the
+  // distribution of streamlines can drive the evolution"): the engine re-scores its newest generation between
+  // generations and makes the next ones with it. Nothing happens when `set` is what the run already uses.
+  void steerRunStreamlines(const StrokeSet& set);
 
   void message(const std::string& text, bool error);
 

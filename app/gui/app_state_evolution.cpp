@@ -5,6 +5,7 @@
 #include "app/gui/app_state.h"
 
 #include "core/evolve/evolution_run.h"
+#include "core/streamlines/strokes_io.h"
 #include "core/util/error.h"
 
 #include <algorithm>
@@ -70,6 +71,7 @@ void AppState::startEvolution() {
             evolution.engine = engine;
             evolution.workspace = ws;
             evolution.field = run.field;
+            evolution.strokes = run.strokes;
             evolution.dir = run.dir;
             engine->start();
             pollEvolution();
@@ -108,6 +110,8 @@ void AppState::openSession(const std::string& dir) {
                      evolution.engine = engine;
                      evolution.workspace = ws;
                      evolution.field = run.field;
+                     evolution.strokes = run.strokes;
+                     evolution.streamlines = engine->progress().streamlines;
                      evolution.dir = run.dir;
                      evolution.steering = engine->steering();
                      evolutionSettings.options = engine->options();
@@ -274,6 +278,22 @@ void AppState::pollEvolution() {
     pendingEvolveTo_ = -1;
   }
   const EngineProgress progress = engine.progress();
+  if (progress.streamlines != evolution.streamlines) {
+    // The engine applied new streamlines: its newest generation was re-published re-scored. Every prepared grid and
+    // the design space hold the old F: made again from the new snapshots and field.
+    evolution.streamlines = progress.streamlines;
+    evolution.field = engine.field();
+    evolution.generations.clear();
+    evolution.populations.clear();
+    evolution.requested = -1;
+    evolution.space.clear();
+    evolution.spaceUpTo = -1;
+    if (population && population->source) population.reset();
+    selectedEntry.reset();
+    message("streamlines changed: generation " + std::to_string(progress.published) +
+                " re-scored, the next generations follow them",
+            false);
+  }
   if (progress.published != evolution.newest() || evolution.generations.empty())
     evolution.generations = engine.generations();
   for (const auto& gen : evolution.generations) {
@@ -320,6 +340,19 @@ void AppState::pollEvolution() {
         best = i;
     showPopulationDesign(best);
   }
+}
+
+void AppState::steerRunStreamlines(const StrokeSet& set) {
+  if (!evolution.active() || !field || field->workspace != evolution.workspace) return;
+  const Body& body = evolution.workspace->surface();
+  if (strokesToJson(body, set) == strokesToJson(body, evolution.strokes)) return;
+  if (set.strokes.empty()) {
+    message("the run keeps its streamlines: it cannot score against none", true);
+    return;
+  }
+  auto newField = std::make_shared<const DirectionField>(field->field);
+  evolution.engine->setField(newField, paperOperatorFactory(evolution.workspace->workPtr(), newField), set);
+  evolution.strokes = set;
 }
 
 void AppState::requestGenerationPopulation(int g) {

@@ -181,6 +181,8 @@ void EvolutionPanel::drawRun(AppState& app) {
     ImGui::SameLine();
     ImGui::TextDisabled("diversity %.1f cm", st.diversity);
   }
+  if (run.streamlines > 0)
+    ImGui::TextDisabled("streamlines changed %d time%s (blue lines)", run.streamlines, run.streamlines == 1 ? "" : "s");
   const ImVec2 at = ImGui::GetCursorScreenPos();
   const ImVec2 size(ImGui::GetContentRegionAvail().x, 140);
   const int clicked = drawFitnessPlot(run, size);
@@ -221,6 +223,13 @@ int drawFitnessPlot(const EvolutionRun& run, ImVec2 size) {
   dl->AddText(ImVec2(lo.x + 3, hi.y - 16), IM_COL32(160, 165, 175, 255), label);
   const int shown = run.shownGeneration();
   dl->AddLine(ImVec2(px(shown), lo.y + 2), ImVec2(px(shown), hi.y - 2), IM_COL32(255, 150, 40, 160), 2.0f);
+  // Where the designer changed the streamlines: the generations on either side are scored against different ones.
+  for (size_t i = 1; i < gens.size(); ++i)
+    if (gens[i]->streamlines != gens[i - 1]->streamlines) {
+      const float x = 0.5f * (px(gens[i - 1]->index) + px(gens[i]->index));
+      for (float y = lo.y + 2; y < hi.y - 2; y += 8.0f)
+        dl->AddLine(ImVec2(x, y), ImVec2(x, std::min(y + 4.0f, hi.y - 2)), IM_COL32(110, 170, 255, 220), 1.5f);
+    }
   const double GenerationStats::*series[] = {&GenerationStats::worstF, &GenerationStats::meanF,
                                              &GenerationStats::bestF};
   const ImU32 colors[] = {kWorstColor, kMeanColor, kBestColor};
@@ -238,8 +247,8 @@ int drawFitnessPlot(const EvolutionRun& run, ImVec2 size) {
   const float mx = ImGui::GetIO().MousePos.x;
   const int g = std::clamp(int(std::lround((mx - left) / (hi.x - pad - left) * float(last))), 0, last);
   if (auto gen = run.generation(g))
-    ImGui::SetTooltip("generation %d: best %.3f, mean %.3f, worst %.3f\nclick to show it in the grid", g,
-                      gen->stats.bestF, gen->stats.meanF, gen->stats.worstF);
+    ImGui::SetTooltip("generation %d: best %.3f, mean %.3f, worst %.3f (streamlines %d)\nclick to show it in the grid",
+                      g, gen->stats.bestF, gen->stats.meanF, gen->stats.worstF, gen->streamlines);
   return clicked ? g : -1;
 }
 

@@ -36,10 +36,12 @@ struct EvolutionSettings {
 std::string defaultSessionDir();
 
 struct EvolutionRun {
-  std::shared_ptr<EvolutionEngine> engine;                      // null: no run
-  std::shared_ptr<const Workspace> workspace;                   // the body it runs on
-  std::shared_ptr<const DirectionField> field;                  // the streamline field it scores against
-  std::string dir;                                              // its session folder
+  std::shared_ptr<EvolutionEngine> engine;     // null: no run
+  std::shared_ptr<const Workspace> workspace;  // the body it runs on
+  std::shared_ptr<const DirectionField> field; // the streamline field it scores against
+  StrokeSet strokes;                           // its streamlines (the last sent to the engine)
+  int streamlines = 0; // their version the copied snapshots are scored against (EngineProgress::streamlines)
+  std::string dir;     // its session folder
   std::vector<std::shared_ptr<const Generation>> generations;   // S^0 .. newest, copied from the engine each frame
   EngineProgress progress;                                      // likewise
   int shown = -1;                                               // generation the grid shows; -1 follows the newest

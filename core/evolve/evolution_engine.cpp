@@ -2,6 +2,8 @@
 
 #include "core/util/error.h"
 
+#include <optional>
+
 namespace stylevo {
 
 namespace {
@@ -39,6 +41,8 @@ EvolutionEngine::EvolutionEngine(EngineSetup setup) : setup_(std::move(setup)) {
     published_.push_back(g);
   }
   setup_.history.clear();
+  field_ = setup_.field;
+  streamlines_.store(published_.back()->streamlines);
   pendingOptions_ = setup_.options;
   pendingSteering_ = setup_.steering;
   // Favourites of the setup must exist.
@@ -52,10 +56,16 @@ EvolutionEngine::~EvolutionEngine() {
   {
     std::lock_guard<std::mutex> lock(queueMutex_);
     stopFlag_.store(true);
-    queue_.push_back(Command{Command::Kind::Quit, {}, {}, 0});
+    queue_.push_back(commandOf(Command::Kind::Quit));
   }
   queueCv_.notify_all();
   runner_.join();
+}
+
+EvolutionEngine::Command EvolutionEngine::commandOf(Command::Kind kind) {
+  Command c;
+  c.kind = kind;
+  return c;
 }
 
 void EvolutionEngine::push(Command c) {
@@ -72,21 +82,23 @@ void EvolutionEngine::push(Command c) {
 }
 
 void EvolutionEngine::start() {
-  push(Command{Command::Kind::Start, {}, {}, 0});
+  push(commandOf(Command::Kind::Start));
 }
 void EvolutionEngine::pause() {
-  push(Command{Command::Kind::Pause, {}, {}, 0});
+  push(commandOf(Command::Kind::Pause));
 }
 void EvolutionEngine::step() {
-  push(Command{Command::Kind::Step, {}, {}, 0});
+  push(commandOf(Command::Kind::Step));
 }
 void EvolutionEngine::cancel() {
-  push(Command{Command::Kind::Cancel, {}, {}, 0});
+  push(commandOf(Command::Kind::Cancel));
 }
 
 void EvolutionEngine::setOptions(const EvolutionOptions& options) {
   validateOptions(options);
-  push(Command{Command::Kind::Options, options, {}, 0});
+  Command c = commandOf(Command::Kind::Options);
+  c.options = options;
+  push(std::move(c));
 }
 
 void EvolutionEngine::setSteering(const Steering& steering) {
@@ -96,11 +108,30 @@ void EvolutionEngine::setSteering(const Steering& steering) {
     for (const auto& g : generations()) found = found || g->find(id) >= 0;
     if (!found) throw Error("cannot ban '" + id + "': no published design has that id");
   }
-  push(Command{Command::Kind::Steering, {}, steering, 0});
+  Command c = commandOf(Command::Kind::Steering);
+  c.steering = steering;
+  push(std::move(c));
+}
+
+void EvolutionEngine::setField(std::shared_ptr<const DirectionField> field, OperatorFactory operators,
+                               StrokeSet strokes) {
+  if (!field || !operators) throw Error("EvolutionEngine::setField: a field and its operators are needed");
+  Command c = commandOf(Command::Kind::Field);
+  c.field = std::move(field);
+  c.operators = std::move(operators);
+  c.strokes = std::move(strokes);
+  push(std::move(c));
+}
+
+std::shared_ptr<const DirectionField> EvolutionEngine::field() const {
+  std::lock_guard<std::mutex> lock(publishMutex_);
+  return field_;
 }
 
 void EvolutionEngine::setLastGeneration(int last) {
-  push(Command{Command::Kind::Last, {}, {}, last});
+  Command c = commandOf(Command::Kind::Last);
+  c.last = last;
+  push(std::move(c));
 }
 
 std::shared_ptr<const Generation> EvolutionEngine::latest() const {
@@ -123,6 +154,7 @@ EngineProgress EvolutionEngine::progress() const {
   EngineProgress p;
   p.state = static_cast<RunState>(state_.load());
   p.published = latest()->index;
+  p.streamlines = streamlines_.load();
   const std::int64_t t0 = generationStart_.load();
   if (t0 != 0) {
     p.generation = stepProgress_.generation.load(std::memory_order_relaxed);
@@ -150,8 +182,9 @@ Steering EvolutionEngine::steering() const {
 
 bool EvolutionEngine::waitIdle(double timeoutSeconds) const {
   std::unique_lock<std::mutex> lock(queueMutex_);
-  return queueCv_.wait_for(lock, std::chrono::duration<double>(timeoutSeconds),
-                           [&] { return queue_.empty() && static_cast<RunState>(state_.load()) != RunState::Running; });
+  return queueCv_.wait_for(lock, std::chrono::duration<double>(timeoutSeconds), [&] {
+    return queue_.empty() && !applyingField_ && static_cast<RunState>(state_.load()) != RunState::Running;
+  });
 }
 
 bool EvolutionEngine::waitFor(int g, double timeoutSeconds) const {
@@ -171,7 +204,7 @@ std::vector<Member> EvolutionEngine::resolveFavourites(const Steering& steering)
       const int i = (*g)->find(id);
       if (i < 0) continue;
       out.push_back(Member{&(*g)->designs[static_cast<size_t>(i)], &(*g)->files[static_cast<size_t>(i)],
-                           (*g)->panels[static_cast<size_t>(i)]});
+                           (*g)->panels[static_cast<size_t>(i)], (*g)->streamlines});
       found = true;
     }
     if (!found) throw Error("cannot mark '" + id + "' as a favourite: no published design has that id");
@@ -188,6 +221,7 @@ void EvolutionEngine::runnerLoop() {
       std::unique_lock<std::mutex> lock(queueMutex_);
       const auto reachedLast = [&] { return setup_.lastGeneration > 0 && latest()->index >= setup_.lastGeneration; };
       for (;;) {
+        std::optional<Command> fieldChange; // the last one queued
         while (!queue_.empty()) {
           Command c = std::move(queue_.front());
           queue_.pop_front();
@@ -220,7 +254,29 @@ void EvolutionEngine::runnerLoop() {
           case Command::Kind::Last:
             setup_.lastGeneration = c.last;
             break;
+          case Command::Kind::Field:
+            fieldChange = std::move(c);
+            applyingField_ = true;
+            break;
           }
+        }
+        if (fieldChange) {
+          // Re-scoring takes a few ms a design: done without the lock, so the UI's calls never wait on it.
+          lock.unlock();
+          std::string failure;
+          try {
+            applyField(*fieldChange);
+          } catch (const std::exception& e) {
+            failure = e.what();
+          }
+          lock.lock();
+          applyingField_ = false;
+          if (!failure.empty()) {
+            error_ = "changing the streamlines: " + failure;
+            running = false;
+          }
+          queueCv_.notify_all();
+          continue; // commands may have arrived meanwhile
         }
         if (running && reachedLast()) running = false;
         if (running) break;
@@ -262,6 +318,26 @@ void EvolutionEngine::runnerLoop() {
   }
 }
 
+void EvolutionEngine::applyField(const Command& change) {
+  const int version = streamlines_.load() + 1;
+  const std::shared_ptr<const Generation> newest = latest();
+  auto rescored = std::make_shared<const Generation>(rescoreGeneration(*newest, *setup_.ws, *change.field, version));
+  std::shared_ptr<const Generation> exemplars =
+      newest->index == 0 ? rescored
+                         : std::make_shared<const Generation>(
+                               rescoreGeneration(*setup_.exemplars, *setup_.ws, *change.field, version));
+  if (setup_.onStreamlines) setup_.onStreamlines(version, change.strokes, *rescored);
+  setup_.field = change.field;
+  setup_.operators = change.operators;
+  setup_.exemplars = std::move(exemplars);
+  {
+    std::lock_guard<std::mutex> lock(publishMutex_);
+    published_.back() = std::move(rescored);
+    field_ = change.field;
+  }
+  streamlines_.store(version);
+}
+
 void EvolutionEngine::runOne(WorkerPool& pool) {
   const std::shared_ptr<const Generation> parents = latest();
   StepInput in;
@@ -274,6 +350,7 @@ void EvolutionEngine::runOne(WorkerPool& pool) {
   in.favourites = resolveFavourites(setup_.steering);
   in.options = setup_.options;
   in.steering = setup_.steering;
+  in.streamlines = parents->streamlines;
   const EvolutionOperators ops = setup_.operators(in.options);
   stepProgress_.reset(in.generation, in.options.offspringCount());
   generationStart_.store(nowNs());

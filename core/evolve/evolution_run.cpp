@@ -73,6 +73,9 @@ void finishSetup(PreparedRun& run) {
   const std::string dir = run.dir;
   const std::shared_ptr<const WorkSurface> ws = run.ws;
   run.setup.onGeneration = [dir, ws](const Generation& g) { saveGeneration(dir, *ws, g); };
+  run.setup.onStreamlines = [dir, ws](int version, const StrokeSet& strokes, const Generation& rescored) {
+    saveStreamlines(dir, *ws, version, strokes, rescored);
+  };
 }
 
 } // namespace
@@ -113,6 +116,11 @@ PreparedRun resumeRun(const std::string& dir, std::shared_ptr<const WorkSurface>
   run.strokes = s.strokes;
   run.field = std::make_shared<const DirectionField>(run.ws->solveField(s.strokes));
   run.first = s.last();
+  // Streamlines changed after the newest generation but its re-score not saved (the run was killed between the two
+  // files): re-scored here, as the engine would have.
+  std::shared_ptr<const Generation>& newest = s.generations.empty() ? s.exemplars : s.generations.back();
+  if (newest->streamlines < s.streamlines)
+    newest = std::make_shared<const Generation>(rescoreGeneration(*newest, *run.ws, *run.field, s.streamlines));
   run.setup.exemplars = s.exemplars;
   run.setup.history = s.generations;
   run.setup.options = s.options;

@@ -32,7 +32,7 @@ struct PreparedRun {
   std::string dir;                             // the session folder
   std::shared_ptr<const WorkSurface> ws;       // the body the run is on
   std::shared_ptr<const DirectionField> field; // the streamline field it scores against
-  StrokeSet strokes;                           // the streamlines of that field
+  StrokeSet strokes;                           // the streamlines of that field (the newest version)
   SessionInfo info;                            // what session.json says
   int first = 0;                               // the newest generation already made (0 for a new run)
   EngineSetup setup; // ws, field, exemplars, history, operators, options, steering, seed, onGeneration (saves to dir)
@@ -47,7 +47,8 @@ PreparedRun newRun(std::shared_ptr<const WorkSurface> ws, std::shared_ptr<const 
 
 // Reopens a session folder at its last whole generation: reads session.json, builds its body (or uses ws when given;
 // it must be the session's body: InputError otherwise), reads every generation (InputError naming the file for any
-// fault) and solves the field of its streamlines. setup continues from there.
+// fault) and solves the field of its newest streamlines (the last ones the designer changed to mid-run, if any).
+// setup continues from there; its onStreamlines saves later changes (saveStreamlines).
 PreparedRun resumeRun(const std::string& dir, std::shared_ptr<const WorkSurface> ws = nullptr);
 
 } // namespace stylevo

@@ -66,21 +66,26 @@ int Generation::exhausted() const {
   return r;
 }
 
-GenerationStats computeStats(const Body& surface, const std::vector<Design>& designs, const std::vector<int>& panels) {
-  GenerationStats s;
-  if (designs.empty()) return s;
+void fillFitnessStats(GenerationStats& s, const std::vector<Design>& designs) {
+  if (designs.empty()) return;
   s.bestF = -std::numeric_limits<double>::infinity();
   s.worstF = std::numeric_limits<double>::infinity();
   double sum = 0.0;
-  std::vector<const CurveNetwork*> curves;
   for (const Design& d : designs) {
     const double f = d.fitness.value_or(0.0);
     s.bestF = std::max(s.bestF, f);
     s.worstF = std::min(s.worstF, f);
     sum += f;
-    curves.push_back(&d.curves);
   }
   s.meanF = sum / static_cast<double>(designs.size());
+}
+
+GenerationStats computeStats(const Body& surface, const std::vector<Design>& designs, const std::vector<int>& panels) {
+  GenerationStats s;
+  if (designs.empty()) return s;
+  fillFitnessStats(s, designs);
+  std::vector<const CurveNetwork*> curves;
+  for (const Design& d : designs) curves.push_back(&d.curves);
   if (!panels.empty()) {
     s.minPanels = *std::min_element(panels.begin(), panels.end());
     s.maxPanels = *std::max_element(panels.begin(), panels.end());

@@ -70,6 +70,10 @@ struct Generation {
   std::vector<Candidate> candidates; // the 5n offspring of this generation (empty for generation 0)
   EvolutionOptions options;          // the options it was made with
   Steering steering;                 // the favourites and bans it was made with
+  // Which of the session's streamlines the F values are scored against: 0 the run's first (streamlines.json), k the
+  // k-th set the designer changed them to mid-run (streamlines-000k.json). A generation re-scored after a change keeps
+  // its index and gets the new version (rescoreGeneration); the generations made after it are made with that field.
+  int streamlines = 0;
   GenerationTiming timing;
 
   std::vector<std::string> ids() const;
@@ -80,5 +84,7 @@ struct Generation {
 
 // Fills stats from designs (fitness must be set) and panels.
 GenerationStats computeStats(const Body& surface, const std::vector<Design>& designs, const std::vector<int>& panels);
+// Only bestF / meanF / worstF of s, from the designs' fitness (the rest of s is left as it is).
+void fillFitnessStats(GenerationStats& s, const std::vector<Design>& designs);
 
 } // namespace stylevo

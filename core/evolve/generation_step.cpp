@@ -79,6 +79,31 @@ FiledDesign fileDesign(const Design& design, const WorkSurface& ws, const Direct
   return out;
 }
 
+void rescoreDesign(Design& design, std::string& file, const WorkSurface& ws, const DirectionField& field) {
+  const std::string source = design.name.empty() ? "design" : design.name;
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(file);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(source, std::string("its file text is not valid JSON: ") + e.what());
+  }
+  if (!j.is_object() || !j.contains("fitness")) throw InputError(source, "its file text is not a design file");
+  const double f = ws.score(field, design.curves).F;
+  if (!std::isfinite(f)) throw InputError(source, "re-scored to a non-finite F");
+  design.fitness = f;
+  j["fitness"] = f;
+  file = j.dump(1) + "\n";
+}
+
+Generation rescoreGeneration(const Generation& g, const WorkSurface& ws, const DirectionField& field, int version) {
+  if (g.files.size() != g.designs.size()) throw Error("rescoreGeneration: a generation without its design files");
+  Generation out = g;
+  for (size_t i = 0; i < out.designs.size(); ++i) rescoreDesign(out.designs[i], out.files[i], ws, field);
+  fillFitnessStats(out.stats, out.designs);
+  out.streamlines = version;
+  return out;
+}
+
 Generation exemplarGeneration(const WorkSurface& ws, const DirectionField& field, std::vector<Design> exemplars,
                               const EvolutionOptions& options) {
   Generation g;
@@ -219,13 +244,19 @@ Generation makeGeneration(const StepInput& in, const EvolutionOperators& ops, Wo
   out.index = g;
   out.options = in.options;
   out.steering = in.steering;
+  out.streamlines = in.streamlines;
   for (Slot& s : slots) out.candidates.push_back(s.candidate);
+  // Designs carried over from a generation scored against other streamlines are scored against this one's.
+  const auto carry = [&](const Design& d, const std::string& file, int panels, Origin origin, int scoredWith) {
+    out.designs.push_back(d);
+    out.files.push_back(file);
+    out.panels.push_back(panels);
+    out.origins.push_back(origin);
+    if (scoredWith != in.streamlines) rescoreDesign(out.designs.back(), out.files.back(), ws, *in.field);
+  };
   for (const Member& m : in.favourites) {
     if (in.steering.isBanned(m.design->name) || out.find(m.design->name) >= 0) continue;
-    out.designs.push_back(*m.design);
-    out.files.push_back(*m.file);
-    out.panels.push_back(m.panels);
-    out.origins.push_back(Origin::Favourite);
+    carry(*m.design, *m.file, m.panels, Origin::Favourite, m.streamlines);
   }
   const int slotsLeft = std::max(0, in.options.population - static_cast<int>(out.designs.size()));
   std::vector<int> produced;
@@ -257,12 +288,9 @@ Generation makeGeneration(const StepInput& in, const EvolutionOperators& ops, Wo
     out.panels.push_back(s.candidate.panels);
     out.origins.push_back(Origin::Offspring);
   }
-  for (size_t e : fromExemplars) {
-    out.designs.push_back(in.exemplars->designs[e]);
-    out.files.push_back(in.exemplars->files[e]);
-    out.panels.push_back(in.exemplars->panels[e]);
-    out.origins.push_back(Origin::Exemplar);
-  }
+  for (size_t e : fromExemplars)
+    carry(in.exemplars->designs[e], in.exemplars->files[e], in.exemplars->panels[e], Origin::Exemplar,
+          in.exemplars->streamlines);
   if (out.designs.empty())
     throw Error("generation " + std::to_string(g) + ": no offspring survived (every crossover was rejected)");
   out.timing.selection = since(tSel);

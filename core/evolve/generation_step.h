@@ -40,6 +40,7 @@ struct Member {
   const Design* design = nullptr;
   const std::string* file = nullptr; // its file text (Generation::files)
   int panels = 0;
+  int streamlines = 0; // the version its F is scored against (its generation's)
 };
 
 struct StepInput {
@@ -52,6 +53,8 @@ struct StepInput {
   std::vector<Member> favourites;        // every favourite of steering with its design (from any earlier generation)
   EvolutionOptions options;
   Steering steering;
+  int streamlines =
+      0; // the version of `field` (Generation::streamlines): carried designs scored otherwise are re-scored
 };
 
 // Throws Error when fewer than two parents may be drawn (all others banned), Cancelled when stop is requested.
@@ -71,5 +74,15 @@ struct FiledDesign {
   std::string file;
 };
 FiledDesign fileDesign(const Design& design, const WorkSurface& ws, const DirectionField& field);
+
+// The same design and file scored against another streamline field (§5.3: the designer changed the streamlines):
+// design.fitness and the file's "fitness" become ws.score(field, curves).F, nothing else changes (the file is the
+// same text but for that number). Throws InputError(design name) when `file` is not a design file's JSON.
+void rescoreDesign(Design& design, std::string& file, const WorkSurface& ws, const DirectionField& field);
+
+// g with every design re-scored against `field` (rescoreDesign), its F statistics (best / mean / worst) recomputed,
+// and streamlines = version. Panels, diversity, candidates and lineage are those of g: they do not depend on the
+// streamlines. A few milliseconds a design (one Eq. 2 score each).
+Generation rescoreGeneration(const Generation& g, const WorkSurface& ws, const DirectionField& field, int version);
 
 } // namespace stylevo

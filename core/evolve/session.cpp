@@ -7,6 +7,7 @@
 
 #include <cctype>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -21,6 +22,7 @@ namespace {
 
 constexpr const char* kSessionFormat = "stylevo-session";
 constexpr const char* kGenerationFormat = "stylevo-generation";
+constexpr const char* kRescoreFormat = "stylevo-rescore";
 constexpr int kVersion = 1;
 
 std::string join(const std::string& dir, const std::string& name) {
@@ -209,6 +211,53 @@ void writeGenerationFolder(const std::string& folder, const WorkSurface& ws, con
   writeFileAtomically(join(folder, "generation.json"), generationIndexToJson(g).dump(1) + "\n");
 }
 
+json rescoreToJson(const Generation& g) {
+  json j;
+  j["format"] = kRescoreFormat;
+  j["version"] = kVersion;
+  j["generation"] = g.index;
+  j["streamlines"] = g.streamlines;
+  json designs = json::array();
+  for (const Design& d : g.designs) designs.push_back({{"id", d.name}, {"fitness", d.fitness.value_or(0.0)}});
+  j["designs"] = designs;
+  return j;
+}
+
+// gen-XXXX/rescored.json: the F of each design of g against the session's newer streamlines. The designs' file texts
+// get the same F (their "fitness" member, nothing else), as the engine's re-scored snapshot has them.
+void applyRescore(const std::string& path, Generation& g) {
+  const json j = readJson(path);
+  checkHeader(path, j, kRescoreFormat);
+  guarded(path, [&] {
+    if (j.at("generation").get<int>() != g.index)
+      throw InputError(path, "re-scores generation " + std::to_string(j.at("generation").get<int>()) +
+                                 ", its folder holds " + std::to_string(g.index));
+    const int version = j.at("streamlines").get<int>();
+    if (version <= g.streamlines)
+      throw InputError(path, "re-scores against streamlines " + std::to_string(version) +
+                                 ", not newer than the generation's " + std::to_string(g.streamlines));
+    const json& designs = j.at("designs");
+    if (!designs.is_array() || designs.size() != g.designs.size())
+      throw InputError(path, "lists " + std::to_string(designs.size()) + " designs, the generation has " +
+                                 std::to_string(g.designs.size()));
+    for (size_t i = 0; i < g.designs.size(); ++i) {
+      const std::string id = designs[i].at("id").get<std::string>();
+      if (id != g.designs[i].name)
+        throw InputError(path, "design " + std::to_string(i) + " is '" + id + "', the generation has '" +
+                                   g.designs[i].name + "'");
+      const double f = designs[i].at("fitness").get<double>();
+      if (!std::isfinite(f)) throw InputError(path, "design '" + id + "' has a non-finite fitness");
+      g.designs[i].fitness = f;
+      json file = json::parse(g.files[i]);
+      file["fitness"] = f;
+      g.files[i] = file.dump(1) + "\n";
+    }
+    g.streamlines = version;
+    fillFitnessStats(g.stats, g.designs);
+    return 0;
+  });
+}
+
 std::shared_ptr<const Generation> readGenerationFolder(const std::string& folder, int expected, const WorkSurface& ws) {
   const std::string indexPath = join(folder, "generation.json");
   const json j = readJson(indexPath);
@@ -221,6 +270,8 @@ std::shared_ptr<const Generation> readGenerationFolder(const std::string& folder
                        "holds generation " + std::to_string(g->index) + ", expected " + std::to_string(expected));
     g->options = optionsFromJson(j.at("options"), indexPath);
     g->steering = steeringFromJson(j.at("steering"));
+    g->streamlines = j.value("streamlines", 0); // sessions written before mid-run streamlines have none
+    if (g->streamlines < 0) throw InputError(indexPath, "streamlines must be a version >= 0");
     g->stats = statsFromJson(j.at("stats"));
     for (const json& c : j.at("candidates")) g->candidates.push_back(candidateFromJson(c));
     for (const json& e : j.at("designs")) {
@@ -251,10 +302,34 @@ std::shared_ptr<const Generation> readGenerationFolder(const std::string& folder
     if (g->designs.empty()) throw InputError(indexPath, "lists no designs");
     return 0;
   });
+  const std::string rescorePath = join(folder, "rescored.json");
+  if (fs::exists(rescorePath)) applyRescore(rescorePath, *g);
   return g;
 }
 
 } // namespace
+
+std::string streamlinesFile(int version) {
+  if (version == 0) return "streamlines.json";
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "streamlines-%04d.json", version);
+  return buf;
+}
+
+void saveStreamlines(const std::string& dir, const WorkSurface& ws, int version, const StrokeSet& strokes,
+                     const Generation& rescored) {
+  if (version < 1) throw Error("saveStreamlines: changed streamlines have versions 1, 2, ...");
+  if (rescored.streamlines != version)
+    throw Error("saveStreamlines: the generation is scored against version " + std::to_string(rescored.streamlines));
+  const std::string folder = join(dir, generationFolder(rescored.index));
+  if (!fs::exists(join(folder, "generation.json")))
+    throw Error(join(folder, "generation.json") + ": generation " + std::to_string(rescored.index) +
+                " is not saved, so it cannot be re-scored");
+  // The strokes first: a kill between the two files leaves a newer version no generation is scored against, which
+  // openSession re-scores (the same numbers as the file that was not written).
+  writeStrokes(join(dir, streamlinesFile(version)), ws.surface(), strokes);
+  writeFileAtomically(join(folder, "rescored.json"), rescoreToJson(rescored).dump(1) + "\n");
+}
 
 std::string generationFolder(int g) {
   if (g == 0) return "exemplars";
@@ -270,6 +345,7 @@ json generationIndexToJson(const Generation& g) {
   j["generation"] = g.index;
   j["options"] = optionsToJson(g.options, false);
   j["steering"] = steeringToJson(g.steering);
+  j["streamlines"] = g.streamlines;
   json designs = json::array();
   for (size_t i = 0; i < g.designs.size(); ++i)
     designs.push_back({{"id", g.designs[i].name},
@@ -346,8 +422,16 @@ OpenedSession openSession(const std::string& dir, const WorkSurface& ws) {
                                       std::to_string(s.info.fingerprint.vertices) + " vertices; this body " +
                                       mine.hex() + "/" + hex64(mine.geometryHash) + ", " +
                                       std::to_string(mine.vertices) + " vertices)");
-  s.strokes = readStrokes(join(dir, "streamlines.json"), ws.surface());
+  while (fs::exists(join(dir, streamlinesFile(s.streamlines + 1)))) ++s.streamlines;
+  s.strokes = readStrokes(join(dir, streamlinesFile(s.streamlines)), ws.surface());
+  const auto checkVersion = [&](const Generation& g) {
+    if (g.streamlines > s.streamlines)
+      throw InputError(join(join(dir, generationFolder(g.index)), "generation.json"),
+                       "is scored against streamlines " + std::to_string(g.streamlines) + " but " +
+                           join(dir, streamlinesFile(g.streamlines)) + " is missing");
+  };
   auto ex = readGenerationFolder(join(dir, "exemplars"), 0, ws);
+  checkVersion(*ex);
   if (ex->ids() != s.info.exemplars)
     throw InputError(join(join(dir, "exemplars"), "generation.json"), "its exemplars differ from " + sessionPath);
   s.exemplars = ex;
@@ -362,6 +446,7 @@ OpenedSession openSession(const std::string& dir, const WorkSurface& ws) {
       break;
     }
     s.generations.push_back(readGenerationFolder(folder, g, ws));
+    checkVersion(*s.generations.back());
   }
   if (!s.generations.empty()) {
     const int threads = s.info.options.threads;

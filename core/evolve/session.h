@@ -4,10 +4,15 @@
 //                       "garment": "...", "streamlines": "streamlines.json", "options": {...}, "seed": S,
 //                       "steering": {"favourites": [...], "bans": [...]}, "exemplars": [ids]}
 //   streamlines.json   a copy of the streamlines the run scores against (strokes_io.h)
+//   streamlines-0001.json ...  the streamlines the designer changed to mid-run, version 1, 2, ... (§5.3)
 //   exemplars/         S^0: one design file per exemplar (design_io.h) and generation.json
 //   gen-0001/ ...      S^g: one design file per design, <id>.json, lineage filled, and generation.json (the index:
 //                      ids, origins, F, panels, statistics, the 5n candidates, the options and steering used),
 //                      written last, by rename: a generation exists only when its generation.json does.
+//                      "streamlines": k says which streamlines its F are scored against.
+//   gen-XXXX/rescored.json  when the streamlines changed after S^g was made: {"format": "stylevo-rescore",
+//                      "generation": g, "streamlines": k, "designs": [{"id", "fitness"}]}, the F of S^g against
+//                      version k; generation g+1 is made with version k (exemplars/rescored.json for S^0).
 //   timings.log        one line per generation (wall time, threads, per-stage seconds): the only file with times.
 // Nothing in exemplars/ or gen-*/ depends on time or the thread count, so two runs with the same seed compare file by
 // file. A kill at any moment loses at most the generation in flight (a gen-* folder without generation.json, which
@@ -45,7 +50,8 @@ SessionInfo readSessionInfo(const std::string& dir);
 
 struct OpenedSession {
   SessionInfo info;
-  StrokeSet strokes;
+  int streamlines = 0;                                        // the newest version of the streamlines (streamlinesFile)
+  StrokeSet strokes;                                          // that version's strokes
   std::shared_ptr<const Generation> exemplars;                // S^0
   std::vector<std::shared_ptr<const Generation>> generations; // 1..G, every whole one
   EvolutionOptions options; // for the next generation: the last generation's (threads from session.json)
@@ -62,6 +68,14 @@ void saveGeneration(const std::string& dir, const WorkSurface& ws, const Generat
 
 // "gen-0003" (0: "exemplars").
 std::string generationFolder(int g);
+// "streamlines.json" (version 0), "streamlines-0002.json".
+std::string streamlinesFile(int version);
+
+// The streamlines changed mid-run: writes streamlinesFile(version) and the re-score of `rescored` (the newest saved
+// generation scored against them, streamlines == version) as its folder's rescored.json, both atomically. Throws
+// Error when rescored's generation is not saved or its version is not `version`, InputError(file) on I/O failure.
+void saveStreamlines(const std::string& dir, const WorkSurface& ws, int version, const StrokeSet& strokes,
+                     const Generation& rescored);
 
 // The deterministic index of a generation (what generation.json holds) and back. fromJson needs the designs read
 // separately; it validates the structure and throws InputError(source, ...).

@@ -3,8 +3,9 @@
 // its 4 designs as thumbnails with panel and curve colours and their F; a replayed click opens one beside a pinned
 // one (compare mode: two bodies in split viewports); a replayed click
 // on a star then --evolve 2 runs generation 2 in the app, where the starred design survives (generation.json says
-// "favourite"), and the screenshot shows generation 2's grid and a fitness plot of 3 generations, its contact sheet
-// has the 4 thumbnails; a corrupt session
+// "favourite"), a stroke sketched before it changes the run's streamlines (generation 1 re-scored, generation 2 made
+// with them, the change marked in the plot), and the screenshot shows generation 2's grid and a fitness plot of 3
+// generations, its contact sheet has the 4 thumbnails; a corrupt session
 // is refused with a message naming the file. One TEST: the session is made once (~1 min of CPU in all).
 #include "support/cli_run.h"
 #include "support/gui_pixels.h"
@@ -15,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -128,8 +130,10 @@ TEST(GuiEvolution, SessionGridStarSurvivesAndCorruptSessionIsRefused) {
     const std::string png = stylevo::test::outputPath("gui_evolution_evolved.png");
     const std::string log = stylevo::test::outputPath("gui_evolution_evolved.log");
     const std::string sheet = stylevo::test::outputPath("gui_evolution_sheet.png");
-    ASSERT_EQ(runApp("--session " + dir + " --star 0 --evolve 2 --evolve-bench --contact-sheet " + sheet +
-                         " --screenshot " + png,
+    // A stroke sketched across the waist first: the run's streamlines change mid-run (§5.3), generation 1 is
+    // re-scored against them and generation 2 is made with them.
+    ASSERT_EQ(runApp("--session " + dir + " --sketch 950,470,1010,455,1070,470 --star 0 --evolve 2 --evolve-bench" +
+                         " --contact-sheet " + sheet + " --screenshot " + png,
                      log),
               0)
         << readText(log);
@@ -164,6 +168,36 @@ TEST(GuiEvolution, SessionGridStarSurvivesAndCorruptSessionIsRefused) {
       if (d.at("id") == starred) found = d.at("origin") == "favourite";
     EXPECT_TRUE(found) << g2.dump(1);
     EXPECT_EQ(g2.at("steering").at("favourites"), nlohmann::json::array({starred}));
+    // The changed streamlines: saved as version 1 with the sketched stroke added, generation 1 re-scored against
+    // them (other F, same designs), generation 2 made with them, and the change marked in the plot (blue).
+    EXPECT_NE(out.find("streamlines changed: generation 1 re-scored"), std::string::npos) << out;
+    EXPECT_EQ(g2.at("streamlines"), 1);
+    const auto strokesIn = [](const fs::path& p) {
+      std::ifstream f(p);
+      return f.good() ? nlohmann::json::parse(f).at("strokes").size() : size_t(0);
+    };
+    EXPECT_EQ(strokesIn(fs::path(dir) / "streamlines-0001.json"), strokesIn(fs::path(dir) / "streamlines.json") + 1);
+    std::ifstream r1(fs::path(dir) / "gen-0001" / "rescored.json"), i1(fs::path(dir) / "gen-0001" / "generation.json");
+    ASSERT_TRUE(r1.good() && i1.good());
+    const nlohmann::json rescored = nlohmann::json::parse(r1), asMade = nlohmann::json::parse(i1);
+    EXPECT_EQ(rescored.at("streamlines"), 1);
+    ASSERT_EQ(rescored.at("designs").size(), asMade.at("designs").size());
+    int changed = 0;
+    for (size_t i = 0; i < asMade.at("designs").size(); ++i) {
+      EXPECT_EQ(rescored["designs"][i]["id"], asMade["designs"][i]["id"]);
+      changed += std::abs(rescored["designs"][i]["fitness"].get<double>() -
+                          asMade["designs"][i]["fitness"].get<double>()) > 1e-6;
+    }
+    EXPECT_GT(changed, 0) << "a stroke more left every F of generation 1 unchanged";
+    std::smatch pm;
+    ASSERT_TRUE(std::regex_search(out, pm, std::regex(R"(plot: (\d+) (\d+) (\d+) (\d+) points)")));
+    int blue = 0;
+    for (int y = std::stoi(pm[2]); y < std::min(std::stoi(pm[4]), img.height); ++y)
+      for (int x = std::stoi(pm[1]); x < std::min(std::stoi(pm[3]), img.width); ++x) {
+        const unsigned char* p = img.at(x, y);
+        blue += p[2] > 120 && p[2] > p[0] + 50 && p[1] > p[0] + 20; // blue over the dark plot, anti-aliased
+      }
+    EXPECT_GT(blue, 30) << "the dashed line where the streamlines changed";
   }
 
   // A corrupt generation index: refused with a message naming the file, no screenshot written.

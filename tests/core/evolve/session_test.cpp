@@ -4,6 +4,7 @@
 // ~1 s setup, ~0.5 s per generation.
 #include "engine_fixtures.h"
 
+#include "core/evolve/evolution_run.h"
 #include "core/evolve/session.h"
 #include "core/util/error.h"
 
@@ -104,6 +105,116 @@ TEST(Session, AResumedRunWritesTheFilesOfAnUninterruptedOne) {
   for (const auto& [name, text] : a) {
     ASSERT_TRUE(b.count(name)) << name;
     EXPECT_TRUE(b.at(name) == text) << name << " differs";
+  }
+}
+
+// The first `keep` of the default streamlines: another field, so the same curves score differently.
+StrokeSet someStrokes(size_t first, size_t count) {
+  StrokeSet s = engineSurface()->defaultStrokes();
+  std::vector<AnchorStroke> kept;
+  for (size_t i = first; i < s.strokes.size() && kept.size() < count; ++i) kept.push_back(s.strokes[i]);
+  s.strokes = std::move(kept);
+  return s;
+}
+
+// Every design of g is scored against `field` (its F and its file's), and the statistics follow.
+void expectScoredAgainst(const Generation& g, const DirectionField& field, int version) {
+  EXPECT_EQ(g.streamlines, version) << "generation " << g.index;
+  double best = -1e300;
+  for (size_t i = 0; i < g.designs.size(); ++i) {
+    const double f = engineSurface()->score(field, g.designs[i].curves).F;
+    EXPECT_DOUBLE_EQ(*g.designs[i].fitness, f) << g.designs[i].name << " of generation " << g.index;
+    EXPECT_DOUBLE_EQ(nlohmann::json::parse(g.files[i]).at("fitness").get<double>(), f) << g.designs[i].name;
+    best = std::max(best, f);
+  }
+  EXPECT_DOUBLE_EQ(g.stats.bestF, best);
+}
+
+TEST(Session, StreamlinesChangedMidRunRescoreThePopulationAndDriveTheNextGeneration) {
+  const WorkSurface& ws = *engineSurface();
+  const std::string dir = test::outputDir("session_streamlines");
+  createSession(dir, ws, ws.defaultStrokes(), *test::engineExemplars(), info(4));
+  EngineSetup setup = test::engineSetup(test::copyOperators(), 4);
+  setup.seed = 5;
+  setup.options.scheme = SelectionScheme::General; // carries exemplars (S^0, scored against the first streamlines)
+  setup.onGeneration = [dir](const Generation& g) { saveGeneration(dir, *engineSurface(), g); };
+  setup.onStreamlines = [dir](int version, const StrokeSet& strokes, const Generation& rescored) {
+    saveStreamlines(dir, *engineSurface(), version, strokes, rescored);
+  };
+  EvolutionEngine engine(std::move(setup));
+  engine.step();
+  ASSERT_TRUE(engine.waitIdle(600.0));
+  const auto before = engine.latest();
+  ASSERT_EQ(before->index, 1) << engine.progress().error;
+  EXPECT_EQ(before->streamlines, 0);
+
+  const StrokeSet strokes1 = someStrokes(0, 2);
+  ASSERT_EQ(strokes1.strokes.size(), 2u);
+  const auto field1 = std::make_shared<const DirectionField>(ws.solveField(strokes1));
+  engine.setField(field1, test::copyOperators(), strokes1);
+  ASSERT_TRUE(engine.waitIdle(60.0));
+  ASSERT_NE(engine.progress().state, RunState::Failed) << engine.progress().error;
+  EXPECT_EQ(engine.progress().streamlines, 1);
+  EXPECT_EQ(engine.field(), field1);
+  // Re-published at its index, the old snapshot untouched; the F differ (other streamlines), the designs do not.
+  const auto rescored = engine.latest();
+  ASSERT_EQ(rescored->index, 1);
+  EXPECT_NE(rescored, before);
+  EXPECT_EQ(before->streamlines, 0);
+  expectScoredAgainst(*rescored, *field1, 1);
+  int changed = 0;
+  for (size_t i = 0; i < before->designs.size(); ++i) {
+    EXPECT_EQ(rescored->designs[i].name, before->designs[i].name);
+    changed += std::abs(*rescored->designs[i].fitness - *before->designs[i].fitness) > 1e-6 ? 1 : 0;
+  }
+  EXPECT_GT(changed, 0) << "two strokes instead of the default set left every F unchanged";
+  EXPECT_TRUE(fs::exists(fs::path(dir) / "streamlines-0001.json"));
+  EXPECT_TRUE(fs::exists(fs::path(dir) / "gen-0001" / "rescored.json"));
+
+  // The next generation is made and scored with the new field, exemplars carried by the paper scheme included.
+  engine.step();
+  ASSERT_TRUE(engine.waitIdle(600.0));
+  ASSERT_EQ(engine.latest()->index, 2) << engine.progress().error;
+  expectScoredAgainst(*engine.latest(), *field1, 1);
+  int exemplars = 0;
+  for (Origin o : engine.latest()->origins) exemplars += o == Origin::Exemplar ? 1 : 0;
+  EXPECT_GT(exemplars, 0);
+
+  // Reopened: the newest streamlines, generation 1 as re-scored, generation 2 as made.
+  {
+    const OpenedSession s = openSession(dir, ws);
+    EXPECT_EQ(s.streamlines, 1);
+    EXPECT_EQ(s.strokes.strokes.size(), 2u);
+    ASSERT_EQ(s.generations.size(), 2u);
+    EXPECT_EQ(test::generationText(*s.generations[0]), test::generationText(*rescored));
+    EXPECT_EQ(s.generations[0]->stats.bestF, rescored->stats.bestF);
+    EXPECT_EQ(test::generationText(*s.generations[1]), test::generationText(*engine.latest()));
+    EXPECT_EQ(s.generations[1]->streamlines, 1);
+  }
+
+  // A second change, killed between its two files (the strokes written, not the re-score): resuming re-scores.
+  const StrokeSet strokes2 = someStrokes(2, 3);
+  engine.setField(std::make_shared<const DirectionField>(ws.solveField(strokes2)), test::copyOperators(), strokes2);
+  ASSERT_TRUE(engine.waitIdle(60.0));
+  EXPECT_EQ(engine.progress().streamlines, 2);
+  fs::remove(fs::path(dir) / "gen-0002" / "rescored.json");
+  const PreparedRun resumed = resumeRun(dir, engineSurface());
+  EXPECT_EQ(resumed.first, 2);
+  EXPECT_EQ(resumed.strokes.strokes.size(), strokes2.strokes.size());
+  ASSERT_EQ(resumed.setup.history.size(), 2u);
+  expectScoredAgainst(*resumed.setup.history.back(), *resumed.field, 2);
+  EXPECT_EQ(resumed.setup.history.back()->stats.bestF, engine.latest()->stats.bestF);
+
+  // A corrupt re-score names its file.
+  const fs::path bad = fs::path(dir) / "gen-0001" / "rescored.json";
+  nlohmann::json j = nlohmann::json::parse(readText(bad));
+  j["designs"][0]["id"] = "nobody";
+  writeText(bad, j.dump());
+  try {
+    openSession(dir, ws);
+    ADD_FAILURE() << "a re-score of another design opened";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(bad.string()), std::string::npos) << e.what();
   }
 }
 
