@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <exception>
 #include <numeric>
 #include <string>
@@ -30,6 +31,7 @@ struct HeatGeodesicSolver::Factors {
   std::vector<double> componentArea;
   int numComponents = 0;
   std::vector<int> vertexFaceStart, vertexFaces; // faces around each vertex (CSR)
+  std::vector<int> ringStart, ring;              // each vertex and its neighbours (CSR): the corners of its faces
 };
 
 namespace {
@@ -181,9 +183,15 @@ Eigen::Vector3d closestOnSegment(const Eigen::Vector3d& x, const SourceElement& 
   return e.a + std::clamp((x - e.a).dot(ab) / l2, 0.0, 1.0) * ab;
 }
 
+double distanceTo(const Eigen::Vector3d& x, const SourceElement* elements, int numElements) {
+  double best = std::numeric_limits<double>::infinity();
+  for (int e = 0; e < numElements; ++e) best = std::min(best, (x - closestOnSegment(x, elements[e])).squaredNorm());
+  return std::sqrt(best);
+}
+
 // Mean over face f of the unit vector pointing away from the nearest of its source elements (the gradient of the
-// distance to them), by the centroid rule on an n x n subdivision of the face.
-Eigen::Vector3d meanDirectionAway(const Body& body, int f, const SourceElement* elements, int numElements, int n) {
+// distance to them), by the centroid rule on an n x n subdivision of the face. For faces holding several elements.
+Eigen::Vector3d sampledDirectionAway(const Body& body, int f, const SourceElement* elements, int numElements, int n) {
   const Eigen::Vector3d c0 = body.corner(f, 0), c1 = body.corner(f, 1), c2 = body.corner(f, 2);
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   auto sample = [&](double i, double j) { // sub-triangle centroid at lattice coordinates (i, j) / n
@@ -209,12 +217,136 @@ Eigen::Vector3d meanDirectionAway(const Body& body, int f, const SourceElement* 
   return sum / (n * n);
 }
 
-void checkPoint(const Body& body, const SurfacePoint& p, const std::string& what) {
+// A primitive of sqrt(t^2 + h2) in t (h2 >= 0).
+double hypotPrimitive(double t, double h2) {
+  const double v = t * std::sqrt(t * t + h2);
+  return 0.5 * (h2 > 0.0 ? v + h2 * std::asinh(t / std::sqrt(h2)) : v);
+}
+
+// Integral over s in [s1, s2] of |p + s d - q| (d a unit vector).
+double pointDistanceIntegral(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double s1, double s2,
+                             const Eigen::Vector3d& q) {
+  const Eigen::Vector3d r = q - p;
+  const double s0 = r.dot(d);
+  const double h2 = (r - s0 * d).squaredNorm();
+  return hypotPrimitive(s2 - s0, h2) - hypotPrimitive(s1 - s0, h2);
+}
+
+// Integral along the edge p + s d, s in [0, len] (d a unit vector), of the distance to the element e, which lies in
+// the edge's plane; m is the unit normal, in that plane, of a segment element's direction u (unused for a point).
+// A segment's distance is to its start, to its end or to its line (|signed distance|, linear in s) on at most four
+// pieces of the edge, each integrated in closed form.
+double edgeDistanceIntegral(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double len, const SourceElement& e,
+                            const Eigen::Vector3d& u, double segLen, const Eigen::Vector3d& m) {
+  if (segLen <= 0.0) return pointDistanceIntegral(p, d, 0.0, len, e.a);
+  const Eigen::Vector3d r = p - e.a;
+  const double t0 = r.dot(u), t1 = d.dot(u); // position along the segment: t0 + t1 s
+  const double g0 = r.dot(m), g1 = d.dot(m); // signed distance to its line: g0 + g1 s
+  std::array<double, 5> cuts;
+  int n = 0;
+  cuts[n++] = 0.0;
+  auto cut = [&](double s) {
+    if (s > 0.0 && s < len) cuts[n++] = s;
+  };
+  if (t1 != 0.0) {
+    cut(-t0 / t1);
+    cut((segLen - t0) / t1);
+  }
+  if (g1 != 0.0) cut(-g0 / g1);
+  std::sort(cuts.begin() + 1, cuts.begin() + n);
+  cuts[n++] = len;
+  double sum = 0.0;
+  for (int i = 0; i + 1 < n; ++i) {
+    const double s1 = cuts[i], s2 = cuts[i + 1];
+    if (!(s2 > s1)) continue;
+    const double mid = 0.5 * (s1 + s2), t = t0 + t1 * mid;
+    if (t < 0.0)
+      sum += pointDistanceIntegral(p, d, s1, s2, e.a);
+    else if (t > segLen)
+      sum += pointDistanceIntegral(p, d, s1, s2, e.b);
+    else
+      sum += std::abs(g0 + g1 * mid) * (s2 - s1); // no sign change inside the piece
+  }
+  return sum;
+}
+
+// Exact mean over face f of the unit vector pointing away from one source element in it: the mean gradient of the
+// distance phi to the element, (1/A) times the boundary integral of phi n (divergence theorem; phi is Lipschitz),
+// each edge's integral in closed form. 0 for a face of zero area.
+Eigen::Vector3d exactDirectionAway(const Body& body, int f, const SourceElement& e) {
+  const Eigen::Vector3d c[3] = {body.corner(f, 0), body.corner(f, 1), body.corner(f, 2)};
+  const Eigen::Vector3d cross = (c[1] - c[0]).cross(c[2] - c[0]);
+  const double twiceArea = cross.norm();
+  if (!(twiceArea > 0.0)) return Eigen::Vector3d::Zero();
+  const Eigen::Vector3d normal = cross / twiceArea;
+  const Eigen::Vector3d ab = e.b - e.a;
+  const double segLen = ab.norm();
+  const Eigen::Vector3d u = segLen > 0.0 ? Eigen::Vector3d(ab / segLen) : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d m = normal.cross(u);
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d edge = c[(k + 1) % 3] - c[k];
+    const double len = edge.norm();
+    if (!(len > 0.0)) continue;
+    const Eigen::Vector3d d = edge / len;
+    sum += d.cross(normal) * edgeDistanceIntegral(c[k], d, len, e, u, segLen, m); // outward normal times integral
+  }
+  return sum * (2.0 / twiceArea);
+}
+
+// Merges the elements of one face whose union is a single element (the same point twice, a point on a segment,
+// collinear segments that touch or overlap), so that the distance to the union keeps its exact direction: cutting
+// a segment into pieces leaves the field as it was. tol: a length (points closer count as equal). Returns the new
+// count; the merged elements are moved to the front.
+int mergeElements(SourceElement* e, int n, double tol) {
+  auto onSegment = [&](const Eigen::Vector3d& x, const SourceElement& s) {
+    return (x - closestOnSegment(x, s)).norm() <= tol;
+  };
+  auto offLine = [](const Eigen::Vector3d& x, const SourceElement& s) { // distance to the line through s
+    const Eigen::Vector3d d = (s.b - s.a).normalized(), r = x - s.a;
+    return (r - r.dot(d) * d).norm();
+  };
+  bool merged = true;
+  while (merged && n > 1) {
+    merged = false;
+    for (int i = 0; i < n && !merged; ++i) {
+      for (int j = i + 1; j < n && !merged; ++j) {
+        SourceElement& a = e[i];
+        const SourceElement& b = e[j];
+        const bool aPoint = (a.b - a.a).norm() <= tol, bPoint = (b.b - b.a).norm() <= tol;
+        if (bPoint && onSegment(b.a, a)) {
+          merged = true;
+        } else if (aPoint && onSegment(a.a, b)) {
+          a = b;
+          merged = true;
+        } else if (!aPoint && !bPoint && offLine(b.a, a) <= tol && offLine(b.b, a) <= tol &&
+                   (onSegment(b.a, a) || onSegment(b.b, a) || onSegment(a.a, b))) {
+          // Collinear and overlapping or touching: the union is the segment between the extreme endpoints.
+          const Eigen::Vector3d dir = a.b - a.a;
+          const double tb0 = (b.a - a.a).dot(dir), tb1 = (b.b - a.a).dot(dir), ta1 = dir.dot(dir);
+          const Eigen::Vector3d lo = std::min(tb0, tb1) < 0.0 ? (tb0 < tb1 ? b.a : b.b) : a.a;
+          const Eigen::Vector3d hi = std::max(tb0, tb1) > ta1 ? (tb0 > tb1 ? b.a : b.b) : a.b;
+          a = {lo, hi};
+          merged = true;
+        }
+        if (merged) {
+          e[j] = e[n - 1];
+          --n;
+        }
+      }
+    }
+  }
+  return n;
+}
+
+// Throws when p is not a point of the body; what() names the source (built only then).
+template <class Name>
+void checkPoint(const Body& body, const SurfacePoint& p, const Name& what) {
   if (p.face < 0 || p.face >= body.numFaces())
-    throw Error(body.name() + ": geodesic source " + what + " has face " + std::to_string(p.face) +
+    throw Error(body.name() + ": geodesic source " + what() + " has face " + std::to_string(p.face) +
                 " out of range [0, " + std::to_string(body.numFaces()) + ")");
   if (!p.bary.allFinite())
-    throw Error(body.name() + ": geodesic source " + what + " has non-finite barycentric coordinates");
+    throw Error(body.name() + ": geodesic source " + what() + " has non-finite barycentric coordinates");
 }
 
 } // namespace
@@ -263,6 +395,17 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Body& body, HeatGeodesicOptions opt
     std::vector<int> fill(fac.vertexFaceStart.begin(), fac.vertexFaceStart.end() - 1);
     for (int f = 0; f < body.numFaces(); ++f)
       for (int k = 0; k < 3; ++k) fac.vertexFaces[fill[body.faces()(f, k)]++] = f;
+  }
+  fac.ringStart.assign(nv + 1, 0);
+  fac.ring.reserve(static_cast<size_t>(fac.vertexFaceStart[nv]) + nv);
+  for (int v = 0; v < nv; ++v) {
+    const size_t first = fac.ring.size();
+    fac.ring.push_back(v);
+    for (int i = fac.vertexFaceStart[v]; i < fac.vertexFaceStart[v + 1]; ++i)
+      for (int k = 0; k < 3; ++k) fac.ring.push_back(body.faces()(fac.vertexFaces[i], k));
+    std::sort(fac.ring.begin() + static_cast<std::ptrdiff_t>(first), fac.ring.end());
+    fac.ring.erase(std::unique(fac.ring.begin() + static_cast<std::ptrdiff_t>(first), fac.ring.end()), fac.ring.end());
+    fac.ringStart[v + 1] = static_cast<int>(fac.ring.size());
   }
 
   const SparseMatrix heatLaplacian = options.intrinsicDelaunay ? intrinsicDelaunayLaplacian(body, &intrinsicFlips_)
@@ -370,10 +513,13 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<SurfacePoint>& po
   if (points.empty() && segments.empty())
     throw Error(body.name() + ": geodesic distance query without any source point or segment");
 
-  // Source elements (a point is a segment with a == b) with the faces they lie in, and the heat they deposit: a
-  // point's mass is pointWeight(), a segment's its length. Flat arrays sorted by face (no per-face containers), so
-  // the per-source work is a few arithmetic operations and the query stays at its back-substitutions.
-  std::vector<std::pair<int, SourceElement>> elements;
+  // Source elements (a point is a segment with a == b) with the faces they lie in, and the heat they deposit (each
+  // scattered once into its face's corners): a point's mass is pointWeight(), a segment's its length.
+  struct Placed {
+    int face;
+    SourceElement e;
+  };
+  std::vector<Placed> elements;
   elements.reserve(points.size() + segments.size());
   Eigen::VectorXd u0 = Eigen::VectorXd::Zero(nv);
   const double w = pointWeight();
@@ -403,17 +549,18 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<SurfacePoint>& po
     }
   };
   for (size_t i = 0; i < points.size(); ++i) {
-    checkPoint(body, points[i], "point " + std::to_string(i));
+    checkPoint(body, points[i], [&] { return "point " + std::to_string(i); });
     addPoint(points[i]);
   }
   for (size_t i = 0; i < segments.size(); ++i) {
     const FaceSegment& s = segments[i];
-    checkPoint(body, s.start(), "segment " + std::to_string(i));
-    checkPoint(body, s.end(), "segment " + std::to_string(i));
-    const Eigen::Vector3d pa = body.position(s.start()), pb = body.position(s.end());
+    const SurfacePoint start = s.start(), end = s.end();
+    checkPoint(body, start, [&] { return "segment " + std::to_string(i); });
+    checkPoint(body, end, [&] { return "segment " + std::to_string(i); });
+    const Eigen::Vector3d pa = body.position(start), pb = body.position(end);
     const double len = (pa - pb).norm();
     if (len < tinyLength) {
-      addPoint(s.start());
+      addPoint(start);
       continue;
     }
     for (int k = 0; k < 3; ++k) u0(body.faces()(s.face, k)) += len * 0.5 * (s.a(k) + s.b(k));
@@ -421,69 +568,93 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<SurfacePoint>& po
   }
   if (!(u0.cwiseAbs().sum() > 0.0))
     throw Error(body.name() + ": geodesic sources deposit no heat (barycentric coordinates all zero?)");
-  std::stable_sort(elements.begin(), elements.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+
+  // Group the elements by face: sort (face, index) keys, stable by construction.
+  std::vector<uint64_t> keys(elements.size());
+  for (size_t i = 0; i < elements.size(); ++i)
+    keys[i] = (static_cast<uint64_t>(elements[i].face) << 32) | static_cast<uint64_t>(i);
+  std::sort(keys.begin(), keys.end());
   std::vector<SourceElement> sorted(elements.size());
-  std::vector<int> sourceFaces, sourceStart; // faces holding sources; their elements sorted[start[i], start[i+1])
-  std::vector<int> faceSource(nf, -1);       // index into sourceFaces, or -1
-  for (size_t i = 0; i < elements.size(); ++i) {
-    sorted[i] = elements[i].second;
-    if (i == 0 || elements[i].first != elements[i - 1].first) {
-      faceSource[elements[i].first] = static_cast<int>(sourceFaces.size());
-      sourceFaces.push_back(elements[i].first);
-      sourceStart.push_back(static_cast<int>(i));
-    }
+  struct SourceFace {
+    int face, begin, end; // elements sorted[begin, end)
+    Eigen::Vector3d x;    // mean direction away from them over the face
+  };
+  std::vector<SourceFace> sourceFaces;
+  for (size_t i = 0; i < keys.size(); ++i) {
+    const Placed& p = elements[keys[i] & 0xffffffffu];
+    sorted[i] = p.e;
+    if (sourceFaces.empty() || sourceFaces.back().face != p.face)
+      sourceFaces.push_back({p.face, static_cast<int>(i), static_cast<int>(i), Eigen::Vector3d::Zero()});
+    ++sourceFaces.back().end;
   }
-  sourceStart.push_back(static_cast<int>(elements.size()));
+
+  // In faces holding a source the heat gradient cannot resolve the distance's kink, which would snap the zero set
+  // to the nearest vertices; there X is the exact direction away from the face's sources, averaged over the face
+  // (the divergence only needs its integral): in closed form for one element (after merging those whose union is
+  // one), sampled for several.
+  for (SourceFace& sf : sourceFaces) {
+    sf.end = sf.begin + mergeElements(sorted.data() + sf.begin, sf.end - sf.begin, tinyLength);
+    sf.x = sf.end - sf.begin == 1 ? exactDirectionAway(body, sf.face, sorted[sf.begin])
+                                  : sampledDirectionAway(body, sf.face, sorted.data() + sf.begin, sf.end - sf.begin, 8);
+  }
 
   // 1. Heat.
   Eigen::VectorXd u = fac.heat.solve(u0);
   if (averageBoundaries_) u = 0.5 * (u + solveHeatDirichlet(u0));
 
-  // 2. Normalised negative gradient per face. In faces holding a source the heat gradient cannot resolve the
-  // distance's kink, which would snap the zero set to the nearest vertices; there X is the exact direction away
-  // from the face's sources, averaged over the face (the divergence only needs its integral).
-  Eigen::VectorXd x = body.gradient() * u;
-  for (int f = 0; f < nf; ++f) {
-    const Eigen::Vector3d g = x.segment<3>(3 * f);
-    const double n = g.norm();
-    if (n > 1e-300 && std::isfinite(n))
-      x.segment<3>(3 * f) = -g / n;
-    else
-      x.segment<3>(3 * f).setZero();
+  // 2.-3. X = -grad u / |grad u| per face and the Poisson right-hand side -div X = sum_f A_f X_f . grad(b_v), in one
+  // pass over the faces without forming X. In face f with edges e_k = c_{k+2} - c_{k+1} (opposite corner k) and unit
+  // normal n, grad(b_k) = n x e_k / (2 A), so grad u = n x g / (2 A) with g = sum_k u_k e_k (in the face's plane),
+  // X = -n x g / |g| and A X . grad(b_k) = -e_k . g / (2 |g|). In source faces X is the exact direction:
+  // A X . grad(b_k) = e_k . (X x n) / 2.
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nv);
+  {
+    const auto& faces = body.faces();
+    const auto& pos = body.positions();
+    const auto& areas = body.faceAreas();
+    size_t next = 0; // next source face (sorted)
+    for (int f = 0; f < nf; ++f) {
+      const bool source = next < sourceFaces.size() && sourceFaces[next].face == f;
+      if (!(areas(f) > 0.0)) {
+        next += source;
+        continue;
+      }
+      const int i0 = faces(f, 0), i1 = faces(f, 1), i2 = faces(f, 2);
+      const Eigen::Vector3d p0 = pos.row(i0).transpose(), p1 = pos.row(i1).transpose(), p2 = pos.row(i2).transpose();
+      const Eigen::Vector3d e0 = p2 - p1, e1 = p0 - p2, e2 = p1 - p0;
+      Eigen::Vector3d y; // A X . grad(b_k) = e_k . y
+      if (source) {
+        y = 0.5 * sourceFaces[next++].x.cross(body.faceNormals().row(f).transpose());
+      } else {
+        const Eigen::Vector3d g = u(i0) * e0 + u(i1) * e1 + u(i2) * e2;
+        const double n = g.norm();
+        if (!(n > 1e-300) || !std::isfinite(n)) continue;
+        y = g * (-0.5 / n);
+      }
+      rhs(i0) += e0.dot(y);
+      rhs(i1) += e1.dot(y);
+      rhs(i2) += e2.dot(y);
+    }
   }
-  for (size_t i = 0; i < sourceFaces.size(); ++i)
-    x.segment<3>(3 * sourceFaces[i]) =
-        meanDirectionAway(body, sourceFaces[i], sorted.data() + sourceStart[i], sourceStart[i + 1] - sourceStart[i], 8);
+  Eigen::VectorXd phi = solvePoisson(rhs);
 
-  // 3. Poisson.
-  const Eigen::VectorXd div = body.divergence() * x;
-  Eigen::VectorXd phi = solvePoisson(-div);
-
-  // 4. Shift per component. The corners of the source faces and of the ring of faces around them (sharing a vertex
-  // with one) have a known distance, to the sources of the source faces they touch (a geodesic that short is
-  // straight): the constant is the mean of phi minus that distance over them. Every (source face, ring face) pair
-  // is visited through the vertices they share, possibly more than once: the minimum does not mind.
+  // 4. Shift per component. The corners of the source faces and their neighbours (the corners of the faces sharing
+  // a vertex with a source face) have a known distance, to the sources of the source faces they touch (a geodesic
+  // that short is straight): the constant is the mean of phi minus that distance over them. Each source face visits
+  // the precomputed rings of its corners (a vertex seen twice only takes the minimum).
   std::vector<double> known(nv, std::numeric_limits<double>::infinity());
   std::vector<int> touched;
-  auto addCorners = [&](int f, int source) {
+  touched.reserve(12 * sourceFaces.size());
+  const auto& faces = body.faces();
+  const auto& pos = body.positions();
+  for (const SourceFace& sf : sourceFaces) {
     for (int k = 0; k < 3; ++k) {
-      const int v = body.faces()(f, k);
-      const Eigen::Vector3d c = body.positions().row(v).transpose();
-      double best = known[v];
-      if (best == std::numeric_limits<double>::infinity()) touched.push_back(v);
-      for (int e = sourceStart[source]; e < sourceStart[source + 1]; ++e)
-        best = std::min(best, (c - closestOnSegment(c, sorted[e])).norm());
-      known[v] = best;
-    }
-  };
-  for (size_t i = 0; i < sourceFaces.size(); ++i) {
-    const int f = sourceFaces[i];
-    addCorners(f, static_cast<int>(i));
-    for (int k = 0; k < 3; ++k) {
-      const int v = body.faces()(f, k);
-      for (int j = fac.vertexFaceStart[v]; j < fac.vertexFaceStart[v + 1]; ++j) {
-        const int g = fac.vertexFaces[j];
-        if (faceSource[g] < 0) addCorners(g, static_cast<int>(i));
+      const int c = faces(sf.face, k);
+      for (int j = fac.ringStart[c]; j < fac.ringStart[c + 1]; ++j) {
+        const int v = fac.ring[j];
+        double& kv = known[v];
+        if (kv == std::numeric_limits<double>::infinity()) touched.push_back(v);
+        kv = std::min(kv, distanceTo(pos.row(v).transpose(), sorted.data() + sf.begin, sf.end - sf.begin));
       }
     }
   }
@@ -493,12 +664,11 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<SurfacePoint>& po
     offset[fac.component[v]] += phi(v) - known[v];
     ++count[fac.component[v]];
   }
+  for (int c = 0; c < fac.numComponents; ++c)
+    offset[c] = count[c] > 0 ? offset[c] / count[c] : std::numeric_limits<double>::quiet_NaN();
   for (int i = 0; i < nv; ++i) {
-    const int c = fac.component[i];
-    if (count[c] > 0)
-      phi(i) = std::max(0.0, phi(i) - offset[c] / count[c]);
-    else
-      phi(i) = std::numeric_limits<double>::infinity();
+    const double o = offset[fac.component[i]];
+    phi(i) = std::isnan(o) ? std::numeric_limits<double>::infinity() : std::max(0.0, phi(i) - o);
   }
   return phi;
 }
