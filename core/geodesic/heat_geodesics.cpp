@@ -31,7 +31,10 @@ struct HeatGeodesicSolver::Factors {
   std::vector<double> componentArea;
   int numComponents = 0;
   std::vector<int> vertexFaceStart, vertexFaces; // faces around each vertex (CSR)
-  std::vector<int> ringStart, ring;              // each vertex and its neighbours (CSR): the corners of its faces
+  // Each face's ring (CSR): its corners and their neighbours, i.e. the corners of the faces sharing a vertex with it.
+  std::vector<int> faceRingStart, faceRing;
+  std::vector<double> packedPositions; // x, y, z of each vertex, together (one cache line, not three)
+  std::vector<int> degenerateFaces;    // faces of zero area (no gradient), ascending
 };
 
 namespace {
@@ -183,10 +186,21 @@ Eigen::Vector3d closestOnSegment(const Eigen::Vector3d& x, const SourceElement& 
   return e.a + std::clamp((x - e.a).dot(ab) / l2, 0.0, 1.0) * ab;
 }
 
-double distanceTo(const Eigen::Vector3d& x, const SourceElement* elements, int numElements) {
+// A source element prepared for squared-distance queries: x -> |x - a - clamp((x - a).ab / |ab|^2, 0, 1) ab|^2.
+struct DistanceElement {
+  Eigen::Vector3d a, ab;
+  double invLength2; // 1 / |ab|^2, 0 for a point
+};
+
+double squaredDistanceTo(const Eigen::Vector3d& x, const DistanceElement* elements, int numElements) {
   double best = std::numeric_limits<double>::infinity();
-  for (int e = 0; e < numElements; ++e) best = std::min(best, (x - closestOnSegment(x, elements[e])).squaredNorm());
-  return std::sqrt(best);
+  for (int e = 0; e < numElements; ++e) {
+    const DistanceElement& el = elements[e];
+    const Eigen::Vector3d r = x - el.a;
+    const double t = std::clamp(r.dot(el.ab) * el.invLength2, 0.0, 1.0);
+    best = std::min(best, (r - t * el.ab).squaredNorm());
+  }
+  return best;
 }
 
 // Mean over face f of the unit vector pointing away from the nearest of its source elements (the gradient of the
@@ -217,10 +231,22 @@ Eigen::Vector3d sampledDirectionAway(const Body& body, int f, const SourceElemen
   return sum / (n * n);
 }
 
-// A primitive of sqrt(t^2 + h2) in t (h2 >= 0).
-double hypotPrimitive(double t, double h2) {
-  const double v = t * std::sqrt(t * t + h2);
-  return 0.5 * (h2 > 0.0 ? v + h2 * std::asinh(t / std::sqrt(h2)) : v);
+// Integral of sqrt(t^2 + h2) over t in [t1, t2] (h2 >= 0, t1 <= t2): (t r)/2 + h2 asinh(t / h)/2 between the bounds,
+// the difference of the asinh terms as one logarithm of positive, cancellation-free ratios.
+double hypotIntegral(double t1, double t2, double h2) {
+  const double r1 = std::sqrt(t1 * t1 + h2), r2 = std::sqrt(t2 * t2 + h2);
+  double v = t2 * r2 - t1 * r1;
+  if (h2 > 1e-20 * (t1 * t1 + t2 * t2)) { // else the term is below rounding (an end on this edge's line)
+    double ratio;
+    if (t1 >= 0.0)
+      ratio = (t2 + r2) / (t1 + r1);
+    else if (t2 <= 0.0)
+      ratio = (r1 - t1) / (r2 - t2);
+    else
+      ratio = (t2 + r2) * (r1 - t1) / h2;
+    v += h2 * std::log(ratio);
+  }
+  return 0.5 * v;
 }
 
 // Integral over s in [s1, s2] of |p + s d - q| (d a unit vector).
@@ -229,7 +255,7 @@ double pointDistanceIntegral(const Eigen::Vector3d& p, const Eigen::Vector3d& d,
   const Eigen::Vector3d r = q - p;
   const double s0 = r.dot(d);
   const double h2 = (r - s0 * d).squaredNorm();
-  return hypotPrimitive(s2 - s0, h2) - hypotPrimitive(s1 - s0, h2);
+  return hypotIntegral(s1 - s0, s2 - s0, h2);
 }
 
 // Integral along the edge p + s d, s in [0, len] (d a unit vector), of the distance to the element e, which lies in
@@ -396,17 +422,25 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Body& body, HeatGeodesicOptions opt
     for (int f = 0; f < body.numFaces(); ++f)
       for (int k = 0; k < 3; ++k) fac.vertexFaces[fill[body.faces()(f, k)]++] = f;
   }
-  fac.ringStart.assign(nv + 1, 0);
-  fac.ring.reserve(static_cast<size_t>(fac.vertexFaceStart[nv]) + nv);
-  for (int v = 0; v < nv; ++v) {
-    const size_t first = fac.ring.size();
-    fac.ring.push_back(v);
-    for (int i = fac.vertexFaceStart[v]; i < fac.vertexFaceStart[v + 1]; ++i)
-      for (int k = 0; k < 3; ++k) fac.ring.push_back(body.faces()(fac.vertexFaces[i], k));
-    std::sort(fac.ring.begin() + static_cast<std::ptrdiff_t>(first), fac.ring.end());
-    fac.ring.erase(std::unique(fac.ring.begin() + static_cast<std::ptrdiff_t>(first), fac.ring.end()), fac.ring.end());
-    fac.ringStart[v + 1] = static_cast<int>(fac.ring.size());
+  for (int f = 0; f < body.numFaces(); ++f)
+    if (!(body.faceAreas()(f) > 0.0)) fac.degenerateFaces.push_back(f);
+  fac.faceRingStart.assign(body.numFaces() + 1, 0);
+  fac.faceRing.reserve(12 * static_cast<size_t>(body.numFaces()));
+  for (int f = 0; f < body.numFaces(); ++f) {
+    const size_t first = fac.faceRing.size();
+    for (int k = 0; k < 3; ++k) {
+      const int v = body.faces()(f, k);
+      for (int i = fac.vertexFaceStart[v]; i < fac.vertexFaceStart[v + 1]; ++i)
+        for (int c = 0; c < 3; ++c) fac.faceRing.push_back(body.faces()(fac.vertexFaces[i], c));
+    }
+    std::sort(fac.faceRing.begin() + static_cast<std::ptrdiff_t>(first), fac.faceRing.end());
+    fac.faceRing.erase(std::unique(fac.faceRing.begin() + static_cast<std::ptrdiff_t>(first), fac.faceRing.end()),
+                       fac.faceRing.end());
+    fac.faceRingStart[f + 1] = static_cast<int>(fac.faceRing.size());
   }
+  fac.packedPositions.resize(3 * static_cast<size_t>(nv));
+  for (int i = 0; i < nv; ++i)
+    for (int c = 0; c < 3; ++c) fac.packedPositions[3 * static_cast<size_t>(i) + c] = body.positions()(i, c);
 
   const SparseMatrix heatLaplacian = options.intrinsicDelaunay ? intrinsicDelaunayLaplacian(body, &intrinsicFlips_)
                                                                : nonNegativeWeights(body.cotanLaplacian());
@@ -609,31 +643,49 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<SurfacePoint>& po
   // A X . grad(b_k) = e_k . (X x n) / 2.
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nv);
   {
-    const auto& faces = body.faces();
-    const auto& pos = body.positions();
-    const auto& areas = body.faceAreas();
-    size_t next = 0; // next source face (sorted)
+    // Raw column pointers (faces and positions are column-major); faces of zero area (listed once per body) and
+    // source faces are the exceptions, met in order.
+    const int* f0 = body.faces().data();
+    const int *f1 = f0 + nf, *f2 = f0 + 2 * static_cast<size_t>(nf);
+    const double* px = body.positions().data();
+    const double *py = px + nv, *pz = px + 2 * static_cast<size_t>(nv);
+    const double* uu = u.data();
+    double* r = rhs.data();
+    size_t nextSource = 0, nextDegenerate = 0;
+    int stop = std::min(sourceFaces.empty() ? nf : sourceFaces[0].face,
+                        fac.degenerateFaces.empty() ? nf : fac.degenerateFaces[0]);
     for (int f = 0; f < nf; ++f) {
-      const bool source = next < sourceFaces.size() && sourceFaces[next].face == f;
-      if (!(areas(f) > 0.0)) {
-        next += source;
-        continue;
-      }
-      const int i0 = faces(f, 0), i1 = faces(f, 1), i2 = faces(f, 2);
-      const Eigen::Vector3d p0 = pos.row(i0).transpose(), p1 = pos.row(i1).transpose(), p2 = pos.row(i2).transpose();
-      const Eigen::Vector3d e0 = p2 - p1, e1 = p0 - p2, e2 = p1 - p0;
-      Eigen::Vector3d y; // A X . grad(b_k) = e_k . y
-      if (source) {
-        y = 0.5 * sourceFaces[next++].x.cross(body.faceNormals().row(f).transpose());
+      const int i0 = f0[f], i1 = f1[f], i2 = f2[f];
+      const double e0x = px[i2] - px[i1], e0y = py[i2] - py[i1], e0z = pz[i2] - pz[i1];
+      const double e1x = px[i0] - px[i2], e1y = py[i0] - py[i2], e1z = pz[i0] - pz[i2];
+      double yx, yy, yz; // A X . grad(b_k) = e_k . y
+      if (f != stop) {
+        // g = sum_k u_k e_k = (u0 - u2) e0 + (u1 - u2) e1 (the edges sum to 0)
+        const double a = uu[i0] - uu[i2], b = uu[i1] - uu[i2];
+        const double gx = a * e0x + b * e1x, gy = a * e0y + b * e1y, gz = a * e0z + b * e1z;
+        const double n = std::sqrt(gx * gx + gy * gy + gz * gz);
+        if (!(n > 1e-300) || !(n < std::numeric_limits<double>::infinity())) continue;
+        const double scale = -0.5 / n;
+        yx = gx * scale;
+        yy = gy * scale;
+        yz = gz * scale;
       } else {
-        const Eigen::Vector3d g = u(i0) * e0 + u(i1) * e1 + u(i2) * e2;
-        const double n = g.norm();
-        if (!(n > 1e-300) || !std::isfinite(n)) continue;
-        y = g * (-0.5 / n);
+        const bool degenerate = nextDegenerate < fac.degenerateFaces.size() && fac.degenerateFaces[nextDegenerate] == f;
+        const bool source = nextSource < sourceFaces.size() && sourceFaces[nextSource].face == f;
+        nextDegenerate += degenerate;
+        Eigen::Vector3d y = Eigen::Vector3d::Zero();
+        if (source) y = 0.5 * sourceFaces[nextSource++].x.cross(body.faceNormals().row(f).transpose());
+        stop = std::min(nextSource < sourceFaces.size() ? sourceFaces[nextSource].face : nf,
+                        nextDegenerate < fac.degenerateFaces.size() ? fac.degenerateFaces[nextDegenerate] : nf);
+        if (degenerate) continue;
+        yx = y(0);
+        yy = y(1);
+        yz = y(2);
       }
-      rhs(i0) += e0.dot(y);
-      rhs(i1) += e1.dot(y);
-      rhs(i2) += e2.dot(y);
+      const double d0 = e0x * yx + e0y * yy + e0z * yz, d1 = e1x * yx + e1y * yy + e1z * yz;
+      r[i0] += d0;
+      r[i1] += d1;
+      r[i2] -= d0 + d1;
     }
   }
   Eigen::VectorXd phi = solvePoisson(rhs);
@@ -642,26 +694,30 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<SurfacePoint>& po
   // a vertex with a source face) have a known distance, to the sources of the source faces they touch (a geodesic
   // that short is straight): the constant is the mean of phi minus that distance over them. Each source face visits
   // the precomputed rings of its corners (a vertex seen twice only takes the minimum).
-  std::vector<double> known(nv, std::numeric_limits<double>::infinity());
+  const double* xyz = fac.packedPositions.data();
+  std::vector<double> known2(nv, std::numeric_limits<double>::infinity()); // squared known distances
   std::vector<int> touched;
   touched.reserve(12 * sourceFaces.size());
-  const auto& faces = body.faces();
-  const auto& pos = body.positions();
+  std::vector<DistanceElement> prepared;
   for (const SourceFace& sf : sourceFaces) {
-    for (int k = 0; k < 3; ++k) {
-      const int c = faces(sf.face, k);
-      for (int j = fac.ringStart[c]; j < fac.ringStart[c + 1]; ++j) {
-        const int v = fac.ring[j];
-        double& kv = known[v];
-        if (kv == std::numeric_limits<double>::infinity()) touched.push_back(v);
-        kv = std::min(kv, distanceTo(pos.row(v).transpose(), sorted.data() + sf.begin, sf.end - sf.begin));
-      }
+    prepared.clear();
+    for (int e = sf.begin; e < sf.end; ++e) {
+      const Eigen::Vector3d ab = sorted[e].b - sorted[e].a;
+      const double l2 = ab.squaredNorm();
+      prepared.push_back({sorted[e].a, ab, l2 > 0.0 ? 1.0 / l2 : 0.0});
+    }
+    for (int j = fac.faceRingStart[sf.face]; j < fac.faceRingStart[sf.face + 1]; ++j) {
+      const int v = fac.faceRing[j];
+      double& kv = known2[v];
+      if (kv == std::numeric_limits<double>::infinity()) touched.push_back(v);
+      const Eigen::Vector3d x(xyz[3 * v], xyz[3 * v + 1], xyz[3 * v + 2]);
+      kv = std::min(kv, squaredDistanceTo(x, prepared.data(), static_cast<int>(prepared.size())));
     }
   }
   std::vector<double> offset(fac.numComponents, 0.0);
   std::vector<int> count(fac.numComponents, 0);
   for (int v : touched) {
-    offset[fac.component[v]] += phi(v) - known[v];
+    offset[fac.component[v]] += phi(v) - std::sqrt(known2[v]);
     ++count[fac.component[v]];
   }
   for (int c = 0; c < fac.numComponents; ++c)
