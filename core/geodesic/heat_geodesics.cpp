@@ -34,6 +34,7 @@ struct HeatGeodesicSolver::Factors {
   // Each face's ring (CSR): its corners and their neighbours, i.e. the corners of the faces sharing a vertex with it.
   std::vector<int> faceRingStart, faceRing;
   std::vector<double> packedPositions; // x, y, z of each vertex, together (one cache line, not three)
+  std::vector<int> packedFaces;        // the three corners of each face, together
   std::vector<int> degenerateFaces;    // faces of zero area (no gradient), ascending
 };
 
@@ -205,8 +206,8 @@ double squaredDistanceTo(const Eigen::Vector3d& x, const DistanceElement* elemen
 
 // Mean over face f of the unit vector pointing away from the nearest of its source elements (the gradient of the
 // distance to them), by the centroid rule on an n x n subdivision of the face. For faces holding several elements.
-Eigen::Vector3d sampledDirectionAway(const Body& body, int f, const SourceElement* elements, int numElements, int n) {
-  const Eigen::Vector3d c0 = body.corner(f, 0), c1 = body.corner(f, 1), c2 = body.corner(f, 2);
+Eigen::Vector3d sampledDirectionAway(const Eigen::Vector3d* c, const SourceElement* elements, int numElements, int n) {
+  const Eigen::Vector3d &c0 = c[0], &c1 = c[1], &c2 = c[2];
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   auto sample = [&](double i, double j) { // sub-triangle centroid at lattice coordinates (i, j) / n
     const Eigen::Vector3d x = c0 + (i / n) * (c1 - c0) + (j / n) * (c2 - c0);
@@ -299,8 +300,7 @@ double edgeDistanceIntegral(const Eigen::Vector3d& p, const Eigen::Vector3d& d, 
 // Exact mean over face f of the unit vector pointing away from one source element in it: the mean gradient of the
 // distance phi to the element, (1/A) times the boundary integral of phi n (divergence theorem; phi is Lipschitz),
 // each edge's integral in closed form. 0 for a face of zero area.
-Eigen::Vector3d exactDirectionAway(const Body& body, int f, const SourceElement& e) {
-  const Eigen::Vector3d c[3] = {body.corner(f, 0), body.corner(f, 1), body.corner(f, 2)};
+Eigen::Vector3d exactDirectionAway(const Eigen::Vector3d* c, const SourceElement& e) {
   const Eigen::Vector3d cross = (c[1] - c[0]).cross(c[2] - c[0]);
   const double twiceArea = cross.norm();
   if (!(twiceArea > 0.0)) return Eigen::Vector3d::Zero();
@@ -438,6 +438,9 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Body& body, HeatGeodesicOptions opt
                        fac.faceRing.end());
     fac.faceRingStart[f + 1] = static_cast<int>(fac.faceRing.size());
   }
+  fac.packedFaces.resize(3 * static_cast<size_t>(body.numFaces()));
+  for (int f = 0; f < body.numFaces(); ++f)
+    for (int k = 0; k < 3; ++k) fac.packedFaces[3 * static_cast<size_t>(f) + k] = body.faces()(f, k);
   fac.packedPositions.resize(3 * static_cast<size_t>(nv));
   for (int i = 0; i < nv; ++i)
     for (int c = 0; c < 3; ++c) fac.packedPositions[3 * static_cast<size_t>(i) + c] = body.positions()(i, c);
@@ -558,9 +561,16 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<SurfacePoint>& po
   Eigen::VectorXd u0 = Eigen::VectorXd::Zero(nv);
   const double w = pointWeight();
   const double tinyLength = 1e-9 * body.meanEdgeLength();
+  const int* tri = fac.packedFaces.data();
+  const double* xyz = fac.packedPositions.data();
+  auto vertex = [xyz](int v) { return Eigen::Vector3d(xyz[3 * v], xyz[3 * v + 1], xyz[3 * v + 2]); };
+  auto position = [&](int f, const Eigen::Vector3d& bary) {
+    return Eigen::Vector3d(bary(0) * vertex(tri[3 * f]) + bary(1) * vertex(tri[3 * f + 1]) +
+                           bary(2) * vertex(tri[3 * f + 2]));
+  };
   auto addPoint = [&](const SurfacePoint& p) {
-    for (int k = 0; k < 3; ++k) u0(body.faces()(p.face, k)) += w * p.bary(k);
-    const Eigen::Vector3d x = body.position(p);
+    for (int k = 0; k < 3; ++k) u0(tri[3 * p.face + k]) += w * p.bary(k);
+    const Eigen::Vector3d x = position(p.face, p.bary);
     elements.push_back({p.face, {x, x}});
     // A point on a vertex or an edge also lies in the faces around it.
     int zeros = 0, nonzero = -1;
@@ -571,7 +581,7 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<SurfacePoint>& po
         nonzero = k;
     }
     if (zeros == 2) {
-      const int v = body.faces()(p.face, nonzero);
+      const int v = tri[3 * p.face + nonzero];
       for (int i = fac.vertexFaceStart[v]; i < fac.vertexFaceStart[v + 1]; ++i)
         if (fac.vertexFaces[i] != p.face) elements.push_back({fac.vertexFaces[i], {x, x}});
     } else if (zeros == 1) {
@@ -591,13 +601,13 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<SurfacePoint>& po
     const SurfacePoint start = s.start(), end = s.end();
     checkPoint(body, start, [&] { return "segment " + std::to_string(i); });
     checkPoint(body, end, [&] { return "segment " + std::to_string(i); });
-    const Eigen::Vector3d pa = body.position(start), pb = body.position(end);
+    const Eigen::Vector3d pa = position(s.face, s.a), pb = position(s.face, s.b);
     const double len = (pa - pb).norm();
     if (len < tinyLength) {
       addPoint(start);
       continue;
     }
-    for (int k = 0; k < 3; ++k) u0(body.faces()(s.face, k)) += len * 0.5 * (s.a(k) + s.b(k));
+    for (int k = 0; k < 3; ++k) u0(tri[3 * s.face + k]) += len * 0.5 * (s.a(k) + s.b(k));
     elements.push_back({s.face, {pa, pb}});
   }
   if (!(u0.cwiseAbs().sum() > 0.0))
@@ -611,7 +621,7 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<SurfacePoint>& po
   std::vector<SourceElement> sorted(elements.size());
   struct SourceFace {
     int face, begin, end; // elements sorted[begin, end)
-    Eigen::Vector3d x;    // mean direction away from them over the face
+    Eigen::Vector3d y;    // A X . grad(b_k) = e_k . y with X the mean direction away from them over the face
   };
   std::vector<SourceFace> sourceFaces;
   for (size_t i = 0; i < keys.size(); ++i) {
@@ -626,10 +636,19 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<SurfacePoint>& po
   // to the nearest vertices; there X is the exact direction away from the face's sources, averaged over the face
   // (the divergence only needs its integral): in closed form for one element (after merging those whose union is
   // one), sampled for several.
-  for (SourceFace& sf : sourceFaces) {
+  // A X . grad(b_k) = X . (n x e_k) / 2 = e_k . (X x n) / 2 (unit normal n, see the face pass below).
+  for (size_t i = 0; i < sourceFaces.size(); ++i) {
+    if (i + 4 < sourceFaces.size()) // corners of a face ahead: random sources miss the cache
+      for (int k = 0; k < 3; ++k) __builtin_prefetch(xyz + 3 * tri[3 * sourceFaces[i + 4].face + k]);
+    SourceFace& sf = sourceFaces[i];
+    const Eigen::Vector3d c[3] = {vertex(tri[3 * sf.face]), vertex(tri[3 * sf.face + 1]), vertex(tri[3 * sf.face + 2])};
     sf.end = sf.begin + mergeElements(sorted.data() + sf.begin, sf.end - sf.begin, tinyLength);
-    sf.x = sf.end - sf.begin == 1 ? exactDirectionAway(body, sf.face, sorted[sf.begin])
-                                  : sampledDirectionAway(body, sf.face, sorted.data() + sf.begin, sf.end - sf.begin, 8);
+    const Eigen::Vector3d x = sf.end - sf.begin == 1
+                                  ? exactDirectionAway(c, sorted[sf.begin])
+                                  : sampledDirectionAway(c, sorted.data() + sf.begin, sf.end - sf.begin, 8);
+    const Eigen::Vector3d cross = (c[1] - c[0]).cross(c[2] - c[0]);
+    const double twiceArea = cross.norm();
+    sf.y = twiceArea > 0.0 ? Eigen::Vector3d(0.5 * x.cross(cross / twiceArea)) : Eigen::Vector3d::Zero();
   }
 
   // 1. Heat.
@@ -643,21 +662,18 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<SurfacePoint>& po
   // A X . grad(b_k) = e_k . (X x n) / 2.
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nv);
   {
-    // Raw column pointers (faces and positions are column-major); faces of zero area (listed once per body) and
-    // source faces are the exceptions, met in order.
-    const int* f0 = body.faces().data();
-    const int *f1 = f0 + nf, *f2 = f0 + 2 * static_cast<size_t>(nf);
-    const double* px = body.positions().data();
-    const double *py = px + nv, *pz = px + 2 * static_cast<size_t>(nv);
+    // On the packed corners and positions; faces of zero area (listed once per body) and source faces are the
+    // exceptions, met in order.
     const double* uu = u.data();
     double* r = rhs.data();
     size_t nextSource = 0, nextDegenerate = 0;
     int stop = std::min(sourceFaces.empty() ? nf : sourceFaces[0].face,
                         fac.degenerateFaces.empty() ? nf : fac.degenerateFaces[0]);
     for (int f = 0; f < nf; ++f) {
-      const int i0 = f0[f], i1 = f1[f], i2 = f2[f];
-      const double e0x = px[i2] - px[i1], e0y = py[i2] - py[i1], e0z = pz[i2] - pz[i1];
-      const double e1x = px[i0] - px[i2], e1y = py[i0] - py[i2], e1z = pz[i0] - pz[i2];
+      const int i0 = tri[3 * f], i1 = tri[3 * f + 1], i2 = tri[3 * f + 2];
+      const double *q0 = xyz + 3 * i0, *q1 = xyz + 3 * i1, *q2 = xyz + 3 * i2;
+      const double e0x = q2[0] - q1[0], e0y = q2[1] - q1[1], e0z = q2[2] - q1[2];
+      const double e1x = q0[0] - q2[0], e1y = q0[1] - q2[1], e1z = q0[2] - q2[2];
       double yx, yy, yz; // A X . grad(b_k) = e_k . y
       if (f != stop) {
         // g = sum_k u_k e_k = (u0 - u2) e0 + (u1 - u2) e1 (the edges sum to 0)
@@ -674,7 +690,7 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<SurfacePoint>& po
         const bool source = nextSource < sourceFaces.size() && sourceFaces[nextSource].face == f;
         nextDegenerate += degenerate;
         Eigen::Vector3d y = Eigen::Vector3d::Zero();
-        if (source) y = 0.5 * sourceFaces[nextSource++].x.cross(body.faceNormals().row(f).transpose());
+        if (source) y = sourceFaces[nextSource++].y;
         stop = std::min(nextSource < sourceFaces.size() ? sourceFaces[nextSource].face : nf,
                         nextDegenerate < fac.degenerateFaces.size() ? fac.degenerateFaces[nextDegenerate] : nf);
         if (degenerate) continue;
@@ -694,12 +710,23 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<SurfacePoint>& po
   // a vertex with a source face) have a known distance, to the sources of the source faces they touch (a geodesic
   // that short is straight): the constant is the mean of phi minus that distance over them. Each source face visits
   // the precomputed rings of its corners (a vertex seen twice only takes the minimum).
-  const double* xyz = fac.packedPositions.data();
   std::vector<double> known2(nv, std::numeric_limits<double>::infinity()); // squared known distances
   std::vector<int> touched;
   touched.reserve(12 * sourceFaces.size());
   std::vector<DistanceElement> prepared;
-  for (const SourceFace& sf : sourceFaces) {
+  for (size_t i = 0; i < sourceFaces.size(); ++i) {
+    // Prefetch ahead (random sources miss the cache at every level): the ring bounds 16 faces on, the ring 8 on,
+    // the ring's positions and known distances 4 on.
+    if (i + 16 < sourceFaces.size()) __builtin_prefetch(&fac.faceRingStart[sourceFaces[i + 16].face]);
+    if (i + 8 < sourceFaces.size()) __builtin_prefetch(&fac.faceRing[fac.faceRingStart[sourceFaces[i + 8].face]]);
+    if (i + 4 < sourceFaces.size()) {
+      const int g = sourceFaces[i + 4].face;
+      for (int j = fac.faceRingStart[g]; j < fac.faceRingStart[g + 1]; ++j) {
+        __builtin_prefetch(xyz + 3 * fac.faceRing[j]);
+        __builtin_prefetch(&known2[fac.faceRing[j]], 1);
+      }
+    }
+    const SourceFace& sf = sourceFaces[i];
     prepared.clear();
     for (int e = sf.begin; e < sf.end; ++e) {
       const Eigen::Vector3d ab = sorted[e].b - sorted[e].a;
@@ -710,8 +737,7 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<SurfacePoint>& po
       const int v = fac.faceRing[j];
       double& kv = known2[v];
       if (kv == std::numeric_limits<double>::infinity()) touched.push_back(v);
-      const Eigen::Vector3d x(xyz[3 * v], xyz[3 * v + 1], xyz[3 * v + 2]);
-      kv = std::min(kv, squaredDistanceTo(x, prepared.data(), static_cast<int>(prepared.size())));
+      kv = std::min(kv, squaredDistanceTo(vertex(v), prepared.data(), static_cast<int>(prepared.size())));
     }
   }
   std::vector<double> offset(fac.numComponents, 0.0);
