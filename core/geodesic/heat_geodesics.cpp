@@ -36,6 +36,9 @@ struct HeatGeodesicSolver::Factors {
   std::vector<double> packedPositions; // x, y, z of each vertex, together (one cache line, not three)
   std::vector<int> packedFaces;        // the three corners of each face, together
   std::vector<int> degenerateFaces;    // faces of zero area (no gradient), ascending
+  // Where each vertex's entry sits in a factor's permuted order (-1: not an unknown of it): the query scatters into
+  // and gathers from that order itself instead of Eigen's permutation passes.
+  std::vector<int> heatSlot, dirichletSlot, poissonSlot;
 };
 
 namespace {
@@ -375,6 +378,15 @@ void checkPoint(const Body& body, const SurfacePoint& p, const Name& what) {
     throw Error(body.name() + ": geodesic source " + what() + " has non-finite barycentric coordinates");
 }
 
+// The back-substitutions of A = P^T L D L^T P (a SimplicialLDLT) on y given in the factor's permuted order (y[P(i)]
+// holds entry i of the right-hand side, and then of the solution): Eigen's solve without its permutation passes.
+template <class Ldlt>
+void backSubstitutePermuted(const Ldlt& f, Eigen::VectorXd& y) {
+  f.matrixL().solveInPlace(y);
+  y = f.vectorD().asDiagonal().inverse() * y;
+  f.matrixU().solveInPlace(y);
+}
+
 } // namespace
 
 HeatGeodesicSolver::HeatGeodesicSolver(const Body& body, HeatGeodesicOptions options)
@@ -491,6 +503,18 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Body& body, HeatGeodesicOptions opt
     factorHeat();
     factorRest();
   }
+  auto slots = [nv](const Factors::Ldlt& f, const std::vector<int>* unknowns) {
+    std::vector<int> slot(nv, -1);
+    const int n = unknowns ? static_cast<int>(unknowns->size()) : nv;
+    for (int i = 0; i < n; ++i) {
+      const int p = f.permutationP().size() > 0 ? f.permutationP().indices()(i) : i;
+      slot[unknowns ? (*unknowns)[i] : i] = p;
+    }
+    return slot;
+  };
+  fac.heatSlot = slots(fac.heat, nullptr);
+  if (averageBoundaries_) fac.dirichletSlot = slots(fac.heatDirichlet, &fac.interior);
+  if (!fac.free.empty()) fac.poissonSlot = slots(fac.poisson, &fac.free);
 }
 
 HeatGeodesicSolver::~HeatGeodesicSolver() = default;
@@ -568,8 +592,14 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<SurfacePoint>& po
     return Eigen::Vector3d(bary(0) * vertex(tri[3 * f]) + bary(1) * vertex(tri[3 * f + 1]) +
                            bary(2) * vertex(tri[3 * f + 2]));
   };
+  std::vector<int> heated; // corners given heat (repeats allowed)
+  heated.reserve(3 * (points.size() + segments.size()));
+  auto heat = [&](int f, int k, double amount) {
+    u0(tri[3 * f + k]) += amount;
+    heated.push_back(tri[3 * f + k]);
+  };
   auto addPoint = [&](const SurfacePoint& p) {
-    for (int k = 0; k < 3; ++k) u0(tri[3 * p.face + k]) += w * p.bary(k);
+    for (int k = 0; k < 3; ++k) heat(p.face, k, w * p.bary(k));
     const Eigen::Vector3d x = position(p.face, p.bary);
     elements.push_back({p.face, {x, x}});
     // A point on a vertex or an edge also lies in the faces around it.
@@ -607,10 +637,12 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<SurfacePoint>& po
       addPoint(start);
       continue;
     }
-    for (int k = 0; k < 3; ++k) u0(tri[3 * s.face + k]) += len * 0.5 * (s.a(k) + s.b(k));
+    for (int k = 0; k < 3; ++k) heat(s.face, k, len * 0.5 * (s.a(k) + s.b(k)));
     elements.push_back({s.face, {pa, pb}});
   }
-  if (!(u0.cwiseAbs().sum() > 0.0))
+  double deposited = 0.0;
+  for (int v : heated) deposited += std::abs(u0(v));
+  if (!(deposited > 0.0))
     throw Error(body.name() + ": geodesic sources deposit no heat (barycentric coordinates all zero?)");
 
   // Group the elements by face: sort (face, index) keys, stable by construction.
@@ -651,9 +683,25 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<SurfacePoint>& po
     sf.y = twiceArea > 0.0 ? Eigen::Vector3d(0.5 * x.cross(cross / twiceArea)) : Eigen::Vector3d::Zero();
   }
 
-  // 1. Heat.
-  Eigen::VectorXd u = fac.heat.solve(u0);
-  if (averageBoundaries_) u = 0.5 * (u + solveHeatDirichlet(u0));
+  // 1. Heat, in the factors' permuted orders: u0 is nonzero only at the heated corners.
+  Eigen::VectorXd u(nv);
+  {
+    Eigen::VectorXd y = Eigen::VectorXd::Zero(nv), yd;
+    for (int v : heated) y(fac.heatSlot[v]) = u0(v);
+    backSubstitutePermuted(fac.heat, y);
+    if (averageBoundaries_) {
+      yd = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(fac.interior.size()));
+      for (int v : heated)
+        if (fac.dirichletSlot[v] >= 0) yd(fac.dirichletSlot[v]) = u0(v);
+      backSubstitutePermuted(fac.heatDirichlet, yd);
+      for (int i = 0; i < nv; ++i) {
+        const int d = fac.dirichletSlot[i];
+        u(i) = 0.5 * (y(fac.heatSlot[i]) + (d >= 0 ? yd(d) : 0.0));
+      }
+    } else {
+      for (int i = 0; i < nv; ++i) u(i) = y(fac.heatSlot[i]);
+    }
+  }
 
   // 2.-3. X = -grad u / |grad u| per face and the Poisson right-hand side -div X = sum_f A_f X_f . grad(b_v), in one
   // pass over the faces without forming X. In face f with edges e_k = c_{k+2} - c_{k+1} (opposite corner k) and unit
@@ -704,7 +752,21 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<SurfacePoint>& po
       r[i2] -= d0 + d1;
     }
   }
-  Eigen::VectorXd phi = solvePoisson(rhs);
+  // Poisson, in its factor's permuted order: the right-hand side made compatible (zero sum per component: its
+  // area-weighted mean removed, as solvePoisson does), phi = 0 at the pinned vertices.
+  Eigen::VectorXd y;
+  if (!fac.free.empty()) {
+    std::vector<double> sum(fac.numComponents, 0.0);
+    for (int i = 0; i < nv; ++i) sum[fac.component[i]] += rhs(i);
+    for (int c = 0; c < fac.numComponents; ++c) sum[c] = fac.componentArea[c] > 0 ? sum[c] / fac.componentArea[c] : 0.0;
+    y.resize(static_cast<Eigen::Index>(fac.free.size()));
+    for (int i = 0; i < nv; ++i) {
+      const int slot = fac.poissonSlot[i];
+      if (slot >= 0) y(slot) = rhs(i) - sum[fac.component[i]] * body.vertexAreas()(i);
+    }
+    backSubstitutePermuted(fac.poisson, y);
+  }
+  auto phiAt = [&](int v) { return fac.free.empty() || fac.poissonSlot[v] < 0 ? 0.0 : y(fac.poissonSlot[v]); };
 
   // 4. Shift per component. The corners of the source faces and their neighbours (the corners of the faces sharing
   // a vertex with a source face) have a known distance, to the sources of the source faces they touch (a geodesic
@@ -743,14 +805,15 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<SurfacePoint>& po
   std::vector<double> offset(fac.numComponents, 0.0);
   std::vector<int> count(fac.numComponents, 0);
   for (int v : touched) {
-    offset[fac.component[v]] += phi(v) - std::sqrt(known2[v]);
+    offset[fac.component[v]] += phiAt(v) - std::sqrt(known2[v]);
     ++count[fac.component[v]];
   }
   for (int c = 0; c < fac.numComponents; ++c)
     offset[c] = count[c] > 0 ? offset[c] / count[c] : std::numeric_limits<double>::quiet_NaN();
+  Eigen::VectorXd phi(nv);
   for (int i = 0; i < nv; ++i) {
     const double o = offset[fac.component[i]];
-    phi(i) = std::isnan(o) ? std::numeric_limits<double>::infinity() : std::max(0.0, phi(i) - o);
+    phi(i) = std::isnan(o) ? std::numeric_limits<double>::infinity() : std::max(0.0, phiAt(i) - o);
   }
   return phi;
 }
