@@ -623,6 +623,14 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<SurfacePoint>& po
     }
   };
   for (size_t i = 0; i < points.size(); ++i) {
+    // Prefetch ahead (random points miss the cache): the corners 16 points on, their positions and heat 8 on.
+    if (i + 16 < points.size() && points[i + 16].face >= 0 && points[i + 16].face < nf)
+      __builtin_prefetch(tri + 3 * points[i + 16].face);
+    if (i + 8 < points.size() && points[i + 8].face >= 0 && points[i + 8].face < nf)
+      for (int k = 0; k < 3; ++k) {
+        __builtin_prefetch(xyz + 3 * tri[3 * points[i + 8].face + k]);
+        __builtin_prefetch(u0.data() + tri[3 * points[i + 8].face + k], 1);
+      }
     checkPoint(body, points[i], [&] { return "point " + std::to_string(i); });
     addPoint(points[i]);
   }
@@ -757,7 +765,11 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<SurfacePoint>& po
   Eigen::VectorXd y;
   if (!fac.free.empty()) {
     std::vector<double> sum(fac.numComponents, 0.0);
-    for (int i = 0; i < nv; ++i) sum[fac.component[i]] += rhs(i);
+    if (fac.numComponents == 1) { // the usual case: one running sum, not a chain through memory
+      sum[0] = rhs.sum();
+    } else {
+      for (int i = 0; i < nv; ++i) sum[fac.component[i]] += rhs(i);
+    }
     for (int c = 0; c < fac.numComponents; ++c) sum[c] = fac.componentArea[c] > 0 ? sum[c] / fac.componentArea[c] : 0.0;
     y.resize(static_cast<Eigen::Index>(fac.free.size()));
     for (int i = 0; i < nv; ++i) {
