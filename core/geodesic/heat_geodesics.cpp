@@ -436,18 +436,33 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Body& body, HeatGeodesicOptions opt
   }
   for (int f = 0; f < body.numFaces(); ++f)
     if (!(body.faceAreas()(f) > 0.0)) fac.degenerateFaces.push_back(f);
+  // Face rings as unions of vertex rings, deduplicated with a stamp per vertex (linear time, no sorting).
+  std::vector<int> stamp(nv, -1), ringStart(nv + 1, 0), ring;
+  ring.reserve(static_cast<size_t>(fac.vertexFaceStart[nv]) + nv);
+  for (int v = 0; v < nv; ++v) {
+    for (int i = fac.vertexFaceStart[v]; i < fac.vertexFaceStart[v + 1]; ++i)
+      for (int c = 0; c < 3; ++c) {
+        const int x = body.faces()(fac.vertexFaces[i], c);
+        if (stamp[x] != v) {
+          stamp[x] = v;
+          ring.push_back(x);
+        }
+      }
+    if (stamp[v] != v) ring.push_back(v); // an isolated vertex is its own ring
+    ringStart[v + 1] = static_cast<int>(ring.size());
+  }
+  std::fill(stamp.begin(), stamp.end(), -1);
   fac.faceRingStart.assign(body.numFaces() + 1, 0);
   fac.faceRing.reserve(12 * static_cast<size_t>(body.numFaces()));
   for (int f = 0; f < body.numFaces(); ++f) {
-    const size_t first = fac.faceRing.size();
     for (int k = 0; k < 3; ++k) {
       const int v = body.faces()(f, k);
-      for (int i = fac.vertexFaceStart[v]; i < fac.vertexFaceStart[v + 1]; ++i)
-        for (int c = 0; c < 3; ++c) fac.faceRing.push_back(body.faces()(fac.vertexFaces[i], c));
+      for (int i = ringStart[v]; i < ringStart[v + 1]; ++i)
+        if (stamp[ring[i]] != f) {
+          stamp[ring[i]] = f;
+          fac.faceRing.push_back(ring[i]);
+        }
     }
-    std::sort(fac.faceRing.begin() + static_cast<std::ptrdiff_t>(first), fac.faceRing.end());
-    fac.faceRing.erase(std::unique(fac.faceRing.begin() + static_cast<std::ptrdiff_t>(first), fac.faceRing.end()),
-                       fac.faceRing.end());
     fac.faceRingStart[f + 1] = static_cast<int>(fac.faceRing.size());
   }
   fac.packedFaces.resize(3 * static_cast<size_t>(body.numFaces()));
