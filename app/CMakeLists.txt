@@ -1,5 +1,8 @@
 file(GLOB STYLEVO_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(stylevo-cli ${STYLEVO_CLI_SOURCES})
+# Every command includes the same heavy headers (CLI11, the work surface, Eigen): compiled in two batches they are
+# parsed twice instead of seventeen times.
+set_target_properties(stylevo-cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 9)
 target_link_libraries(stylevo-cli PRIVATE stylevo_core stylevo_warnings)
 
 # stylevo_app: the GL-free part of the desktop app (workspace, stroke history, job scheduler, design and field

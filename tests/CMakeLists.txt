@@ -10,6 +10,7 @@ file(GLOB STYLEVO_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sup
 add_library(stylevo_test_support STATIC ${STYLEVO_TEST_SUPPORT})
 target_include_directories(stylevo_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stylevo_test_support PUBLIC stylevo_core_mesh GTest::gtest PRIVATE stylevo_warnings)
+target_compile_options(stylevo_test_support PRIVATE $<$<CONFIG:Release>:-O1>)
 target_compile_definitions(stylevo_test_support PUBLIC
   STYLEVO_SHARED_BODIES_DIR="${CMAKE_SOURCE_DIR}/../shared/bodies"
   STYLEVO_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
@@ -35,6 +36,9 @@ foreach(src ${STYLEVO_TEST_SOURCES})
   endif()
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE ${lib} stylevo_test_support GTest::gtest_main stylevo_warnings)
+  # The test code itself is assertions around calls into the libraries (built -O3): -O1 halves its compile time, a
+  # third of a fresh build, without slowing what the tests run.
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
   if(rel MATCHES "^app/")
     target_link_libraries(${name} PRIVATE stylevo_app)
     target_compile_definitions(${name} PRIVATE STYLEVO_CLI_PATH="$<TARGET_FILE:stylevo-cli>")
