@@ -142,7 +142,11 @@ struct CutLoop {
 
 struct Anatomy {
   Eigen::Vector3d up = Eigen::Vector3d::UnitY(), front = Eigen::Vector3d::UnitZ(), left = Eigen::Vector3d::UnitX();
-  double floor = 0.0; // min of up . x over the body
+  double floor = 0.0; // the floor the body stands on (up . x): the lowest point, or below it by the feet's height
+                      // when the body comes without feet (cut off at the ankles)
+  // The standing height, cm: the body's extent along up, plus what it comes without (a head cut off at the neck,
+  // feet at the ankles) estimated from adult proportions. 0 = the extent (generated bodies).
+  double stature = 0.0;
   Landmarks landmarks;
   Skeleton skeleton;
   std::vector<Region> vertexRegion; // #V level 3 labels
@@ -164,7 +168,8 @@ struct AnatomyOptions {
   // 20 % of it (a T-pose span), then the axis whose two ends slice differently (two legs against one head/trunk);
   // the bottom is the end cut into two pieces. Throws Error naming "orientation" when nothing decides.
   std::optional<Eigen::Vector3d> up;
-  // Facing direction; unset = detect (the feet point forward).
+  // Facing direction; unset = detect: the feet point forward; without feet (or when they do not tell), the calves
+  // bulge behind the thighs and the head (face, chin) lies ahead of the neck.
   std::optional<Eigen::Vector3d> front;
   // Given landmarks (a landmarks JSON, placed by hand in the app's Anatomy panel): used instead of detecting them, and
   // guiding the detection of the others (the crotch and armpit heights, the wrist section of the arm); the rest are
@@ -212,9 +217,12 @@ struct LandmarkSearch {
 LandmarkSearch searchLandmarks(const Body& body, const AnatomyOptions& options = {});
 
 // Anatomy of a loaded body in a standing A- or T-pose: orientation, landmarks by slicing (those not given), regions,
-// trunk line, D_s, the left<->right map (reflect across the fitted sagittal plane, closest point). Throws Error
-// naming the landmark and why when detection fails (e.g. "crotch: no height where the legs split into two
-// components") or when a landmark is implausible for the body's height (checkLandmarks, unless
+// trunk line, D_s, the left<->right map (reflect across the fitted sagittal plane, closest point). The body may come
+// open or capped where a part was left off: at the neck (no head), the wrists (no hands), the ankles (no feet). The
+// slices then run on it with its holes capped, the stature and floor are estimated from adult proportions
+// (Anatomy::stature), and the neck points, wrists and ankles are taken 1 cm inside those ends, so that the cuts run
+// round the body. Throws Error naming the landmark and why when detection fails (e.g. "crotch: no height where the
+// legs split into two components") or when a landmark is implausible for the body's height (checkLandmarks, unless
 // options.checkPlausibility is off).
 Anatomy detectAnatomy(const Body& body, const AnatomyOptions& options = {});
 // The same from a search already made (searchLandmarks with the same body and options).

@@ -2,6 +2,7 @@
 // midlines, sagittal plane (refined by reflect / closest point / refit), left<->right map.
 #include "core/anatomy/anatomy.h"
 #include "core/anatomy/anatomy_internal.h"
+#include "core/anatomy/body_openings.h"
 #include "core/anatomy/landmark_check.h"
 #include "core/mesh/bvh.h"
 #include "core/util/error.h"
@@ -10,6 +11,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 
 namespace stylevo {
@@ -19,6 +21,10 @@ using namespace anatomy_detail;
 namespace {
 
 const Eigen::Vector3d kY = Eigen::Vector3d::UnitY();
+// Adult proportions for a body that comes without its head or feet (fractions of the stature above the floor): the
+// top of a neck opening (cervicale, 0.85-0.87 H), and the bottom of a leg cut at the ankles (the generator's ankle
+// cut, a little above the malleoli at 0.04 H).
+constexpr double kNeckTop = 0.85, kAnkleCut = 0.055;
 
 struct LoopInfo {
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
@@ -160,44 +166,82 @@ void detectFrame(const Body& body, const AnatomyOptions& opt, Anatomy& a) {
     lo = std::min(lo, h);
     hi = std::max(hi, h);
   }
-  const double H = hi - lo;
+  const double E = hi - lo;
+  // lateral: the horizontal direction of largest spread (arms, legs apart); depth perpendicular to it
+  Eigen::Matrix3d Ch = Eigen::Matrix3d::Zero();
+  const Eigen::Matrix3d proj = Eigen::Matrix3d::Identity() - up * up.transpose();
+  for (int i = 0; i < P.rows(); ++i) {
+    Eigen::Vector3d d = proj * (P.row(i).transpose() - mean);
+    Ch += d * d.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eh(Ch);
+  const Eigen::Vector3d lateral = snapAxis(eh.eigenvectors().col(2));
+  const Eigen::Vector3d depth = snapAxis(up.cross(lateral));
+  const double x0 = mean.dot(lateral);
+  // What the body comes without. A head: the top 8 % of the extent is a head (narrower than 0.14 of the extent)
+  // unless the body ends at the neck, where the shoulders (A-pose) or arms (T-pose) reach that high. Feet: the
+  // lowest 2.5 % reaches forward and back over more than 0.09 of the extent (a foot is about 0.15 H long), a stump
+  // cut at the ankles over about 0.05.
+  double topLo = std::numeric_limits<double>::infinity(), topHi = -topLo;
+  double footLo = topLo, footHi = -topLo;
+  for (int i = 0; i < P.rows(); ++i) {
+    const Eigen::Vector3d p = P.row(i).transpose();
+    const double h = p.dot(up) - lo;
+    if (h > 0.92 * E) topLo = std::min(topLo, p.dot(lateral)), topHi = std::max(topHi, p.dot(lateral));
+    if (h < 0.025 * E) footLo = std::min(footLo, p.dot(depth)), footHi = std::max(footHi, p.dot(depth));
+  }
+  const bool head = topHi - topLo < 0.14 * E;
+  const bool feet = footHi - footLo > 0.09 * E;
+  // the stature from the extent: the top of a neck opening lies at about 0.85 H (cervicale), the bottom of a leg
+  // cut at the ankles at about kAnkleCut H
+  const double topFrac = head ? 1.0 : kNeckTop, bottomFrac = feet ? 0.0 : kAnkleCut;
+  const double H = E / (topFrac - bottomFrac);
+  a.stature = head && feet ? 0.0 : H;
+  a.floor = lo - bottomFrac * H;
   Eigen::Vector3d front;
   if (opt.front) {
     front = (*opt.front - opt.front->dot(up) * up).normalized();
   } else {
-    // lateral: the horizontal direction of largest spread (arms, legs apart); front: perpendicular to it, the way
-    // the feet point (the lowest slab's centroid lies ahead of the shins')
-    Eigen::Matrix3d Ch = Eigen::Matrix3d::Zero();
-    Eigen::Matrix3d proj = Eigen::Matrix3d::Identity() - up * up.transpose();
-    for (int i = 0; i < P.rows(); ++i) {
-      Eigen::Vector3d d = proj * (P.row(i).transpose() - mean);
-      Ch += d * d.transpose();
-    }
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eh(Ch);
-    Eigen::Vector3d lateral = snapAxis(eh.eigenvectors().col(2));
-    Eigen::Vector3d depth = snapAxis(up.cross(lateral));
-    Eigen::Vector3d cFoot = Eigen::Vector3d::Zero(), cShin = Eigen::Vector3d::Zero();
-    double nFoot = 0, nShin = 0;
-    for (int i = 0; i < P.rows(); ++i) {
-      double h = P.row(i).dot(up) - lo;
-      if (h < 0.03 * H) {
-        cFoot += P.row(i).transpose();
-        nFoot += 1;
-      } else if (h > 0.08 * H && h < 0.16 * H) {
-        cShin += P.row(i).transpose();
-        nShin += 1;
+    // mean depth of the vertices near the midline in a band of heights (fractions of the stature above the floor)
+    auto band = [&](double from, double to, double halfWidth) {
+      double z = 0;
+      int n = 0;
+      for (int i = 0; i < P.rows(); ++i) {
+        const Eigen::Vector3d p = P.row(i).transpose();
+        const double h = (p.dot(up) - a.floor) / H;
+        if (h < from || h > to || std::abs(p.dot(lateral) - x0) > halfWidth * H) continue;
+        z += p.dot(depth);
+        ++n;
       }
+      return n > 0 ? std::optional<double>(z / n) : std::nullopt;
+    };
+    // the way the feet point: the lowest slab lies ahead of the shins
+    std::optional<double> off;
+    if (feet) {
+      const auto foot = band(0.0, 0.03, 0.5), shin = band(0.08, 0.16, 0.5);
+      if (foot && shin && std::abs(*foot - *shin) >= 0.005 * H) off = *foot - *shin;
     }
-    if (nFoot == 0 || nShin == 0) throw Error("orientation: no feet at the bottom of the body");
-    double off = (cFoot / nFoot - cShin / nShin).dot(depth);
-    if (std::abs(off) < 0.005 * H)
-      throw Error("orientation: the feet do not tell the front (pass AnatomyOptions::front)");
-    front = off > 0 ? depth : Eigen::Vector3d(-depth);
+    if (!off) {
+      // without feet (or when they do not tell): the calves bulge behind the thighs' line (the lower leg's mass lies
+      // behind the thigh's at 0.14-0.22 H against 0.32-0.40 H), and the head's (the face, the chin) ahead of the
+      // neck's
+      double score = 0;
+      const auto calf = band(0.14, 0.22, 0.15), thigh = band(0.32, 0.40, 0.15);
+      if (calf && thigh) score += *thigh - *calf;
+      if (head) {
+        const auto face = band(0.90, 0.97, 0.06), neck = band(0.83, 0.87, 0.06);
+        if (face && neck) score += *face - *neck;
+      }
+      if (std::abs(score) >= 0.004 * H) off = score;
+    }
+    if (!off)
+      throw Error(std::string("orientation: ") + (feet ? "the feet" : "the body has no feet, and") +
+                  " neither the feet, the calves nor the head tell the front (pass AnatomyOptions::front)");
+    front = *off > 0 ? depth : Eigen::Vector3d(-depth);
   }
   a.up = up;
   a.front = front;
   a.left = up.cross(front).normalized();
-  a.floor = lo;
 }
 
 // A section of an arm perpendicular to its local axis, `s` cm from the hand tip.
@@ -255,6 +299,19 @@ std::vector<ArmSection> followArm(const MeshArrays& m, const Eigen::Vector3d& ti
 // from the tip): the wrist is the last section towards the hand still within 5 % of the narrowest girth. -1 when
 // the arm does not narrow.
 int wristSection(const std::vector<ArmSection>& track, double H) {
+  if (track.empty()) return -1;
+  // a stump (a body exported without hands, the arm capped at the wrist): the first section, 1 cm in, is already
+  // nearly as wide as the forearm's narrowest (fingers, together or a mitten, are about half of it), and the arm
+  // only widens from 3 cm in over 0.13 of the height (a hand narrows from the palm to the wrist, 0.11 H from its tip)
+  double narrowest = std::numeric_limits<double>::infinity(), widest = 0;
+  bool narrows = false;
+  for (const auto& sec : track) {
+    if (sec.s < 0.22 * H) narrowest = std::min(narrowest, sec.girth);
+    if (sec.s < 3.0 || sec.s >= 0.13 * H) continue; // (the first cm may round off the cut end)
+    narrows = narrows || sec.girth < 0.95 * widest;
+    widest = std::max(widest, sec.girth);
+  }
+  if (track.front().girth >= 0.7 * narrowest && !narrows) return 0;
   int palm = -1;
   for (size_t i = 0; i < track.size() && track[i].s < 0.09 * H; ++i)
     if (palm < 0 || track[i].girth > track[static_cast<size_t>(palm)].girth) palm = static_cast<int>(i);
@@ -273,9 +330,11 @@ int wristSection(const std::vector<ArmSection>& track, double H) {
 // stand in for what would be searched: the crotch height, the armpit heights, the wrist section of the arm. An arm
 // that does not narrow before the hand leaves its wrist's fault set and the joint guessed 0.1 H up from the hand tip;
 // other failures throw.
-Skeleton estimateSkeleton(const MeshArrays& m, const PartialLandmarks& given, LandmarkFaults& faults) {
+Skeleton estimateSkeleton(const MeshArrays& m, double H, const std::vector<Eigen::Vector3d>& openings,
+                          const PartialLandmarks& given, LandmarkFaults& faults) {
   const auto& Q = *m.positions;
-  const double H = Q.col(1).maxCoeff();
+  // a body cut off at the ankles (its floor lies below it): each leg ends in a stump, open or capped
+  const bool feetless = Q.col(1).minCoeff() > 0.02 * H;
   Skeleton k;
   // torso centre from the section at 0.62 H: the longest loop
   Slab mid = slab(m, 0.62 * H);
@@ -337,6 +396,15 @@ Skeleton estimateSkeleton(const MeshArrays& m, const PartialLandmarks& given, La
       if (t.first > 0.03 * H && t.first < 0.12 * H && (!an || t.second.perimeter < an->second.perimeter)) an = &t;
     if (!an) throw Error(std::string(side > 0 ? "left_ankle" : "right_ankle") + ": no leg section near the floor");
     ankle = an->second.centroid;
+    if (feetless) {
+      // the leg ends where the foot was cut off (the ankle cut): the stump's end, or the opening there when it is
+      // open; the joint 2 cm below it, so that the ankle cut (3 cm above the joint) runs 1 cm inside the end
+      Eigen::Vector3d end = track.back().second.centroid;
+      const Eigen::Vector3d above = track[track.size() * 2 / 3].second.centroid;
+      const Eigen::Vector3d down = (end - above).normalized();
+      if (const int o = openingNear(openings, end, 10.0); o >= 0) end = openings[static_cast<size_t>(o)];
+      ankle = end + 2.0 * down;
+    }
     const double yKnee = ankle.y() + 0.57 * (yCrotch - ankle.y());
     knee = ankle;
     for (const auto& t : track)
@@ -375,10 +443,16 @@ Skeleton estimateSkeleton(const MeshArrays& m, const PartialLandmarks& given, La
       if (yArm[0] > 0 && yArm[1] > 0) break;
     }
   }
+  // an arm held against the torso (no gap to see it join): its armpit is missing, and the other's height stands in
+  // for it to follow the arm
   for (int side = 0; side < 2; ++side)
-    if (yArm[side] < 0)
-      throw Error(std::string(side == 0 ? "left_armpit" : "right_armpit") +
-                  ": the arm never joins the torso (arms must be apart from the body, A- or T-pose)");
+    if (yArm[side] < 0) {
+      const std::string why = std::string(side == 0 ? "left_armpit" : "right_armpit") +
+                              ": the arm never joins the torso (arms must be apart from the body, A- or T-pose)";
+      if (yArm[1 - side] < 0) throw Error(why);
+      faults[static_cast<size_t>(landmarkIndex(side == 0 ? "left_armpit" : "right_armpit"))] = why;
+      yArm[side] = yArm[1 - side];
+    }
   // arms: vertices beyond the torso side, principal axis, hand tip and the narrowest section (wrist)
   for (int side = 0; side < 2; ++side) {
     const double sx = side == 0 ? 1.0 : -1.0;
@@ -413,12 +487,16 @@ Skeleton estimateSkeleton(const MeshArrays& m, const PartialLandmarks& given, La
       if ((p - root).squaredNorm() > (tip - root).squaredNorm()) tip = p;
     const std::vector<ArmSection> track = followArm(m, tip, d, H);
     Eigen::Vector3d wrist = tip;
+    const int opening = openingNear(openings, tip, 0.06 * H);
     if (const auto& gw = given[wname]) {
       // the arm's section nearest the given wrist
       wrist = gw->position;
       double bd = std::numeric_limits<double>::infinity();
       for (const auto& sec : track)
         if ((sec.centre - gw->position).norm() < bd) bd = (sec.centre - gw->position).norm(), wrist = sec.centre;
+    } else if (opening >= 0) {
+      // the arm ends open at the wrist (a body exported without hands): the wrist 1 cm inside the opening
+      wrist = openings[static_cast<size_t>(opening)] - 1.0 * (track.empty() ? d : track.front().axis);
     } else if (const int wb = wristSection(track, H); wb >= 0) {
       wrist = track[static_cast<size_t>(wb)].centre;
     } else {
@@ -555,6 +633,42 @@ Landmark raisedShoulder(const MeshArrays& m, const Skeleton& sk, const Landmark&
   return l;
 }
 
+// The neck points of a body that ends at the neck (exported without its head, open or capped there): the front and
+// back ends of the sagittal section's top (its highest points ahead of and behind the neck's centre, on the
+// body's own faces, not a cap detection added), each taken 1 cm lower down the section, inside the neck's end,
+// so that the neck cut through them runs round the body.
+void headlessNeck(const MeshArrays& m, const Skeleton& sk, int originalFaces, PartialLandmarks& L) {
+  const double sagX = 0.5 * (sk.leftHip.x() + sk.rightHip.x());
+  const Eigen::Vector3d kX = Eigen::Vector3d::UnitX();
+  std::vector<SliceLoop> sag = slice(m, kX, sagX);
+  const int si = loopAround(sag, kX, Eigen::Vector3d(sagX, sk.chest.y(), sk.chest.z()));
+  if (si < 0) throw Error("neck_base: the sagittal plane does not cut the body");
+  const SliceLoop& S = sag[static_cast<size_t>(si)];
+  auto own = [&](size_t i) { return S.where[i].face < originalFaces; };
+  for (int back = 0; back < 2; ++back) {
+    const double sz = back ? -1.0 : 1.0;
+    const char* name = back ? "neck_back" : "neck_base";
+    if (L[name]) continue;
+    double top = -std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < S.points.size(); ++i)
+      if (own(i) && sz * (S.points[i].z() - sk.neck.z()) > 0 && S.points[i].y() > sk.chest.y())
+        top = std::max(top, S.points[i].y());
+    if (!std::isfinite(top)) throw Error(std::string(name) + ": the sagittal section has no top at the neck");
+    size_t best = 0;
+    double bd = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < S.points.size(); ++i)
+      if (own(i) && sz * (S.points[i].z() - sk.neck.z()) > 0 && std::abs(S.points[i].y() - (top - 1.0)) < bd) {
+        bd = std::abs(S.points[i].y() - (top - 1.0));
+        best = i;
+      }
+    if (bd > 1.5) throw Error(std::string(name) + ": the sagittal section does not pass 1 cm under the neck's end");
+    Landmark l;
+    l.position = S.points[best];
+    l.point = S.where[best];
+    L[name] = l;
+  }
+}
+
 } // namespace
 
 void completeAnatomy(const Body& body, Anatomy& a, int icpIterations) {
@@ -565,7 +679,7 @@ void completeAnatomy(const Body& body, Anatomy& a, int icpIterations) {
   auto back = [&](const Eigen::Vector3d& q) { return f.toBody(q); };
   Landmarks L = transformLandmarks(a.landmarks, to);
   Skeleton sk = transformSkeleton(a.skeleton, to);
-  const double H = Q.col(1).maxCoeff();
+  const double H = a.stature > 0 ? a.stature : Q.col(1).maxCoeff();
   VertexGraph g = vertexGraph(body.numVertices(), body.faces());
   a.vertexRegion = labelRegions(m, g, L, sk, H);
   std::vector<CutLoop> cuts = makeCutPlanes(L, sk, H);
@@ -649,14 +763,29 @@ LandmarkSearch searchLandmarks(const Body& body, const AnatomyOptions& options) 
   LandmarkFaults faults;
   PartialLandmarks found; // canonical
   try {
-    detectFrame(body, options, out.frame);
+    // the slices run on the body with its openings capped (a slice breaks at a hole)
+    const CappedBody capped = capOpenings(body);
+    const Body& work = capped.body(body);
+    detectFrame(work, options, out.frame);
     const Frame f = frameOf(out.frame);
-    Eigen::MatrixX3d Q = canonicalPositions(body.positions(), f);
-    MeshArrays m{&Q, &body.faces(), &body.faceAdjacency()};
+    Eigen::MatrixX3d Q = canonicalPositions(work.positions(), f);
+    MeshArrays m{&Q, &work.faces(), &work.faceAdjacency()};
+    const double H = out.frame.stature > 0 ? out.frame.stature : Q.col(1).maxCoeff();
+    std::vector<Eigen::Vector3d> openings;
+    for (const Opening& o : capped.openings) openings.push_back(f.toCanonical(o.centroid));
     found = transformLandmarks(given, [&](const Eigen::Vector3d& p) { return f.toCanonical(p); });
-    Skeleton sk = estimateSkeleton(m, found, faults);
+    Skeleton sk = estimateSkeleton(m, H, openings, found, faults);
     out.skeleton = transformSkeleton(sk, [&](const Eigen::Vector3d& q) { return f.toBody(q); });
     if (!found.complete()) {
+      // a body that ends at the neck: its neck points at the end (the neck's narrowest section is its end there)
+      if (Q.col(1).maxCoeff() < 0.95 * H) {
+        try {
+          headlessNeck(m, sk, capped.originalFaces, found);
+        } catch (const Error& e) {
+          for (const char* n : {"neck_base", "neck_back"})
+            if (!found[n]) faults[static_cast<size_t>(landmarkIndex(n))] = e.what();
+        }
+      }
       findLandmarks(m, sk, found, faults);
       // a raised arm (T-pose): the highest point of the gap is out along the arm's underside; take the corner,
       // and the shoulder point above it (the top contour does not turn down at the shoulder)
@@ -685,6 +814,17 @@ LandmarkSearch searchLandmarks(const Body& body, const AnatomyOptions& options) 
       }
     }
     found = transformLandmarks(found, [&](const Eigen::Vector3d& q) { return f.toBody(q); });
+    // a landmark found on a cap goes to the nearest point of the body itself
+    if (capped.capped) {
+      std::optional<FaceBvh> bvh;
+      for (auto& l : found.at) {
+        if (!l || l->point.face < capped.originalFaces) continue;
+        if (!bvh) bvh.emplace(body);
+        const ClosestPoint c = bvh->closestPoint(l->position);
+        l->point = c.point;
+        l->position = c.position;
+      }
+    }
   } catch (const Error& e) {
     out.error = e.what();
     found = given;

@@ -191,6 +191,7 @@ GarmentDomain makeGarmentDomain(const Body& body, const Anatomy& anatomy, Garmen
   a.front = anatomy.front;
   a.left = anatomy.left;
   a.floor = anatomy.floor;
+  a.stature = anatomy.stature;
   a.skeleton = anatomy.skeleton;
   a.sagittalPlane = anatomy.sagittalPlane;
   a.shoulderWidth = anatomy.shoulderWidth;

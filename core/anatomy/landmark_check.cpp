@@ -49,8 +49,9 @@ std::vector<LandmarkCheck> checkLandmarks(const Body& body, const Anatomy& frame
                                           const LandmarkRanges& r) {
   const Frame f = frameOf(frame);
   const Eigen::MatrixX3d Q = canonicalPositions(body.positions(), f);
-  const double H = Q.col(1).maxCoeff() - Q.col(1).minCoeff();
-  const double floorY = Q.col(1).minCoeff();
+  // the stature, and the floor it stands on (below the body when it comes without feet: the frame's origin)
+  const double H = frame.stature > 0 ? frame.stature : Q.col(1).maxCoeff() - Q.col(1).minCoeff();
+  const double floorY = frame.stature > 0 ? 0.0 : Q.col(1).minCoeff();
   // canonical positions of the known landmarks
   std::map<std::string, Eigen::Vector3d> L;
   for (const auto& n : landmarkNames())

@@ -2,7 +2,8 @@
 // Plausibility of a body's landmarks against its height, and a confidence per landmark. A landmark outside its
 // range is a failure: detectAnatomy throws an Error naming it rather than building regions, cuts and D_s on it.
 //
-// Ranges (fractions of the height H, in the body's frame: up from the floor, left of the sagittal midline):
+// Ranges (fractions of the height H, in the body's frame: up from the floor, left of the sagittal midline; H is the
+// frame's stature when it has one, a body without head or feet, else the body's extent along up):
 // - shoulder width D_s 0.18-0.27 H; shoulder points 0.70-0.92 H up, each on its own side;
 // - crotch 0.40-0.52 H up; neck base and neck back 0.76-0.92 H up;
 // - armpits below the shoulder point of their side and above the chest line (0.68 H: the bust point lies at

@@ -32,10 +32,11 @@ std::string point(const Eigen::Vector3d& p) {
 
 TEST(GuiAnatomy, PlacedLandmarkCompletesTheAnatomy) {
   if (!test::onPath("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed";
-  // The default body without its left hand (the stump capped), as a tool that exports no hands would give it: the
-  // left arm does not narrow before its end, so the left wrist is not found; everything else is.
+  // The default body with its left hand replaced by a 6 cm cone, as a low-poly base mesh may end an arm: the left
+  // arm neither narrows before its end nor ends in a flat stump, so the left wrist is not found; everything else is.
   const DefaultBody& d = test::defaultBody();
-  const Body body = test::withoutRegions(d.body, d.anatomy.vertexRegion, {Region::LeftHand}, true, "no_left_hand");
+  const Body body =
+      test::withoutRegions(d.body, d.anatomy.vertexRegion, {Region::LeftHand}, true, "left_hand_cone", 6.0);
   const std::string obj = test::outputPath("gui_anatomy_no_left_hand.obj");
   saveObj(body, obj);
   const std::string png = test::outputPath("gui_anatomy_placed.png");

@@ -69,14 +69,16 @@ inline std::vector<double> armRootDistance(const Body& b, const std::vector<Regi
   return d;
 }
 
-// Each arm turned about its shoulder joint (about the front axis) until the shoulder -> wrist axis is `degrees`
-// from hanging straight down (90 = T-pose). The weight ramps smoothly from 0 at the arm's boundary with the torso
-// to 1 at `ramp` cm into the arm (along the surface); the angle is blended, so the arm keeps its girth while the
+// Each arm (or one) turned about its shoulder joint (about the front axis) until the shoulder -> wrist axis is
+// `degrees` from hanging straight down (90 = T-pose). The weight ramps smoothly from 0 at the arm's boundary with the
+// torso to 1 at `ramp` cm into the arm (along the surface); the angle is blended, so the arm keeps its girth while the
 // armpit opens or closes. The landmarks ride along as surface points.
-inline BodyVariant armsAt(const Body& b, const Anatomy& anatomy, double degrees, double ramp = 12.0) {
+// `sides`: 1 the left arm only, 2 the right arm only, 3 both.
+inline BodyVariant armsAt(const Body& b, const Anatomy& anatomy, double degrees, double ramp = 12.0, int sides = 3) {
   const auto& reg = anatomy.vertexRegion;
   Eigen::MatrixX3d P = b.positions();
   for (int side = 0; side < 2; ++side) {
+    if (!(sides & (1 << side))) continue;
     const bool left = side == 0;
     const Eigen::Vector3d js = left ? anatomy.skeleton.leftShoulder : anatomy.skeleton.rightShoulder;
     const Eigen::Vector3d wr = left ? anatomy.skeleton.leftWrist : anatomy.skeleton.rightWrist;
@@ -208,9 +210,10 @@ inline Body subdivided(const Body& b, int n) {
 
 // The body without the vertices of the `removed` level-3 regions (`regions`: one per vertex), as a tool that exports
 // no hands or feet, or a body cut at the neck, would hand it over. Each hole left is closed by a fan around its
-// centroid when `close` (a capped stump), else left open (a boundary loop).
+// centroid when `close` (a capped stump), else left open (a boundary loop). `capHeight` > 0 raises each cap's centre
+// that far towards where the removed part was (a cone, as some low-poly base meshes end their limbs).
 inline Body withoutRegions(const Body& b, const std::vector<Region>& regions, const std::vector<Region>& removed,
-                           bool close, const std::string& tag) {
+                           bool close, const std::string& tag, double capHeight = 0.0) {
   auto gone = [&](int v) {
     return std::find(removed.begin(), removed.end(), regions[static_cast<size_t>(v)]) != removed.end();
   };
@@ -239,7 +242,16 @@ inline Body withoutRegions(const Body& b, const std::vector<Region>& regions, co
       }
       Eigen::Vector3d c = Eigen::Vector3d::Zero();
       for (int v : loop) c += pts[static_cast<size_t>(v)];
-      pts.push_back(c / static_cast<double>(loop.size()));
+      c /= static_cast<double>(loop.size());
+      if (capHeight > 0) {
+        // towards the nearest removed vertex's side: the mean of the removed vertices within 25 cm
+        Eigen::Vector3d g = Eigen::Vector3d::Zero();
+        int n = 0;
+        for (int v = 0; v < b.numVertices(); ++v)
+          if (gone(v) && (pts[static_cast<size_t>(v)] - c).norm() < 25.0) g += pts[static_cast<size_t>(v)], ++n;
+        if (n > 0) c += capHeight * (g / n - c).normalized();
+      }
+      pts.push_back(c);
       const int ci = static_cast<int>(pts.size()) - 1;
       for (size_t k = 0; k < loop.size(); ++k) faces.emplace_back(loop[(k + 1) % loop.size()], loop[k], ci);
     }

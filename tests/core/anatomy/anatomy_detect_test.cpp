@@ -263,12 +263,14 @@ TEST(AnatomyDetect, PartialLandmarksJson) {
   EXPECT_THROW(readLandmarkPositions(path), InputError);
 }
 
-// A body without its left hand (capped stump): the arm does not narrow before its end, so the left wrist is missing
-// with the reason, and every other landmark is still found (within 3 cm of the generator's) and plausible. Given by
-// hand, the wrist completes the anatomy: detection keeps it and finds the rest.
+// A body whose left hand is a cone (the stump capped by a 6 cm cone, as a low-poly base mesh may end an arm): the arm
+// neither narrows before its end nor ends in a flat stump, so the left wrist is missing with the reason, and every
+// other landmark is still found (within 3 cm of the generator's) and plausible. Given by hand, the wrist completes the
+// anatomy: detection keeps it and finds the rest. (A flat stump, capped or open, is detected: the variants test.)
 TEST(AnatomyDetect, GivenLandmarkCompletesAFailedDetection) {
   const DefaultBody& src = test::defaultBody();
-  const Body body = test::withoutRegions(src.body, src.anatomy.vertexRegion, {Region::LeftHand}, true, "no_left_hand");
+  const Body body =
+      test::withoutRegions(src.body, src.anatomy.vertexRegion, {Region::LeftHand}, true, "left_hand_cone", 6.0);
   const LandmarkSearch s = searchLandmarks(body);
   ASSERT_TRUE(s.error.empty()) << s.error;
   for (const LandmarkStatus& st : s.status) {
