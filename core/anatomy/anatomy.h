@@ -165,7 +165,7 @@ struct Anatomy {
 
 struct AnatomyOptions {
   // Up axis in body coordinates; unset = detect: the longest bounding-box axis, unless another extent is within
-  // 20 % of it (a T-pose span), then the axis whose two ends slice differently (two legs against one head/trunk);
+  // 40 % of it (a T-pose span), then the axis whose two ends slice differently (two legs against one head/trunk);
   // the bottom is the end cut into two pieces. Throws Error naming "orientation" when nothing decides.
   std::optional<Eigen::Vector3d> up;
   // Facing direction; unset = detect: the feet point forward; without feet (or when they do not tell), the calves

@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -103,7 +105,8 @@ void detectFrame(const Body& body, const AnatomyOptions& opt, Anatomy& a) {
     up = opt.up->normalized();
   } else {
     // The longest bounding-box axis: a standing body is taller than its arm span in an A-pose, but a T-pose span
-    // is about the height, often longer. Among the axes within 20 % of the longest the up axis is the one whose
+    // is about the height, often longer (and a body without head and feet is 0.8 of its height: the span then
+    // outreaches it by a third). Among the axes within 40 % of the longest the up axis is the one whose
     // ends differ: slices at 6 to 30 % of the extent from either end cut two legs at the bottom but the head,
     // neck or trunk at the top, while along a T-pose span they cut an arm at either end. Ears, fingers or a
     // raised arm change a count at one level or two; distinct ends differ at half the levels or more. The
@@ -122,7 +125,7 @@ void detectFrame(const Body& body, const AnatomyOptions& opt, Anatomy& a) {
     ext.maxCoeff(&ax);
     std::string rivals;
     for (int k = 0; k < 3; ++k)
-      if (k != ax && ext[k] >= 0.8 * ext[ax]) rivals += "XYZ"[k];
+      if (k != ax && ext[k] >= 0.6 * ext[ax]) rivals += "XYZ"[k];
     if (!rivals.empty() && levelsDiffering(ax) < 3) {
       int pick = -1, best = 2;
       for (char c : rivals) {
@@ -134,7 +137,7 @@ void detectFrame(const Body& body, const AnatomyOptions& opt, Anatomy& a) {
       }
       if (pick < 0)
         throw Error(std::string("orientation: the body's ") + "XYZ"[ax] + " and " + rivals +
-                    " extents are within 20 % and none has distinct ends (two legs at one, the head at the other; " +
+                    " extents are within 40 % and none has distinct ends (two legs at one, the head at the other; " +
                     "pass AnatomyOptions::up)");
       ax = pick;
     }

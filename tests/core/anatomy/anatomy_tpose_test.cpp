@@ -390,7 +390,7 @@ TEST(AnatomyTPoseReal, SharedRealBodyRaised) {
   EXPECT_EQ(countBoundaryLoops(d.surface), 5);
 }
 
-// A shape with no distinct ends along extents within 20 % of each other (a ball): the loader keeps the longest
+// A shape with no distinct ends along extents within 40 % of each other (a ball): the loader keeps the longest
 // with a warning, detection says it cannot orient the body.
 TEST(AnatomyTPoseAmbiguity, NoDistinctEndsIsReported) {
   Body ball = makeSphere(20.0, 2.0);

@@ -1,6 +1,9 @@
 // Anatomy detection on generated bodies handed over as other tools would: arms re-posed from 20 degrees to a T-pose,
 // rotated to other axis conventions (facing -Z or +X, Z up), decimated to a 5 cm base mesh or subdivided to 0.3 cm
-// and then remeshed to the work scale as a loaded body is (LoadOptions::remeshToWorkScale), male and female. Every
+// and then remeshed to the work scale as a loaded body is (LoadOptions::remeshToWorkScale), male and female; cut
+// open or capped at the neck, wrists or ankles (without head, hands or feet), and the shared real bodies so cut
+// (their landmarks detected whole are the reference; skipped when absent), whose full-suit domains must still
+// have their 5 loops. Every
 // landmark must come back within 3 cm of where the generator put it (carried through the variant) and pass the
 // plausibility checks against the body's height; corrupted landmarks must fail with an error naming them.
 //
@@ -8,7 +11,9 @@
 // the re-posing, decimation, subdivision and remeshing take most of its time.
 #include "core/anatomy/anatomy.h"
 #include "core/anatomy/anatomy_report.h"
+#include "core/anatomy/garment_domain.h"
 #include "core/anatomy/landmark_check.h"
+#include "core/mesh/mesh_loader.h"
 #include "core/mesh/remesh.h"
 #include "core/util/error.h"
 #include "support/bodies.h"
@@ -18,8 +23,11 @@
 
 #include <cctype>
 #include <cstdio>
+#include <fstream>
 #include <functional>
+#include <initializer_list>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,16 +56,43 @@ struct Case {
   std::string name;
   test::BodyVariant variant;
   Eigen::Vector3d up, front; // the body's frame after the rotation
+  bool open = false;         // cut open or capped somewhere: the full-suit domain is checked too
+  bool skip = false;         // a shared real body that is absent
 };
 
 // The variants in the order cases() builds them (test names without building anything).
 const std::vector<std::string>& caseNames() {
-  static const std::vector<std::string> n = {"male_arms20_facing_-z",          "male_arms60_z_up",
-                                             "male_tpose_facing_+x",           "male_decimated_5cm_remeshed",
-                                             "female_arms30_facing_-z",        "female_arms45_z_up",
-                                             "female_tpose_z_up_facing_+x",    "female_decimated_5cm_remeshed",
-                                             "male_subdivided_0.3cm_remeshed", "female_decimated_5cm_kept"};
+  static const std::vector<std::string> n = {
+      "male_arms20_facing_-z", "male_arms60_z_up", "male_tpose_facing_+x", "male_decimated_5cm_remeshed",
+      "female_arms30_facing_-z", "female_arms45_z_up", "female_tpose_z_up_facing_+x", "female_decimated_5cm_remeshed",
+      "male_subdivided_0.3cm_remeshed", "female_decimated_5cm_kept",
+      // cut open (or capped) where a tool leaves a part off
+      "male_feet_open_facing_-z", "female_feet_capped_z_up", "male_tpose_neck_open_facing_+x",
+      "female_arms30_wrists_open", "male_hands_capped_z_up_facing_+x", "female_tpose_head_hands_feet_open",
+      // the shared real bodies (skipped when absent), cut open the same way
+      "real_a_pose_head_hands_feet_open", "real_t_pose_neck_feet_open_z_up"};
   return n;
+}
+
+const std::vector<Region> kHead = {Region::Head, Region::Neck}, kHands = {Region::LeftHand, Region::RightHand},
+                          kFeet = {Region::LeftFoot, Region::RightFoot};
+std::vector<Region> join(std::initializer_list<std::vector<Region>> parts) {
+  std::vector<Region> out;
+  for (const auto& p : parts) out.insert(out.end(), p.begin(), p.end());
+  return out;
+}
+
+struct RealBody {
+  Body body;
+  Anatomy anatomy;
+};
+// The shared real body at `file` (../shared/bodies) and its anatomy, or nothing when absent.
+std::optional<RealBody> realBody(const std::string& file) {
+  const std::string path = std::string(STYLEVO_SHARED_BODIES_DIR) + "/" + file;
+  if (!std::ifstream(path).good()) return std::nullopt;
+  LoadedBody l = loadBody(path);
+  Anatomy a = detectAnatomy(l.body);
+  return RealBody{std::move(l.body), std::move(a)};
 }
 
 // Every variant, built on first use.
@@ -90,6 +125,39 @@ const std::vector<Case>& cases() {
         {test::decimated(test::testBody(BodyPreset::Female).body, 850),
          test::testBody(BodyPreset::Female).anatomy.landmarks},
         zUp);
+    // the body without some of its parts (cut off along the generator's own cut loops), open or capped flat
+    auto cut = [&](const std::string& name, const Anatomy& src, const test::BodyVariant& b,
+                   const std::vector<Region>& removed, bool capped, const Eigen::Matrix3d& R) {
+      add(name, {test::withoutRegions(b.body, src.vertexRegion, removed, capped, name), b.landmarks}, R);
+      v.back().open = true;
+    };
+    const DefaultBody& female = test::testBody(BodyPreset::Female);
+    const test::BodyVariant maleAsIs{male.body.copy(), male.anatomy.landmarks},
+        femaleAsIs{female.body.copy(), female.anatomy.landmarks};
+    cut("male_feet_open_facing_-z", male.anatomy, maleAsIs, kFeet, false, faceMinusZ);
+    cut("female_feet_capped_z_up", female.anatomy, femaleAsIs, kFeet, true, zUp);
+    cut("male_tpose_neck_open_facing_+x", male.anatomy, test::armsAt(male.body, male.anatomy, 90.0), kHead, false,
+        facePlusX);
+    cut("female_arms30_wrists_open", female.anatomy, test::armsAt(female.body, female.anatomy, 30.0), kHands, false,
+        Eigen::Matrix3d::Identity());
+    cut("male_hands_capped_z_up_facing_+x", male.anatomy, maleAsIs, kHands, true, zUpFacePlusX);
+    cut("female_tpose_head_hands_feet_open", female.anatomy, test::armsAt(female.body, female.anatomy, 90.0),
+        join({kHead, kHands, kFeet}), false, Eigen::Matrix3d::Identity());
+    // the real bodies: the landmarks detected on them whole are the reference
+    int real = 0;
+    for (const char* file : {"garmentcode_mean_male.obj", "garmentcode_mean_all_tpose.obj"}) {
+      const std::string name = caseNames()[v.size()];
+      if (std::optional<RealBody> r = realBody(file)) {
+        const test::BodyVariant whole{r->body.copy(), r->anatomy.landmarks};
+        if (real == 0)
+          cut(name, r->anatomy, whole, join({kHead, kHands, kFeet}), false, Eigen::Matrix3d::Identity());
+        else
+          cut(name, r->anatomy, whole, join({kHead, kFeet}), false, zUp);
+      } else {
+        v.push_back({name, {male.body.copy(), male.anatomy.landmarks}, Y, Z, true, true});
+      }
+      ++real;
+    }
     return v;
   }();
   return all;
@@ -102,6 +170,7 @@ TEST_P(AnatomyVariants, LandmarksComeBackPlausible) {
   ASSERT_EQ(c.name, caseNames()[static_cast<size_t>(GetParam())]);
   SCOPED_TRACE(c.name);
   const Body& b = c.variant.body;
+  if (c.skip) GTEST_SKIP() << "../shared/bodies is absent";
   Anatomy a;
   ASSERT_NO_THROW(a = detectAnatomy(b)) << c.name;
   EXPECT_GT(a.up.dot(c.up), 0.99);
@@ -124,13 +193,25 @@ TEST_P(AnatomyVariants, LandmarksComeBackPlausible) {
   const double H = (b.positions() * a.up).maxCoeff() - (b.positions() * a.up).minCoeff();
   const double dsWant = (c.variant.landmarks.leftShoulder.position - c.variant.landmarks.rightShoulder.position).norm();
   EXPECT_NEAR(a.shoulderWidth, dsWant, 3.0);
-  EXPECT_GT(a.shoulderWidth, 0.18 * H);
-  EXPECT_LT(a.shoulderWidth, 0.27 * H);
-  std::printf("%-34s %6d vertices, mean edge %.2f cm: worst landmark %.2f cm, lowest confidence %.2f, D_s %.1f cm\n",
-              c.name.c_str(), b.numVertices(), b.meanEdgeLength(), worst, lowest, a.shoulderWidth);
+  const double stature = a.stature > 0 ? a.stature : H; // a body without head or feet: its estimated stature
+  EXPECT_GT(a.shoulderWidth, 0.18 * stature);
+  EXPECT_LT(a.shoulderWidth, 0.27 * stature);
+  // a body cut open: the garment domain's cuts run inside its openings (the full suit's 5 loops, not the holes)
+  int loops = -1;
+  if (c.open) {
+    try {
+      loops = countBoundaryLoops(makeGarmentDomain(b, a, GarmentKind::FullSuit).surface);
+    } catch (const Error& e) {
+      ADD_FAILURE() << e.what();
+    }
+    EXPECT_EQ(loops, 5);
+  }
+  std::printf("%-38s %6d vertices, mean edge %.2f cm: worst landmark %.2f cm, lowest confidence %.2f, D_s %.1f cm, "
+              "stature %.1f cm, domain loops %d\n",
+              c.name.c_str(), b.numVertices(), b.meanEdgeLength(), worst, lowest, a.shoulderWidth, stature, loops);
 }
 
-INSTANTIATE_TEST_SUITE_P(Bodies, AnatomyVariants, ::testing::Range(0, 10), [](const ::testing::TestParamInfo<int>& i) {
+INSTANTIATE_TEST_SUITE_P(Bodies, AnatomyVariants, ::testing::Range(0, 18), [](const ::testing::TestParamInfo<int>& i) {
   std::string n = caseNames()[static_cast<size_t>(i.param)];
   for (char& ch : n)
     if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
