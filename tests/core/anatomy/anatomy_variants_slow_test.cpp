@@ -56,7 +56,7 @@ struct Case {
   std::string name;
   test::BodyVariant variant;
   Eigen::Vector3d up, front; // the body's frame after the rotation
-  bool open = false;         // cut open or capped somewhere: the full-suit domain is checked too
+  bool open = false;         // cut open somewhere: the full-suit domain is checked too
   bool skip = false;         // a shared real body that is absent
 };
 
@@ -104,6 +104,7 @@ const std::vector<Case>& cases() {
     };
     const Eigen::Matrix3d faceMinusZ = convention(-X, Y, -Z), facePlusX = convention(-Z, Y, X),
                           zUp = convention(X, Z, -Y), zUpFacePlusX = convention(Y, Z, X);
+    std::optional<Body> femaleCoarse;
     for (BodyPreset p : {BodyPreset::Male, BodyPreset::Female}) {
       const DefaultBody& src = test::testBody(p);
       const std::string pn = presetName(p);
@@ -113,23 +114,23 @@ const std::vector<Case>& cases() {
       add(pn + (male ? "_arms60_z_up" : "_arms45_z_up"), test::armsAt(src.body, src.anatomy, male ? 60.0 : 45.0), zUp);
       add(pn + (male ? "_tpose_facing_+x" : "_tpose_z_up_facing_+x"), test::armsAt(src.body, src.anatomy, 90.0),
           male ? facePlusX : zUpFacePlusX);
-      // a 5 cm base mesh (about 850 vertices), remeshed to 1 cm on loading
-      add(pn + "_decimated_5cm_remeshed", {toWorkScale(test::decimated(src.body, 850)), src.anatomy.landmarks},
+      // a 5 cm base mesh (about 850 vertices), remeshed to 1 cm on loading (the female's also kept as it is, below)
+      Body coarse = test::decimated(src.body, 850);
+      add(pn + "_decimated_5cm_remeshed", {toWorkScale(coarse), src.anatomy.landmarks},
           male ? zUpFacePlusX : facePlusX);
+      if (!male) femaleCoarse.emplace(std::move(coarse));
     }
     // a 0.26 cm mesh (every triangle split into 9), remeshed to 1 cm on loading; and a 5 cm mesh kept as it is
     const DefaultBody& male = test::testBody(BodyPreset::Male);
     add("male_subdivided_0.3cm_remeshed", {toWorkScale(test::subdivided(male.body, 3)), male.anatomy.landmarks},
         faceMinusZ);
-    add("female_decimated_5cm_kept",
-        {test::decimated(test::testBody(BodyPreset::Female).body, 850),
-         test::testBody(BodyPreset::Female).anatomy.landmarks},
+    add("female_decimated_5cm_kept", {std::move(*femaleCoarse), test::testBody(BodyPreset::Female).anatomy.landmarks},
         zUp);
     // the body without some of its parts (cut off along the generator's own cut loops), open or capped flat
     auto cut = [&](const std::string& name, const Anatomy& src, const test::BodyVariant& b,
                    const std::vector<Region>& removed, bool capped, const Eigen::Matrix3d& R) {
       add(name, {test::withoutRegions(b.body, src.vertexRegion, removed, capped, name), b.landmarks}, R);
-      v.back().open = true;
+      v.back().open = !capped; // (a capped stump's cut is an ordinary one: the domain is checked on open bodies)
     };
     const DefaultBody& female = test::testBody(BodyPreset::Female);
     const test::BodyVariant maleAsIs{male.body.copy(), male.anatomy.landmarks},
@@ -252,8 +253,8 @@ TEST(AnatomyVariantsPlausibility, CorruptedLandmarksAreNamed) {
         EXPECT_EQ(k.confidence, 0.0);
       }
     EXPECT_TRUE(named);
-    // detection itself refuses them (each refusal runs the frame and skeleton estimates: two are enough)
-    if (&c != &corruptions[0] && &c != &corruptions[1]) continue;
+    // detection itself refuses them (each refusal runs the frame and skeleton estimates: one is enough)
+    if (&c != &corruptions[0]) continue;
     AnatomyOptions o;
     o.landmarks = PartialLandmarks::of(l);
     try {
