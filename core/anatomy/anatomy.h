@@ -173,7 +173,9 @@ struct AnatomyOptions {
   std::optional<Eigen::Vector3d> front;
   // Given landmarks (a landmarks JSON, placed by hand in the app's Anatomy panel): used instead of detecting them, and
   // guiding the detection of the others (the crotch and armpit heights, the wrist section of the arm); the rest are
-  // detected. All given: nothing is detected.
+  // detected. All given: nothing is detected. They also orient the body when up / front are unset: up from the crotch
+  // to a neck point, the front from the neck back to the neck base or from a right landmark to its left one (a body
+  // whose shape does not tell its orientation is completed by placing those).
   PartialLandmarks landmarks;
   int icpIterations = 5; // sagittal plane refinement steps (reflect, closest point, refit)
   // Check every landmark (detected or given) against the body's height (landmark_check.h) and throw an Error naming

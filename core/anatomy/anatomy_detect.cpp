@@ -88,7 +88,33 @@ Eigen::Vector3d snapAxis(Eigen::Vector3d v) {
   return v;
 }
 
-// Up, front, left of the body in its own coordinates.
+// The up axis the given landmarks tell (placed by hand, a landmarks JSON): from the crotch to a neck point.
+std::optional<Eigen::Vector3d> givenUp(const PartialLandmarks& L) {
+  for (const char* n : {"neck_base", "neck_back"})
+    if (L["crotch"] && L[n] && (L[n]->position - L["crotch"]->position).norm() > 10.0)
+      return snapAxis(L[n]->position - L["crotch"]->position);
+  return std::nullopt;
+}
+
+// The front the given landmarks tell: from the neck back to the neck base, or from a right landmark to its left one
+// turned a quarter about up (left = up x front), horizontal.
+std::optional<Eigen::Vector3d> givenFront(const PartialLandmarks& L, const Eigen::Vector3d& up) {
+  auto horizontal = [&](Eigen::Vector3d d) { return Eigen::Vector3d(d - d.dot(up) * up); };
+  if (L["neck_base"] && L["neck_back"]) {
+    const Eigen::Vector3d d = horizontal(L["neck_base"]->position - L["neck_back"]->position);
+    if (d.norm() > 3.0) return snapAxis(d);
+  }
+  for (const char* kind : {"shoulder", "armpit", "wrist", "ankle"}) {
+    const auto &l = L[std::string("left_") + kind], &r = L[std::string("right_") + kind];
+    if (!l || !r) continue;
+    const Eigen::Vector3d d = horizontal(l->position - r->position);
+    if (d.norm() > 5.0) return snapAxis(d.normalized().cross(up));
+  }
+  return std::nullopt;
+}
+
+// Up, front, left of the body in its own coordinates. Given landmarks decide what they tell (givenUp, givenFront)
+// before the body's shape is asked.
 void detectFrame(const Body& body, const AnatomyOptions& opt, Anatomy& a) {
   const auto& P = body.positions();
   const auto& F = body.faces();
@@ -103,6 +129,8 @@ void detectFrame(const Body& body, const AnatomyOptions& opt, Anatomy& a) {
   Eigen::Vector3d up;
   if (opt.up) {
     up = opt.up->normalized();
+  } else if (const auto g = givenUp(opt.landmarks)) {
+    up = *g;
   } else {
     // The longest bounding-box axis: a standing body is taller than its arm span in an A-pose, but a T-pose span
     // is about the height, often longer (and a body without head and feet is 0.8 of its height: the span then
@@ -204,6 +232,8 @@ void detectFrame(const Body& body, const AnatomyOptions& opt, Anatomy& a) {
   Eigen::Vector3d front;
   if (opt.front) {
     front = (*opt.front - opt.front->dot(up) * up).normalized();
+  } else if (const auto g = givenFront(opt.landmarks, up)) {
+    front = (*g - g->dot(up) * up).normalized();
   } else {
     // mean depth of the vertices near the midline in a band of heights (fractions of the stature above the floor)
     auto band = [&](double from, double to, double halfWidth) {
@@ -693,6 +723,21 @@ void completeAnatomy(const Body& body, Anatomy& a, int icpIterations) {
     c.plane[3] = -nb.dot(anchor);
     c.anchor = anchor;
     c.edgeLoop.clear();
+  }
+  // A cut at an opening (a neck point placed on the rim of a body open at the neck): moved towards the garment until
+  // the whole rim lies 1 cm beyond it, so that its section runs round the body
+  if (body.hasBoundary()) {
+    const CappedBody capped = capOpenings(body);
+    for (auto& c : cuts)
+      for (const Opening& o : capped.openings) {
+        if ((o.centroid - c.anchor).norm() > 0.12 * H) continue;
+        double beyond = -std::numeric_limits<double>::infinity();
+        for (int v : o.loop)
+          beyond = std::max(beyond, c.plane.head<3>().dot(body.positions().row(v).transpose()) + c.plane[3]);
+        if (beyond <= -1.0) continue;
+        c.plane[3] -= beyond + 1.0;
+        c.anchor += (beyond + 1.0) * c.plane.head<3>();
+      }
   }
   a.cuts = cuts;
   a.shoulderWidth = (L.leftShoulder.position - L.rightShoulder.position).norm();

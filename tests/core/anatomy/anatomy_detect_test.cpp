@@ -4,6 +4,7 @@
 #include "core/anatomy/anatomy.h"
 #include "core/anatomy/anatomy_report.h"
 #include "core/anatomy/garment_domain.h"
+#include "core/mesh/bvh.h"
 #include "core/mesh/mesh_loader.h"
 #include "core/mesh/primitives.h"
 #include "core/util/error.h"
@@ -15,6 +16,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <random>
@@ -300,6 +302,46 @@ TEST(AnatomyDetect, GivenLandmarkCompletesAFailedDetection) {
   EXPECT_LT((a.landmarks.leftWrist.position - src.anatomy.landmarks.leftWrist.position).norm(), 1e-6);
   const GarmentDomain dom = makeGarmentDomain(body, a, GarmentKind::FullSuit);
   EXPECT_EQ(countBoundaryLoops(dom.surface), 5);
+}
+
+// A body whose shape does not tell its front: without head and feet (cut open at the neck and ankles), and leaning
+// forward 2 degrees, so that its calves no longer lie behind its thighs' line. Detection says it cannot orient the
+// body; the neck points placed by hand tell the front (from the neck back to the neck base), and the rest is found.
+TEST(AnatomyDetect, PlacedNeckPointsOrientABodyWhoseShapeDoesNot) {
+  const DefaultBody& src = test::defaultBody();
+  const Body open =
+      test::withoutRegions(src.body, src.anatomy.vertexRegion,
+                           {Region::Head, Region::Neck, Region::LeftFoot, Region::RightFoot}, false, "no_head_no_feet");
+  const double lean = std::tan(2.0 * M_PI / 180.0);
+  auto leaning = [&](Eigen::Vector3d p) {
+    p.z() -= lean * p.y();
+    return p;
+  };
+  Eigen::MatrixX3d P = open.positions();
+  for (int i = 0; i < P.rows(); ++i) P.row(i) = leaning(P.row(i).transpose()).transpose();
+  const Body body = open.withPositions(P, "leaning");
+  try {
+    detectAnatomy(body);
+    FAIL() << "expected the orientation to fail";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("orientation"), std::string::npos) << e.what();
+  }
+  AnatomyOptions o;
+  for (const char* n : {"neck_base", "neck_back"}) {
+    Landmark l;
+    l.position = leaning(landmarkByName(src.anatomy.landmarks, n).position);
+    l.point = FaceBvh(body).closestPoint(l.position).point;
+    o.landmarks[n] = l;
+  }
+  const Anatomy a = detectAnatomy(body, o);
+  EXPECT_GT(a.front.dot(Eigen::Vector3d::UnitZ()), 0.99);
+  EXPECT_GT(a.up.dot(Eigen::Vector3d::UnitY()), 0.99);
+  for (const auto& n : landmarkNames())
+    EXPECT_LT(
+        (landmarkByName(a.landmarks, n).position - leaning(landmarkByName(src.anatomy.landmarks, n).position)).norm(),
+        3.0)
+        << n;
+  EXPECT_EQ(countBoundaryLoops(makeGarmentDomain(body, a, GarmentKind::FullSuit).surface), 5);
 }
 
 TEST(AnatomyDetect, FailureNamesTheLandmark) {
