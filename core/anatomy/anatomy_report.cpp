@@ -21,7 +21,10 @@ BodyMeasurements measureBody(const Body& body, const Anatomy& anatomy) {
   Landmarks l = transformLandmarks(anatomy.landmarks, to);
   Skeleton s = transformSkeleton(anatomy.skeleton, to);
   MeshArrays m{&Q, &body.faces(), &body.faceAdjacency()};
-  return measureCanonical(m, l, s);
+  BodyMeasurements out = measureCanonical(m, l, s);
+  // a body without head or feet: its standing height is the stature estimated for it, not its extent
+  if (anatomy.stature > 0) out.height = anatomy.stature;
+  return out;
 }
 
 double tapeGirth(const Body& body, const Eigen::Vector3d& up, const Eigen::Vector3d& point) {
@@ -52,6 +55,8 @@ nlohmann::json anatomyReportJson(const Body& body, const Anatomy& anatomy) {
       areas[regionName(anatomy.vertexRegion[static_cast<size_t>(v)])] += body.vertexAreas()[v];
   j["region_areas_cm2"] = areas;
   j["shoulder_width_cm"] = anatomy.shoulderWidth;
+  // the height estimated (a body without head or feet: Anatomy::stature) rather than measured
+  j["height_estimated"] = anatomy.stature > 0;
   const auto& sp = anatomy.sagittalPlane;
   j["sagittal_plane"] = {sp[0], sp[1], sp[2], sp[3]};
   auto len = [&](const SurfacePolyline& l) {

@@ -9,8 +9,9 @@
 
 namespace stylevo {
 
-// Measure with the definitions in body_measurements.h (preset field left as the default). Throws Error naming
-// the measurement when its slice cannot be found.
+// Measure with the definitions in body_measurements.h (preset field left as the default); the height of a body without
+// head or feet is its estimated stature (Anatomy::stature). Throws Error naming the measurement when its slice cannot
+// be found.
 BodyMeasurements measureBody(const Body& body, const Anatomy& anatomy);
 
 // Tape girth: the convex-hull length of the slice loop of `body` by the plane through `point` perpendicular to
