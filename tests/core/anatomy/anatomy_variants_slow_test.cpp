@@ -104,7 +104,7 @@ const std::vector<Case>& cases() {
     };
     const Eigen::Matrix3d faceMinusZ = convention(-X, Y, -Z), facePlusX = convention(-Z, Y, X),
                           zUp = convention(X, Z, -Y), zUpFacePlusX = convention(Y, Z, X);
-    std::optional<Body> femaleCoarse;
+    std::optional<Body> femaleCoarse, maleWork;
     for (BodyPreset p : {BodyPreset::Male, BodyPreset::Female}) {
       const DefaultBody& src = test::testBody(p);
       const std::string pn = presetName(p);
@@ -116,13 +116,15 @@ const std::vector<Case>& cases() {
           male ? facePlusX : zUpFacePlusX);
       // a 5 cm base mesh (about 850 vertices), remeshed to 1 cm on loading (the female's also kept as it is, below)
       Body coarse = test::decimated(src.body, 850);
-      add(pn + "_decimated_5cm_remeshed", {toWorkScale(coarse), src.anatomy.landmarks},
-          male ? zUpFacePlusX : facePlusX);
+      Body work = toWorkScale(coarse);
+      add(pn + "_decimated_5cm_remeshed", {work.copy(), src.anatomy.landmarks}, male ? zUpFacePlusX : facePlusX);
       if (!male) femaleCoarse.emplace(std::move(coarse));
+      if (male) maleWork.emplace(std::move(work));
     }
-    // a 0.26 cm mesh (every triangle split into 9), remeshed to 1 cm on loading; and a 5 cm mesh kept as it is
+    // a 0.34 cm mesh (the male's 1 cm work mesh above, every triangle split into 9: half the faces of splitting the
+    // generated body's, at the same scale), remeshed to 1 cm on loading; and a 5 cm mesh kept as it is
     const DefaultBody& male = test::testBody(BodyPreset::Male);
-    add("male_subdivided_0.3cm_remeshed", {toWorkScale(test::subdivided(male.body, 3)), male.anatomy.landmarks},
+    add("male_subdivided_0.3cm_remeshed", {toWorkScale(test::subdivided(*maleWork, 3)), male.anatomy.landmarks},
         faceMinusZ);
     add("female_decimated_5cm_kept", {std::move(*femaleCoarse), test::testBody(BodyPreset::Female).anatomy.landmarks},
         zUp);
