@@ -3,6 +3,11 @@ add_executable(stylevo-cli ${STYLEVO_CLI_SOURCES})
 # Every command includes the same heavy headers (CLI11, the work surface, Eigen): compiled in two batches they are
 # parsed twice instead of seventeen times.
 set_target_properties(stylevo-cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 9)
+# The app's own code (command lines, panels, scene building) is glue around core, which stays at -O3: -O1 cuts its
+# compile time by a third.
+add_library(stylevo_app_flags INTERFACE)
+target_compile_options(stylevo_app_flags INTERFACE $<$<CONFIG:Release>:-O1>)
+target_link_libraries(stylevo-cli PRIVATE stylevo_app_flags)
 target_link_libraries(stylevo-cli PRIVATE stylevo_core stylevo_warnings)
 
 # stylevo_app: the GL-free part of the desktop app (workspace, stroke history, job scheduler, design and field
@@ -22,13 +27,14 @@ target_include_directories(stylevo_app PUBLIC ${CMAKE_SOURCE_DIR})
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STYLEVO_STB REQUIRED IMPORTED_TARGET stb) # libstb-dev: stb_image_write, stb_easy_font
-target_link_libraries(stylevo_app PUBLIC stylevo_core Threads::Threads PRIVATE PkgConfig::STYLEVO_STB stylevo_warnings)
+target_link_libraries(stylevo_app PUBLIC stylevo_core Threads::Threads PRIVATE PkgConfig::STYLEVO_STB stylevo_warnings
+  stylevo_app_flags)
 
 if(STYLEVO_BUILD_GUI)
   file(GLOB STYLEVO_GUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp)
   list(REMOVE_ITEM STYLEVO_GUI_SOURCES ${STYLEVO_APP_LIB_SOURCES})
   if(STYLEVO_GUI_SOURCES)
     add_executable(stylevo ${STYLEVO_GUI_SOURCES})
-    target_link_libraries(stylevo PRIVATE stylevo_app stylevo_render stylevo_core stylevo_warnings)
+    target_link_libraries(stylevo PRIVATE stylevo_app stylevo_render stylevo_core stylevo_warnings stylevo_app_flags)
   endif()
 endif()

@@ -93,9 +93,10 @@ TEST(JobScheduler, CancelDropsTheResultAndTheTokenTellsTheWork) {
   JobScheduler jobs;
   std::vector<int> out;
   std::atomic<bool> sawCancel{false};
-  Gate gate;
+  Gate gate, started;
   jobs.submit("a", "slow", [&]() -> JobScheduler::Work {
     return [&](const CancelToken& token) -> JobScheduler::Apply {
+      started.release();
       gate.wait();
       sawCancel = token.cancelled();
       return [&] { out.push_back(1); };
@@ -103,6 +104,7 @@ TEST(JobScheduler, CancelDropsTheResultAndTheTokenTellsTheWork) {
   });
   jobs.poll();
   ASSERT_TRUE(jobs.running("a"));
+  started.wait(); // the work runs on its worker (a cancel before that would drop it unrun)
   // A request that cancels the running job: its result is dropped, the new one runs.
   jobs.submit("a", "replacement", produce(out, 2), JobScheduler::Running::Cancel);
   EXPECT_FALSE(jobs.running("a"));
