@@ -2,14 +2,18 @@
 // vertices and on the default generated body (closed) and its full-suit garment domain (open: the heat step is
 // solved twice, Neumann and Dirichlet), alongside one back-substitution pair (heat + Poisson) of the same factors:
 // the floor a query can approach; point queries from 1, 20, 200 and 1000 random face points, and an exemplar's curve
-// segments on the domain. Run in Release: build/<dir>/bench/heat_geodesics_bench
+// segments on the domain. The point queries and the pair also run on the shared GarmentCode male body (23,752 vertices,
+// closed: the mesh of issue 11's comparison with geometry-central) when ../shared/bodies holds it (else skipped).
+// Run in Release: build/<dir>/bench/heat_geodesics_bench
 #include "core/anatomy/body_generator.h"
 #include "core/design/exemplars.h"
 #include "core/geodesic/heat_geodesics.h"
+#include "core/mesh/mesh_loader.h"
 #include "core/mesh/primitives.h"
 
 #include <benchmark/benchmark.h>
 
+#include <fstream>
 #include <functional>
 #include <map>
 #include <memory>
@@ -66,18 +70,42 @@ const DefaultBody* defaultBody(std::string* why) {
   return body.get();
 }
 
-// 0..2: icosphere subdivisions 5..7; 3: default body; 4: its garment domain. nullptr (with the reason) when the
-// default body cannot be made.
+// The shared GarmentCode male body, or nullptr (with the reason) when ../shared/bodies does not hold it.
+const Body* sharedBody(std::string* why) {
+  static std::string error;
+  static const std::unique_ptr<Body> body = []() -> std::unique_ptr<Body> {
+    const std::string path = std::string(STYLEVO_SHARED_BODIES_DIR) + "/garmentcode_mean_male.obj";
+    if (!std::ifstream(path).good()) {
+      error = path + " absent";
+      return nullptr;
+    }
+    try {
+      return std::make_unique<Body>(loadBody(path).body);
+    } catch (const std::exception& e) {
+      error = e.what();
+      return nullptr;
+    }
+  }();
+  if (why) *why = error;
+  return body.get();
+}
+
+// 0..2: icosphere subdivisions 5..7; 3: default body; 4: its garment domain; 5: the shared male body. nullptr (with
+// the reason) when the default or the shared body cannot be had.
 Subject* subject(int which, std::string* why = nullptr) {
   static std::map<int, std::unique_ptr<Subject>> cache;
   auto& s = cache[which];
   if (s) return s.get();
   const DefaultBody* def = nullptr;
-  if (which > 2 && !(def = defaultBody(why))) return nullptr;
+  const Body* shared = nullptr;
+  if ((which == 3 || which == 4) && !(def = defaultBody(why))) return nullptr;
+  if (which == 5 && !(shared = sharedBody(why))) return nullptr;
   s = std::make_unique<Subject>();
   if (which <= 2) {
     s->owned = std::make_unique<Body>(makeIcosphere(20.0, 5 + which));
     s->body = s->owned.get();
+  } else if (which == 5) {
+    s->body = shared;
   } else {
     s->body = which == 3 ? &def->body : &def->domain.surface;
   }
@@ -92,7 +120,7 @@ Subject* subject(int which, std::string* why = nullptr) {
 Subject* subjectOrSkip(benchmark::State& state) {
   std::string why;
   Subject* s = subject(static_cast<int>(state.range(0)), &why);
-  if (!s) state.SkipWithError(("default body unavailable: " + why).c_str());
+  if (!s) state.SkipWithError(("body unavailable: " + why).c_str());
   return s;
 }
 
@@ -167,21 +195,18 @@ void BM_BackSubstitutionPair(benchmark::State& state) {
   setLabel(state, *s.body);
 }
 
-// N random face points (the same for every run: seeded) as sources on the default body (subject 3), next to
-// BM_BackSubstitutionPair/subject:3: the query's cost over its floor is the per-source work.
+// N random face points (the same for every run: seeded) as sources on the default body (subject 3) or the shared
+// male body (subject 5), next to BM_BackSubstitutionPair of that subject: the query's cost over its floor is the
+// per-source work.
 void BM_QueryRandomPoints(benchmark::State& state) {
-  std::string why;
-  Subject* sp = subject(3, &why);
-  if (!sp) {
-    state.SkipWithError(("default body unavailable: " + why).c_str());
-    return;
-  }
+  Subject* sp = subjectOrSkip(state);
+  if (!sp) return;
   const Body& body = *sp->body;
   std::mt19937 rng(7);
   std::uniform_int_distribution<int> face(0, body.numFaces() - 1);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<SurfacePoint> src;
-  for (int i = 0; i < state.range(0); ++i) {
+  for (int i = 0; i < state.range(1); ++i) {
     double a = u(rng), b = u(rng);
     if (a + b > 1.0) {
       a = 1.0 - a;
@@ -194,6 +219,7 @@ void BM_QueryRandomPoints(benchmark::State& state) {
     benchmark::DoNotOptimize(d.data());
   }
   state.counters["sources"] = static_cast<double>(src.size());
+  setLabel(state, body);
 }
 
 // An exemplar's curve segments (raglan, about 1000) on the default body's garment domain with the design-field
@@ -255,7 +281,10 @@ BENCHMARK(BM_Precompute)->Apply(subjects);
 BENCHMARK(BM_PrecomputeOneThread)->Apply(subjects);
 BENCHMARK(BM_QueryPoint)->Apply(subjects);
 BENCHMARK(BM_QueryCurve)->Apply(subjects);
-BENCHMARK(BM_BackSubstitutionPair)->Apply(subjects);
-BENCHMARK(BM_QueryRandomPoints)->Arg(1)->Arg(20)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BackSubstitutionPair)->Apply(subjects)->Arg(5);
+BENCHMARK(BM_QueryRandomPoints)
+    ->ArgsProduct({{3, 5}, {1, 20, 200, 1000}})
+    ->ArgNames({"subject", "sources"})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_QueryExemplarSegments)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ExemplarBackSubstitutionPair)->Unit(benchmark::kMillisecond);

@@ -43,14 +43,22 @@ public:
   //   unit-density line then match at distance 20 sqrt(t) (see the .cpp), so mixing points and curves gives the
   //   distance to their union rather than favouring either kind.
   // A segment shorter than 1e-9 mean edge lengths counts as a point at its start.
-  // Cost: the heat and Poisson back-substitutions (three on open bodies when averaging boundary conditions), a
-  // gradient and a divergence product, plus per source face 64 exact-direction samples and the exact distances of
-  // the corners of its face ring: O(1) each, on flat arrays sorted by face (no hash maps). Measured on the default
-  // body (34k vertices, same run, heavily loaded machine, CPU ms): one pair 6-8, 1 source 7.4, 20 sources 7.7,
-  // 200 sources 8.5, 1000 sources 12.0 (before: 7.8 / 8.0 / 9.9 / 20.7); the per-source work left (~4 us, mostly
-  // cache misses on the face ring of a random source) buys: a zero set at the exact curve inside its faces instead
-  // of at the nearest vertices, and an additive constant that gives the near-source vertices their straight
-  // distances (the heat step alone is off by a few mm to cm there: at junctions, in creases, at the boundary).
+  // Cost: the heat and Poisson back-substitutions (three on open bodies when averaging boundary conditions), done in
+  // the factors' permuted orders (the heat right-hand side scattered once into the heated corners), one pass over
+  // the faces that forms the Poisson right-hand side -div X straight from u (no gradient or divergence matrix), and
+  // the near-source corrections, O(1) per source face on precomputed face rings and packed positions (prefetched for
+  // random sources): the exact direction in closed form (edge integrals; sampled 64 times in faces holding several
+  // elements) and the exact distances of its ring's vertices (about 12). Measured (bench/heat_geodesics_bench, CPU
+  // medians, same run, loaded machine) on the shared 23,752-vertex male body: one back-substitution pair 3.0 ms;
+  // 1 / 20 / 200 / 1000 random face points 2.7 / 2.8 / 3.1 / 3.7 ms (before: 4.4 / 4.5 / 5.3 / 7.2); on the default
+  // body (34k vertices): pair 5.3, 1000 points 5.9 (before 9.9); raglan's 2046 segments on its garment domain: pair
+  // 4.1-4.5, query 5.1 (before 9.4); few sources come in under the pair (the forward substitution skips the zeros
+  // of a sparse right-hand side). The face pass costs ~0.45 ms whatever the sources. The corrections cost
+  // ~0.33 us per random point (0.12 ms directions + 0.21 ms ring fit for 1000) and ~0.41 us per curve segment
+  // (0.48 + 0.35 ms for raglan's 2046: ~19 % of a pair); they buy a zero set at the exact curve inside its faces
+  // instead of at the nearest vertices (the heat gradient cannot resolve the kink within one face), and an additive
+  // constant that gives the near-source vertices their straight distances (the heat step alone is off by a few mm
+  // to cm there: at junctions, in creases, at the boundary).
   // Throws Error when there is no source or a source is not a valid point of this body. Const and thread-safe.
   Eigen::VectorXd distance(const std::vector<SurfacePoint>& points, const SurfacePolyline& segments = {}) const;
   Eigen::VectorXd distance(const SurfacePolyline& segments) const { return distance({}, segments); }
