@@ -22,6 +22,81 @@ double cotAt(const Eigen::Vector3d& apex, const Eigen::Vector3d& a, const Eigen:
   return s > 0.0 ? u.dot(v) / s : -std::numeric_limits<double>::infinity();
 }
 
+// |grad d| of face f (d linear on the face).
+double gradientNorm(const Body& body, const DesignField& field, int f) {
+  const auto& F = body.faces();
+  const Eigen::Vector3d p0 = body.positions().row(F(f, 0)).transpose();
+  const Eigen::Vector3d p1 = body.positions().row(F(f, 1)).transpose();
+  const Eigen::Vector3d p2 = body.positions().row(F(f, 2)).transpose();
+  const Eigen::Vector3d n = (p1 - p0).cross(p2 - p0); // 2 A times the unit normal
+  const double n2 = n.squaredNorm();
+  if (!(n2 > 0.0)) return 0.0;
+  // grad d = sum_i d_i (n x e_i) / |n|^2, e_i the edge opposite corner i (counter-clockwise).
+  const Eigen::Vector3d g =
+      (field[F(f, 0)] * n.cross(p2 - p1) + field[F(f, 1)] * n.cross(p0 - p2) + field[F(f, 2)] * n.cross(p1 - p0)) / n2;
+  return g.norm();
+}
+
+int findSetRoot(std::vector<int>& parent, int x) {
+  while (parent[x] != x) x = parent[x] = parent[parent[x]];
+  return x;
+}
+
+// The slope of the field on each side of its zero set, at the vertices of the faces the zero set crosses (0 where
+// there is no estimate): per connected component of negative vertices (a band) and of positive vertices (a patch),
+// the 75th percentile of |grad d| over its faces next to the zero set. A design field is a distance scaled by
+// different factors on the two sides (the band's values by d_min / delta_d = 10, a patch's by
+// d_max / (g_max - delta_d), ~0.1-0.3), so the linear interpolant of the scaled values crosses zero next to the
+// positive vertex, not where the distance is delta_d: the band's edge followed the mesh vertices, a zigzag of up to
+// an edge length whose pattern changed with every sub-millimetre shift of the curves (measured on the default body:
+// the curves moved 0.06 cm on the first round trip and 0.03-0.06 cm on the second; with the slopes 0.01-0.03 and
+// 0.007-0.017). Dividing each value by its side's slope first puts the crossing where the underlying distance
+// crosses delta_d. The upper percentile skips the faces the curve itself runs through (the distance's kink, where
+// the interpolated slope is lower). Fields that are not scaled distances (blends, erosions) get the same
+// per-component correction.
+std::vector<double> sideScales(const Body& body, const DesignField& field) {
+  const double quantile = 0.75;
+  const auto& F = body.faces();
+  const int nf = body.numFaces();
+  const int nv = body.numVertices();
+  auto negative = [&](int v) { return field[v] < 0.0; };
+  std::vector<int> parent(nv);
+  std::iota(parent.begin(), parent.end(), 0);
+  std::vector<char> needed(nv, 0);
+  for (int f = 0; f < nf; ++f) {
+    for (int k = 0; k < 3; ++k) {
+      const int a = F(f, k), b = F(f, (k + 1) % 3);
+      if (negative(a) != negative(b)) {
+        needed[a] = needed[b] = 1;
+        continue;
+      }
+      const int ra = findSetRoot(parent, a), rb = findSetRoot(parent, b);
+      if (ra != rb) parent[ra] = rb;
+    }
+  }
+  std::vector<std::vector<double>> samples(nv);
+  for (int f = 0; f < nf; ++f) {
+    const bool n0 = negative(F(f, 0)), n1 = negative(F(f, 1)), n2 = negative(F(f, 2));
+    if (n0 != n1 || n1 != n2) continue;
+    if (!needed[F(f, 0)] && !needed[F(f, 1)] && !needed[F(f, 2)]) continue;
+    const double g = gradientNorm(body, field, f);
+    if (!(g > 0.0) || !std::isfinite(g)) continue;
+    samples[findSetRoot(parent, F(f, 0))].push_back(g);
+  }
+  std::vector<double> rootScale(nv, 0.0);
+  for (int r = 0; r < nv; ++r) {
+    auto& v = samples[r];
+    if (v.empty()) continue;
+    const size_t k = std::min(v.size() - 1, static_cast<size_t>(quantile * static_cast<double>(v.size())));
+    std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
+    rootScale[r] = v[k];
+  }
+  std::vector<double> scale(nv, 0.0);
+  for (int v = 0; v < nv; ++v)
+    if (needed[v]) scale[v] = rootScale[findSetRoot(parent, v)];
+  return scale;
+}
+
 } // namespace
 
 BandMesh buildBandMesh(const Body& body, const DesignField& field) {
@@ -47,11 +122,15 @@ BandMesh buildBandMesh(const Body& body, const DesignField& field) {
     }
     return vertexIndex[v];
   };
+  const std::vector<double> scale = sideScales(body, field);
   auto crossing = [&](int f, int k) {
     const int a = F(f, k), b = F(f, (k + 1) % 3);
     if (crossingIndex[3 * f + k] >= 0) return crossingIndex[3 * f + k];
-    // t along a -> b; clamped away from the corners so no band triangle degenerates.
-    const double t = std::clamp(field[a] / (field[a] - field[b]), 1e-3, 1.0 - 1e-3);
+    // t along a -> b, from the values divided by their side's slope (see sideScales); clamped away from the corners
+    // so no band triangle degenerates.
+    const bool scaled = scale[a] > 0.0 && scale[b] > 0.0; // else the raw values
+    const double da = scaled ? field[a] / scale[a] : field[a], db = scaled ? field[b] / scale[b] : field[b];
+    const double t = std::clamp(da / (da - db), 1e-3, 1.0 - 1e-3);
     Eigen::Vector3d bary = Eigen::Vector3d::Zero();
     bary[k] = 1.0 - t;
     bary[(k + 1) % 3] = t;

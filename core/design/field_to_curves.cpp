@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <string>
@@ -92,10 +93,19 @@ std::vector<AxisCurve> joinChains(const ChordalAxis& axis) {
   return out;
 }
 
-// Moves every junction (degree >= 3) to the least-squares intersection of the lines fitted to its branches
-// between trim and reach cm from it, and drops the branch points within trim of it: the J-triangle centroids
-// sit where the band's corners happen to put them, the branches' continuation is the better estimate.
-void relocateJunctions(std::vector<AxisCurve>& curves, const std::vector<int>& degree, double trim, double reach) {
+// Moves every junction (degree >= 3) to the least-squares intersection of lines fitted to its branches, and drops
+// the branch points near it: the J-triangle centroids sit where the band's corners happen to put them, the
+// branches' continuation is the better estimate.
+// - Where two branches meet at an acute angle theta their bands overlap for about deltaD / sin(theta / 2) and the
+//   axis there runs down the middle of the overlap: points closer than trim / sin(theta_min / 2) are left out of
+//   the fits (and dropped), and the fits are repeated from each new estimate. Fitted with a fixed trim around the
+//   J centroid (which sits up to ~1 cm into the acute angle), the lines kept part of that offset and every round
+//   trip moved the junction further into the angle (2-3 cm in 40 trips on diagonal_wrap and back_yoke).
+// - The lines are fitted in the tangent plane at the junction: fitted in 3D each would run along the chord of its
+//   branch's bend around the body and pass above the surface by its own amount, and the least-squares point of such
+//   skew lines slides along the branch that bends most.
+void relocateJunctions(std::vector<AxisCurve>& curves, const std::vector<int>& degree, double trim, double reach,
+                       const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& normalAt) {
   struct End {
     AxisCurve* curve;
     bool atStart;
@@ -106,41 +116,72 @@ void relocateJunctions(std::vector<AxisCurve>& curves, const std::vector<int>& d
     if (degree[c.startNode] >= 3) ends[c.startNode].push_back({&c, true});
     if (degree[c.endNode] >= 3) ends[c.endNode].push_back({&c, false});
   }
+  const double maxTrim = 0.5 * reach;
   for (size_t node = 0; node < ends.size(); ++node) {
     if (ends[node].size() < 3) continue;
     const Eigen::Vector3d x0 =
         ends[node][0].atStart ? ends[node][0].curve->points.front() : ends[node][0].curve->points.back();
-    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
-    int lines = 0;
+    const Eigen::Vector3d n = normalAt(x0);
+    const Eigen::Matrix3d N = n * n.transpose();
+    const Eigen::Matrix3d T = Eigen::Matrix3d::Identity() - N;
+    // Branch points from the junction outwards, in the tangent plane, with their arc lengths.
+    std::vector<std::vector<Eigen::Vector3d>> branchPoints;
     for (const End& e : ends[node]) {
       std::vector<Eigen::Vector3d> pts = e.curve->points;
       if (!e.atStart) std::reverse(pts.begin(), pts.end());
-      std::vector<Eigen::Vector3d> sel;
+      std::vector<Eigen::Vector3d> out;
       double s = 0.0;
-      for (size_t i = 1; i < pts.size() && s < reach; ++i) {
+      for (size_t i = 1; i < pts.size(); ++i) {
         s += (pts[i] - pts[i - 1]).norm();
-        if (s >= trim && s <= reach) sel.push_back(pts[i]);
+        if (s > reach + maxTrim + 2.0) break;
+        out.push_back(x0 + T * (pts[i] - x0));
       }
-      if (sel.size() < 2) continue;
-      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-      for (const auto& p : sel) mean += p;
-      mean /= static_cast<double>(sel.size());
-      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-      for (const auto& p : sel) cov += (p - mean) * (p - mean).transpose();
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-      const Eigen::Vector3d d = eig.eigenvectors().col(2);
-      const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - d * d.transpose();
-      A += P;
-      rhs += P * mean;
-      ++lines;
+      branchPoints.push_back(std::move(out));
     }
-    if (lines < 2) continue;
-    const double lambda = 0.05;
-    A += lambda * Eigen::Matrix3d::Identity();
-    rhs += lambda * x0;
-    const Eigen::Vector3d x = A.ldlt().solve(rhs);
-    if (!x.allFinite() || (x - x0).norm() > reach) continue;
+    Eigen::Vector3d x = x0;
+    double cut = trim;
+    bool moved = false;
+    for (int iter = 0; iter < 4; ++iter) {
+      Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+      Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+      std::vector<Eigen::Vector3d> dirs;
+      for (const auto& pts : branchPoints) {
+        std::vector<Eigen::Vector3d> sel;
+        for (const auto& p : pts) {
+          const double r = (p - x).norm();
+          if (r >= cut && r <= reach + cut - trim) sel.push_back(p);
+        }
+        if (sel.size() < 2) continue;
+        Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+        for (const auto& p : sel) mean += p;
+        mean /= static_cast<double>(sel.size());
+        Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+        for (const auto& p : sel) cov += (p - mean) * (p - mean).transpose();
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+        Eigen::Vector3d d = eig.eigenvectors().col(2);
+        if (d.dot(mean - x) < 0.0) d = -d;
+        dirs.push_back(d);
+        const Eigen::Matrix3d P = T - d * d.transpose(); // across the line, within the plane (d lies in it)
+        A += P;
+        rhs += P * mean;
+      }
+      if (dirs.size() < 2) break;
+      const double lambda = 0.05;
+      A += lambda * T + N;
+      rhs += lambda * T * x0 + N * x0;
+      const Eigen::Vector3d next = A.ldlt().solve(rhs);
+      if (!next.allFinite() || (next - x0).norm() > reach) break;
+      x = next;
+      moved = true;
+      double minSin = 1.0;
+      for (size_t i = 0; i < dirs.size(); ++i)
+        for (size_t j = i + 1; j < dirs.size(); ++j) {
+          const double angle = std::acos(std::clamp(dirs[i].dot(dirs[j]), -1.0, 1.0));
+          minSin = std::min(minSin, std::sin(0.5 * angle));
+        }
+      cut = std::min(maxTrim, trim / std::max(minSin, 1e-3));
+    }
+    if (!moved) continue;
     for (const End& e : ends[node]) {
       auto& pts = e.curve->points;
       auto& ex = e.curve->exact;
@@ -148,16 +189,17 @@ void relocateJunctions(std::vector<AxisCurve>& curves, const std::vector<int>& d
         std::reverse(pts.begin(), pts.end());
         std::reverse(ex.begin(), ex.end());
       }
-      // Drop points within trim of the old junction (keep at least the far end).
+      // Drop the points before the last one within the cut of the new junction or within trim (arc length) of the
+      // old one (keep at least the far end).
+      size_t drop = 1;
       double s = 0.0;
-      size_t cut = 1;
-      while (cut + 1 < pts.size()) {
-        s += (pts[cut] - pts[cut - 1]).norm();
-        if (s >= trim) break;
-        ++cut;
+      for (size_t i = 1; i + 1 < pts.size(); ++i) {
+        s += (pts[i] - pts[i - 1]).norm();
+        if (s > reach + maxTrim + 2.0) break;
+        if ((pts[i] - x).norm() < cut || s < trim) drop = i + 1;
       }
-      pts.erase(pts.begin() + 1, pts.begin() + static_cast<long>(cut));
-      ex.erase(ex.begin() + 1, ex.begin() + static_cast<long>(cut));
+      pts.erase(pts.begin() + 1, pts.begin() + static_cast<long>(drop));
+      ex.erase(ex.begin() + 1, ex.begin() + static_cast<long>(drop));
       pts.front() = x;
       ex.front() = std::nullopt;
       if (!e.atStart) {
@@ -251,7 +293,69 @@ void smooth(AxisCurve& c, int iterations, double w) {
   }
 }
 
-void resample(AxisCurve& c, double spacing) {
+// Local quadratic regression by arc length (a Savitzky-Golay / LOESS filter): every free point becomes the value at
+// its own arc length of the quadratic fitted, with tricube weights, to the points within halfWidth cm of it. A
+// quadratic follows a curve's bend, so unlike Laplacian passes (which move every point towards its centre of
+// curvature, ~1.5 h^2 kappa per trip for 6 passes at spacing h: a flow that never stops) it leaves a smooth curve in
+// place and removes only the axis' zigzag. Fixed points (the ends, boundary snaps) keep their place and weigh as
+// anchors in the fits around them, so the curve runs smoothly into them.
+void smoothQuadratic(AxisCurve& c, double halfWidth) {
+  auto& p = c.points;
+  const int n = static_cast<int>(p.size());
+  if (n < 4 || halfWidth <= 0.0) return;
+  const bool closed = c.closed() && (p.front() - p.back()).norm() < 1e-9;
+  const int m = closed ? n - 1 : n; // distinct points
+  std::vector<double> s(m + 1, 0.0);
+  for (int i = 1; i <= m; ++i) s[i] = s[i - 1] + (p[i % n] - p[i - 1]).norm();
+  const double total = closed ? s[m] : s[m - 1];
+  if (!(total > 0.0)) return;
+  auto fixedPoint = [&](int i) { return !closed && (i == 0 || i == m - 1 || c.exact[i].has_value()); };
+  std::vector<Eigen::Vector3d> q(p.begin(), p.begin() + m);
+  for (int i = 0; i < m; ++i) {
+    if (fixedPoint(i)) continue;
+    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+    Eigen::Matrix3d B = Eigen::Matrix3d::Zero(); // columns: sum w x, sum w x u, sum w x u^2 (x a row vector)
+    auto add = [&](int j, double u) {
+      const double r = std::abs(u) / halfWidth;
+      if (r >= 1.0) return;
+      double w = 1.0 - r * r * r;
+      w = w * w * w;
+      if (fixedPoint(j)) w *= 20.0;
+      const Eigen::Vector3d basis(1.0, u, u * u);
+      A += w * basis * basis.transpose();
+      B += w * basis * p[j].transpose();
+    };
+    add(i, 0.0);
+    for (int dir = -1; dir <= 1; dir += 2) {
+      for (int k = 1; k < m; ++k) {
+        int j = i + dir * k;
+        double u;
+        if (closed) {
+          j = ((j % m) + m) % m;
+          u = s[j] - s[i];
+          if (dir > 0 && j < i) u += total;
+          if (dir < 0 && j > i) u -= total;
+          if (2.0 * std::abs(u) > total) break; // the window wraps onto itself
+        } else {
+          if (j < 0 || j >= m) break;
+          u = s[j] - s[i];
+        }
+        if (std::abs(u) >= halfWidth) break;
+        add(j, u);
+      }
+    }
+    // Quadratic where the window holds enough spread, else linear, else the point stays.
+    Eigen::LDLT<Eigen::Matrix3d> ldlt(A);
+    if (ldlt.info() == Eigen::Success && ldlt.isPositive() && std::abs(A.determinant()) > 1e-12 * A.trace()) {
+      const Eigen::Matrix3d coef = ldlt.solve(B);
+      if (coef.allFinite()) q[i] = coef.row(0).transpose();
+    }
+  }
+  for (int i = 0; i < m; ++i) p[i] = q[i];
+  if (closed) p[n - 1] = p[0];
+}
+
+void resample(AxisCurve& c, double spacing, bool compensateChords) {
   const auto& p = c.points;
   const int n = static_cast<int>(p.size());
   if (n < 2 || spacing <= 0.0) return;
@@ -274,6 +378,22 @@ void resample(AxisCurve& c, double spacing) {
   }
   q.push_back(p.back());
   ex.push_back(c.exact.back());
+  // The points are joined by surface paths, chords of the curve between them that lie inside its bend by 2/3 of
+  // their sagitta r^2 kappa / 8 on average: moved outwards by r^2 kappa / 12 (kappa from the new points' second
+  // difference), the chords run on the curve on average, so the next round trip finds the curve where it was rather
+  // than cut inwards (a flow that never stops).
+  if (compensateChords && q.size() >= 3) {
+    const bool closed = c.closed() && (q.front() - q.back()).norm() < 1e-9;
+    const int m = static_cast<int>(q.size());
+    std::vector<Eigen::Vector3d> r = q;
+    for (int i = closed ? 0 : 1; i < m - 1; ++i) {
+      const Eigen::Vector3d& prev = q[i > 0 ? i - 1 : m - 2];
+      const Eigen::Vector3d& next = q[i + 1];
+      r[i] = q[i] - (prev + next - 2.0 * q[i]) / 12.0;
+    }
+    if (closed) r[m - 1] = r[0];
+    q = std::move(r);
+  }
   c.points = std::move(q);
   c.exact = std::move(ex);
 }
@@ -493,14 +613,17 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
 
   if (options_.xJunctionLength > 0.0) st.mergedLinks = mergeShortLinks(curves, degree, options_.xJunctionLength);
   if (options_.junctionReach > options_.junctionTrim)
-    relocateJunctions(curves, degree, options_.junctionTrim, options_.junctionReach);
+    relocateJunctions(curves, degree, options_.junctionTrim, options_.junctionReach, [&](const Eigen::Vector3d& q) {
+      return Eigen::Vector3d(body_.faceNormals().row(bvh_->closestPoint(q).point.face).transpose());
+    });
   st.seconds.snaps = lap.lap();
 
   std::vector<SurfacePolyline> polylines;
   for (auto& c : curves) {
     CpuLap curveLap;
     smooth(c, options_.smoothingIterations, options_.smoothingWeight);
-    resample(c, options_.resampleSpacing);
+    smoothQuadratic(c, options_.smoothingHalfWidth);
+    resample(c, options_.resampleSpacing, options_.compensateChords);
     std::vector<SurfacePoint> sp(c.points.size());
     for (size_t i = 0; i < c.points.size(); ++i) {
       if (c.exact[i]) {

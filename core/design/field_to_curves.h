@@ -35,15 +35,19 @@ struct FieldToCurvesOptions {
   // angle spread their junction triangles up to ~4.3 cm apart on the exemplars; the shortest junction-to-junction
   // curve a design keeps is ~6 cm). 0: no merging.
   double xJunctionLength = 5.0;
-  // The chordal axis zigzags across the band by a few mm at the boundary vertices' spacing; Eq. (1) bins angles 4.5
-  // degrees wide, so that noise alone costs a design most of its fitness (measured on the default body: side_seams F
-  // 4.26 -> 2.68 after one round trip with 3 passes and 0.5 cm spacing; raglan 3.61 -> 1.99 after 20 trips). Six
-  // passes and a 3 cm spacing (points joined by surface paths, which are straight within faces) keep raglan at 3.38
-  // after 20 trips and side_seams at 3.76, with the same drift (raglan 0.140 / 0.99 cm) and every panel kept
-  // (spiral_legs' 20 too; 20 passes lose two of its helix panels).
-  int smoothingIterations = 6;  // Laplacian passes over the axis points before projection
-  double smoothingWeight = 0.5; // step of each pass, in (0, 1]
-  double resampleSpacing = 3.0; // cm: resample the smoothed axis at this spacing (0 keeps its points)
+  // The chordal axis zigzags across the band by a fraction of a mm to a few mm; Eq. (1) bins angles 4.5 degrees
+  // wide, so that noise alone costs a design much of its fitness (side_seams F 4.26 -> 2.68 after one round trip with
+  // 3 Laplacian passes at 0.5 cm). Laplacian passes remove it but move every point towards its centre of curvature
+  // on every trip (6 passes at 3 cm spacing, last session's choice: raglan drifted 0.14 cm mean in 100 trips and kept
+  // moving); a local quadratic fit (3 cm half-width) removes the zigzag and leaves a smooth curve where it is. The
+  // smoothed axis is resampled at 1.5 cm with the chord compensation of resample() (surface paths are chords of the
+  // curve). Measured on the ten exemplars over 100 trips (default body): F after 100 trips higher than with
+  // 6 passes / 3 cm on eight of ten, the change of trip 2 from trip 1 0.007-0.017 cm (was 0.031-0.057).
+  int smoothingIterations = 0;     // Laplacian passes over the axis points before projection (0: none)
+  double smoothingWeight = 0.5;    // step of each pass, in (0, 1]
+  double smoothingHalfWidth = 3.0; // cm: local quadratic regression window (0: none)
+  double resampleSpacing = 1.5;    // cm: resample the smoothed axis at this spacing (0 keeps its points)
+  bool compensateChords = true;    // move the resampled points out by 2/3 of their chords' sagitta
   JunctionGraphOptions graph;
 };
 

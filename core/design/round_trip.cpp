@@ -9,7 +9,8 @@ DesignConverter::DesignConverter(const Body& body, CurvesToFieldOptions toField,
       fieldToCurves_(body, std::move(toCurves)) {}
 
 RoundTripResult runRoundTrips(const DesignConverter& converter, const CurveNetwork& original, int rounds,
-                              const std::function<void(const RoundTripStep&)>& onStep) {
+                              const std::function<void(const RoundTripStep&)>& onStep,
+                              const PanelOptions& panelOptions) {
   using Clock = std::chrono::steady_clock;
   RoundTripResult result;
   const Body& body = converter.body();
@@ -17,7 +18,7 @@ RoundTripResult runRoundTrips(const DesignConverter& converter, const CurveNetwo
   auto t0 = Clock::now();
   DesignField field = converter.toField(current);
   double toFieldSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  result.panelsBefore = computePanels(body, field).count();
+  result.panelsBefore = computePanels(body, field, panelOptions).count();
   for (int r = 1; r <= rounds; ++r) {
     RoundTripStep step;
     step.round = r;
@@ -36,7 +37,7 @@ RoundTripResult runRoundTrips(const DesignConverter& converter, const CurveNetwo
     auto t2 = Clock::now();
     field = converter.toField(current);
     toFieldSeconds = std::chrono::duration<double>(Clock::now() - t2).count();
-    step.panels = computePanels(body, field).count();
+    step.panels = computePanels(body, field, panelOptions).count();
     if (r == rounds) step.curves = current;
     result.steps.push_back(std::move(step));
     if (onStep) onStep(result.steps.back());

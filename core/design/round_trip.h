@@ -48,8 +48,10 @@ struct RoundTripResult {
 
 // `rounds` round trips starting from `original`. `panels` of a step counts the panels of the field built in
 // the NEXT conversion (i.e. of the curves after this round); the last step gets one extra curves -> field.
-// onStep (optional) is called after each round. An empty network after a round ends the run early.
+// onStep (optional) is called after each round. An empty network after a round ends the run early. Panels are
+// counted with panelOptions.
 RoundTripResult runRoundTrips(const DesignConverter& converter, const CurveNetwork& original, int rounds,
-                              const std::function<void(const RoundTripStep&)>& onStep = {});
+                              const std::function<void(const RoundTripStep&)>& onStep = {},
+                              const PanelOptions& panelOptions = {});
 
 } // namespace stylevo
