@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <set>
 
 namespace stylevo {
@@ -137,8 +139,11 @@ TEST_F(Crossover, FixedSelectionKeepsEachParentsCurvesOnItsRegions) {
     // round-trip drift of the parent's; the other parent's curves are far from them (7-16 cm measured).
     EXPECT_LT(curveDistance(ws().surface(), childHere, roundTrip).max, 1.0);
     EXPECT_GT(curveDistance(ws().surface(), childHere, (src == CrossoverSource::A ? b : a).curves).max, drift + 1.0);
-    EXPECT_LE(curveDistance(ws().surface(), childHere, parent.curves).max, drift + 0.05);
-    EXPECT_LE(curveDistance(ws().surface(), parentHere, r.design->curves).max, drift + 0.05);
+    // Since the round trip drifts less (issue 11: one trip's Hausdorff drift 0.6 cm here), the extraction near the
+    // buffer edge (the 1 cm above) dominates: the bound is the larger of the two.
+    const double tolerance = std::max(drift + 0.05, 1.0);
+    EXPECT_LE(curveDistance(ws().surface(), childHere, parent.curves).max, tolerance);
+    EXPECT_LE(curveDistance(ws().surface(), parentHere, r.design->curves).max, tolerance);
   }
 }
 
