@@ -41,8 +41,9 @@ struct FieldToCurvesOptions {
   // on every trip (6 passes at 3 cm spacing, last session's choice: raglan drifted 0.14 cm mean in 100 trips and kept
   // moving); a local quadratic fit (3 cm half-width) removes the zigzag and leaves a smooth curve where it is. The
   // smoothed axis is resampled at 1.5 cm with the chord compensation of resample() (surface paths are chords of the
-  // curve). Measured on the ten exemplars over 100 trips (default body): F after 100 trips higher than with
-  // 6 passes / 3 cm on eight of ten, the change of trip 2 from trip 1 0.007-0.017 cm (was 0.031-0.057).
+  // curve). Measured on the ten exemplars (default body, with the band-edge fix of band_mesh.h), against 6 passes /
+  // 3 cm before it: F after 100 trips higher on eight of ten (side_seams 3.40 -> 4.14; lower: raglan 3.38 -> 3.28,
+  // spiral_legs 1.57 -> 1.15), the change of trip 2 from trip 1 0.007-0.017 cm (was 0.031-0.044; spiral_legs 0.025).
   int smoothingIterations = 0;     // Laplacian passes over the axis points before projection (0: none)
   double smoothingWeight = 0.5;    // step of each pass, in (0, 1]
   double smoothingHalfWidth = 3.0; // cm: local quadratic regression window (0: none)
