@@ -1,5 +1,6 @@
 #include "app/gui/app_options.h"
 
+#include "core/anatomy/size_chart.h"
 #include "core/util/error.h"
 
 #include <cstdio>
@@ -17,19 +18,8 @@ render::ViewPreset parseView(const std::string& text) {
 }
 
 double BodyMeasurements::*measurementMember(const std::string& name) {
-  static const std::pair<const char*, double BodyMeasurements::*> kNames[] = {
-      {"height", &BodyMeasurements::height},
-      {"chest", &BodyMeasurements::chest},
-      {"waist", &BodyMeasurements::waist},
-      {"hip", &BodyMeasurements::hip},
-      {"thigh", &BodyMeasurements::thigh},
-      {"neck", &BodyMeasurements::neck},
-      {"shoulder_width", &BodyMeasurements::shoulderWidth},
-      {"arm_length", &BodyMeasurements::armLength},
-      {"inseam", &BodyMeasurements::inseam},
-  };
-  for (const auto& [n, member] : kNames)
-    if (name == n) return member;
+  for (const MeasurementName& n : measurementNames())
+    if (name == n.name) return n.member;
   throw Error("--measure: unknown measurement '" + name +
               "' (height, chest, waist, hip, thigh, neck, shoulder_width, arm_length, inseam)");
 }
@@ -42,13 +32,41 @@ std::string appUsage() {
          "               [--screenshot OUT.png [--view front|back|side|top] [--size WxH] [--with-ui] [--wireframe] "
          "[--crosses]\n"
          "                [--color domain|panels|field] [--sketch x,y,x,y,... (repeatable)]\n"
+         "                [--draw x,y,x,y,... (repeatable: one curve each) [--draw-empty] [--save-drawn FILE]]\n"
+         "                [--size-run]\n"
          "                [--measure name=value[,name=value...] (repeatable) [--measure-rebuild]]\n"
          "                [--click-cell N (repeatable)] [--operator mutate|symmetrise|crossover:EXEMPLAR "
          "(repeatable)]\n"
          "                [--seed N] [--star N (repeatable)] [--evolve-bench]] [--grid] [--design-space]\n"
          "                [--contact-sheet OUT.png] [--show-generation G] [--pin-cell N]\n"
-         "               [--session DIR] [--evolve G [--population N] [--scheme optimal|general] [--threads T]]\n";
+         "               [--session DIR] [--evolve G [--population N] [--scheme optimal|general] [--threads T]]\n"
+         "               [--pattern-view [--hover-piece N] [--hover-body X,Y]]\n"
+         "               [--landmarks FILE] [--place-landmark NAME=X,Y,Z (repeatable)] [--save-landmarks OUT]\n";
 }
+
+namespace {
+
+// "x,y,x,y,..." image pixels; throws Error naming the flag for anything else.
+std::vector<float> pixelList(const std::string& flag, const std::string& text) {
+  std::vector<float> xy;
+  size_t start = 0;
+  while (start < text.size()) {
+    size_t end = text.find(',', start);
+    if (end == std::string::npos) end = text.size();
+    try {
+      size_t used = 0;
+      xy.push_back(std::stof(text.substr(start, end - start), &used));
+      if (used != end - start) throw std::invalid_argument("tail");
+    } catch (const std::exception&) {
+      throw Error(flag + ": '" + text + "' is not a comma-separated list of pixel coordinates");
+    }
+    start = end + 1;
+  }
+  if (xy.empty() || xy.size() % 2 != 0) throw Error(flag + ": '" + text + "' is not a list of x,y points");
+  return xy;
+}
+
+} // namespace
 
 AppOptions parseAppOptions(const std::vector<std::string>& args) {
   AppOptions o;
@@ -66,7 +84,21 @@ AppOptions parseAppOptions(const std::vector<std::string>& args) {
     };
     if (a == "--body")
       o.bodyPath = value();
-    else if (a == "--sphere")
+    else if (a == "--landmarks")
+      o.landmarksPath = value();
+    else if (a == "--save-landmarks")
+      o.saveLandmarksPath = value();
+    else if (a == "--place-landmark") {
+      const std::string& text = value();
+      const size_t eq = text.find('=');
+      Eigen::Vector3d p;
+      const bool ok = eq != std::string::npos && eq > 0 &&
+                      std::sscanf(text.c_str() + eq + 1, "%lf,%lf,%lf", &p.x(), &p.y(), &p.z()) == 3;
+      if (!ok) throw Error("--place-landmark: '" + text + "' is not NAME=X,Y,Z (body cm)");
+      const std::string name = text.substr(0, eq);
+      landmarkIndex(name); // throws Error naming an unknown landmark
+      o.placeLandmarks.emplace_back(name, p);
+    } else if (a == "--sphere")
       o.sphere = true;
     else if (a == "--preset")
       o.preset = value();
@@ -125,6 +157,16 @@ AppOptions parseAppOptions(const std::vector<std::string>& args) {
       o.contactSheetPath = value();
     } else if (a == "--design-space") {
       o.designSpace = true;
+    } else if (a == "--pattern-view") {
+      o.patternView = true;
+    } else if (a == "--hover-piece") {
+      o.hoverPiece = integer(value(), 0, 100000, "a piece index (0, 1, ...)");
+    } else if (a == "--hover-body") {
+      const std::string& v = value();
+      float x = 0, y = 0;
+      char tail = 0;
+      if (std::sscanf(v.c_str(), "%f,%f%c", &x, &y, &tail) != 2) throw Error("--hover-body: '" + v + "' is not X,Y");
+      o.hoverBody = {x, y};
     } else if (a == "--evolve-bench") {
       o.evolveBench = true;
     } else if (a == "--wireframe")
@@ -151,22 +193,17 @@ AppOptions parseAppOptions(const std::vector<std::string>& args) {
       o.height = h;
     } else if (a == "--sketch") {
       const std::string& text = value();
-      std::vector<float> xy;
-      size_t start = 0;
-      while (start < text.size()) {
-        size_t end = text.find(',', start);
-        if (end == std::string::npos) end = text.size();
-        try {
-          size_t used = 0;
-          xy.push_back(std::stof(text.substr(start, end - start), &used));
-          if (used != end - start) throw std::invalid_argument("tail");
-        } catch (const std::exception&) {
-          throw Error("--sketch: '" + text + "' is not a comma-separated list of pixel coordinates");
-        }
-        start = end + 1;
-      }
-      if (xy.size() < 4 || xy.size() % 2 != 0) throw Error("--sketch: '" + text + "' needs at least two x,y points");
+      std::vector<float> xy = pixelList("--sketch", text);
+      if (xy.size() < 4) throw Error("--sketch: '" + text + "' needs at least two x,y points");
       o.sketches.push_back(std::move(xy));
+    } else if (a == "--draw") {
+      o.drawClicks.push_back(pixelList("--draw", value()));
+    } else if (a == "--draw-empty") {
+      o.drawEmpty = true;
+    } else if (a == "--save-drawn") {
+      o.saveDrawnPath = value();
+    } else if (a == "--size-run") {
+      o.sizeRun = true;
     } else if (a == "--measure") {
       const std::string& text = value();
       o.measures.emplace_back();
@@ -203,6 +240,12 @@ AppOptions parseAppOptions(const std::vector<std::string>& args) {
   if (!o.contactSheetPath.empty() && o.screenshotPath.empty())
     throw Error("--contact-sheet: written with a --screenshot (of the grid shown then)");
   if (!o.starCells.empty() && o.screenshotPath.empty()) throw Error("--star: replays clicks for a --screenshot");
+  if ((o.hoverPiece >= 0 || !o.hoverBody.empty()) && (o.screenshotPath.empty() || !o.patternView))
+    throw Error("--hover-piece / --hover-body: hover for a --screenshot with --pattern-view");
+  if ((!o.drawClicks.empty() || o.drawEmpty || !o.saveDrawnPath.empty()) && o.screenshotPath.empty())
+    throw Error("--draw / --draw-empty / --save-drawn: replay the drawing tool for a --screenshot");
+  if (o.sizeRun && o.screenshotPath.empty()) throw Error("--size-run: shown in a --screenshot (with --with-ui)");
+  if (!o.saveDrawnPath.empty() && o.drawClicks.empty()) throw Error("--save-drawn: needs the --draw clicks to save");
   return o;
 }
 

@@ -4,13 +4,18 @@
 //           [--streamlines FILE] [--design FILE | --exemplar NAME] [--no-default-streamlines] [--no-default-design]
 //           [--screenshot OUT.png [--view front|back|side|top] [--size WxH] [--with-ui] [--wireframe] [--crosses]
 //            [--color domain|panels|field] [--sketch x,y,x,y,... (repeatable)]
+//            [--draw x,y,x,y,... (repeatable) [--draw-empty] [--save-drawn FILE]] [--size-run]
 //            [--measure name=value[,name=value...] (repeatable) [--measure-rebuild]]
 //            [--click-cell N (repeatable)] [--star N (repeatable)] [--evolve-bench]] [--grid]
 //           [--session DIR] [--evolve G [--population N] [--scheme optimal|general] [--threads T]]
+//           [--pattern-view [--hover-piece N] [--hover-body X,Y]]
+#include "core/anatomy/anatomy.h"
 #include "core/anatomy/body_measurements.h"
 #include "render/camera.h"
 
+#include <Eigen/Core>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace stylevo::gui {
@@ -36,6 +41,13 @@ struct AppOptions {
   SurfaceColoring coloring = SurfaceColoring::Panels;
   // Strokes to draw before the screenshot, as if dragged with the mouse: image pixels (origin top-left).
   std::vector<std::vector<float>> sketches;
+  // Screenshot: the drawing tool replayed by left clicks in the viewport (image pixels, origin top-left), one --draw
+  // per curve (a curve not ended by snapping is finished after its clicks); it starts from the open design's curves
+  // unless --draw-empty. --save-drawn writes the drawn design there.
+  std::vector<std::vector<float>> drawClicks;
+  bool drawEmpty = false;
+  std::string saveDrawnPath;
+  bool sizeRun = false; // screenshot: the open design at every size of the default chart, in the Size run window
   // Measurement changes (cm) applied to the generated body through the live preview, as if the sliders were dragged:
   // before the screenshot (each --measure one step of the drag, a frame apart), or once the first body is ready in
   // the interactive app (which then also rebuilds).
@@ -63,6 +75,19 @@ struct AppOptions {
   std::string contactSheetPath; // screenshot: also write the shown grid's contact sheet here
   bool designSpace = false;     // the population window opens on the design-space view (during a run)
   bool evolveBench = false;     // screenshot with --evolve: draw frames while evolving, print their times
+  // The 2D pattern view (pattern_view.h) open beside the viewport. Screenshot: --hover-piece N puts the mouse on
+  // piece N of the view and --hover-body X,Y on the body at image pixel X,Y, each written as its own PNG beside the
+  // screenshot (OUT-hover-piece.png, OUT-hover-body.png) after the one without hover.
+  bool patternView = false;
+  int hoverPiece = -1;
+  std::vector<float> hoverBody; // x, y (image pixels, origin top-left); empty: none
+  // Landmarks by hand (Anatomy panel). --landmarks FILE: the landmarks JSON of --body (may name only some; the rest
+  // are detected). Screenshot: --place-landmark NAME=X,Y,Z (repeatable) clicks the landmark's Place button in the
+  // Anatomy panel, then the viewport where the point (body cm) is seen, as a designer would; --save-landmarks OUT then
+  // saves the landmarks JSON through the panel.
+  std::string landmarksPath;
+  std::vector<std::pair<std::string, Eigen::Vector3d>> placeLandmarks;
+  std::string saveLandmarksPath;
   bool help = false;
 };
 

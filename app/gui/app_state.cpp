@@ -40,6 +40,7 @@ bool sameMeasurements(const BodyMeasurements& a, const BodyMeasurements& b) {
 AppState::AppState(const AppOptions& options)
     : options_(options), jobs_([this](const std::string& text) { message(text, true); }) {
   garment = parseGarmentKind(options_.garment);
+  sizeChart = defaultSizeChart(parsePreset(options_.preset));
 }
 
 void AppState::message(const std::string& text, bool error) {
@@ -94,7 +95,15 @@ void AppState::onWorkspaceReady(std::shared_ptr<const Workspace> ws) {
     }
   }
   if (liveMeasurements() && !sameMeasurements(bodySource.measurements, shownRequest())) requestPreview();
+  sizeRun.reset(); // made for the body that was replaced
+  jobs_.cancel("size-run");
+  if (workspace->source().kind == BodySource::Kind::Generated &&
+      workspace->source().measurements.preset != sizeChart.preset)
+    sizeChart = defaultSizeChart(workspace->source().measurements.preset);
   if (!sameSurface) {
+    drawing.clear();
+    drawn.reset();
+    jobs_.cancel("drawing");
     strokes.reset();
     field.reset();
     strokePreview.reset();
@@ -102,7 +111,10 @@ void AppState::onWorkspaceReady(std::shared_ptr<const Workspace> ws) {
     fitness.reset();
     jobs_.cancel("design");
     jobs_.cancel("operator");
-  } else if (design) {
+  } else if (drawing.started()) {
+    drawing.rebase(workspace);
+  }
+  if (sameSurface && design) {
     // Strokes stay as they are (barycentric on the same faces); the old streamlines stay shown until the field
     // is solved again on the new body; the design's curves move over and get their field and panels there.
     requestCarry();
@@ -113,6 +125,11 @@ void AppState::onWorkspaceReady(std::shared_ptr<const Workspace> ws) {
   population.reset();
   selectedEntry.reset();
   if (populationWanted) requestExemplarPopulation();
+  if (defaultsOnDomain && workspace->domain()) {
+    defaultsOnDomain = false;
+    if (options_.defaultStreamlines && options_.streamlinesPath.empty()) loadDefaultStrokes();
+    openDefaultDesign();
+  }
   if (!workspace->domainError().empty() && workspace->source().kind != BodySource::Kind::Sphere) {
     message("no garment domain: " + workspace->domainError(), true);
   } else {

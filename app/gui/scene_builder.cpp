@@ -1,9 +1,11 @@
 #include "app/gui/scene_builder.h"
 
+#include "app/gui/anatomy_panel.h"
 #include "app/gui/design_export.h"
 #include "render/body_geometry.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace stylevo::gui {
 
@@ -15,6 +17,11 @@ constexpr glm::vec4 kSketchColor{1.00f, 0.75f, 0.30f, 0.9f};
 constexpr glm::vec4 kStreamlineColor{0.16f, 0.20f, 0.30f, 1.0f};
 constexpr glm::vec4 kBoundaryColor{0.96f, 0.97f, 1.00f, 0.95f};
 constexpr glm::vec4 kCrossColor{0.12f, 0.16f, 0.26f, 0.55f};
+constexpr glm::vec4 kDrawingColor{0.20f, 0.85f, 0.95f, 1.0f};
+constexpr glm::vec4 kDrawingActiveColor{1.00f, 0.90f, 0.15f, 1.0f};
+constexpr glm::vec4 kSnapCurveColor{0.25f, 1.00f, 0.35f, 1.0f};
+constexpr glm::vec4 kSnapBoundaryColor{0.40f, 0.55f, 1.00f, 1.0f};
+constexpr glm::vec4 kSnapNoneColor{1.00f, 1.00f, 1.00f, 1.0f};
 
 glm::vec3 toGlm(const Eigen::Vector3d& v) {
   return glm::vec3(float(v.x()), float(v.y()), float(v.z()));
@@ -37,17 +44,67 @@ std::vector<render::Polyline> boundaryLines(const Body& s, const render::MeshPos
   return out;
 }
 
+// A ring of `radius` around a surface point, in its face's tangent plane, lifted off the surface.
+render::Polyline pointMarker(const render::MeshPose& pose, const SurfacePoint& p, double radius, float lift,
+                             const glm::vec4& color, float width) {
+  const Eigen::Vector3d n = pose.faceNormals.row(p.face).transpose();
+  const Eigen::Vector3d c = p.bary[0] * pose.corner(p.face, 0) + p.bary[1] * pose.corner(p.face, 1) +
+                            p.bary[2] * pose.corner(p.face, 2) + n * (2.0 * lift);
+  Eigen::Vector3d u = (pose.corner(p.face, 1) - pose.corner(p.face, 0)).normalized();
+  const Eigen::Vector3d v = n.cross(u).normalized();
+  u = v.cross(n);
+  render::Polyline ring{{}, color, width};
+  for (int k = 0; k <= 12; ++k) {
+    const double a = 2.0 * M_PI * k / 12.0;
+    ring.points.push_back(toGlm(c + radius * (std::cos(a) * u + std::sin(a) * v)));
+  }
+  return ring;
+}
+
+// The drawing tool's sketch: its spans, control points (the curve being drawn in yellow, the selected point large)
+// and the snap marker under the mouse.
+std::vector<render::Polyline> drawingLines(const CurveDrawing& d, const render::MeshPose& pose, float lift,
+                                           double markerRadius) {
+  std::vector<render::Polyline> out;
+  const auto& curves = d.sketch().curves;
+  for (int c = 0; c < static_cast<int>(curves.size()); ++c) {
+    const bool drawn = c == d.activeCurve();
+    for (const SurfacePolyline& span : curves[c].spans)
+      for (auto& p :
+           render::polylinesOnSurface(pose, span, drawn ? kDrawingActiveColor : kDrawingColor, 2.5f, lift * 1.8f))
+        out.push_back(p);
+    for (int i = 0; i < static_cast<int>(curves[c].points.size()); ++i) {
+      const bool selected = c == d.selectedCurve() && i == d.selectedPoint();
+      out.push_back(pointMarker(pose, curves[c].points[i], selected ? 2.0 * markerRadius : markerRadius, lift,
+                                selected || drawn ? kDrawingActiveColor : kDrawingColor, selected ? 3.5f : 2.5f));
+    }
+  }
+  if (d.hover) {
+    const glm::vec4 color = d.hover->kind == SnapKind::None       ? kSnapNoneColor
+                            : d.hover->kind == SnapKind::Boundary ? kSnapBoundaryColor
+                                                                  : kSnapCurveColor;
+    out.push_back(pointMarker(pose, d.hover->point, 1.4 * markerRadius, lift, color, 3.0f));
+  }
+  return out;
+}
+
 } // namespace
 
 float overlayLift(const Body& surface) {
   return float(0.08 * surface.meanEdgeLength());
 }
 
-std::vector<glm::vec4> panelVertexColors(const Body& surface, const DesignView& design) {
+std::vector<glm::vec4> panelVertexColors(const Body& surface, const DesignView& design, int highlight) {
   std::vector<glm::vec4> colors(static_cast<size_t>(surface.numVertices()), kBandColor);
   const std::vector<int> labels = spreadPanelLabels(surface, design.panels.vertexPanel);
   for (int v = 0; v < surface.numVertices(); ++v)
     if (labels[v] >= 0) colors[v] = render::panelColor(labels[v]);
+  if (highlight >= 0) {
+    const glm::vec4 grey(0.30f, 0.31f, 0.34f, 1.0f);
+    for (int v = 0; v < surface.numVertices(); ++v)
+      colors[v] = labels[v] == highlight ? colors[v] + (glm::vec4(1.0f) - colors[v]) * 0.35f
+                                         : colors[v] + (grey - colors[v]) * 0.75f;
+  }
   return colors;
 }
 
@@ -90,7 +147,7 @@ bool syncScene(AppState& app, const ViewSettings& view, const std::vector<Eigen:
     std::vector<glm::vec4> colors;
     Eigen::VectorXd scalars;
     if (design && view.coloring == SurfaceColoring::Panels) {
-      colors = panelVertexColors(surface, *design);
+      colors = panelVertexColors(surface, *design, view.highlightPanel);
     } else if (design && view.coloring == SurfaceColoring::DesignField) {
       colors.resize(static_cast<size_t>(surface.numVertices()));
       const double dMax = std::max(1e-9, design->field.maxCoeff());
@@ -150,6 +207,9 @@ bool syncScene(AppState& app, const ViewSettings& view, const std::vector<Eigen:
       }
       renderer.setLineLayer("40_strokes", lines);
     }
+    if (auto marks = landmarkMarkers(app); !marks.empty()) renderer.setLineLayer("45_landmarks", marks);
+    if (app.drawing.started() && app.drawing.workspace() == app.workspace)
+      renderer.setLineLayer("60_drawing", drawingLines(app.drawing, pose, lift, 0.5));
     if (!sketch.empty()) {
       render::Polyline p{{}, kSketchColor, 5.0f};
       for (const Eigen::Vector3d& x : sketch) p.points.push_back(toGlm(x));

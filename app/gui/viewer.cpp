@@ -52,7 +52,9 @@ void applyStyle() {
 
 Viewer::Viewer(AppOptions options)
     : options_(std::move(options)), app_(options_), bodyPanel_(options_), strokesPanel_(options_),
-      designPanel_(options_) {
+      designPanel_(options_), anatomyPanel_(options_) {
+  designPanel_.parentThumbnails = &parentThumbnails_;
+  designPanel_.sizeRunOpen = &sizeRunPanel_.open;
   view_.coloring = options_.coloring;
   view_.showCrosses = options_.crosses;
   renderOptions_.wireframe = options_.wireframe;
@@ -60,6 +62,8 @@ Viewer::Viewer(AppOptions options)
   const bool evolving = options_.evolveGenerations >= 0 || !options_.sessionPath.empty();
   if (evolving) options_.grid = true;        // a session is shown as its grid
   if (options_.grid) options_.withUi = true; // the grid is part of the UI
+  patternView_.open = options_.patternView;
+  if (options_.patternView) options_.withUi = true;
   populationPanel_.designSpace = options_.designSpace;
   EvolutionSettings& s = app_.evolutionSettings;
   s.seed = static_cast<std::uint64_t>(options_.seed);
@@ -134,6 +138,7 @@ BodySource Viewer::initialSource() const {
   } else if (!options_.bodyPath.empty()) {
     source.kind = BodySource::Kind::File;
     source.path = options_.bodyPath;
+    source.landmarksPath = options_.landmarksPath;
   } else {
     source.kind = BodySource::Kind::Generated;
     source.measurements = presetMeasurements(parsePreset(options_.preset));
@@ -203,8 +208,48 @@ void Viewer::showGrid(bool show) {
 }
 
 void Viewer::updateThumbnails(int budget) {
-  if (!showGrid_ || !app_.population || !app_.workspace) return;
-  thumbnails_.update(*app_.population, app_.displayMesh, *renderer_, budget);
+  if (!app_.workspace) return;
+  if (showGrid_ && app_.population)
+    budget -= thumbnails_.update(*app_.population, app_.displayMesh, *renderer_, budget);
+  if (app_.lineage && app_.lineage->workspace == app_.workspace && budget > 0)
+    budget -= parentThumbnails_.update(*app_.lineage, app_.displayMesh, *renderer_, budget);
+  if (!app_.sizeRun || app_.sizeRun->base != app_.workspace) {
+    sizeThumbnails_.clear();
+    return;
+  }
+  const auto& entries = app_.sizeRun->entries;
+  sizeThumbnails_.resize(entries.size());
+  bool moved = false;
+  for (size_t i = 0; i < entries.size() && budget > 0; ++i) {
+    if (!sizeThumbnails_[i]) sizeThumbnails_[i] = std::make_unique<ThumbnailCache>();
+    Population one;
+    one.workspace = entries[i].workspace;
+    one.entries.push_back(PopulationEntry{entries[i].view, entries[i].fitness, entries[i].size.name});
+    if (sizeThumbnails_[i]->complete(one)) continue;
+    // The same display mesh (one template) at that size's positions.
+    renderer_->setSurfacePositions(entries[i].pose.positions, entries[i].pose.normals);
+    moved = true;
+    budget -= sizeThumbnails_[i]->update(one, app_.displayMesh, *renderer_, 1);
+  }
+  if (moved) restoreShownPositions();
+}
+
+void Viewer::restoreShownPositions() {
+  if (app_.shownPreview && app_.shownPreview->pose)
+    renderer_->setSurfacePositions(app_.shownPreview->pose->positions, app_.shownPreview->pose->normals);
+  else
+    renderer_->setSurfacePositions(app_.displayMesh.geometry.positions, app_.displayMesh.geometry.normals);
+}
+
+std::map<const DesignView*, unsigned> Viewer::sizeTextures() const {
+  std::map<const DesignView*, unsigned> out;
+  if (!app_.sizeRun) return out;
+  for (size_t i = 0; i < app_.sizeRun->entries.size() && i < sizeThumbnails_.size(); ++i)
+    if (sizeThumbnails_[i]) {
+      const DesignView* v = app_.sizeRun->entries[i].view.get();
+      out[v] = sizeThumbnails_[i]->texture(v);
+    }
+  return out;
 }
 
 int Viewer::evolvingFlags() const {
@@ -234,6 +279,7 @@ void Viewer::drawUi() {
   ImGui::SameLine();
   ImGui::TextDisabled("styling curves for tight-fitting garments");
   if (ImGui::CollapsingHeader("Body", evolvingFlags())) bodyPanel_.draw(app_);
+  anatomyPanel_.drawSection(app_);
   // With a run, the evolution comes first and the sketching panels fold (they stay one click away).
   const bool evolving = app_.evolution.active() || options_.evolveGenerations >= 0 || !options_.sessionPath.empty();
   if (evolving) {
@@ -247,7 +293,20 @@ void Viewer::drawUi() {
     viewPanel_.draw(app_, view_, renderOptions_, strokesPanel_.sketchMode,
                     [this](const render::ViewPreset* preset) { setView(preset); });
   if (ImGui::CollapsingHeader("Anchor streamlines", sketching)) strokesPanel_.draw(app_);
-  if (ImGui::CollapsingHeader("Design", sketching)) designPanel_.draw(app_);
+  if (ImGui::CollapsingHeader("Design", sketching)) {
+    designPanel_.draw(app_);
+    bool pattern = patternView_.open;
+    if (ImGui::Checkbox("Show the pattern pieces", &pattern)) {
+      if (pattern)
+        patternView_.open = true;
+      else
+        patternView_.close(app_, view_);
+    }
+    helpMarker("The open design's panels flattened into pattern pieces, as laid on the fabric, beside the viewport; "
+               "hover a piece to find its panel on the body, and the other way round.");
+  }
+  if (ImGui::CollapsingHeader("Draw curves", app_.drawing.started() ? ImGuiTreeNodeFlags_DefaultOpen : sketching))
+    drawPanel_.draw(app_);
   if (!evolving && ImGui::CollapsingHeader("Evolution")) {
     drawGridToggle();
     evolutionPanel_.draw(app_);
@@ -257,6 +316,15 @@ void Viewer::drawUi() {
   if (showGrid_)
     populationPanel_.draw(app_, thumbnails_, io.DisplaySize.x - gridWidth_, 0, gridWidth_,
                           io.DisplaySize.y - statusHeight_);
+  float right = io.DisplaySize.x - (showGrid_ ? gridWidth_ : 0.0f); // windows docked at the right, side by side
+  if (patternView_.open) {
+    right -= patternView_.width;
+    patternView_.draw(app_, view_, right, 0, patternView_.width, io.DisplaySize.y - statusHeight_);
+  }
+  if (sizeRunPanel_.open) {
+    const float w = 380.0f;
+    sizeRunPanel_.draw(app_, sizeTextures(), right - w, 0.0f, w, io.DisplaySize.y - statusHeight_);
+  }
   drawStatusBar(app_, panelWidth_, statusHeight_);
   if (!exportPanel_.contactSheetWanted.empty()) {
     const std::string path = std::move(exportPanel_.contactSheetWanted);
@@ -416,7 +484,10 @@ render::Viewport Viewer::viewportRect() const {
   const float scale = ww > 0 ? float(fbw) / float(ww) : 1.0f;
   const int panel = screenshotWithoutUi ? 0 : int(panelWidth_ * scale);
   const int status = screenshotWithoutUi ? 0 : int(statusHeight_ * scale);
-  const int grid = screenshotWithoutUi || !showGrid_ ? 0 : int(gridWidth_ * scale);
+  const int grid =
+      screenshotWithoutUi
+          ? 0
+          : int(((showGrid_ ? gridWidth_ : 0.0f) + (patternView_.open ? patternView_.width : 0.0f)) * scale);
   return render::Viewport{panel, status, std::max(1, fbw - panel - grid), std::max(1, fbh - status)};
 }
 

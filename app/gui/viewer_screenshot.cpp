@@ -2,6 +2,7 @@
 // here stalls no UI), then a few frames offscreen and the PNG.
 #include "app/gui/viewer.h"
 
+#include "render/body_geometry.h"
 #include "render/gl.h"
 #include "render/offscreen_target.h"
 
@@ -106,9 +107,147 @@ void Viewer::uiFrame(const ImVec2* mouse, bool mouseDown) {
     io.MouseDown[0] = mouseDown;
   }
   ImGui::NewFrame();
+  if (mouse) handleInput(); // replayed mouse input goes through the viewport's gestures too
   drawUi();
   ImGui::Render();
   app_.poll();
+}
+
+bool Viewer::replayPlaceLandmarks() {
+  auto report = [this](const char* when) {
+    for (const LandmarkView& v : landmarkViews(app_)) {
+      char line[320];
+      std::snprintf(line, sizeof line, "anatomy %s: %s %s confidence %.2f", when, v.name.c_str(),
+                    v.placed ? (v.pending ? "placed-pending" : "placed") : landmarkSourceName(v.source).c_str(),
+                    v.confidence);
+      std::cout << line << (v.fault.empty() ? "" : " (" + v.fault + ")") << "\n";
+    }
+  };
+  uiFrame(nullptr, false); // lays out the Anatomy panel
+  if (anatomyPanel_.placeButtons.size() != static_cast<size_t>(kLandmarkCount)) {
+    std::cerr << "error: --place-landmark: no Anatomy panel (the landmarks are placed on a body loaded with --body)\n";
+    return false;
+  }
+  report("before");
+  for (const auto& [name, p] : options_.placeLandmarks) {
+    const int i = landmarkIndex(name);
+    anatomyPanel_.reveal = i; // the row in view (the side panel scrolls on a small window)
+    uiFrame(nullptr, false);
+    uiFrame(nullptr, false);
+    replayButton(anatomyPanel_.placeButtons[static_cast<size_t>(i)]);
+    if (anatomyPanel_.placing != i) {
+      std::cerr << "error: --place-landmark " << name << ": its Place button did not choose it\n";
+      return false;
+    }
+    // Where the point is seen in the viewport, in window coordinates (as the mouse reports them).
+    const render::Viewport vp = viewportRect();
+    const glm::vec4 c =
+        camera_.projection(vp.aspect()) * camera_.view() * glm::vec4(float(p.x()), float(p.y()), float(p.z()), 1.0f);
+    int ww = 1, wh = 1, fbw = 1, fbh = 1;
+    glfwGetWindowSize(window_, &ww, &wh);
+    glfwGetFramebufferSize(window_, &fbw, &fbh);
+    if (c.w <= 0.0f) {
+      std::cerr << "error: --place-landmark " << name << ": the point is behind the camera\n";
+      return false;
+    }
+    const float px = (c.x / c.w + 1.0f) * 0.5f * float(vp.width), py = (1.0f - c.y / c.w) * 0.5f * float(vp.height);
+    const ImVec2 mouse((px + float(vp.x)) * float(ww) / float(fbw),
+                       (py + float(fbh - vp.y - vp.height)) * float(wh) / float(fbh));
+    // hover, press, release over the body: a click through the viewport's input handling (uiFrame runs it)
+    uiFrame(&mouse, false);
+    uiFrame(&mouse, true);
+    uiFrame(&mouse, false);
+    const ImVec2 away(-1000.0f, -1000.0f);
+    uiFrame(&away, false);
+    const auto placed = app_.bodySource.placedLandmarks.find(name);
+    if (anatomyPanel_.placing >= 0 || placed == app_.bodySource.placedLandmarks.end()) {
+      std::cerr << "error: --place-landmark " << name << ": the click at (" << mouse.x << ", " << mouse.y
+                << ") did not place it (not on the body?)\n";
+      return false;
+    }
+    std::printf("placed %s by a click at (%.0f, %.0f): (%.1f, %.1f, %.1f) cm\n", name.c_str(), mouse.x, mouse.y,
+                placed->second.x(), placed->second.y(), placed->second.z());
+    if (!settle("--place-landmark")) return false;
+  }
+  uiFrame(nullptr, false);
+  if (!options_.placeLandmarks.empty()) report("after");
+  if (app_.workspace->domain())
+    std::cout << "anatomy complete: D_s " << app_.workspace->work().shoulderWidth() << " cm, " << app_.strokes.count()
+              << " strokes, " << (app_.field ? app_.field->streamlines.size() : 0) << " streamlines\n";
+  if (!options_.saveLandmarksPath.empty() && !saveLandmarks(app_, options_.saveLandmarksPath)) return false;
+  return true;
+}
+
+bool Viewer::replaySizeRun() {
+  sizeRunPanel_.open = true;
+  app_.runSizes();
+  if (!settle("--size-run")) return false;
+  if (!app_.sizeRun) {
+    std::cerr << "error: --size-run: no size run was made (" << app_.status.text << ")\n";
+    return false;
+  }
+  // Thumbnails a few per frame, then a frame that lays the window out with all of them.
+  const auto start = std::chrono::steady_clock::now();
+  auto done = [this] {
+    const auto textures = sizeTextures();
+    for (const auto& e : app_.sizeRun->entries) {
+      auto it = textures.find(e.view.get());
+      if (it == textures.end() || it->second == 0) return false;
+    }
+    return true;
+  };
+  while (!done() && std::chrono::steady_clock::now() - start < std::chrono::minutes(2)) uiFrame(nullptr, false);
+  uiFrame(nullptr, false);
+  for (const SizeRunPanel::Cell& c : sizeRunPanel_.cells)
+    for (const auto& e : app_.sizeRun->entries)
+      if (e.size.name == c.size)
+        std::printf("size cell %s: %d %d %d %d F=%.6f panels=%d height=%.1f\n", c.size.c_str(), int(c.x0), int(c.y0),
+                    int(c.x1), int(c.y1), e.fitness.F, e.view->panels.count(), e.size.measurements.height);
+  return done();
+}
+
+bool Viewer::replayDrawing() {
+  app_.startDrawing(!options_.drawEmpty);
+  if (!app_.drawing.started()) return false;
+  app_.drawing.active = true;
+  {
+    const CurveNetwork start = app_.drawing.network();
+    std::printf("drawing started: %zu sketch curves, %d points; network %d curves, %d junctions\n",
+                app_.drawing.sketch().curves.size(), app_.drawing.sketch().numPoints(), start.numCurves(),
+                start.numJunctions());
+  }
+  uiFrame(nullptr, false); // lays out the side panel, so the viewport knows which pixels are not its own
+  for (const std::vector<float>& xy : options_.drawClicks) {
+    for (size_t i = 0; i + 1 < xy.size(); i += 2) {
+      const ImVec2 at(xy[i], xy[i + 1]);
+      uiFrame(&at, false);
+      uiFrame(&at, true);
+      uiFrame(&at, false);
+    }
+    if (app_.drawing.activeCurve() >= 0) {
+      app_.drawing.finishCurve();
+      app_.drawingEdited();
+    }
+  }
+  const ImVec2 away(-1000.0f, -1000.0f);
+  uiFrame(&away, false);
+  app_.drawing.hover.reset();
+  if (!settle("--draw")) return false;
+  if (!app_.drawn) {
+    std::cerr << "error: --draw: the clicks made no curve\n";
+    return false;
+  }
+  const AppState::DrawnSummary& d = *app_.drawn;
+  std::printf("drawn design: %zu sketch curves, %d points; network %d curves, %d junctions, %d free ends, %d boundary "
+              "ends, %d panels, F %.6f\n",
+              app_.drawing.sketch().curves.size(), app_.drawing.sketch().numPoints(), d.curves, d.junctions, d.freeEnds,
+              d.boundaryEnds, d.panels, app_.fitness ? app_.fitness->F : -1.0);
+  if (!options_.saveDrawnPath.empty() && !app_.saveDrawing(options_.saveDrawnPath)) {
+    std::cerr << "error: --save-drawn: " << app_.status.text << "\n";
+    return false;
+  }
+  app_.dirty.overlays = true;
+  return true;
 }
 
 bool Viewer::settleGrid() {
@@ -224,6 +363,39 @@ bool Viewer::runEvolutionHeadless() {
   return true;
 }
 
+bool Viewer::settlePatternView() {
+  patternView_.open = true;
+  const auto start = std::chrono::steady_clock::now();
+  do {
+    uiFrame(nullptr, false); // starts the pattern job for the open design, then applies it
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    if (std::chrono::steady_clock::now() - start > std::chrono::minutes(5)) {
+      std::cerr << "error: --pattern-view: the pattern was not made within 5 minutes\n";
+      return false;
+    }
+  } while (app_.busy() || (!patternView_.pattern && patternView_.error.empty() && app_.design));
+  uiFrame(nullptr, false); // lays the pieces out
+  if (!patternView_.pattern) {
+    std::cerr << "error: --pattern-view: no pattern: "
+              << (patternView_.error.empty() ? std::string("no design open") : patternView_.error) << "\n";
+    return false;
+  }
+  // Where the pieces are (image pixels) and what they are, for tests.
+  const Pattern& pat = *patternView_.pattern;
+  const ImVec4 c = patternView_.canvas;
+  std::printf("pattern canvas: %d %d %d %d pieces=%zu panels=%d\n", int(c.x), int(c.y), int(c.z), int(c.w),
+              pat.pieces.size(), app_.design ? app_.design->panels.count() : 0);
+  for (size_t i = 0; i < pat.pieces.size() && i < patternView_.pieceRects.size(); ++i) {
+    const ImVec4 r = patternView_.pieceRects[i];
+    const PatternPiece& p = pat.pieces[i];
+    std::printf("pattern piece %zu: %d %d %d %d panel=%d flagged=%d area=%+.2f%% name=%s\n", i, int(r.x), int(r.y),
+                int(r.z), int(r.w), p.panel, int(p.distortion.flagged), 100.0 * (p.distortion.areaRatio - 1.0),
+                p.name.c_str());
+  }
+  std::fflush(stdout);
+  return true;
+}
+
 bool Viewer::replayClick(int cell) {
   if (cell < 0 || cell >= static_cast<int>(populationPanel_.cells.size())) {
     std::cerr << "error: --click-cell: no cell " << cell << " (the grid has " << populationPanel_.cells.size() << ")\n";
@@ -260,6 +432,7 @@ int Viewer::runScreenshot() {
   camera_.setView(options_.view);
   syncScene();
   fitView();
+  if ((!options_.placeLandmarks.empty() || !options_.saveLandmarksPath.empty()) && !replayPlaceLandmarks()) return 1;
   for (const std::vector<float>& xy : options_.sketches) {
     if (!sketchAlong(xy)) {
       std::cerr << "error: --sketch: the stroke does not hit the surface\n";
@@ -271,6 +444,8 @@ int Viewer::runScreenshot() {
     std::cout << "sketched " << options_.sketches.size() << " strokes, " << app_.strokes.count() << " in all\n";
     if (!settle("sketch")) return 1;
   }
+  if (!options_.drawClicks.empty() && !replayDrawing()) return 1;
+  if (options_.sizeRun && !replaySizeRun()) return 1;
   if (!options_.measures.empty() && !applyScreenshotMeasures()) return 1;
   for (const std::string& op : options_.operators) {
     if (op == "mutate")
@@ -314,6 +489,23 @@ int Viewer::runScreenshot() {
     }
     for (int cell : options_.clickCells)
       if (!replayClick(cell)) return 1;
+    if (!options_.clickCells.empty() && app_.design && !app_.design->design.lineage.parents.empty()) {
+      // The opened design's parents: prepared in the lineage lane, then their thumbnails rendered a few per frame.
+      const auto start = std::chrono::steady_clock::now();
+      auto ready = [this] {
+        return !app_.busy() && app_.lineage && app_.lineage->title == app_.design->design.name &&
+               parentThumbnails_.complete(*app_.lineage);
+      };
+      while (!ready() && std::chrono::steady_clock::now() - start < std::chrono::minutes(2)) {
+        uiFrame(nullptr, false);
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      }
+      int textures = 0;
+      if (app_.lineage)
+        for (const PopulationEntry& e : app_.lineage->entries) textures += parentThumbnails_.texture(e.view.get()) != 0;
+      std::cout << "lineage of " << app_.design->design.name << ": " << app_.design->design.lineage.parents.size()
+                << " parents, " << textures << " thumbnails\n";
+    }
     if (app_.compare && app_.compared && app_.design)
       std::cout << "compare: pinned " << app_.compared->design.name << ", shown " << app_.design->design.name << "\n";
     uiFrame(nullptr, false);
@@ -326,32 +518,72 @@ int Viewer::runScreenshot() {
       }
     }
   }
+  if (options_.patternView && !settlePatternView()) return 1;
+  // The shot: a few frames offscreen as the window draws them, with the mouse at `mouse` (ImGui's input).
   render::OffscreenTarget target(options_.width, options_.height, 4);
-  for (int i = 0; i < 3; ++i) {
-    ImGui_ImplOpenGL3_NewFrame();
-    ImGui_ImplGlfw_NewFrame();
-    ImGui::NewFrame();
-    if (options_.withUi) drawUi();
-    syncScene();
-    if (options_.measures.empty()) fitView();         // with --measure: the default body's framing, to compare with it
-    drawSceneCached(options_.width, options_.height); // as the window draws it (split when comparing)
-    sceneCache_->blitTo(target.framebuffer());
-    target.bind();
-    glViewport(0, 0, options_.width, options_.height);
-    ImGui::Render();
-    if (options_.withUi) ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    glFinish();
+  auto shoot = [&](const std::string& path, const ImVec2* mouse) {
+    for (int i = 0; i < 3; ++i) {
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui_ImplGlfw_NewFrame();
+      if (mouse) ImGui::GetIO().MousePos = *mouse;
+      ImGui::NewFrame();
+      if (options_.withUi) drawUi();
+      syncScene();
+      if (options_.measures.empty()) fitView(); // with --measure: the default body's framing, to compare with it
+      drawSceneCached(options_.width, options_.height); // as the window draws it (split when comparing)
+      sceneCache_->blitTo(target.framebuffer());
+      target.bind();
+      glViewport(0, 0, options_.width, options_.height);
+      ImGui::Render();
+      if (options_.withUi) ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      glFinish();
+    }
+    const std::vector<std::uint8_t> rgba = target.readRgba();
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    std::vector<std::uint8_t> rgb(rgba.size() / 4 * 3); // opaque image: drop the blended alpha
+    for (size_t i = 0, n = rgba.size() / 4; i < n; ++i)
+      for (int c = 0; c < 3; ++c) rgb[3 * i + c] = rgba[4 * i + c];
+    if (!stbi_write_png(path.c_str(), options_.width, options_.height, 3, rgb.data(), options_.width * 3)) {
+      std::cerr << "error: " << path << ": cannot write the PNG\n";
+      return false;
+    }
+    return true;
+  };
+  const ImVec2 away(-1000.0f, -1000.0f);
+  if (!shoot(options_.screenshotPath, options_.patternView ? &away : nullptr)) return 1;
+  // Hovers of the pattern view, each its own PNG beside the screenshot.
+  const std::string stem = options_.screenshotPath.size() > 4 &&
+                                   options_.screenshotPath.compare(options_.screenshotPath.size() - 4, 4, ".png") == 0
+                               ? options_.screenshotPath.substr(0, options_.screenshotPath.size() - 4)
+                               : options_.screenshotPath;
+  if (options_.hoverPiece >= 0) {
+    const std::optional<ImVec2> at = patternView_.pointInPiece(options_.hoverPiece);
+    if (!at) {
+      std::cerr << "error: --hover-piece: no piece " << options_.hoverPiece << " in the pattern view\n";
+      return 1;
+    }
+    const std::string path = stem + "-hover-piece.png";
+    if (!shoot(path, &*at)) return 1;
+    const glm::vec4 c = render::panelColor(view_.highlightPanel);
+    std::printf("hover piece %d at %d %d: hovered piece %d, highlighted panel %d rgb %d %d %d; wrote %s\n",
+                options_.hoverPiece, int(at->x), int(at->y), patternView_.hoveredPiece, view_.highlightPanel,
+                int(255 * c.r), int(255 * c.g), int(255 * c.b), path.c_str());
   }
-  const std::vector<std::uint8_t> rgba = target.readRgba();
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  std::vector<std::uint8_t> rgb(rgba.size() / 4 * 3); // opaque image: drop the blended alpha
-  for (size_t i = 0, n = rgba.size() / 4; i < n; ++i)
-    for (int c = 0; c < 3; ++c) rgb[3 * i + c] = rgba[4 * i + c];
-  if (!stbi_write_png(options_.screenshotPath.c_str(), options_.width, options_.height, 3, rgb.data(),
-                      options_.width * 3)) {
-    std::cerr << "error: " << options_.screenshotPath << ": cannot write the PNG\n";
-    return 1;
+  if (!options_.hoverBody.empty()) {
+    // Image pixels to viewport pixels (origin top-left), as the mouse over the viewport.
+    int fbw = 1, fbh = 1;
+    glfwGetFramebufferSize(window_, &fbw, &fbh);
+    const render::Viewport vp = viewportRect();
+    const auto hit =
+        pickSurface(options_.hoverBody[0] - float(vp.x), options_.hoverBody[1] - float(fbh - vp.y - vp.height));
+    patternView_.hoverBody(app_, hit ? hit->point.face : -1);
+    const std::string path = stem + "-hover-body.png";
+    if (!shoot(path, &away)) return 1;
+    std::printf("hover body %d %d: face %d, hovered piece %d, highlighted panel %d; wrote %s\n",
+                int(options_.hoverBody[0]), int(options_.hoverBody[1]), hit ? hit->point.face : -1,
+                patternView_.hoveredPiece, view_.highlightPanel, path.c_str());
   }
+  std::fflush(stdout);
   if (showGrid_ && app_.population) {
     // Where each cell is (image pixels, the grid's order) and what it shows, for tests.
     const Population& pop = *app_.population;
