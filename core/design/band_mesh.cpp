@@ -52,8 +52,8 @@ int findSetRoot(std::vector<int>& parent, int x) {
 // the curves moved 0.06 cm on the first round trip and 0.03-0.06 cm on the second; with the slopes 0.01-0.03 and
 // 0.007-0.017). Dividing each value by its side's slope first puts the crossing where the underlying distance
 // crosses delta_d. The upper percentile skips the faces the curve itself runs through (the distance's kink, where
-// the interpolated slope is lower). Fields that are not scaled distances (blends, erosions) get the same
-// per-component correction.
+// the interpolated slope is lower). Where a vertex's own slope is off its component's by more than 3x (blends,
+// erosions: no scaled distance there), the raw values.
 std::vector<double> sideScales(const Body& body, const DesignField& field) {
   const double quantile = 0.75;
   const auto& F = body.faces();
@@ -75,6 +75,7 @@ std::vector<double> sideScales(const Body& body, const DesignField& field) {
     }
   }
   std::vector<std::vector<double>> samples(nv);
+  std::vector<double> local(nv, 0.0);
   for (int f = 0; f < nf; ++f) {
     const bool n0 = negative(F(f, 0)), n1 = negative(F(f, 1)), n2 = negative(F(f, 2));
     if (n0 != n1 || n1 != n2) continue;
@@ -82,6 +83,7 @@ std::vector<double> sideScales(const Body& body, const DesignField& field) {
     const double g = gradientNorm(body, field, f);
     if (!(g > 0.0) || !std::isfinite(g)) continue;
     samples[findSetRoot(parent, F(f, 0))].push_back(g);
+    for (int k = 0; k < 3; ++k) local[F(f, k)] = std::max(local[F(f, k)], g);
   }
   std::vector<double> rootScale(nv, 0.0);
   for (int r = 0; r < nv; ++r) {
@@ -94,6 +96,11 @@ std::vector<double> sideScales(const Body& body, const DesignField& field) {
   std::vector<double> scale(nv, 0.0);
   for (int v = 0; v < nv; ++v)
     if (needed[v]) scale[v] = rootScale[findSetRoot(parent, v)];
+  // Where the vertex's own slope (the steepest same-sign face around it) is off its component's by more than 3x, the
+  // field is no scaled distance there (an eroded panel's middle, a crossover's blend in the buffer): no estimate, so
+  // the crossings there interpolate the raw values.
+  for (int v = 0; v < nv; ++v)
+    if (needed[v] && (local[v] > 3.0 * scale[v] || 3.0 * local[v] < scale[v])) scale[v] = 0.0;
   return scale;
 }
 
