@@ -39,7 +39,19 @@ void BM_FieldToCurves(benchmark::State& state) {
   const Design& d = f.designs[state.range(0)];
   state.SetLabel(d.name);
   const DesignField field = f.converter.toField(d.curves);
-  for (auto _ : state) benchmark::DoNotOptimize(f.converter.toCurves(field));
+  FieldToCurvesStats st;
+  for (auto _ : state) {
+    FieldToCurvesResult r = f.converter.fieldToCurves().convert(field);
+    st = r.stats;
+    benchmark::DoNotOptimize(r);
+  }
+  // The sizes the stages work on: band mesh, interior vertices before / after decimation, Delaunay flips.
+  state.counters["bandV"] = st.bandVertices;
+  state.counters["bandF"] = st.bandFaces;
+  state.counters["inner"] = st.decimation.interiorBefore;
+  state.counters["left"] = st.decimation.interiorAfter;
+  state.counters["flips"] = st.decimation.flips;
+  state.counters["bodyV"] = f.body.domain.surface.numVertices();
 }
 
 void BM_Regularise(benchmark::State& state) {

@@ -150,6 +150,15 @@ BandMesh buildBandMesh(const Body& body, const DesignField& field) {
     return idx;
   };
 
+  // Room for the band up front (a face part adds at most 2 triangles and 2 vertices of its own): growing OpenMesh's
+  // property arrays one face at a time cost more than the faces themselves.
+  {
+    int touched = 0;
+    for (int f = 0; f < body.numFaces(); ++f)
+      if (negative(F(f, 0)) || negative(F(f, 1)) || negative(F(f, 2))) ++touched;
+    band.mesh.reserve(2 * touched + 16, 5 * touched + 16, 2 * touched + 16);
+    band.points.reserve(2 * touched + 16);
+  }
   for (int f = 0; f < body.numFaces(); ++f) {
     const bool n0 = negative(F(f, 0)), n1 = negative(F(f, 1)), n2 = negative(F(f, 2));
     if (!n0 && !n1 && !n2) continue;
@@ -160,21 +169,22 @@ BandMesh buildBandMesh(const Body& body, const DesignField& field) {
       if (nk) poly[m++] = bodyVertex(f, k);
       if (nk != nj) poly[m++] = crossing(f, k);
     }
-    std::vector<std::array<int, 3>> tris;
+    std::array<std::array<int, 3>, 2> tris;
+    int nt = 0;
     if (m == 3) {
-      tris.push_back({poly[0], poly[1], poly[2]});
+      tris[nt++] = {poly[0], poly[1], poly[2]};
     } else {
       auto P = [&](int i) { return toEigen(band.mesh.point(VH(poly[i]))); };
       if ((P(0) - P(2)).norm() <= (P(1) - P(3)).norm()) {
-        tris.push_back({poly[0], poly[1], poly[2]});
-        tris.push_back({poly[0], poly[2], poly[3]});
+        tris[nt++] = {poly[0], poly[1], poly[2]};
+        tris[nt++] = {poly[0], poly[2], poly[3]};
       } else {
-        tris.push_back({poly[0], poly[1], poly[3]});
-        tris.push_back({poly[1], poly[2], poly[3]});
+        tris[nt++] = {poly[0], poly[1], poly[3]};
+        tris[nt++] = {poly[1], poly[2], poly[3]};
       }
     }
-    for (const auto& t : tris) {
-      const auto fh = band.mesh.add_face(VH(t[0]), VH(t[1]), VH(t[2]));
+    for (int i = 0; i < nt; ++i) {
+      const auto fh = band.mesh.add_face(VH(tris[i][0]), VH(tris[i][1]), VH(tris[i][2]));
       if (!fh.is_valid()) ++band.skippedFaces;
     }
   }
@@ -244,35 +254,72 @@ namespace {
 // neighbours are preferred (each collapse then removes v for good). Returns whether v went.
 bool collapseInterior(TriMesh& mesh, VH v, double minCos) {
   const Eigen::Vector3d pv = toEigen(mesh.point(v));
-  std::array<std::pair<double, TriMesh::HalfedgeHandle>, 32> cand;
+  // The one-ring, read once: every outgoing halfedge v -> a with its face (v, a, b) when it has one. The geometric
+  // test below is the cheaper one, so it runs before OpenMesh's topological is_collapse_ok (both must pass; neither
+  // changes the mesh, so the order does not change which neighbour is chosen).
+  struct Spoke {
+    TriMesh::HalfedgeHandle h;
+    VH a, b; // b invalid: no face on this side (boundary halfedge)
+    Eigen::Vector3d pa, pb, n0;
+    double l0 = 0.0;
+  };
+  std::array<Spoke, 32> ring;
+  std::array<std::pair<double, int>, 32> cand;
   int nc = 0;
+  bool complete = true;
   for (auto h : mesh.voh_range(v)) {
-    if (nc == static_cast<int>(cand.size())) break;
-    const VH w = mesh.to_vertex_handle(h);
-    const double d = (toEigen(mesh.point(w)) - pv).squaredNorm();
-    cand[nc++] = {mesh.is_boundary(w) ? d : d + 1e30, h}; // boundary targets first
+    if (nc == static_cast<int>(ring.size())) {
+      complete = false;
+      break;
+    }
+    Spoke& sp = ring[nc];
+    sp.h = h;
+    sp.a = mesh.to_vertex_handle(h);
+    sp.pa = toEigen(mesh.point(sp.a));
+    if (!mesh.is_boundary(h)) {
+      sp.b = mesh.to_vertex_handle(mesh.next_halfedge_handle(h));
+      sp.pb = toEigen(mesh.point(sp.b));
+      sp.n0 = (sp.pa - pv).cross(sp.pb - pv);
+      sp.l0 = sp.n0.norm();
+    } else {
+      sp.b = VH();
+    }
+    const double d = (sp.pa - pv).squaredNorm();
+    cand[nc] = {mesh.is_boundary(sp.a) ? d : d + 1e30, nc}; // boundary targets first
+    ++nc;
   }
   std::sort(cand.begin(), cand.begin() + nc, [](const auto& a, const auto& b) { return a.first < b.first; });
   for (int i = 0; i < nc; ++i) {
-    const auto h = cand[i].second;
-    if (!mesh.is_collapse_ok(h)) continue;
-    const VH w = mesh.to_vertex_handle(h);
-    const Eigen::Vector3d pw = toEigen(mesh.point(w));
+    const Spoke& target = ring[cand[i].second];
+    const auto h = target.h;
+    const VH w = target.a;
+    const Eigen::Vector3d& pw = target.pa;
     bool ok = true;
-    for (auto o : mesh.voh_range(v)) { // face (v, a, b) of every outgoing halfedge v -> a
-      if (mesh.is_boundary(o)) continue;
-      const auto n = mesh.next_halfedge_handle(o);
-      const VH va = mesh.to_vertex_handle(o), vb = mesh.to_vertex_handle(n);
-      if (va == w || vb == w) continue; // removed by the collapse
-      const Eigen::Vector3d pa = toEigen(mesh.point(va)), pb = toEigen(mesh.point(vb));
-      const Eigen::Vector3d n0 = (pa - pv).cross(pb - pv), n1 = (pa - pw).cross(pb - pw);
-      const double l0 = n0.norm(), l1 = n1.norm();
-      if (!(l1 > 1e-12 * std::max(l0, 1e-30)) || n0.dot(n1) < minCos * l0 * l1) {
-        ok = false;
-        break;
+    auto check = [&](const Eigen::Vector3d& pa, const Eigen::Vector3d& pb, const Eigen::Vector3d& n0, double l0) {
+      const Eigen::Vector3d n1 = (pa - pw).cross(pb - pw);
+      const double l1 = n1.norm();
+      return l1 > 1e-12 * std::max(l0, 1e-30) && !(n0.dot(n1) < minCos * l0 * l1);
+    };
+    if (complete) {
+      for (int j = 0; j < nc && ok; ++j) { // face (v, a, b) of every outgoing halfedge v -> a
+        const Spoke& o = ring[j];
+        if (!o.b.is_valid() || o.a == w || o.b == w) continue; // no face, or removed by the collapse
+        ok = check(o.pa, o.pb, o.n0, o.l0);
+      }
+    } else {
+      for (auto o : mesh.voh_range(v)) {
+        if (mesh.is_boundary(o)) continue;
+        const VH va = mesh.to_vertex_handle(o), vb = mesh.to_vertex_handle(mesh.next_halfedge_handle(o));
+        if (va == w || vb == w) continue;
+        const Eigen::Vector3d pa = toEigen(mesh.point(va)), pb = toEigen(mesh.point(vb));
+        const Eigen::Vector3d n0 = (pa - pv).cross(pb - pv);
+        if (!check(pa, pb, n0, n0.norm())) {
+          ok = false;
+          break;
+        }
       }
     }
-    if (!ok) continue;
+    if (!ok || !mesh.is_collapse_ok(h)) continue;
     mesh.collapse(h);
     return true;
   }
