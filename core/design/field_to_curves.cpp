@@ -313,17 +313,25 @@ void smoothQuadratic(AxisCurve& c, double halfWidth) {
   std::vector<Eigen::Vector3d> q(p.begin(), p.begin() + m);
   for (int i = 0; i < m; ++i) {
     if (fixedPoint(i)) continue;
-    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-    Eigen::Matrix3d B = Eigen::Matrix3d::Zero(); // columns: sum w x, sum w x u, sum w x u^2 (x a row vector)
+    // A = sum w b b^T, B = sum w b x^T with b = (1, u, u^2) and x the point as a row, accumulated in plain scalars
+    // (entry (k, l) += (w b_k) b_l, the same operations as the Eigen expressions, without their stack round trips).
+    double a[3][3] = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
+    double b[3][3] = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
     auto add = [&](int j, double u) {
       const double r = std::abs(u) / halfWidth;
       if (r >= 1.0) return;
       double w = 1.0 - r * r * r;
       w = w * w * w;
       if (fixedPoint(j)) w *= 20.0;
-      const Eigen::Vector3d basis(1.0, u, u * u);
-      A += w * basis * basis.transpose();
-      B += w * basis * p[j].transpose();
+      const double basis[3] = {1.0, u, u * u};
+      const double x[3] = {p[j].x(), p[j].y(), p[j].z()};
+      for (int k = 0; k < 3; ++k) {
+        const double wb = w * basis[k];
+        for (int l = 0; l < 3; ++l) {
+          a[k][l] += wb * basis[l];
+          b[k][l] += wb * x[l];
+        }
+      }
     };
     add(i, 0.0);
     for (int dir = -1; dir <= 1; dir += 2) {
@@ -344,6 +352,12 @@ void smoothQuadratic(AxisCurve& c, double halfWidth) {
         add(j, u);
       }
     }
+    Eigen::Matrix3d A, B; // B's columns: sum w x, sum w x u, sum w x u^2
+    for (int k = 0; k < 3; ++k)
+      for (int l = 0; l < 3; ++l) {
+        A(k, l) = a[k][l];
+        B(k, l) = b[k][l];
+      }
     // Quadratic where the window holds enough spread, else linear, else the point stays.
     Eigen::LDLT<Eigen::Matrix3d> ldlt(A);
     if (ldlt.info() == Eigen::Success && ldlt.isPositive() && std::abs(A.determinant()) > 1e-12 * A.trace()) {
