@@ -4,9 +4,10 @@
 #include "core/util/error.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
-#include <unordered_map>
+#include <limits>
 
 namespace stylevo {
 
@@ -39,28 +40,64 @@ HeatGeodesicOptions designFieldHeatOptions() {
 
 void correctNearCurves(const Body& body, const SurfacePolyline& segments, double radius, Eigen::VectorXd& g) {
   if (radius <= 0.0 || segments.empty()) return;
-  const double cell = radius;
-  auto cellOf = [&](const Eigen::Vector3d& p) {
-    return Eigen::Vector3i(static_cast<int>(std::floor(p.x() / cell)), static_cast<int>(std::floor(p.y() / cell)),
-                           static_cast<int>(std::floor(p.z() / cell)));
-  };
-  auto key = [](const Eigen::Vector3i& c) {
-    return (static_cast<std::int64_t>(c.x() + 100000) * 200003 + (c.y() + 100000)) * 200003 + (c.z() + 100000);
-  };
   // Every segment is listed in the cells its box touches and in their neighbours, so a vertex finds all the
   // segments within radius of it in its own cell: one look-up per vertex, and vertices in no listed cell (most of
-  // the body) cost only that look-up.
-  std::unordered_map<std::int64_t, std::vector<int>> grid;
-  grid.reserve(64 * segments.size());
+  // the body) cost only that look-up. The cells form a flat grid over the listed region (compressed rows of segment
+  // indices); were that grid far larger than the lists, the cells grow (each still lists every segment within
+  // radius of its vertices, so the result is the same).
   std::vector<Eigen::Vector3d> A(segments.size()), B(segments.size());
+  Eigen::Vector3d boxLo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d boxHi = -boxLo;
   for (size_t i = 0; i < segments.size(); ++i) {
     A[i] = body.position(segments[i].start());
     B[i] = body.position(segments[i].end());
-    const Eigen::Vector3i lo = cellOf(A[i].cwiseMin(B[i])), hi = cellOf(A[i].cwiseMax(B[i]));
-    for (int x = lo.x() - 1; x <= hi.x() + 1; ++x)
-      for (int y = lo.y() - 1; y <= hi.y() + 1; ++y)
-        for (int z = lo.z() - 1; z <= hi.z() + 1; ++z)
-          grid[key(Eigen::Vector3i(x, y, z))].push_back(static_cast<int>(i));
+    boxLo = boxLo.cwiseMin(A[i].cwiseMin(B[i]));
+    boxHi = boxHi.cwiseMax(A[i].cwiseMax(B[i]));
+  }
+  double cell = radius;
+  const double maxCells = 64.0 * static_cast<double>(segments.size()) + 4096.0;
+  auto cellCount = [&](double c) {
+    const Eigen::Vector3d n = ((boxHi - boxLo) / c).array() + 3.0;
+    return n.x() * n.y() * n.z();
+  };
+  while (cellCount(cell) > maxCells) cell *= 2.0;
+  // floor(x / cell) as an int (the cast rounds towards zero; one down for negative non-integers).
+  auto cellIndex = [&](double x) {
+    const double q = x / cell;
+    const int i = static_cast<int>(q);
+    return static_cast<double>(i) > q ? i - 1 : i;
+  };
+  auto cellOf = [&](const Eigen::Vector3d& p) {
+    return Eigen::Vector3i(cellIndex(p.x()), cellIndex(p.y()), cellIndex(p.z()));
+  };
+  const Eigen::Vector3i lo = cellOf(boxLo).array() - 1, hi = cellOf(boxHi).array() + 1;
+  const Eigen::Vector3i dim = (hi - lo).array() + 1;
+  auto flatIndex = [&](int x, int y, int z) {
+    return ((z - lo.z()) * dim.y() + (y - lo.y())) * dim.x() + (x - lo.x());
+  };
+  const int numCells = dim.x() * dim.y() * dim.z();
+  std::vector<int> cellStart(numCells + 1, 0), cellSegments;
+  std::vector<std::array<Eigen::Vector3i, 2>> segCells(segments.size());
+  for (int pass = 0; pass < 2; ++pass) {
+    std::vector<int> fill;
+    if (pass == 1) {
+      for (int c = 0; c < numCells; ++c) cellStart[c + 1] += cellStart[c];
+      fill.assign(cellStart.begin(), cellStart.end() - 1);
+      cellSegments.resize(static_cast<size_t>(cellStart[numCells]));
+    }
+    for (size_t i = 0; i < segments.size(); ++i) {
+      if (pass == 0) segCells[i] = {cellOf(A[i].cwiseMin(B[i])), cellOf(A[i].cwiseMax(B[i]))};
+      const auto& [slo, shi] = segCells[i];
+      for (int z = slo.z() - 1; z <= shi.z() + 1; ++z)
+        for (int y = slo.y() - 1; y <= shi.y() + 1; ++y)
+          for (int x = slo.x() - 1; x <= shi.x() + 1; ++x) {
+            const int c = flatIndex(x, y, z);
+            if (pass == 0)
+              ++cellStart[c + 1];
+            else
+              cellSegments[fill[c]++] = static_cast<int>(i);
+          }
+    }
   }
   const auto& FN = body.faceNormals();
   // Per segment: the start, direction, 1 / squared length, midpoint and half length (a bounding sphere for a cheap
@@ -90,12 +127,15 @@ void correctNearCurves(const Body& body, const SurfacePolyline& segments, double
   const double r2 = radius * radius;
   for (int v = 0; v < body.numVertices(); ++v) {
     const Eigen::Vector3d p = body.positions().row(v).transpose();
-    const auto it = grid.find(key(cellOf(p)));
-    if (it == grid.end()) continue;
+    const Eigen::Vector3i c = cellOf(p);
+    if ((c.array() < lo.array()).any() || (c.array() > hi.array()).any()) continue;
+    const int ci = flatIndex(c.x(), c.y(), c.z());
+    if (cellStart[ci] == cellStart[ci + 1]) continue;
     const Eigen::Vector3d n = vn[v].normalized();
     double best2 = std::min(r2, g[v] * g[v]);
     bool found = false;
-    for (int i : it->second) {
+    for (int m = cellStart[ci]; m < cellStart[ci + 1]; ++m) {
+      const int i = cellSegments[m];
       const Seg& q = segs[i];
       if ((p - q.mid).squaredNorm() >= q.reach2) continue;
       if (q.n.dot(n) < 0.5) continue; // the other side of a crease
