@@ -63,9 +63,11 @@ std::vector<double> sideScales(const Body& body, const DesignField& field) {
   std::vector<int> parent(nv);
   std::iota(parent.begin(), parent.end(), 0);
   std::vector<char> needed(nv, 0);
+  const auto& adj = body.faceAdjacency();
   for (int f = 0; f < nf; ++f) {
     for (int k = 0; k < 3; ++k) {
       const int a = F(f, k), b = F(f, (k + 1) % 3);
+      if (a > b && adj(f, k) >= 0) continue; // an interior edge is seen from both faces: once is enough
       if (negative(a) != negative(b)) {
         needed[a] = needed[b] = 1;
         continue;
