@@ -37,10 +37,13 @@ struct CommandRegistration {
   }
 };
 
+// __COUNTER__, not __LINE__: stylevo-cli is a unity build, and two commands registered on the same line of their
+// files would collide.
 #define STYLEVO_CLI_CONCAT_(a, b) a##b
 #define STYLEVO_CLI_CONCAT(a, b) STYLEVO_CLI_CONCAT_(a, b)
 #define STYLEVO_CLI_COMMAND(name, summary, fn)                                                                         \
-  static const ::stylevo::cli::CommandRegistration STYLEVO_CLI_CONCAT(stylevoCliCommand_, __LINE__)(name, summary, fn)
+  static const ::stylevo::cli::CommandRegistration STYLEVO_CLI_CONCAT(stylevoCliCommand_, __COUNTER__)(name, summary,  \
+                                                                                                       fn)
 
 // A CLI11 parser for the command `name` ("convert", "body info").
 std::unique_ptr<CLI::App> makeParser(const std::string& name, const std::string& description);

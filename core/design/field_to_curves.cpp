@@ -216,20 +216,66 @@ double axisLength(const AxisCurve& c) {
   return len;
 }
 
+// Unit direction from a curve's end (its start, or its end) to its point about `dist` cm of arc length away (or its
+// far end).
+Eigen::Vector3d branchDirection(const AxisCurve& c, bool atStart, double dist) {
+  const auto& p = c.points;
+  const Eigen::Vector3d& from = atStart ? p.front() : p.back();
+  Eigen::Vector3d to = atStart ? p.back() : p.front();
+  double s = 0.0;
+  for (size_t k = 1; k < p.size(); ++k) {
+    const size_t i = atStart ? k : p.size() - 1 - k, prev = atStart ? k - 1 : p.size() - k;
+    s += (p[i] - p[prev]).norm();
+    if (s >= dist) {
+      to = p[i];
+      break;
+    }
+  }
+  const Eigen::Vector3d d = to - from;
+  return d.norm() > 0.0 ? Eigen::Vector3d(d / d.norm()) : Eigen::Vector3d::Zero();
+}
+
 // Two junctions joined by an axis curve shorter than maxLength are one X junction whose band triangles spread
 // apart (two bands crossing at a shallow angle overlap over up to 2 deltaD / sin(angle / 2)): the link goes, the
 // other curves end at its middle (relocateJunctions then moves them to where their branches meet). Shortest
 // links first. Returns the number of merges.
-int mergeShortLinks(std::vector<AxisCurve>& curves, std::vector<int>& degree, double maxLength) {
+// A longer link between two T junctions is a split X too when the two other branches at each end open away from it
+// in a V of angle theta < 110 degrees (the shape of two crossing lines, >-<): up to the lesser of
+// splitXLength / sin(theta / 2) (theta the mean of the two Vs) and splitXMaxLength. On spiral_legs (lines crossing
+// at 56-82 degrees along the legs) such links are 3.9-7.1 cm long, 2.5-3.0 / sin(theta / 2); left as two Ts they
+// drift apart and a trip later one of the small panels between them is gone. A link between a T's through-curve
+// (branches ~180 degrees apart) and another junction is never merged by this rule.
+int mergeShortLinks(std::vector<AxisCurve>& curves, std::vector<int>& degree, double maxLength, double splitXLength,
+                    double splitXMaxLength) {
+  // The V angle of the two branches other than `link` at a degree-3 node, when both open away from the link; else -1.
+  auto vAngle = [&](const AxisCurve& link, int node, const Eigen::Vector3d& along) {
+    if (degree[node] != 3) return -1.0;
+    std::vector<Eigen::Vector3d> dirs;
+    for (const AxisCurve& c : curves) {
+      if (&c == &link || c.closed()) continue;
+      if (c.startNode == node) dirs.push_back(branchDirection(c, true, 3.0));
+      if (c.endNode == node) dirs.push_back(branchDirection(c, false, 3.0));
+    }
+    if (dirs.size() != 2 || dirs[0].dot(along) > -0.3 || dirs[1].dot(along) > -0.3) return -1.0;
+    const double theta = std::acos(std::clamp(dirs[0].dot(dirs[1]), -1.0, 1.0));
+    return theta < 110.0 * M_PI / 180.0 ? theta : -1.0;
+  };
   int merges = 0;
   while (true) {
     int best = -1;
-    double bestLength = maxLength;
+    double bestLength = std::numeric_limits<double>::infinity();
     for (int i = 0; i < static_cast<int>(curves.size()); ++i) {
       const AxisCurve& c = curves[i];
       if (c.closed() || c.startNode == c.endNode || degree[c.startNode] < 3 || degree[c.endNode] < 3) continue;
       const double len = axisLength(c);
-      if (len < bestLength) {
+      if (len >= bestLength) continue;
+      double limit = maxLength;
+      if (len >= maxLength && splitXLength > 0.0) {
+        const Eigen::Vector3d along = c.points.back() - c.points.front();
+        const double a = vAngle(c, c.startNode, along), b = vAngle(c, c.endNode, -along);
+        if (a > 0.0 && b > 0.0) limit = std::min(splitXMaxLength, splitXLength / std::sin(0.25 * (a + b)));
+      }
+      if (len < limit) {
         bestLength = len;
         best = i;
       }
@@ -611,7 +657,9 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
     }
   }
 
-  if (options_.xJunctionLength > 0.0) st.mergedLinks = mergeShortLinks(curves, degree, options_.xJunctionLength);
+  if (options_.xJunctionLength > 0.0)
+    st.mergedLinks =
+        mergeShortLinks(curves, degree, options_.xJunctionLength, options_.splitXLength, options_.splitXMaxLength);
   if (options_.junctionReach > options_.junctionTrim)
     relocateJunctions(curves, degree, options_.junctionTrim, options_.junctionReach, [&](const Eigen::Vector3d& q) {
       return Eigen::Vector3d(body_.faceNormals().row(bvh_->closestPoint(q).point.face).transpose());

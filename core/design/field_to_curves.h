@@ -35,6 +35,10 @@ struct FieldToCurvesOptions {
   // angle spread their junction triangles up to ~4.3 cm apart on the exemplars; the shortest junction-to-junction
   // curve a design keeps is ~6 cm). 0: no merging.
   double xJunctionLength = 5.0;
+  // cm: a longer link between two T junctions whose other branches open away from it in Vs (mean angle theta, under
+  // 110 degrees) is a split X up to min(splitXLength / sin(theta / 2), splitXMaxLength); see mergeShortLinks. 0: off.
+  double splitXLength = 4.5;
+  double splitXMaxLength = 10.0;
   // The chordal axis zigzags across the band by a fraction of a mm to a few mm; Eq. (1) bins angles 4.5 degrees
   // wide, so that noise alone costs a design much of its fitness (side_seams F 4.26 -> 2.68 after one round trip with
   // 3 Laplacian passes at 0.5 cm). Laplacian passes remove it but move every point towards its centre of curvature

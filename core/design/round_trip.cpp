@@ -38,9 +38,10 @@ RoundTripResult runRoundTrips(const DesignConverter& converter, const CurveNetwo
     field = converter.toField(current);
     toFieldSeconds = std::chrono::duration<double>(Clock::now() - t2).count();
     step.panels = computePanels(body, field, panelOptions).count();
-    if (r == rounds) step.curves = current;
+    step.curves = current; // for onStep; kept only in the last step
     result.steps.push_back(std::move(step));
     if (onStep) onStep(result.steps.back());
+    if (r < rounds) result.steps.back().curves = CurveNetwork{};
   }
   return result;
 }

@@ -48,7 +48,8 @@ struct RoundTripResult {
 
 // `rounds` round trips starting from `original`. `panels` of a step counts the panels of the field built in
 // the NEXT conversion (i.e. of the curves after this round); the last step gets one extra curves -> field.
-// onStep (optional) is called after each round. An empty network after a round ends the run early. Panels are
+// onStep (optional) is called after each round, with that round's curves in the step (only the last step keeps
+// them). An empty network after a round ends the run early. Panels are
 // counted with panelOptions.
 RoundTripResult runRoundTrips(const DesignConverter& converter, const CurveNetwork& original, int rounds,
                               const std::function<void(const RoundTripStep&)>& onStep = {},

@@ -32,12 +32,6 @@ PanelOptions designPanels() {
   return o;
 }
 
-// spiral_legs: X junctions along the legs split into T pairs on the first trips (20 -> 24-28 junctions): only its
-// panel count is checked.
-bool keepsJunctions(const std::string& name) {
-  return name != "spiral_legs";
-}
-
 void expectHundredRoundTrips(const std::string& name, double maxMean, double maxMax) {
   const Design d = makeExemplar(defaultBody().domain, name);
   const RoundTripResult r = runRoundTrips(converter(), d.curves, 100, {}, designPanels());
@@ -73,15 +67,15 @@ TEST(RoundTripStability, RegularisedDesignsAreNearAFixedPoint) {
     for (int r = 1; r <= 3; ++r) {
       trips.push_back(converter().toCurves(converter().toField(trips.back())));
       EXPECT_EQ(computePanels(body, converter().toField(trips.back()), designPanels()).count(), panels) << info.name;
-      if (keepsJunctions(info.name)) {
-        EXPECT_EQ(trips.back().numJunctions(), d.curves.numJunctions()) << info.name;
-      }
+      EXPECT_EQ(trips.back().numJunctions(), d.curves.numJunctions()) << info.name;
     }
     const double second = curveDistance(body, trips[2], trips[1]).mean;
     const double third = curveDistance(body, trips[3], trips[2]).mean;
-    // Measured (design files): trip 2 vs trip 1 0.007-0.017 cm, trip 3 vs trip 2 0.005-0.011 (before: 0.031-0.044
-    // and 0.015-0.037), spiral_legs 0.025 and 0.033 (before 0.057, 0.040).
-    const double bound = info.name == "spiral_legs" ? 0.045 : 0.02;
+    std::printf("%s: trip 2 vs 1 %.4f cm, trip 3 vs 2 %.4f cm\n", info.name.c_str(), second, third);
+    // Measured (design files, with the scalable heat queries and split X junctions merged): trip 2 vs trip 1
+    // 0.007-0.017 cm, trip 3 vs trip 2 0.006-0.013 (before the stable round trip: 0.031-0.044 and 0.015-0.037);
+    // spiral_legs 0.028 and 0.021 with its 20 junctions kept (before: 0.025 and 0.033, with 24-28 junctions).
+    const double bound = info.name == "spiral_legs" ? 0.035 : 0.02;
     EXPECT_LE(second, bound) << info.name;
     EXPECT_LE(third, bound) << info.name;
   }

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Round-trip stability on designs made by the operators (issue 11): 25 crossovers of exemplar pairs and 25 mutations
+# of exemplars on the default body (fixed seeds, so the same 50 designs every run), each regularised as the engine
+# regularises its offspring, then N round trips each (default 100) with `stylevo-cli convert`, which ends with a
+# table: panel and junction counts before / after, the change of trip 2 from trip 1, the drift, and the goal.
+# Usage: scripts/operator-roundtrips.sh [BUILD_DIR] [ROUNDS] [OUT_DIR]   (defaults: build/release 100 a temp dir)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+cli="${1:-build/release}/app/stylevo-cli"
+rounds="${2:-100}"
+out="${3:-$(mktemp -d)}"
+[ -x "$cli" ] || { echo "operator-roundtrips: no $cli (build the stylevo-cli target first)" >&2; exit 2; }
+mkdir -p "$out"
+exemplars=(side_seams princess_lines chest_yoke back_yoke raglan set_in_sleeves diagonal_wrap spiral_legs zip_line
+  contrast_sides)
+for i in $(seq 0 24); do
+  a=${exemplars[$((i % 10))]}
+  b=${exemplars[$(((i * 3 + 1) % 10))]}
+  [ "$a" = "$b" ] && b=${exemplars[$(((i + 5) % 10))]}
+  "$cli" crossover "assets/designs/$a.json" "assets/designs/$b.json" --seed "$i" -o "$out/crossover-$i-$a-$b.json" \
+    > "$out/crossover-$i.log"
+  m=${exemplars[$(((i * 7 + 2) % 10))]}
+  "$cli" mutate "assets/designs/$m.json" --seed "$i" -o "$out/mutation-$i-$m.json" > "$out/mutation-$i.log"
+done
+echo "operator-roundtrips: 50 designs in $out, $rounds round trips each" >&2
+"$cli" convert --roundtrips "$rounds" --every "$rounds" "$out"/crossover-*.json "$out"/mutation-*.json
