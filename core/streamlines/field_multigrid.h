@@ -76,6 +76,14 @@ private:
   std::vector<int> coarseIndex_; // per nonzero of A's columns (f, g): position of (aggregate f, aggregate g) in coarse_
   std::vector<int> coarseIndexT_;   // ... and of (aggregate g, aggregate f)
   std::vector<int> coarseDiagonal_; // per aggregate: position of its diagonal in coarse_
+  // Fused sweeps, per slot 3f + k of offCol_: restriction of the forward sweep's residual, conj(P_c) A(c, f) for a
+  // lower neighbour c < f (0 otherwise), and 1 for an upper neighbour c > f (0 otherwise).
+  std::vector<std::complex<double>> restrictCoef_;
+  std::vector<double> upperSlot_;
+  // Symbolic LDLᴴ factorisation of the coarse pattern (up-looking, natural order = the fill-reducing one): L by
+  // columns (lStart_, lRow_), and per row k the columns of its off-diagonal entries, ascending (rowStart_, rowCol_),
+  // with the position of each in L (rowSlot_).
+  std::vector<int> lStart_, lRow_, rowStart_, rowCol_, rowSlot_;
 };
 
 } // namespace stylevo
