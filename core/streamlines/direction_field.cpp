@@ -118,7 +118,11 @@ StrokeTargets DirectionFieldSolver::targets(const StrokeSet& strokes, int n) con
       const double len = d.norm();
       if (!(len > 1e-12 * h)) continue;
       const double w = stroke.weight * len / h;
-      t.q(seg.face) += std::polar(w, n * angleInFace(seg.face, d));
+      // e^{iNφ} as the N-th power of the unit tangent in the face's frame (no trigonometry).
+      const Complex u = Complex(d.dot(e1_.row(seg.face)), d.dot(e2_.row(seg.face))) / len;
+      Complex un = u;
+      for (int k = 1; k < n; ++k) un *= u;
+      t.q(seg.face) += w * un;
       t.weight(seg.face) += w;
     }
   }
@@ -297,15 +301,20 @@ DirectionField DirectionFieldSolver::solveWith(const Factors& fac, const StrokeS
 
 namespace {
 
-// e^{i arg(w) / n} for a unit w: the principal n-th root by half angles for n = 2, 4 (two square roots each, no
-// trigonometry: toField runs on every face after every edit).
-Complex principalRoot(Complex w, int n) {
-  if (n != 2 && n != 4) return std::polar(1.0, std::arg(w) / n);
-  for (int k = n; k > 1; k /= 2) {
-    const double c = w.real(), s = w.imag();
-    w = Complex(std::sqrt(std::max(0.0, 0.5 * (1.0 + c))), std::copysign(std::sqrt(std::max(0.0, 0.5 * (1.0 - c))), s));
-  }
-  return w;
+// The unit complex number in the direction of (re, im), or ±i when it vanishes (the square root of a negative real).
+inline Complex normalised(double re, double im) {
+  const double m2 = re * re + im * im;
+  if (!(m2 > 1e-300)) return {0.0, std::copysign(1.0, im)};
+  const double inv = 1.0 / std::sqrt(m2);
+  return {re * inv, im * inv};
+}
+
+// e^{i arg(z) / n}, the principal root: for n = 2, 4 by bisection (z + |z| halves the angle; no trigonometry: toField
+// runs on every face after every edit).
+inline Complex principalRoot(Complex z, double m, int n) {
+  if (n != 2 && n != 4) return std::polar(1.0, std::arg(z) / n);
+  const Complex half = normalised(z.real() + m, z.imag());
+  return n == 2 ? half : normalised(half.real() + 1.0, half.imag());
 }
 
 } // namespace
@@ -316,24 +325,36 @@ DirectionField DirectionFieldSolver::toField(const Eigen::VectorXcd& z, const St
   field.symmetry = n;
   field.directions.resize(nf, 3);
   field.magnitudes.resize(nf);
+  std::vector<int> strokeFaces;
   std::vector<double> strokeMagnitudes;
   for (int f = 0; f < nf; ++f)
-    if (consistentTarget(t, f)) strokeMagnitudes.push_back(std::sqrt(std::norm(z(f))));
+    if (consistentTarget(t, f)) {
+      strokeFaces.push_back(f);
+      strokeMagnitudes.push_back(std::abs(z(f)));
+    }
   double scale = 0.0;
   if (!strokeMagnitudes.empty()) {
     auto mid = strokeMagnitudes.begin() + strokeMagnitudes.size() / 2;
     std::nth_element(strokeMagnitudes.begin(), mid, strokeMagnitudes.end());
     scale = *mid;
   }
-  double worst = 0.0;
+  const double invScale = scale > 0.0 ? 1.0 / scale : 0.0;
+  // Column-major #F by 3 arrays: column c of face f at [c * nf + f].
+  const double* e1 = e1_.data();
+  const double* e2 = e2_.data();
+  double* dir = field.directions.data();
+  double* mag = field.magnitudes.data();
+  const Complex* zp = z.data();
   for (int f = 0; f < nf; ++f) {
-    const double m = std::sqrt(std::norm(z(f))); // no hypot: |z| is far from overflow
-    const Complex u = m > 0.0 ? principalRoot(z(f) / m, n) : Complex(1.0, 0.0);
+    const double m = std::sqrt(std::norm(zp[f])); // no hypot: |z| is far from overflow
+    const Complex u = m > 0.0 ? principalRoot(zp[f], m, n) : Complex(1.0, 0.0);
     // e1, e2 are orthonormal: the direction is a unit vector.
-    field.directions.row(f) = u.real() * e1_.row(f) + u.imag() * e2_.row(f);
-    field.magnitudes(f) = scale > 0.0 ? std::min(1.0, m / scale) : 0.0;
-    if (m > 0.0 && consistentTarget(t, f)) worst = std::max(worst, std::abs(std::arg(t.q(f) * std::conj(z(f)))) / n);
+    for (int c = 0; c < 3; ++c) dir[c * nf + f] = u.real() * e1[c * nf + f] + u.imag() * e2[c * nf + f];
+    mag[f] = std::min(1.0, m * invScale);
   }
+  double worst = 0.0;
+  for (int f : strokeFaces)
+    if (std::norm(zp[f]) > 0.0) worst = std::max(worst, std::abs(std::arg(t.q(f) * std::conj(zp[f]))) / n);
   field.maxStrokeErrorDegrees = worst * 180.0 / M_PI;
   field.power = z;
   return field;
