@@ -114,7 +114,9 @@ StrokeTargets DirectionFieldSolver::targets(const StrokeSet& strokes, int n) con
     for (const FaceSegment& seg : stroke.segments) {
       if (seg.face < 0 || seg.face >= nf)
         throw Error("stroke " + std::to_string(s) + ": face " + std::to_string(seg.face) + " out of range");
-      const Eigen::Vector3d d = body_.position(seg.end()) - body_.position(seg.start());
+      const Eigen::Vector3d db = seg.b - seg.a; // barycentric difference: d = Σ db_k corner_k
+      const Eigen::Vector3d d =
+          db(0) * body_.corner(seg.face, 0) + db(1) * body_.corner(seg.face, 1) + db(2) * body_.corner(seg.face, 2);
       const double len = d.norm();
       if (!(len > 1e-12 * h)) continue;
       const double w = stroke.weight * len / h;
