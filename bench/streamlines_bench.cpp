@@ -108,6 +108,36 @@ void BM_FieldStrokeEditMultigrid(benchmark::State& state) {
 BENCHMARK(BM_FieldStrokeEdit)->Arg(5)->Arg(20)->Arg(36)->Unit(benchmark::kMillisecond)->Iterations(5);
 BENCHMARK(BM_FieldStrokeEditMultigrid)->Arg(5)->Arg(20)->Arg(36)->Unit(benchmark::kMillisecond)->Iterations(10);
 
+// The app's stroke preview while a stroke is drawn: the field of the committed strokes plus the first half of stroke
+// `range(0)` solved from the field without it (solveEdit), then its streamlines traced at `range(1)` / 10 times the
+// default separation (the whole of the "stroke-preview" lane's work but the stroke's projection on the surface).
+void BM_StrokePreview(benchmark::State& state) {
+  Fixture& f = fixture();
+  StrokeSet less = f.strokes;
+  less.strokes.erase(less.strokes.begin() + state.range(0));
+  const DirectionField before = f.solver.solve(less);
+  StrokeSet drawing = less;
+  AnchorStroke partial = f.strokes.strokes[state.range(0)];
+  partial.segments.resize(partial.segments.size() / 2);
+  drawing.strokes.push_back(partial);
+  TraceOptions trace;
+  trace.separation *= state.range(1) / 10.0;
+  size_t lines = 0;
+  for (auto _ : state) {
+    const DirectionField field = f.solver.solveEdit(drawing, before);
+    const auto traced = traceStreamlines(f.surface(), field, trace);
+    lines = traced.size();
+    benchmark::DoNotOptimize(traced.data());
+  }
+  state.counters["lines"] = static_cast<double>(lines);
+}
+BENCHMARK(BM_StrokePreview)
+    ->Args({20, 10})
+    ->Args({20, 15})
+    ->Args({20, 20})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(10);
+
 void BM_OneBackSubstitution(benchmark::State& state) {
   Fixture& f = fixture();
   FieldOptions o;

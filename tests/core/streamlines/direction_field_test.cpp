@@ -70,8 +70,9 @@ TEST(DirectionField, MatchesStrokesWithinTwoDegreesBothFormulations) {
 }
 
 TEST(DirectionField, SingleGuidanceSolveIsLessFaithful) {
-  // The plain Knöppel right-hand-side solve (no phase correction) is the baseline the iteration improves on.
-  const Body sphere = makeSphere(50.0, 2.0);
+  // The plain Knöppel right-hand-side solve (no phase correction) is the baseline the iteration improves on. (A
+  // coarser sphere than the other tests': the comparison does not need their resolution.)
+  const Body sphere = makeSphere(50.0, 4.0);
   FieldOptions opt;
   opt.maxGuidanceIterations = 0;
   DirectionFieldSolver plain(sphere, opt);
@@ -105,11 +106,21 @@ TEST(DirectionField, WarmStartAfterAnEditMatchesAColdSolve) {
 
   // solveEdit (multigrid, no back-substitution) after adding the stroke, after removing it, and from nothing: as close
   // to the guidance solve converged to 0.001° on the stroke faces as the full solve is, and exact on them.
+  // The references: the guidance solve and the multigrid both converged tightly (the same interpolant: they agree).
   FieldOptions tight;
   tight.guidanceToleranceDegrees = 0.001;
   tight.maxGuidanceIterations = 400;
+  tight.coldEditTolerance = 1e-9;
+  tight.edit.absoluteTolerance = 1e-12;
   DirectionFieldSolver reference(sphere, tight);
-  const DirectionField exactAll = reference.solve(all), exactLess = reference.solve(less);
+  const DirectionField exactAll = reference.solve(all), exactLess = reference.solveEdit(less, DirectionField{});
+  {
+    const Eigen::VectorXd diff = fieldAngleDifferenceDegrees(reference.solveEdit(all, DirectionField{}), exactAll);
+    std::printf("converged guidance vs multigrid: %d back-substitutions, mean %.5f max %.4f deg\n", exactAll.iterations,
+                diff.mean(), diff.maxCoeff());
+    EXPECT_LT(diff.mean(), 1e-3);
+    EXPECT_LT(diff.maxCoeff(), 0.5);
+  }
   const double fullMean = fieldAngleDifferenceDegrees(cold, exactAll).mean(); // the full solve's own distance
   DirectionField otherSymmetry = before;
   otherSymmetry.symmetry = 2; // ignored as a start
@@ -118,8 +129,18 @@ TEST(DirectionField, WarmStartAfterAnEditMatchesAColdSolve) {
     DirectionField field;
     const DirectionField& exact;
   };
+  // A stroke moved (the latitude arc 4° south), and a stroke drawn (the app's preview: half of it, then all of it,
+  // each edit from the previous one's field).
+  StrokeSet moved = all;
+  moved.strokes[0] = strokeAlong(sphere, onSphere(50, 36, 0), east, 60.0);
+  const DirectionField exactMoved = reference.solveEdit(moved, DirectionField{});
+  StrokeSet half = less;
+  half.strokes.push_back(all.strokes.back());
+  half.strokes.back().segments.resize(all.strokes.back().segments.size() / 2);
   const Case cases[] = {{"add", solver.solveEdit(all, before), exactAll},
                         {"remove", solver.solveEdit(less, exactAll), exactLess},
+                        {"move", solver.solveEdit(moved, exactAll), exactMoved},
+                        {"draw", solver.solveEdit(all, solver.solveEdit(half, before)), exactAll},
                         {"cold", solver.solveEdit(all, DirectionField{}), exactAll},
                         {"other symmetry", solver.solveEdit(all, otherSymmetry), exactAll}};
   for (const Case& c : cases) {
@@ -134,7 +155,13 @@ TEST(DirectionField, WarmStartAfterAnEditMatchesAColdSolve) {
     EXPECT_LT(diff.mean(), fullMean + 0.1) << c.what;
     EXPECT_LT(confident, 2.0) << c.what;
     EXPECT_LT(c.field.maxStrokeErrorDegrees, 1e-6) << c.what;
-    EXPECT_LT(maxStrokeDeviation(sphere, c.field, c.what == std::string("remove") ? less : all), 2.0) << c.what;
+    const std::string what = c.what;
+    EXPECT_LT(maxStrokeDeviation(sphere, c.field,
+                                 what == "remove" ? less
+                                 : what == "move" ? moved
+                                                  : all),
+              2.0)
+        << c.what;
   }
 }
 
