@@ -22,7 +22,8 @@
 //    it reaches 0.6° in 14 back-substitutions cold and a stroke edit takes 6-9 (~11 ms each), while the
 //    constrained penalty costs a refactorisation (~90 ms) per edit and stays ~6° off where strokes crowd.
 //    A stroke edit at frame rate goes around A's factor altogether: solveEdit (field_multigrid.h), 4 multigrid CG
-//    iterations, 14-18 ms on the default body, closer to the converged field than the guidance solve.
+//    iterations, ~11 ms CPU on the default body (a loaded 2-core machine), closer to the converged field than the
+//    guidance solve.
 // A face crossed by segments at different angles (a kink, or two strokes) gets their length-weighted mean q̂_f;
 // faces whose segments cancel out (|q_f| < weight / 2) are left unconstrained in the guidance formulation.
 #include "core/mesh/body.h"

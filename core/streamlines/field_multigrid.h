@@ -11,12 +11,20 @@
 // (nearly) constant on an aggregate in the seed's frame; the tentative prolongation P maps an aggregate value to its
 // faces with those phases. Coarse operator: the Galerkin product P_Uᵀ A_UU P_U restricted to the free faces, updated
 // from the unconstrained one by subtracting the stroke faces' entries (its pattern is fixed, ordered once by AMD), then
-// factored numerically per solve (4.3k unknowns on the default body, ~2 ms).
+// factored numerically per solve by an up-looking LDLᴴ whose symbolic part (elimination tree, row patterns, positions
+// in L) is computed once in the constructor (4.3k unknowns, 74k entries in L on the default body). The V-cycle's
+// forward sweep restricts its residual as it goes, and the backward sweep accumulates A_UU y alongside, so a CG
+// iteration makes no separate operator product.
 //
-// Measured on the default body (56k faces, 42 default strokes; streamlines_bench, one loaded 2-core machine): a stroke
-// edit converges in 4 iterations, 14-18 ms for the whole solveEdit against 40-69 ms for the back-substitution warm
-// start (one back-substitution: 12.5 ms) in the same run; over all 42 single-stroke edits the mean angle to a converged
-// solve is 0.01° (0.15° for the old path), the worst face with |z| > 0.1 3.8° (4.8°).
+// Measured on the default body (56k faces, 42 default strokes; streamlines_bench BM_FieldStrokeEditMultigrid, one
+// 2-core machine at load ~7, CPU time): a stroke edit converges in 4 iterations, 10.5-10.9 ms for the whole solveEdit
+// (13.4-13.6 ms before the own coarse factorisation and the fused sweeps, same run) against 40-68 ms for the
+// back-substitution warm start (one back-substitution: 9 ms). Where the time goes (thread CPU time, loaded): the two
+// Gauss-Seidel sweeps ~40% (4 iterations), the coarse factorisation ~15%, toField ~8%, coarse solves ~8%, the CG
+// vector updates ~6%, right-hand side, coarse assembly, stroke targets and setup ~12% together. The iteration is the
+// same as before those changes up to rounding (the same angles to a converged solve on the benchmark's edits): over
+// all 42 single-stroke edits the mean angle to a converged solve is 0.01° (0.15° for the old path), the worst face
+// with |z| > 0.1 3.8° (4.8°).
 //
 // Built once per operator (a few ms), then immutable: solve() is const and thread-safe.
 #include <Eigen/SparseCore>
