@@ -164,9 +164,10 @@ struct Anatomy {
 };
 
 struct AnatomyOptions {
-  // Up axis in body coordinates; unset = detect: the longest bounding-box axis, unless another extent is within
-  // 40 % of it (a T-pose span), then the axis whose two ends slice differently (two legs against one head/trunk);
-  // the bottom is the end cut into two pieces. Throws Error naming "orientation" when nothing decides.
+  // Up axis in body coordinates; unset = detect by the loader's rule (normalize.h, chooseUpAxis): the longest
+  // bounding-box axis, unless another extent is within 40 % of it (a T-pose span), then the axis whose two ends are
+  // cut differently (two legs against one head/trunk); the bottom is the end cut into two pieces. Throws Error naming
+  // "orientation" when nothing decides.
   std::optional<Eigen::Vector3d> up;
   // Facing direction; unset = detect: the feet point forward; without feet (or when they do not tell), the calves
   // bulge behind the thighs and the head (face, chin) lies ahead of the neck.

@@ -5,6 +5,7 @@
 #include "core/anatomy/body_openings.h"
 #include "core/anatomy/landmark_check.h"
 #include "core/mesh/bvh.h"
+#include "core/mesh/normalize.h"
 #include "core/util/error.h"
 
 #include <algorithm>
@@ -70,12 +71,6 @@ Slab slab(const MeshArrays& m, double y) {
   return s;
 }
 
-int componentsAt(const Eigen::MatrixX3d& P, const Eigen::MatrixX3i& F, const Eigen::MatrixX3i& A,
-                 const Eigen::Vector3d& up, double c) {
-  MeshArrays m{&P, &F, &A};
-  return static_cast<int>(slice(m, up, c).size());
-}
-
 Eigen::Vector3d snapAxis(Eigen::Vector3d v) {
   v.normalize();
   int i;
@@ -118,7 +113,6 @@ std::optional<Eigen::Vector3d> givenFront(const PartialLandmarks& L, const Eigen
 void detectFrame(const Body& body, const AnatomyOptions& opt, Anatomy& a) {
   const auto& P = body.positions();
   const auto& F = body.faces();
-  const auto& A = body.faceAdjacency();
   Eigen::Vector3d mean = P.colwise().mean().transpose();
   Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
   for (int i = 0; i < P.rows(); ++i) {
@@ -132,64 +126,21 @@ void detectFrame(const Body& body, const AnatomyOptions& opt, Anatomy& a) {
   } else if (const auto g = givenUp(opt.landmarks)) {
     up = *g;
   } else {
-    // The longest bounding-box axis: a standing body is taller than its arm span in an A-pose, but a T-pose span
-    // is about the height, often longer (and a body without head and feet is 0.8 of its height: the span then
-    // outreaches it by a third). Among the axes within 40 % of the longest the up axis is the one whose
-    // ends differ: slices at 6 to 30 % of the extent from either end cut two legs at the bottom but the head,
-    // neck or trunk at the top, while along a T-pose span they cut an arm at either end. Ears, fingers or a
-    // raised arm change a count at one level or two; distinct ends differ at half the levels or more. The
-    // longest axis unless its ends are not distinct and another's are.
-    const Eigen::Vector3d pmin = P.colwise().minCoeff().transpose(), pmax = P.colwise().maxCoeff().transpose();
-    const Eigen::Vector3d ext = pmax - pmin;
-    auto levelsDiffering = [&](int k) {
-      Eigen::Vector3d u = Eigen::Vector3d::Zero();
-      u[k] = 1.0;
-      int n = 0;
-      for (double f : {0.06, 0.10, 0.14, 0.20, 0.25, 0.30})
-        n += componentsAt(P, F, A, u, pmin[k] + f * ext[k]) != componentsAt(P, F, A, u, pmax[k] - f * ext[k]);
-      return n;
-    };
-    int ax;
-    ext.maxCoeff(&ax);
-    std::string rivals;
-    for (int k = 0; k < 3; ++k)
-      if (k != ax && ext[k] >= 0.6 * ext[ax]) rivals += "XYZ"[k];
-    if (!rivals.empty() && levelsDiffering(ax) < 3) {
-      int pick = -1, best = 2;
-      for (char c : rivals) {
-        const int k = c - 'X', n = levelsDiffering(k);
-        if (n > best) {
-          best = n;
-          pick = k;
-        }
-      }
-      if (pick < 0)
-        throw Error(std::string("orientation: the body's ") + "XYZ"[ax] + " and " + rivals +
-                    " extents are within 40 % and none has distinct ends (two legs at one, the head at the other; " +
-                    "pass AnatomyOptions::up)");
-      ax = pick;
-    }
-    // The end with two components (the legs) is the bottom: the end with more levels cut into exactly two
-    // pieces (6 to 30 % in: shins, knees, thighs; the top has the head, neck, trunk, and arms apart from it);
-    // on a tie, the end with fewer pieces at 6, 10 and 14 %.
-    int bottom = 0, top = 0, bottomTwo = 0, topTwo = 0;
-    {
-      Eigen::Vector3d u = Eigen::Vector3d::Zero();
-      u[ax] = 1.0;
-      for (double f : {0.06, 0.10, 0.14, 0.20, 0.25, 0.30}) {
-        const int b = componentsAt(P, F, A, u, pmin[ax] + f * ext[ax]);
-        const int t = componentsAt(P, F, A, u, pmax[ax] - f * ext[ax]);
-        bottomTwo += b == 2;
-        topTwo += t == 2;
-        if (f < 0.15) {
-          bottom += b;
-          top += t;
-        }
-      }
-    }
+    // The loader's rule (normalize.h, chooseUpAxis): the longest bounding-box axis, unless another is within 40 %
+    // of it (a T-pose span) and only that one has distinct ends (two legs at one, the head or trunk at the other).
+    const UpAxisChoice choice = chooseUpAxis(P, F);
+    if (choice.ambiguous)
+      throw Error(std::string("orientation: the body's ") + "XYZ"[choice.axis] + " and " + choice.rivals +
+                  " extents are within 40 % and none has distinct ends (two legs at one, the head at the other; " +
+                  "pass AnatomyOptions::up)");
+    const int ax = choice.axis;
+    // The end with two pieces (the legs) is the bottom: the end with more levels cut into exactly two pieces (6 to
+    // 30 % in: shins, knees, thighs; the top has the head, neck, trunk, and arms apart from it); on a tie, the end
+    // with fewer pieces at 6, 10 and 14 %.
+    const bool flip =
+        choice.highTwo > choice.lowTwo || (choice.highTwo == choice.lowTwo && choice.highPieces > choice.lowPieces);
     up = Eigen::Vector3d::Zero();
-    up[ax] = 1.0;
-    if (topTwo > bottomTwo || (topTwo == bottomTwo && top > bottom)) up = -up;
+    up[ax] = flip ? -1.0 : 1.0;
   }
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (int i = 0; i < P.rows(); ++i) {

@@ -196,10 +196,10 @@ nlohmann::json LoadReport::toJson() const {
 void saveObj(const Body& body, const std::string& path) {
   std::string text;
   text.reserve(static_cast<size_t>(body.numVertices()) * 60 + static_cast<size_t>(body.numFaces()) * 24);
+  // the name as it is (a fixed buffer would cut a long one, and its newline with it)
+  text += "# stylevo body " + body.name() + ": " + std::to_string(body.numVertices()) + " vertices, " +
+          std::to_string(body.numFaces()) + " faces, centimetres, Y up\n";
   char line[160];
-  std::snprintf(line, sizeof line, "# stylevo body %s: %d vertices, %d faces, centimetres, Y up\n", body.name().c_str(),
-                body.numVertices(), body.numFaces());
-  text += line;
   const auto& P = body.positions();
   const auto& F = body.faces();
   for (int i = 0; i < body.numVertices(); ++i) {

@@ -156,6 +156,44 @@ double centimetresPer(Units units) {
   return 1.0;
 }
 
+UpAxisChoice chooseUpAxis(const Eigen::MatrixX3d& p, const Eigen::MatrixX3i& faces) {
+  UpAxisChoice c;
+  if (p.rows() == 0) return c;
+  const Eigen::Vector3d lo = p.colwise().minCoeff(), hi = p.colwise().maxCoeff();
+  const Eigen::Vector3d ext = hi - lo;
+  ext.maxCoeff(&c.axis);
+  if (faces.rows() == 0) return c;
+  for (int k = 0; k < 3; ++k)
+    if (k != c.axis && ext[k] >= kUpRivalRatio * ext[c.axis]) c.rivals += "XYZ"[k];
+  if (!c.rivals.empty() && levelsDiffering(p, faces, c.axis, lo[c.axis], hi[c.axis]) < 3) {
+    int pick = -1, best = 2;
+    for (char r : c.rivals) {
+      const int k = r - 'X', n = levelsDiffering(p, faces, k, lo[k], hi[k]);
+      if (n > best) {
+        best = n;
+        pick = k;
+      }
+    }
+    if (pick >= 0)
+      c.axis = pick;
+    else
+      c.ambiguous = true;
+  }
+  const int k = c.axis;
+  const double E = ext[k];
+  for (double f : {0.06, 0.10, 0.14, 0.20, 0.25, 0.30}) {
+    const int low = bandPieces(p, faces, k, lo[k] + (f - 0.01) * E, lo[k] + (f + 0.01) * E);
+    const int high = bandPieces(p, faces, k, hi[k] - (f + 0.01) * E, hi[k] - (f - 0.01) * E);
+    c.lowTwo += low == 2;
+    c.highTwo += high == 2;
+    if (f < 0.15) {
+      c.lowPieces += low;
+      c.highPieces += high;
+    }
+  }
+  return c;
+}
+
 NormalizeResult normalizeBody(Eigen::MatrixX3d& positions, const Eigen::MatrixX3i& faces,
                               const NormalizeOptions& options) {
   NormalizeResult res;
@@ -166,43 +204,19 @@ NormalizeResult normalizeBody(Eigen::MatrixX3d& positions, const Eigen::MatrixX3
 
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
   if (options.detectUp) {
-    int up = 1;
-    ext.maxCoeff(&up);
-    // A T-pose arm span is about the height, often longer: among the axes within 20 % of the longest, the up
-    // axis is the one whose ends differ (legs at one end, the head at the other) at half the levels or more; the
-    // longest unless its ends do not and another's do.
-    std::string rivals;
-    for (int k = 0; k < 3; ++k)
-      if (k != up && ext[k] >= 0.8 * ext[up]) rivals += "XYZ"[k];
-    if (!rivals.empty() && faces.rows() > 0 && levelsDiffering(positions, faces, up, lo[up], hi[up]) < 3) {
-      int pick = -1, best = 2;
-      for (char c : rivals) {
-        const int k = c - 'X', n = levelsDiffering(positions, faces, k, lo[k], hi[k]);
-        if (n > best) {
-          best = n;
-          pick = k;
-        }
-      }
-      if (pick >= 0)
-        up = pick;
-      else
-        res.warnings.push_back(std::string("up axis: the ") + "XYZ"[up] + " and " + rivals +
-                               " extents are within 20 % and none has distinct ends (legs, head); took the longest, " +
-                               "XYZ"[up]);
-    }
+    const UpAxisChoice choice = chooseUpAxis(positions, faces);
+    const int up = choice.axis;
+    if (choice.ambiguous)
+      res.warnings.push_back(std::string("up axis: the ") + "XYZ"[up] + " and " + choice.rivals +
+                             " extents are within 40 % and none has distinct ends (legs, head); took the longest, " +
+                             "XYZ"[up]);
     const double H = ext[up];
     // Sign: the legs, two pieces at 6 to 30 % from the bottom (the top has the head, neck and trunk, arms apart
-    // from it), when that is clear; else the feet spread wider than the head (which raised hands defeat).
+    // from it), when that is clear (three levels more); else the feet spread wider than the head (which raised
+    // hands defeat).
     double sign = 0;
-    if (faces.rows() > 0) {
-      int lowTwo = 0, highTwo = 0;
-      for (double f : {0.06, 0.10, 0.14, 0.20, 0.25, 0.30}) {
-        lowTwo += bandPieces(positions, faces, up, lo[up] + (f - 0.01) * H, lo[up] + (f + 0.01) * H) == 2;
-        highTwo += bandPieces(positions, faces, up, hi[up] - (f + 0.01) * H, hi[up] - (f - 0.01) * H) == 2;
-      }
-      if (lowTwo >= highTwo + 3) sign = 1;
-      if (highTwo >= lowTwo + 3) sign = -1;
-    }
+    if (choice.lowTwo >= choice.highTwo + 3) sign = 1;
+    if (choice.highTwo >= choice.lowTwo + 3) sign = -1;
     const double bottom = slabSpread(positions, up, lo[up], lo[up] + 0.08 * H);
     const double top = slabSpread(positions, up, hi[up] - 0.08 * H, hi[up]);
     if (sign == 0 && bottom > 1.25 * top) sign = 1;

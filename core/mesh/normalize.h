@@ -7,11 +7,13 @@
 // overlap, so the extent along the up axis picks the unit. A mesh whose height fits no unit (a test sphere, a
 // hand) is kept as it is (taken as centimetres) with a warning.
 //
-// Up axis: the longest bounding-box extent, unless another extent is within 20 % of it (a T-pose arm span is about
-// the height, often longer). Then the ends are compared: the pieces of surface crossing thin bands at 6, 10, 14,
-// 20, 25 and 30 % of the extent from either end (two legs against the head, neck or trunk along the height; an arm
-// against an arm along the span; ears or fingers change a level or two). The longest stays unless its ends differ
-// at fewer than half the levels and another's differ at half or more; else the longest is kept with a warning.
+// Up axis (chooseUpAxis, the one rule the loader and anatomy detection share): the longest bounding-box extent,
+// unless another extent is within 40 % of it (a T-pose arm span is about the height, often longer; a T-pose without
+// head and feet is 0.8 of its height, and its span outreaches it by a third). Then the ends are compared: the
+// pieces of surface crossing thin bands at 6, 10, 14, 20, 25 and 30 % of the extent from either end (two legs
+// against the head, neck or trunk along the height; an arm against an arm along the span; ears or fingers change
+// a level or two). The longest stays unless its ends differ at fewer than half the levels and another's differ at
+// half or more; else the longest is kept with a warning.
 // Its sign: the bottom is the end whose bands at those six levels are cut into exactly two pieces (the legs) at
 // three levels more than the other end's; when that is not clear, the bottom slab (feet, two of them, pointing
 // forward) spreads wider than the top slab (the head); when the slabs do not tell (ratio within 25 %), the area
@@ -49,6 +51,20 @@ struct NormalizeResult {
   double heightCm = 0.0;                                  // extent along the new Y
   std::vector<std::string> warnings;
 };
+
+// Which axis is up, by the rule above, and what its ends are cut into (the evidence for its sign).
+struct UpAxisChoice {
+  int axis = 1;           // 0, 1, 2: X, Y, Z
+  std::string rivals;     // the other axes whose extent is within kUpRivalRatio of the longest, e.g. "XZ"; "" none
+  bool ambiguous = false; // there were rivals and no axis had distinct ends: `axis` is the longest
+  // Along `axis`, per end (low: its minimum, high: its maximum): at how many of the six levels the band is cut into
+  // exactly two pieces (the legs), and the pieces at the three levels nearest the end (6, 10 and 14 %) summed.
+  int lowTwo = 0, highTwo = 0, lowPieces = 0, highPieces = 0;
+};
+// A rival's extent is at least this fraction of the longest.
+constexpr double kUpRivalRatio = 0.6;
+// Faces enter the band pieces; without faces the longest axis is taken.
+UpAxisChoice chooseUpAxis(const Eigen::MatrixX3d& positions, const Eigen::MatrixX3i& faces);
 
 // Transforms positions (#V by 3) in place. Faces only enter the area centroid.
 NormalizeResult normalizeBody(Eigen::MatrixX3d& positions, const Eigen::MatrixX3i& faces,

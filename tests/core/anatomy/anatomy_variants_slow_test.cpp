@@ -3,7 +3,8 @@
 // and then remeshed to the work scale as a loaded body is (LoadOptions::remeshToWorkScale), male and female; cut
 // open or capped at the neck, wrists or ankles (without head, hands or feet), and the shared real bodies so cut
 // (their landmarks detected whole are the reference; skipped when absent), whose full-suit domains must still
-// have their 5 loops. Every
+// have their 5 loops. A T-pose without head and feet (shorter than its span) lying along Z is saved to an OBJ
+// and loaded through loadBody, which must stand it up as detection would. Every
 // landmark must come back within 3 cm of where the generator put it (carried through the variant) and pass the
 // plausibility checks against the body's height; corrupted landmarks must fail with an error naming them.
 //
@@ -18,6 +19,7 @@
 #include "core/util/error.h"
 #include "support/bodies.h"
 #include "support/body_variants.h"
+#include "support/meshes.h"
 
 #include <gtest/gtest.h>
 
@@ -58,6 +60,8 @@ struct Case {
   Eigen::Vector3d up, front; // the body's frame after the rotation
   bool open = false;         // cut open somewhere: the full-suit domain is checked too
   bool skip = false;         // a shared real body that is absent
+  std::string loadedUp = {}; // saved to a file and loaded (loadBody): the file axis the loader must stand up
+  double heightBySpan = 0;   // then: the body's height over its arm span as saved
 };
 
 // The variants in the order cases() builds them (test names without building anything).
@@ -67,7 +71,7 @@ const std::vector<std::string>& caseNames() {
       "female_arms30_facing_-z", "female_arms45_z_up", "female_tpose_z_up_facing_+x", "female_decimated_5cm_remeshed",
       "male_subdivided_0.3cm_remeshed", "female_decimated_5cm_kept",
       // cut open (or capped) where a tool leaves a part off
-      "male_feet_open_facing_-z", "female_feet_capped_z_up", "male_tpose_neck_open_facing_+x",
+      "male_feet_open_facing_-z", "female_feet_capped_z_up", "male_tpose_head_feet_open_loaded",
       "female_arms30_wrists_open", "male_hands_capped_z_up_facing_+x", "female_tpose_head_hands_feet_open",
       // the shared real bodies (skipped when absent), cut open the same way
       "real_a_pose_head_hands_feet_open", "real_t_pose_neck_feet_open_z_up"};
@@ -139,8 +143,29 @@ const std::vector<Case>& cases() {
         femaleAsIs{female.body.copy(), female.anatomy.landmarks};
     cut("male_feet_open_facing_-z", male.anatomy, maleAsIs, kFeet, false, faceMinusZ);
     cut("female_feet_capped_z_up", female.anatomy, femaleAsIs, kFeet, true, zUp);
-    cut("male_tpose_neck_open_facing_+x", male.anatomy, test::armsAt(male.body, male.anatomy, 90.0), kHead, false,
-        facePlusX);
+    // shorter than its arm span (by a fifth) and lying along Z, facing +X, saved and loaded as a file: the loader
+    // stands it up by the rule detection uses (chooseUpAxis), and the landmarks go where the loader's transform
+    // takes them
+    cut("male_tpose_head_feet_open_loaded", male.anatomy, test::armsAt(male.body, male.anatomy, 90.0),
+        join({kHead, kFeet}), false, zUpFacePlusX);
+    {
+      Case& c = v.back();
+      const Eigen::Vector3d ext =
+          c.variant.body.positions().colwise().maxCoeff() - c.variant.body.positions().colwise().minCoeff();
+      c.heightBySpan = ext.z() / ext.y();
+      const std::string path = test::outputPath(c.name + ".obj");
+      saveObj(c.variant.body, path);
+      LoadedBody l = loadBody(path);
+      const Eigen::Matrix3d& R = l.report.normalization.rotation;
+      for (const auto& n : landmarkNames()) {
+        Landmark& x = landmarkByName(c.variant.landmarks, n);
+        x.position = l.report.normalization.scale * R * x.position;
+      }
+      c.variant.body = std::move(l.body);
+      c.loadedUp = l.report.normalization.upAxis;
+      c.up = R * c.up;
+      c.front = R * c.front;
+    }
     cut("female_arms30_wrists_open", female.anatomy, test::armsAt(female.body, female.anatomy, 30.0), kHands, false,
         Eigen::Matrix3d::Identity());
     cut("male_hands_capped_z_up_facing_+x", male.anatomy, maleAsIs, kHands, true, zUpFacePlusX);
@@ -176,6 +201,14 @@ TEST_P(AnatomyVariants, LandmarksComeBackPlausible) {
   if (c.skip) GTEST_SKIP() << "../shared/bodies is absent";
   Anatomy a;
   ASSERT_NO_THROW(a = detectAnatomy(b)) << c.name;
+  if (!c.loadedUp.empty()) {
+    // the loader stood it up (+Z became +Y) although its span is the longest extent by a fifth (more than the old
+    // 20 % rule let compete)
+    EXPECT_EQ(c.loadedUp, "+Z");
+    EXPECT_LT(c.heightBySpan, 0.8);
+    EXPECT_GT(c.up.y(), 0.99);
+    std::printf("%s: height / span %.3f as saved, loaded with +Z up\n", c.name.c_str(), c.heightBySpan);
+  }
   EXPECT_GT(a.up.dot(c.up), 0.99);
   EXPECT_GT(a.front.dot(c.front), 0.99);
   double worst = 0;

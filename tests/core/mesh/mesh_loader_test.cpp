@@ -659,6 +659,12 @@ TEST(MeshLoader, SaveObjRoundTrip) {
   EXPECT_EQ(got.body.faces(), figure.faces());
   EXPECT_EQ((got.body.positions() - figure.positions()).cwiseAbs().maxCoeff(), 0.0);
   EXPECT_THROW(saveObj(figure, outputPath("no/such/dir/x.obj")), Error);
+  // a long name (a variant's, tags appended) stays on its comment line: the first vertex is still read
+  const Body named = figure.withPositions(figure.positions(), std::string(300, 'n'));
+  saveObj(named, path);
+  const LoadedBody back = loadBody(path, opt);
+  EXPECT_EQ(back.body.numVertices(), figure.numVertices());
+  EXPECT_EQ(back.body.faces(), figure.faces());
 }
 
 TEST(MeshLoader, SharedRealBody) {
