@@ -161,6 +161,7 @@ AnatomyPanel::AnatomyPanel(const AppOptions& options) {
 
 void AnatomyPanel::drawSection(AppState& app) {
   placeButtons.clear();
+  detectAgainButton = ImVec4(0, 0, 0, 0);
   if (!fileBody(app)) {
     placing = -1;
     return;
@@ -232,6 +233,10 @@ void AnatomyPanel::draw(AppState& app) {
     ImGui::TextColored(kBusyTextColor, "Click the body where %s is", views[static_cast<size_t>(placing)].name.c_str());
   ImGui::BeginDisabled(building);
   if (ImGui::Button("Detect again", ImVec2(-1, 0))) detectLandmarksAgain(app);
+  {
+    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    detectAgainButton = ImVec4(a.x, a.y, b.x, b.y);
+  }
   ImGui::EndDisabled();
   helpMarker("Keeps the landmarks placed by hand and detects the others, guided by them (a placed armpit starts the "
              "shoulder point's search, a placed crotch sets the legs' split).");

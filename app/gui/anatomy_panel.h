@@ -29,8 +29,9 @@ struct AnatomyPanel {
   // The viewport was clicked on the body at `hit`: places the chosen landmark there. False when none is chosen.
   bool place(AppState& app, const RayHit& hit);
 
-  int placing = -1;                 // landmarkNames() index the next click on the body places; -1: none
-  std::vector<ImVec4> placeButtons; // screen rectangles of the rows' Place buttons, landmarkNames() order
+  int placing = -1;                     // landmarkNames() index the next click on the body places; -1: none
+  std::vector<ImVec4> placeButtons;     // screen rectangles of the rows' Place buttons, landmarkNames() order
+  ImVec4 detectAgainButton{0, 0, 0, 0}; // screen rectangle of "Detect again" (zero while the panel is not drawn)
   char path[512] = "landmarks.json";
   bool opened = false; // the section was opened for a body without anatomy
   int reveal = -1;     // scroll the side panel to this row on the next draw (-1: none)

@@ -41,7 +41,8 @@ std::string appUsage() {
          "                [--contact-sheet OUT.png] [--show-generation G] [--pin-cell N]\n"
          "               [--session DIR] [--evolve G [--population N] [--scheme optimal|general] [--threads T]]\n"
          "               [--pattern-view [--hover-piece N] [--hover-body X,Y]]\n"
-         "               [--landmarks FILE] [--place-landmark NAME=X,Y,Z (repeatable)] [--save-landmarks OUT]\n";
+         "               [--landmarks FILE] [--place-landmark NAME=X,Y,Z (repeatable)] [--detect-again]\n"
+         "               [--save-landmarks OUT]\n";
 }
 
 namespace {
@@ -88,6 +89,8 @@ AppOptions parseAppOptions(const std::vector<std::string>& args) {
       o.landmarksPath = value();
     else if (a == "--save-landmarks")
       o.saveLandmarksPath = value();
+    else if (a == "--detect-again")
+      o.detectAgain = true;
     else if (a == "--place-landmark") {
       const std::string& text = value();
       const size_t eq = text.find('=');

@@ -84,10 +84,12 @@ struct AppOptions {
   // Landmarks by hand (Anatomy panel). --landmarks FILE: the landmarks JSON of --body (may name only some; the rest
   // are detected). Screenshot: --place-landmark NAME=X,Y,Z (repeatable) clicks the landmark's Place button in the
   // Anatomy panel, then the viewport where the point (body cm) is seen, as a designer would; --save-landmarks OUT then
-  // saves the landmarks JSON through the panel.
+  // saves the landmarks JSON through the panel. --detect-again clicks the panel's "Detect again" button after the
+  // placing (before the saving).
   std::string landmarksPath;
   std::vector<std::pair<std::string, Eigen::Vector3d>> placeLandmarks;
   std::string saveLandmarksPath;
+  bool detectAgain = false;
   bool help = false;
 };
 

@@ -171,6 +171,27 @@ bool Viewer::replayPlaceLandmarks() {
   }
   uiFrame(nullptr, false);
   if (!options_.placeLandmarks.empty()) report("after");
+  if (options_.detectAgain) {
+    // the button in view (its row: the panel scrolls to the last landmark's), then a click on it
+    anatomyPanel_.reveal = kLandmarkCount - 1;
+    uiFrame(nullptr, false);
+    uiFrame(nullptr, false);
+    const ImVec4 r = anatomyPanel_.detectAgainButton;
+    if (r.z <= r.x) {
+      std::cerr << "error: --detect-again: the Anatomy panel shows no Detect again button\n";
+      return false;
+    }
+    const auto before = app_.workspace;
+    replayButton(r);
+    if (!settle("--detect-again")) return false;
+    uiFrame(nullptr, false);
+    if (app_.workspace == before) {
+      std::cerr << "error: --detect-again: the click did not rebuild the body\n";
+      return false;
+    }
+    std::printf("detected again: the body rebuilt with %zu placed landmarks\n", app_.bodySource.placedLandmarks.size());
+    report("again");
+  }
   if (app_.workspace->domain())
     std::cout << "anatomy complete: D_s " << app_.workspace->work().shoulderWidth() << " cm, " << app_.strokes.count()
               << " strokes, " << (app_.field ? app_.field->streamlines.size() : 0) << " streamlines\n";
@@ -432,7 +453,9 @@ int Viewer::runScreenshot() {
   camera_.setView(options_.view);
   syncScene();
   fitView();
-  if ((!options_.placeLandmarks.empty() || !options_.saveLandmarksPath.empty()) && !replayPlaceLandmarks()) return 1;
+  if ((!options_.placeLandmarks.empty() || !options_.saveLandmarksPath.empty() || options_.detectAgain) &&
+      !replayPlaceLandmarks())
+    return 1;
   for (const std::vector<float>& xy : options_.sketches) {
     if (!sketchAlong(xy)) {
       std::cerr << "error: --sketch: the stroke does not hit the surface\n";

@@ -1,7 +1,8 @@
 // Landmarks by hand in the app (issue 14): a loaded body whose anatomy detection fails shows the Anatomy panel with
 // the failing landmark and its reason; a replayed click (the landmark's Place button, then the body where it is)
-// places it; the body is rebuilt with it and the screenshot shows the garment domain and the default streamlines.
-// The landmarks saved from the panel name all eleven.
+// places it; the body is rebuilt with it. Then a replayed click on "Detect again" rebuilds the body keeping the placed
+// landmark where it was put and detecting the other ten; the screenshot, taken after that, shows the garment domain
+// and the default streamlines. The landmarks saved from the panel name all eleven, the placed one where it was put.
 // Runs the app headless under Xvfb.
 #include "core/mesh/mesh_loader.h"
 #include "support/bodies.h"
@@ -13,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -48,10 +50,10 @@ TEST(GuiAnatomy, PlacedLandmarkCompletesTheAnatomy) {
   // harness clicks where that point inside the arm is seen, so the click lands on the arm's surface in front of it.
   const Skeleton& sk = d.anatomy.skeleton;
   const Eigen::Vector3d wrist = sk.leftWrist + 2.0 * (sk.leftElbow - sk.leftWrist).normalized();
-  const int rc =
-      test::runApp("--body " + obj + " --no-default-design --place-landmark left_wrist=" + point(wrist) +
-                       " --save-landmarks " + savedPath + " --screenshot " + png + " --with-ui --size 960x640",
-                   log);
+  const int rc = test::runApp("--body " + obj + " --no-default-design --place-landmark left_wrist=" + point(wrist) +
+                                  " --detect-again --save-landmarks " + savedPath + " --screenshot " + png +
+                                  " --with-ui --size 960x640",
+                              log);
   const std::string out = test::readText(log);
   ASSERT_EQ(rc, 0) << out;
   // not usable: missing (the arm does not narrow) or implausible (found at the elbow: too near the shoulder)
@@ -61,7 +63,23 @@ TEST(GuiAnatomy, PlacedLandmarkCompletesTheAnatomy) {
   EXPECT_NE(out.find("anatomy before: right_wrist detected"), std::string::npos) << out;
   EXPECT_NE(out.find("placed left_wrist by a click"), std::string::npos) << out;
   EXPECT_NE(out.find("anatomy after: left_wrist placed"), std::string::npos) << out;
+  // "Detect again": the body rebuilt, the placed wrist kept as placed, the ten others detected (none missing)
+  EXPECT_NE(out.find("detected again: the body rebuilt with 1 placed landmarks"), std::string::npos) << out;
+  EXPECT_NE(out.find("anatomy again: left_wrist placed confidence"), std::string::npos) << out;
+  for (const std::string& n : landmarkNames())
+    if (n != "left_wrist")
+      EXPECT_NE(out.find("anatomy again: " + n + " detected"), std::string::npos) << n << "\n" << out;
+  EXPECT_EQ(out.find("anatomy again: left_wrist missing"), std::string::npos) << out;
   EXPECT_NE(out.find("anatomy complete"), std::string::npos) << out;
+  // where the click put the wrist (the harness prints it to 0.1 cm): the saved JSON has it there after Detect again
+  Eigen::Vector3d clicked = Eigen::Vector3d::Constant(NAN);
+  {
+    const size_t at = out.find("placed left_wrist by a click at");
+    ASSERT_NE(at, std::string::npos) << out;
+    const size_t colon = out.find("): (", at);
+    ASSERT_NE(colon, std::string::npos) << out;
+    ASSERT_EQ(std::sscanf(out.c_str() + colon + 4, "%lf, %lf, %lf", &clicked.x(), &clicked.y(), &clicked.z()), 3);
+  }
   // The screenshot: the garment domain (its boundary loops drawn near-white at the neck, wrists and ankles), the
   // default streamlines' strokes (vivid orange) and their traced streamlines (navy) in the viewport (right of the
   // 420-pixel side panel, above the status bar). Without a domain there are none of the three (the same counts on
@@ -85,6 +103,13 @@ TEST(GuiAnatomy, PlacedLandmarkCompletesTheAnatomy) {
   EXPECT_EQ(saved.size(), 11u);
   ASSERT_TRUE(saved.count("left_wrist"));
   EXPECT_LT((saved.at("left_wrist") - wrist).norm(), 6.0); // on the arm's surface in front of the point clicked at
+  EXPECT_LT((saved.at("left_wrist") - clicked).norm(), 0.1) << "Detect again moved the placed wrist";
+  // the ten detected ones where the generator put them (the body is the default one but for its left hand)
+  for (const std::string& n : landmarkNames()) {
+    if (n == "left_wrist") continue;
+    ASSERT_TRUE(saved.count(n)) << n;
+    EXPECT_LT((saved.at(n) - landmarkByName(d.anatomy.landmarks, n).position).norm(), 3.0) << n;
+  }
 }
 
 } // namespace
