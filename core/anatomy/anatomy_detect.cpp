@@ -28,6 +28,9 @@ const Eigen::Vector3d kY = Eigen::Vector3d::UnitY();
 // top of a neck opening (cervicale, 0.85-0.87 H), and the bottom of a leg cut at the ankles (the generator's ankle
 // cut, a little above the malleoli at 0.04 H).
 constexpr double kNeckTop = 0.85, kAnkleCut = 0.055;
+// How far below a headless body's top a flat cap over its neck may reach (the neck's end tilts by up to ~30 degrees
+// over a 12-14 cm deep neck), cm.
+constexpr double kNeckCapDepth = 10.0;
 
 struct LoopInfo {
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
@@ -619,8 +622,11 @@ Landmark raisedShoulder(const MeshArrays& m, const Skeleton& sk, const Landmark&
 
 // The neck points of a body that ends at the neck (exported without its head, open or capped there): the front and
 // back ends of the sagittal section's top (its highest points ahead of and behind the neck's centre, on the
-// body's own faces, not a cap detection added), each taken 1 cm lower down the section, inside the neck's end,
-// so that the neck cut through them runs round the body.
+// neck's wall: not on a cap detection added, nor on a cap the body came with), each taken 1 cm lower down the
+// section, inside the neck's end, so that the neck cut through them runs round the body.
+// A cap the body came with is flat and tilted like the neck's end (the back higher than the front): its highest
+// point ahead of the centre lies mid-cap, not at the front rim, so its faces (facing up within 37 degrees, within
+// kNeckCapDepth of the top) are not the wall's.
 void headlessNeck(const MeshArrays& m, const Skeleton& sk, int originalFaces, PartialLandmarks& L) {
   const double sagX = 0.5 * (sk.leftHip.x() + sk.rightHip.x());
   const Eigen::Vector3d kX = Eigen::Vector3d::UnitX();
@@ -628,7 +634,15 @@ void headlessNeck(const MeshArrays& m, const Skeleton& sk, int originalFaces, Pa
   const int si = loopAround(sag, kX, Eigen::Vector3d(sagX, sk.chest.y(), sk.chest.z()));
   if (si < 0) throw Error("neck_base: the sagittal plane does not cut the body");
   const SliceLoop& S = sag[static_cast<size_t>(si)];
-  auto own = [&](size_t i) { return S.where[i].face < originalFaces; };
+  const Eigen::MatrixX3d& P = *m.positions;
+  const Eigen::MatrixX3i& F = *m.faces;
+  const double yTop = P.col(1).maxCoeff();
+  auto capFace = [&](int f) {
+    const Eigen::Vector3d a = P.row(F(f, 0)), b = P.row(F(f, 1)), c = P.row(F(f, 2));
+    const Eigen::Vector3d n = (b - a).cross(c - a);
+    return std::min({a.y(), b.y(), c.y()}) > yTop - kNeckCapDepth && n.y() > 0.6 * n.norm();
+  };
+  auto own = [&](size_t i) { return S.where[i].face < originalFaces && !capFace(S.where[i].face); };
   for (int back = 0; back < 2; ++back) {
     const double sz = back ? -1.0 : 1.0;
     const char* name = back ? "neck_back" : "neck_base";

@@ -2,6 +2,7 @@
 // rotated to other axis conventions (facing -Z or +X, Z up), decimated to a 5 cm base mesh or subdivided to 0.3 cm
 // and then remeshed to the work scale as a loaded body is (LoadOptions::remeshToWorkScale), male and female; cut
 // open or capped at the neck, wrists or ankles (without head, hands or feet), and the shared real bodies so cut
+// (the A-pose capped flat at the neck and ankles, the T-pose open there)
 // (their landmarks detected whole are the reference; skipped when absent), whose full-suit domains must still
 // have their 5 loops. A T-pose without head and feet (shorter than its span) lying along Z is saved to an OBJ
 // and loaded through loadBody, which must stand it up as detection would. Every
@@ -74,7 +75,7 @@ const std::vector<std::string>& caseNames() {
       "male_feet_open_facing_-z", "female_feet_capped_z_up", "male_tpose_head_feet_open_loaded",
       "female_arms30_wrists_open", "male_hands_capped_z_up_facing_+x", "female_tpose_head_hands_feet_open",
       // the shared real bodies (skipped when absent), cut open the same way
-      "real_a_pose_head_hands_feet_open", "real_t_pose_neck_feet_open_z_up"};
+      "real_a_pose_head_feet_capped", "real_t_pose_neck_feet_open_z_up"};
   return n;
 }
 
@@ -177,8 +178,8 @@ const std::vector<Case>& cases() {
       const std::string name = caseNames()[v.size()];
       if (std::optional<RealBody> r = realBody(file)) {
         const test::BodyVariant whole{r->body.copy(), r->anatomy.landmarks};
-        if (real == 0)
-          cut(name, r->anatomy, whole, join({kHead, kHands, kFeet}), false, Eigen::Matrix3d::Identity());
+        if (real == 0) // capped flat at the neck: the cap tilts like the neck's end (headlessNeck keeps off it)
+          cut(name, r->anatomy, whole, join({kHead, kFeet}), true, Eigen::Matrix3d::Identity());
         else
           cut(name, r->anatomy, whole, join({kHead, kFeet}), false, zUp);
       } else {
