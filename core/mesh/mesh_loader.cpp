@@ -57,20 +57,30 @@ PolygonMesh readPolygonMesh(const std::string& path, const LoadOptions& options,
   if (size == 0) throw InputError(path, "empty file");
   const std::string ext = extensionOf(path);
   // A generous bound on the bytes per face of any supported format (OBJ with vt/vn lines and comments).
+  // what a refusal for size adds: why, and what to do
+  const std::string hint = "; decimate it to at most " + std::to_string(options.maxFaces) +
+                           " faces first (it is remeshed to 1 cm, some 40k faces, for work anyway; a mesh of millions "
+                           "of faces takes minutes and gigabytes to load)";
   if (size > 400ull * options.maxFaces + (1u << 20))
     throw InputError(path, "too large: " + std::to_string(size >> 20) + " MiB for at most " +
-                               std::to_string(options.maxFaces) + " faces");
+                               std::to_string(options.maxFaces) + " faces" + hint);
 
   detail::RawRead raw;
-  if (ext == "obj") {
-    raw = detail::readObj(path, readWholeFile(path), options);
-  } else if (ext == "ply" || ext == "stl" || ext == "off") {
-    raw = detail::readWithOpenMesh(path, ext, options);
-  } else if (ext == "gltf" || ext == "glb") {
-    raw = detail::readGltf(path, ext == "glb", options);
-  } else {
-    throw InputError(path, "unknown mesh format '" + (ext.empty() ? std::string("(no extension)") : "." + ext) +
-                               "' (expected .obj, .ply, .stl, .off, .gltf or .glb)");
+  try {
+    if (ext == "obj") {
+      raw = detail::readObj(path, readWholeFile(path), options);
+    } else if (ext == "ply" || ext == "stl" || ext == "off") {
+      raw = detail::readWithOpenMesh(path, ext, options);
+    } else if (ext == "gltf" || ext == "glb") {
+      raw = detail::readGltf(path, ext == "glb", options);
+    } else {
+      throw InputError(path, "unknown mesh format '" + (ext.empty() ? std::string("(no extension)") : "." + ext) +
+                                 "' (expected .obj, .ply, .stl, .off, .gltf or .glb)");
+    }
+  } catch (const InputError& e) {
+    const std::string what = e.what(), prefix = path + ": too large";
+    if (what.compare(0, prefix.size(), prefix) != 0) throw;
+    throw InputError(path, what.substr(path.size() + 2) + hint);
   }
   if (report) {
     report->path = path;

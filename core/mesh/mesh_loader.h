@@ -30,7 +30,10 @@ struct LoadOptions {
   double workEdge = 1.0;
   double workEdgeMin = 0.7;
   double workEdgeMax = 1.4;
-  size_t maxFaces = 5'000'000; // larger inputs are refused ("too large")
+  // Larger inputs are refused ("too large", saying to decimate first). A 4.4M-face body took 52 s CPU and 5 GB to
+  // load and remesh (4 minutes at a load of 7 on 2 cores: cleaning and building the body, not the remesh, 12 %);
+  // 1.1M faces 11 s and 1.3 GB.
+  size_t maxFaces = 2'000'000;
   CleanupOptions cleanup;
 };
 

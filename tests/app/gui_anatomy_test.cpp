@@ -66,9 +66,10 @@ TEST(GuiAnatomy, PlacedLandmarkCompletesTheAnatomy) {
   // "Detect again": the body rebuilt, the placed wrist kept as placed, the ten others detected (none missing)
   EXPECT_NE(out.find("detected again: the body rebuilt with 1 placed landmarks"), std::string::npos) << out;
   EXPECT_NE(out.find("anatomy again: left_wrist placed confidence"), std::string::npos) << out;
-  for (const std::string& n : landmarkNames())
-    if (n != "left_wrist")
-      EXPECT_NE(out.find("anatomy again: " + n + " detected"), std::string::npos) << n << "\n" << out;
+  for (const std::string& n : landmarkNames()) {
+    if (n == "left_wrist") continue;
+    EXPECT_NE(out.find("anatomy again: " + n + " detected"), std::string::npos) << n << "\n" << out;
+  }
   EXPECT_EQ(out.find("anatomy again: left_wrist missing"), std::string::npos) << out;
   EXPECT_NE(out.find("anatomy complete"), std::string::npos) << out;
   // where the click put the wrist (the harness prints it to 0.1 cm): the saved JSON has it there after Detect again

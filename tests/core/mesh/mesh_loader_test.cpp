@@ -575,6 +575,9 @@ TEST(MeshLoader, BadInputThrowsInputErrorNamingTheFile) {
   const std::string bigOff = outputPath("big.off");
   writeWithOpenMesh(figure, bigOff, false);
   expectInputError(bigOff, "too large", small);
+  // the refusal says what to do
+  expectInputError(big, "decimate it to at most 100 faces first", small);
+  expectInputError(bigOff, "decimate it to at most 100 faces first", small);
 
   // Truncated GLB: half of a valid file.
   const std::string glb = outputPath("whole.glb");
