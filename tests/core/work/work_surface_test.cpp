@@ -2,13 +2,19 @@
 #include "core/work/work_surface.h"
 
 #include "core/design/design_io.h"
+#include "core/design/exemplars.h"
+#include "core/design/round_trip.h"
 #include "core/mesh/mesh_loader.h"
 #include "core/mesh/primitives.h"
 #include "core/util/error.h"
+#include "support/bodies.h"
+#include "support/body_variants.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 
 namespace stylevo {
 namespace {
@@ -133,6 +139,93 @@ TEST(WorkSurface, CoarseMeshesAreRemeshedToTheBandScaleUnlessKept) {
   const auto kept = WorkSurface::build(source);
   EXPECT_GT(kept->body().meanEdgeLength(), 3.0);
   EXPECT_FALSE(kept->loadReport()->remeshed);
+}
+
+// Issue 14: a designer's own body, loaded from a file, gets everything the default body has. Two generated bodies
+// handed over as other tools would (a T-pose lying along Z facing +X; a 5 cm base mesh, remeshed to 1 cm on loading)
+// and the shared real A-pose body (skipped when absent) are loaded through WorkSurface (loader, remesh, detection,
+// domain): the default streamlines are made and solve, and the ten exemplars are made and score. On the generated
+// bodies each exemplar has the panel count it has on the default body, except two not mended yet (issue 14):
+// diagonal_wrap has one panel more (4, not 3) on every loaded body, spiral_legs one fewer on the 5 cm body (17). On the
+// real body the counts differ on five exemplars (raglan 5, set_in_sleeves 12, diagonal_wrap 4, spiral_legs 18,
+// contrast_sides 7 against 6, 10, 3, 20, 6): only their range is checked. On the 5 cm body one round trip of raglan
+// drifts no more than on the default body (within 0.03 cm; measured 0.032 against 0.021).
+TEST(WorkSurface, LoadedBodiesGetTheDefaultBodysStreamlinesAndExemplars) {
+  const WorkSurface& ref = defaultSurface();
+  // Panels of at least 10 cm^2, as the exemplar round-trip tests count them (spiral_legs' 4-5 cm^2 slivers at the
+  // ankle cuffs come and go with the mesh).
+  PanelOptions po;
+  po.minArea = 10.0;
+  auto panels = [&](const WorkSurface& ws, const Design& d) {
+    return computePanels(ws.surface(), ws.converter().toField(d.curves), po).count();
+  };
+  std::vector<int> refPanels;
+  for (const Design& d : makeExemplars(ref.requireDomain())) refPanels.push_back(panels(ref, d));
+  const Design refRaglan = makeExemplar(ref.requireDomain(), "raglan");
+  const double refDrift =
+      curveDistance(ref.surface(), ref.converter().toCurves(ref.converter().toField(refRaglan.curves)),
+                    refRaglan.curves)
+          .mean;
+
+  const DefaultBody& male = test::testBody(BodyPreset::Male);
+  Eigen::Matrix3d zUpFacingPlusX; // the generator's left, up, front go to +Y, +Z, +X
+  zUpFacingPlusX.col(0) = Eigen::Vector3d::UnitY();
+  zUpFacingPlusX.col(1) = Eigen::Vector3d::UnitZ();
+  zUpFacingPlusX.col(2) = Eigen::Vector3d::UnitX();
+  struct Loaded {
+    std::string name, path;
+  };
+  std::vector<Loaded> bodies;
+  {
+    const test::BodyVariant tpose = test::armsAt(male.body, male.anatomy, 90.0);
+    const std::string path = std::string(STYLEVO_TEST_OUTPUT_DIR) + "/loaded_tpose_z_up.obj";
+    saveObj(test::rotated(tpose.body, tpose.landmarks, zUpFacingPlusX, "tpose_z_up").body, path);
+    bodies.push_back({"T-pose, Z up, facing +X", path});
+  }
+  {
+    const std::string path = std::string(STYLEVO_TEST_OUTPUT_DIR) + "/loaded_5cm.obj";
+    saveObj(test::decimated(male.body, 850), path);
+    bodies.push_back({"5 cm base mesh", path});
+  }
+  const std::string real = std::string(STYLEVO_SHARED_BODIES_DIR) + "/garmentcode_mean_male.obj";
+  if (std::ifstream(real).good()) bodies.push_back({"shared real A-pose", real});
+
+  for (const Loaded& l : bodies) {
+    SCOPED_TRACE(l.name);
+    const auto ws = WorkSurface::build(BodySource::file(l.path));
+    ASSERT_TRUE(ws->hasDomain()) << ws->domainError();
+    const StrokeSet strokes = ws->defaultStrokes();
+    EXPECT_FALSE(strokes.strokes.empty());
+    const DirectionField field = ws->solveField(strokes);
+    EXPECT_EQ(static_cast<int>(field.directions.rows()), ws->surface().numFaces());
+    const std::vector<Design> designs = makeExemplars(ws->requireDomain());
+    ASSERT_EQ(designs.size(), refPanels.size());
+    std::string counts;
+    const bool generated = l.path != real;
+    for (size_t i = 0; i < designs.size(); ++i) {
+      const int n = panels(*ws, designs[i]);
+      const bool known = designs[i].name == "diagonal_wrap" || designs[i].name == "spiral_legs";
+      if (generated && !known) {
+        EXPECT_EQ(n, refPanels[i]) << designs[i].name;
+      }
+      EXPECT_GE(n, 2) << designs[i].name;
+      EXPECT_LE(n, 50) << designs[i].name;
+      EXPECT_GT(ws->score(field, designs[i].curves).F, 0.0) << designs[i].name;
+      counts += " " + std::to_string(n);
+    }
+    if (l.name == "5 cm base mesh") {
+      EXPECT_TRUE(ws->loadReport()->remeshed);
+      EXPECT_NEAR(ws->body().meanEdgeLength(), 1.0, 0.2);
+      const Design& raglan = designs[4];
+      ASSERT_EQ(raglan.name, "raglan");
+      const double drift =
+          curveDistance(ws->surface(), ws->converter().toCurves(ws->converter().toField(raglan.curves)), raglan.curves)
+              .mean;
+      std::printf("raglan, one round trip: %.4f cm on the 5 cm body, %.4f cm on the default body\n", drift, refDrift);
+      EXPECT_LE(drift, refDrift + 0.03);
+    }
+    std::printf("%s: %d vertices, panels%s\n", l.name.c_str(), ws->surface().numVertices(), counts.c_str());
+  }
 }
 
 } // namespace
