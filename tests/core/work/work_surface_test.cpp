@@ -146,7 +146,10 @@ TEST(WorkSurface, CoarseMeshesAreRemeshedToTheBandScaleUnlessKept) {
 // and the shared real A-pose body (skipped when absent) are loaded through WorkSurface (loader, remesh, detection,
 // domain): the default streamlines are made and solve, and the ten exemplars are made and score. On the generated
 // bodies each exemplar has the panel count it has on the default body, except two not mended yet (issue 14):
-// diagonal_wrap has one panel more (4, not 3) on every loaded body, spiral_legs one fewer on the 5 cm body (17). On the
+// diagonal_wrap has 4 panels on every loaded body against 3 on the default body, where one of its two diagonals does
+// not split its half of the torso (panels of 6338 / 4374 / 1692 cm^2 against 4393 / 1625 / 1661 / 4235 on the 5 cm
+// body: the recipe's front and back diagonals each split their half, so 4 is what it means and the default body's
+// design and its committed file miss a split); spiral_legs has one panel fewer on the 5 cm body (17). On the
 // real body the counts differ on five exemplars (raglan 5, set_in_sleeves 12, diagonal_wrap 4, spiral_legs 18,
 // contrast_sides 7 against 6, 10, 3, 20, 6): only their range is checked. On the 5 cm body one round trip of raglan
 // drifts no more than on the default body (within 0.03 cm; measured 0.032 against 0.021).
