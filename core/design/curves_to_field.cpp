@@ -14,34 +14,8 @@ namespace stylevo {
 DesignField scaleDesignField(const Body& body, const Eigen::VectorXd& distance, const DesignFieldOptions& options) {
   const double delta = options.deltaD;
   DesignField d = distance.cwiseMax(0.0).array() - delta;
-  // Components of positive vertices (as positiveComponents, with each interior edge taken once): the peaks below
-  // depend only on which vertices share a component, not on the labels' order.
-  const int nv = body.numVertices();
-  std::vector<int> parent(nv);
-  for (int v = 0; v < nv; ++v) parent[v] = v;
-  auto root = [&](int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  const auto& F = body.faces();
-  const auto& adj = body.faceAdjacency();
-  for (int f = 0; f < body.numFaces(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      const int a = F(f, k), b = F(f, (k + 1) % 3);
-      if (a > b && adj(f, k) >= 0) continue; // seen from the face across
-      if (d[a] > 0.0 && d[b] > 0.0) parent[root(a)] = root(b);
-    }
-  Eigen::VectorXi comp = Eigen::VectorXi::Constant(nv, -1);
-  int n = 0;
-  {
-    std::vector<int> label(nv, -1); // by root
-    for (int v = 0; v < nv; ++v) {
-      if (!(d[v] > 0.0)) continue;
-      int& l = label[root(v)];
-      if (l < 0) l = n++;
-      comp[v] = l;
-    }
-  }
+  Eigen::VectorXi comp;
+  const int n = positiveComponents(body, d, comp);
   // A surface component that holds no curve has distance +inf (the heat solve never reaches it): it is one panel at
   // dMax, and the finite peak of a component ignores such vertices (inf * dMax / inf would be NaN).
   std::vector<double> peak(n, 0.0);

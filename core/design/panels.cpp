@@ -20,9 +20,11 @@ int positiveComponents(const Body& body, const DesignField& field, Eigen::Vector
   std::vector<int> parent(nv);
   std::iota(parent.begin(), parent.end(), 0);
   const auto& F = body.faces();
+  const auto& adj = body.faceAdjacency();
   for (int f = 0; f < body.numFaces(); ++f)
     for (int k = 0; k < 3; ++k) {
       const int a = F(f, k), b = F(f, (k + 1) % 3);
+      if (a > b && adj(f, k) >= 0) continue; // an interior edge once: seen from the face across
       if (field[a] > 0.0 && field[b] > 0.0) parent[findRoot(parent, a)] = findRoot(parent, b);
     }
   labels = Eigen::VectorXi::Constant(nv, -1);

@@ -79,8 +79,7 @@ FiledDesign fileDesign(const Design& design, const WorkSurface& ws, const Direct
   return out;
 }
 
-void rescoreDesign(Design& design, std::string& file, const WorkSurface& ws, const DirectionField& field) {
-  const std::string source = design.name.empty() ? "design" : design.name;
+void setDesignFitness(Design& design, std::string& file, double f, const std::string& source) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(file);
@@ -88,11 +87,16 @@ void rescoreDesign(Design& design, std::string& file, const WorkSurface& ws, con
     throw InputError(source, std::string("its file text is not valid JSON: ") + e.what());
   }
   if (!j.is_object() || !j.contains("fitness")) throw InputError(source, "its file text is not a design file");
-  const double f = ws.score(field, design.curves).F;
-  if (!std::isfinite(f)) throw InputError(source, "re-scored to a non-finite F");
   design.fitness = f;
   j["fitness"] = f;
   file = j.dump(1) + "\n";
+}
+
+void rescoreDesign(Design& design, std::string& file, const WorkSurface& ws, const DirectionField& field) {
+  const std::string source = design.name.empty() ? "design" : design.name;
+  const double f = ws.score(field, design.curves).F;
+  if (!std::isfinite(f)) throw InputError(source, "re-scored to a non-finite F");
+  setDesignFitness(design, file, f, source);
 }
 
 Generation rescoreGeneration(const Generation& g, const WorkSurface& ws, const DirectionField& field, int version) {

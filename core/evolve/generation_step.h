@@ -79,6 +79,9 @@ FiledDesign fileDesign(const Design& design, const WorkSurface& ws, const Direct
 // design.fitness and the file's "fitness" become ws.score(field, curves).F, nothing else changes (the file is the
 // same text but for that number). Throws InputError(design name) when `file` is not a design file's JSON.
 void rescoreDesign(Design& design, std::string& file, const WorkSurface& ws, const DirectionField& field);
+// Sets design.fitness and the "fitness" member of its file text to f. Throws InputError(source) when `file` is not a
+// design file's JSON. rescoreDesign and a session's rescored.json (openSession) both go through it.
+void setDesignFitness(Design& design, std::string& file, double f, const std::string& source);
 
 // g with every design re-scored against `field` (rescoreDesign), its F statistics (best / mean / worst) recomputed,
 // and streamlines = version. Panels, diversity, candidates and lineage are those of g: they do not depend on the

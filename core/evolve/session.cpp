@@ -1,6 +1,7 @@
 #include "core/evolve/session.h"
 
 #include "core/design/design_io.h"
+#include "core/evolve/generation_step.h"
 #include "core/streamlines/strokes_io.h"
 #include "core/util/atomic_file.h"
 #include "core/util/error.h"
@@ -247,10 +248,7 @@ void applyRescore(const std::string& path, Generation& g) {
                                    g.designs[i].name + "'");
       const double f = designs[i].at("fitness").get<double>();
       if (!std::isfinite(f)) throw InputError(path, "design '" + id + "' has a non-finite fitness");
-      g.designs[i].fitness = f;
-      json file = json::parse(g.files[i]);
-      file["fitness"] = f;
-      g.files[i] = file.dump(1) + "\n";
+      setDesignFitness(g.designs[i], g.files[i], f, path + " (design '" + id + "')");
     }
     g.streamlines = version;
     fillFitnessStats(g.stats, g.designs);
