@@ -610,15 +610,23 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
     int interval;
   };
   std::vector<Snap> snaps;
+  struct FreeEnd {
+    AxisCurve* curve;
+    int end;
+  };
+  std::vector<FreeEnd> freeEnds;
   for (auto& c : curves) {
     if (c.closed()) continue;
     for (int end = 0; end < 2; ++end) {
       const int node = end == 0 ? c.startNode : c.endNode;
-      if (degree[node] != 1 || boundaryEdges_.empty()) continue;
+      if (degree[node] != 1) continue;
       const Eigen::Vector3d q = end == 0 ? c.points.front() : c.points.back();
       double dist = 0.0;
       const SurfacePoint bp = closestBoundary(q, dist);
-      if (dist > options_.boundarySnapDistance) continue;
+      if (boundaryEdges_.empty() || dist > options_.boundarySnapDistance) {
+        freeEnds.push_back({&c, end});
+        continue;
+      }
       const int e = boundaryEdgeOf(bp);
       int interval = e >= 0 ? edgeInterval[e] : -1;
       if (interval >= 0 && (body_.position(intervalMiddle[interval]) - q).norm() > 2.0 * options_.boundarySnapDistance)
@@ -667,6 +675,35 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
       } else {
         c.points.push_back(pos);
         c.exact.push_back(bp);
+      }
+    }
+  }
+
+  // Free ends go to the centres of their caps: the axis points at or beyond the centre (along the curve's
+  // direction) are replaced by it.
+  st.freeEnds = static_cast<int>(freeEnds.size());
+  if (options_.fitFreeEnds && !freeEnds.empty()) {
+    const BandCaps caps(band.mesh);
+    for (const FreeEnd& fe : freeEnds) {
+      AxisCurve& c = *fe.curve;
+      if (fe.end == 0) {
+        std::reverse(c.points.begin(), c.points.end());
+        std::reverse(c.exact.begin(), c.exact.end());
+      }
+      const Eigen::Vector3d q = c.points.back();
+      const Eigen::Vector3d n = body_.faceNormals().row(bvh_->closestPoint(q).point.face).transpose();
+      if (const auto cap = caps.fit(c.points, n, options_.freeEnds)) {
+        while (c.points.size() > 2 && !c.exact.back() && (c.points.back() - cap->centre).dot(cap->direction) >= 0.0) {
+          c.points.pop_back();
+          c.exact.pop_back();
+        }
+        c.points.push_back(cap->centre);
+        c.exact.push_back(std::nullopt);
+        ++st.fittedFreeEnds;
+      }
+      if (fe.end == 0) {
+        std::reverse(c.points.begin(), c.points.end());
+        std::reverse(c.exact.begin(), c.exact.end());
       }
     }
   }

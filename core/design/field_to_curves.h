@@ -5,6 +5,7 @@
 // smoothed (junctions, terminals and boundary ends fixed), every point is projected to the closest body face
 // (FaceBvh), consecutive points are joined by surface paths, the junction graph is rebuilt, and free fragments
 // (no junction, shorter than minFragmentLength) are dropped as noise.
+#include "core/design/band_caps.h"
 #include "core/design/band_mesh.h"
 #include "core/design/curve_network.h"
 #include "core/design/design_field.h"
@@ -21,6 +22,10 @@ struct FieldToCurvesOptions {
   ChordalAxisOptions axis;             // pruning (minSleeve = 3) and X merging (1 cm ~ deltaD)
   double maxNormalDeviationDeg = 90.0; // decimater's normal-flip guard
   double boundarySnapDistance = 2.0;   // cm: a terminal this close to the domain boundary is extended onto it
+  // A terminal farther from it (a free end inside the domain) moves to the centre of its band's round cap (see
+  // band_caps.h): the chordal axis stops beyond the curve's end and free curves grew on every round trip.
+  bool fitFreeEnds = true;
+  BandCapOptions freeEnds;
   // A terminal snapped to the middle of a band's flat end at the boundary first loses its axis points within
   // max(flatEndTrim x its distance to that middle, flatEndTrimMin) of it: the axis bends towards the corner of the
   // flat end where it stops, over about a band width. The floor makes the result insensitive to the factor (the
@@ -62,6 +67,7 @@ struct FieldToCurvesStats {
   int terminalTriangles = 0, sleeveTriangles = 0, junctionTriangles = 0;
   int prunedBranches = 0, mergedJunctions = 0, mergedLinks = 0, droppedFragments = 0, boundarySnaps = 0,
       failedPaths = 0, skippedPoints = 0;
+  int freeEnds = 0, fittedFreeEnds = 0; // free ends inside the domain, and those moved to their cap's centre
   // Wall time of each stage (s): band cut, decimation (with Delaunay flips), chordal axis, boundary snaps and
   // junction relocation, smoothing + resampling + projection to the body, surface paths, junction graph and
   // network clean-up (spurs, bubbles, forks, fragments).

@@ -2,12 +2,14 @@
 
 #include "core/design/curves_to_field.h"
 #include "core/design/panels.h"
+#include "core/design/round_trip.h"
 #include "core/mesh/surface_path.h"
 #include "core/util/error.h"
 #include "design_fixtures.h"
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 namespace stylevo {
@@ -140,6 +142,62 @@ TEST(FieldToCurves, NoiseGivesNoCrashAndNoDanglingFragments) {
   expectValid(s, rn.curves);
   EXPECT_EQ(rn.curves.numJunctions(), 2);
   EXPECT_EQ(rn.curves.numTerminals(), 0);
+}
+
+// A curve ending inside the domain: curves -> field caps its band with a half disc around the end, whose chordal
+// axis stops at the terminal triangle's centroid, 0.3-0.8 delta_d beyond it. Ends taken there moved outwards on
+// every round trip (0.6 cm in one trip here); placed at the cap's centre (band_caps.h) they stay where they are. A
+// free arc of the equator and a spur hanging off it, on a sphere meshed at 1 cm like the bodies, 20 round trips.
+TEST(FieldToCurves, FreeEndsStayWhereTheyAreOverRoundTrips) {
+  const Body s = makeSphere(12.0, 1.0);
+  const Eigen::Vector3d X = Eigen::Vector3d::UnitX(), Y = Eigen::Vector3d::UnitY(), Z = Eigen::Vector3d::UnitZ();
+  // The equator (y = 0) where x >= 0 and z >= -9 (an arc with both ends inside the sphere), and the circle z = 0.13
+  // from the equator up to y = 9 (a 10 cm spur with one free end).
+  auto arc = clipPolylines(s, test::section(s, Y, 0.0), planeFunction(s, Z, 9.0));
+  arc = clipPolylines(s, arc, planeFunction(s, X, 0.0)); // the half with x >= 0
+  auto spur = clipPolylines(s, test::section(s, Z, 0.13), planeFunction(s, Y, 0.0));
+  spur = clipPolylines(s, clipPolylines(s, spur, planeFunction(s, -Y, 9.0)), planeFunction(s, X, 0.0));
+  const CurveNetwork original = CurveNetwork::fromPolylines(s, test::concat(arc, spur));
+  auto terminals = [&](const CurveNetwork& net) {
+    std::vector<Eigen::Vector3d> out;
+    for (const auto& n : net.nodes)
+      if (n.kind == CurveNodeKind::Terminal) out.push_back(n.position);
+    return out;
+  };
+  // The spur's foot on the arc is a terminal of the original network (the fixture does not split the arc there);
+  // its band joins the arc's, so a round trip makes it a T junction.
+  std::vector<Eigen::Vector3d> ends0;
+  for (const auto& e : terminals(original))
+    if (!(std::abs(e.y()) < 0.5 && std::abs(e.z() - 0.13) < 0.5)) ends0.push_back(e);
+  ASSERT_EQ(ends0.size(), 3u);
+  auto farthest = [](const std::vector<Eigen::Vector3d>& from, const std::vector<Eigen::Vector3d>& to) {
+    double worst = 0.0; // the largest distance from a point of `from` to the nearest of `to`
+    for (const auto& a : from) {
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const auto& b : to) nearest = std::min(nearest, (a - b).norm());
+      worst = std::max(worst, nearest);
+    }
+    return worst;
+  };
+  const DesignConverter converter(s);
+  const CurveNetwork first = converter.toCurves(converter.toField(original));
+  const auto ends1 = terminals(first);
+  ASSERT_EQ(ends1.size(), 3u);
+  EXPECT_LT(farthest(ends0, ends1), 0.6); // measured 0.49 (the arc's lower end, outwards)
+  CurveNetwork net = first;
+  for (int trip = 2; trip <= 20; ++trip) {
+    net = converter.toCurves(converter.toField(net));
+    const auto ends = terminals(net);
+    ASSERT_EQ(ends.size(), 3u) << "trip " << trip;
+    EXPECT_LT(farthest(ends1, ends), 0.35) << "trip " << trip; // measured 0.04 per trip, 0.25 from trip 8 on
+  }
+  // The ends the chordal axis gives: one more trip from the first one's curves already moves them outwards.
+  FieldToCurvesOptions axisEnds;
+  axisEnds.fitFreeEnds = false;
+  const FieldToCurves raw(s, axisEnds);
+  const auto rawEnds = terminals(raw(converter.toField(first)));
+  ASSERT_EQ(rawEnds.size(), 3u);
+  EXPECT_GT(farthest(ends1, rawEnds), 0.4); // measured 0.59
 }
 
 TEST(FieldToCurves, DegenerateFields) {
