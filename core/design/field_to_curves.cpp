@@ -1,5 +1,6 @@
 #include "core/design/field_to_curves.h"
 
+#include "core/design/panels.h"
 #include "core/mesh/bvh.h"
 #include "core/mesh/surface_path.h"
 #include "core/util/cpu_timer.h"
@@ -480,7 +481,15 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
   auto& st = result.stats;
   CpuLap lap;
 
-  BandMesh band = buildBandMesh(body_, field);
+  // Panels too small to keep are filled into the band (see minPanelArea).
+  DesignField filled;
+  if (options_.minPanelArea > 0.0) {
+    filled = field;
+    st.removedPanels = removeSmallPanels(body_, filled, options_.minPanelArea);
+    if (st.removedPanels == 0) filled.resize(0);
+  }
+  const DesignField& input = filled.size() > 0 ? filled : field;
+  BandMesh band = buildBandMesh(body_, input);
   st.seconds.band = lap.lap();
   st.bandVertices = static_cast<int>(band.mesh.n_vertices());
   st.bandFaces = static_cast<int>(band.mesh.n_faces());
@@ -562,7 +571,7 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
         s[i + 1] = s[i] + len[i];
       }
       const double total = s[n];
-      auto val = [&](int i) { return field[edgeV(loop[((i % n) + n) % n], 0)]; };
+      auto val = [&](int i) { return input[edgeV(loop[((i % n) + n) % n], 0)]; };
       int first = -1; // a vertex with d >= 0 to start the scan from
       for (int i = 0; i < n && first < 0; ++i)
         if (val(i) >= 0.0) first = i;

@@ -33,9 +33,16 @@ struct FieldToCurvesOptions {
   double flatEndTrim = 2.5;
   double flatEndTrimMin = 3.0;    // cm
   double minFragmentLength = 5.0; // cm: free curves and closed loops shorter than this are noise
-  double spurLength = 8.0;        // cm: terminal curves shorter than this hanging off a junction are removed
-  double junctionTrim = 1.0;      // cm: junctions move to the intersection of lines fitted to their branches
-  double junctionReach = 4.0;     //     between trim and reach from them (reach <= trim: keep centroids)
+  // cm^2: panels smaller than this are removed from the field before its band is cut (removeSmallPanels: filled
+  // into the band, so the curves around meet in one junction; or, alone in a free loop, with the loop). Patch
+  // erosion leaves
+  // panels of 6-33 cm^2 that the round trip cannot keep (the band is 2 cm wide: such a panel's positive core is a
+  // few cm across and shrinks or closes within a few trips, measured on 25 mutated exemplars); the exemplars'
+  // smallest real panel is 87 cm^2 (spiral_legs' two 5 cm^2 lenses where its lines cross are no panels). 0: off.
+  double minPanelArea = 40.0;
+  double spurLength = 8.0;    // cm: terminal curves shorter than this hanging off a junction are removed
+  double junctionTrim = 1.0;  // cm: junctions move to the intersection of lines fitted to their branches
+  double junctionReach = 4.0; //     between trim and reach from them (reach <= trim: keep centroids)
   // cm: two junctions joined by an axis curve shorter than this are one X junction (bands crossing at a shallow
   // angle spread their junction triangles up to ~4.3 cm apart on the exemplars; the shortest junction-to-junction
   // curve a design keeps is ~6 cm). 0: no merging.
@@ -68,6 +75,7 @@ struct FieldToCurvesStats {
   int prunedBranches = 0, mergedJunctions = 0, mergedLinks = 0, droppedFragments = 0, boundarySnaps = 0,
       failedPaths = 0, skippedPoints = 0;
   int freeEnds = 0, fittedFreeEnds = 0; // free ends inside the domain, and those moved to their cap's centre
+  int removedPanels = 0;                // panels under minPanelArea removed (removeSmallPanels)
   // Wall time of each stage (s): band cut, decimation (with Delaunay flips), chordal axis, boundary snaps and
   // junction relocation, smoothing + resampling + projection to the body, surface paths, junction graph and
   // network clean-up (spurs, bubbles, forks, fragments).

@@ -2,8 +2,10 @@
 
 #include "core/util/error.h"
 
+#include <algorithm>
 #include <numeric>
 #include <string>
+#include <utility>
 
 namespace stylevo {
 namespace {
@@ -105,6 +107,55 @@ PanelSet computePanels(const Body& body, const DesignField& field, const PanelOp
     set.panels[newIndex[comp[v]]].vertices.push_back(v);
   }
   return set;
+}
+
+int removeSmallPanels(const Body& body, DesignField& field, double minArea) {
+  const PanelSet all = computePanels(body, field, PanelOptions{0.0});
+  std::vector<int> small;
+  for (int i = 0; i < all.count(); ++i)
+    if (all.panels[i].area < minArea) small.push_back(i);
+  if (small.empty()) return 0;
+  // Band components (edges with both ends negative) and, for each, the panels it borders and whether it touches
+  // the domain boundary.
+  Eigen::VectorXi band;
+  const int nb = positiveComponents(body, -field, band);
+  std::vector<std::vector<int>> borders(nb);
+  std::vector<bool> onBoundary(nb, false);
+  const auto& F = body.faces();
+  const auto& adj = body.faceAdjacency();
+  for (int f = 0; f < body.numFaces(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = F(f, k), b = F(f, (k + 1) % 3);
+      if (adj(f, k) < 0) {
+        if (band[a] >= 0) onBoundary[band[a]] = true;
+        if (band[b] >= 0) onBoundary[band[b]] = true;
+      }
+      for (const auto& [u, w] : {std::pair{a, b}, std::pair{b, a}})
+        if (band[u] >= 0 && all.vertexPanel[w] >= 0) borders[band[u]].push_back(all.vertexPanel[w]);
+    }
+  for (auto& list : borders) {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+  }
+  std::vector<bool> removeBand(nb, false);
+  const double eps = 1e-3;
+  for (const int i : small) {
+    bool ring = true; // every band component around the panel borders only it and one other panel
+    std::vector<int> around;
+    for (int b = 0; b < nb; ++b)
+      if (std::binary_search(borders[b].begin(), borders[b].end(), i)) {
+        around.push_back(b);
+        if (borders[b].size() > 2 || onBoundary[b]) ring = false;
+      }
+    if (ring && !around.empty()) {
+      for (const int b : around) removeBand[b] = true;
+    } else {
+      for (const int v : all.panels[i].vertices) field[v] = -eps;
+    }
+  }
+  for (int v = 0; v < body.numVertices(); ++v)
+    if (band[v] >= 0 && removeBand[band[v]]) field[v] = eps;
+  return static_cast<int>(small.size());
 }
 
 } // namespace stylevo

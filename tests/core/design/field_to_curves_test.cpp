@@ -11,6 +11,7 @@
 
 #include <limits>
 #include <random>
+#include <tuple>
 
 namespace stylevo {
 namespace {
@@ -198,6 +199,61 @@ TEST(FieldToCurves, FreeEndsStayWhereTheyAreOverRoundTrips) {
   const auto rawEnds = terminals(raw(converter.toField(first)));
   ASSERT_EQ(rawEnds.size(), 3u);
   EXPECT_GT(farthest(ends1, rawEnds), 0.4); // measured 0.59
+}
+
+// Panels too small to keep (minPanelArea, removeSmallPanels). A free loop of radius 3.5 cm (its panel's positive
+// core ~19 cm^2) beside a T network goes with its panel; one of radius 7 cm (~110 cm^2) stays. A loop of radius 6 cm
+// round an X junction cuts four quadrants of ~10 cm^2: they are filled into the band and the four curves meet again.
+// With minPanelArea 0 every panel stays.
+TEST(FieldToCurves, PanelsTooSmallToKeepAreRemoved) {
+  const Body s = makeSphere(12.0, 1.0);
+  const HeatGeodesicSolver solver(s, designFieldHeatOptions());
+  struct Out {
+    FieldToCurvesResult r;
+    int loops = 0, panels = 0;
+  };
+  auto convert = [&](const std::vector<SurfacePolyline>& lines, double minPanelArea) {
+    FieldToCurvesOptions options;
+    options.minPanelArea = minPanelArea;
+    const FieldToCurves toCurves(s, options);
+    Out out;
+    out.r = toCurves.convert(curvesToField(solver, CurveNetwork::fromPolylines(s, lines)));
+    for (const auto& c : out.r.curves.curves) out.loops += c.closed() ? 1 : 0;
+    out.panels = computePanels(s, curvesToField(solver, out.r.curves)).count();
+    return out;
+  };
+  auto circle = [&](const Eigen::Vector3d& axis, double radius) {
+    return test::section(s, axis, std::sqrt(144.0 - radius * radius));
+  };
+  const double byDefault = FieldToCurvesOptions{}.minPanelArea;
+  const Eigen::Vector3d south = -Eigen::Vector3d::UnitY(), pole = Eigen::Vector3d::UnitZ();
+  {
+    const Out o = convert(test::concat(test::sphereT(s), circle(south, 3.5)), byDefault);
+    EXPECT_EQ(o.r.stats.removedPanels, 1);
+    EXPECT_EQ(o.loops, 0);
+    EXPECT_EQ(o.r.curves.numJunctions(), 2);
+    EXPECT_EQ(o.r.curves.numTerminals(), 0);
+    EXPECT_EQ(o.panels, 3);
+    const Out kept = convert(test::concat(test::sphereT(s), circle(south, 3.5)), 0.0);
+    EXPECT_EQ(kept.loops, 1);
+    EXPECT_EQ(kept.panels, 4);
+  }
+  {
+    const Out o = convert(test::concat(test::sphereT(s), circle(south, 7.0)), byDefault);
+    EXPECT_EQ(o.r.stats.removedPanels, 0);
+    EXPECT_EQ(o.loops, 1);
+    EXPECT_EQ(o.panels, 4);
+  }
+  {
+    const Out o = convert(test::concat(test::sphereX(s), circle(pole, 6.0)), byDefault);
+    EXPECT_EQ(o.r.stats.removedPanels, 4);
+    EXPECT_EQ(o.loops, 0);
+    EXPECT_EQ(o.r.curves.numTerminals(), 0);
+    EXPECT_LE(o.r.curves.numJunctions(), 3); // the X, or two T junctions where the 14 cm wide blob was
+    EXPECT_EQ(o.panels, 4);
+    const Out kept = convert(test::concat(test::sphereX(s), circle(pole, 6.0)), 0.0);
+    EXPECT_EQ(kept.panels, 8);
+  }
 }
 
 TEST(FieldToCurves, DegenerateFields) {
