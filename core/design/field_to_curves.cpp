@@ -716,6 +716,66 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
       }
     }
   }
+  // Two free ends closer than freeEndGap face each other across a narrow place of one band (patch erosion pinches
+  // its new band there): their bands overlap, so the field is not cut there and the curves should not be either.
+  // The closest pairs are joined, the curve made of both (or, the two ends of one curve, closed).
+  if (options_.freeEndGap > 0.0 && freeEnds.size() >= 2) {
+    auto endPoint = [](const FreeEnd& fe) -> const Eigen::Vector3d& {
+      return fe.end == 0 ? fe.curve->points.front() : fe.curve->points.back();
+    };
+    std::vector<bool> used(freeEnds.size(), false);
+    while (true) {
+      double best = options_.freeEndGap;
+      int bi = -1, bj = -1;
+      for (size_t i = 0; i < freeEnds.size(); ++i)
+        for (size_t j = i + 1; j < freeEnds.size(); ++j) {
+          if (used[i] || used[j]) continue;
+          const double dist = (endPoint(freeEnds[i]) - endPoint(freeEnds[j])).norm();
+          if (dist < best) {
+            best = dist;
+            bi = static_cast<int>(i);
+            bj = static_cast<int>(j);
+          }
+        }
+      if (bi < 0) break;
+      used[bi] = used[bj] = true;
+      FreeEnd a = freeEnds[bi], b = freeEnds[bj];
+      if (a.curve == b.curve) { // both ends of one curve: a loop
+        AxisCurve& c = *a.curve;
+        c.points.push_back(c.points.front());
+        c.exact.push_back(c.exact.front());
+        degree[c.startNode] = degree[c.endNode] = 0;
+        c.startNode = c.endNode = -1;
+        ++st.joinedFreeEnds;
+        continue;
+      }
+      // a's curve runs into its free end, then b's curve away from its own.
+      AxisCurve& ca = *a.curve;
+      AxisCurve& cb = *b.curve;
+      auto reverse = [&](AxisCurve& c) {
+        std::reverse(c.points.begin(), c.points.end());
+        std::reverse(c.exact.begin(), c.exact.end());
+        std::swap(c.startNode, c.endNode);
+        for (size_t k = 0; k < freeEnds.size(); ++k)
+          if (freeEnds[k].curve == &c) freeEnds[k].end = 1 - freeEnds[k].end;
+      };
+      if (a.end == 0) reverse(ca);
+      if (b.end == 1) reverse(cb);
+      ca.points.insert(ca.points.end(), cb.points.begin(), cb.points.end());
+      ca.exact.insert(ca.exact.end(), cb.exact.begin(), cb.exact.end());
+      degree[ca.endNode] = 0;
+      degree[cb.startNode] = 0;
+      ca.endNode = cb.endNode;
+      cb.points.clear();
+      cb.exact.clear();
+      // A free end still waiting at cb's far end is now ca's end.
+      for (size_t k = 0; k < freeEnds.size(); ++k)
+        if (freeEnds[k].curve == &cb) freeEnds[k] = {&ca, freeEnds[k].end};
+      ++st.joinedFreeEnds;
+    }
+    curves.erase(std::remove_if(curves.begin(), curves.end(), [](const AxisCurve& c) { return c.points.empty(); }),
+                 curves.end());
+  }
 
   if (options_.xJunctionLength > 0.0)
     st.mergedLinks =

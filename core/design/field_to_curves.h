@@ -26,6 +26,7 @@ struct FieldToCurvesOptions {
   // band_caps.h): the chordal axis stops beyond the curve's end and free curves grew on every round trip.
   bool fitFreeEnds = true;
   BandCapOptions freeEnds;
+  double freeEndGap = 2.0; // cm: two free ends closer than this (2 delta_d: their bands overlap) are joined. 0: off
   // A terminal snapped to the middle of a band's flat end at the boundary first loses its axis points within
   // max(flatEndTrim x its distance to that middle, flatEndTrimMin) of it: the axis bends towards the corner of the
   // flat end where it stops, over about a band width. The floor makes the result insensitive to the factor (the
@@ -75,6 +76,7 @@ struct FieldToCurvesStats {
   int prunedBranches = 0, mergedJunctions = 0, mergedLinks = 0, droppedFragments = 0, boundarySnaps = 0,
       failedPaths = 0, skippedPoints = 0;
   int freeEnds = 0, fittedFreeEnds = 0; // free ends inside the domain, and those moved to their cap's centre
+  int joinedFreeEnds = 0;               // pairs of free ends closer than freeEndGap joined
   int removedPanels = 0;                // panels under minPanelArea removed (removeSmallPanels)
   // Wall time of each stage (s): band cut, decimation (with Delaunay flips), chordal axis, boundary snaps and
   // junction relocation, smoothing + resampling + projection to the body, surface paths, junction graph and

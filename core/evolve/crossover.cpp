@@ -1,6 +1,5 @@
 #include "core/evolve/crossover.h"
 
-#include "core/evolve/close_network.h"
 #include "core/evolve/regularize.h"
 #include "core/geodesic/heat_geodesics.h"
 #include "core/util/error.h"
@@ -163,20 +162,14 @@ OperatorResult runCrossover(const WorkSurface& ws, const Design& a, const Design
   stage("blend");
   stop.throwIfStopped();
 
-  Regularized r = regularize(ws, dc);
+  RegularizeOptions regOptions;
+  regOptions.closeNetwork = options.closeNetwork;
+  Regularized r = regularize(ws, dc, regOptions);
   if (!r.curves.empty() && r.curves.numTerminals() > 0) {
-    if (!options.closeNetwork) {
-      res.panels = r.panels.count();
-      res.rejection = "open network (" + std::to_string(r.curves.numTerminals()) + " free curve ends)";
-      stage("regularise");
-      return res;
-    }
-    ClosedNetwork closed = removeOpenCurves(ws.surface(), r.curves, ws.converter().fieldToCurves().options().graph);
-    r.curves = std::move(closed.curves);
-    if (!r.curves.empty()) {
-      r.field = ws.converter().toField(r.curves);
-      r.panels = computePanels(ws.surface(), r.field);
-    }
+    res.panels = r.panels.count();
+    res.rejection = "open network (" + std::to_string(r.curves.numTerminals()) + " free curve ends)";
+    stage("regularise");
+    return res;
   }
   stage("regularise");
   res.panels = r.panels.count();
@@ -184,8 +177,8 @@ OperatorResult runCrossover(const WorkSurface& ws, const Design& a, const Design
     res.rejection = "empty result (no curves)";
     return res;
   }
-  if (res.panels == 0) {
-    res.rejection = "empty result (no panels)";
+  if (res.panels < 2) {
+    res.rejection = res.panels == 0 ? "empty result (no panels)" : "one panel (the curves cut nothing)";
     return res;
   }
   if (res.panels > options.maxPanels) {

@@ -107,8 +107,8 @@ OperatorResult mutate(const WorkSurface& ws, const Design& design, const Directi
     panels = reg.panels;
   }
   result.panels = panels.count();
-  if (panels.count() == 0) {
-    result.rejection = "no panels";
+  if (panels.count() < 2) {
+    result.rejection = panels.count() == 0 ? "no panels" : "one panel (the curves cut nothing)";
     return result;
   }
   Design out;

@@ -7,6 +7,8 @@
 //   merged panel has C(P_new)/C(P_L) or C(P_new)/C(P_R) > compactnessRatio (C = L^2/A) is refused; stops once the
 //   removed length exceeds removalFraction of the total. The curves that met a removed one at a junction are
 //   straightened across the old junction (joined into one and re-routed by a surface path near it).
+// Each step is regularised (regularize.h: curves with a free end and panels too small to keep are taken out); a
+// result with fewer than two panels is rejected (its curves cut nothing).
 #include "core/design/design.h"
 #include "core/evolve/operator_result.h"
 #include "core/evolve/rng.h"

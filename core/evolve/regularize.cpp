@@ -1,20 +1,42 @@
 #include "core/evolve/regularize.h"
 
+#include "core/evolve/close_network.h"
+
+#include <algorithm>
 #include <chrono>
 
 namespace stylevo {
 
-Regularized regularize(const WorkSurface& ws, const DesignField& field) {
+Regularized regularize(const WorkSurface& ws, const DesignField& field, const RegularizeOptions& options) {
   using Clock = std::chrono::steady_clock;
+  auto seconds = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+  const DesignConverter& converter = ws.converter();
+  const double minPanelArea = converter.fieldToCurves().options().minPanelArea;
   Regularized r;
-  auto t0 = Clock::now();
-  r.curves = ws.converter().toCurves(field);
-  auto t1 = Clock::now();
-  r.toCurvesSeconds = std::chrono::duration<double>(t1 - t0).count();
-  if (r.curves.empty()) return r;
-  r.field = ws.converter().toField(r.curves);
-  r.panels = computePanels(ws.surface(), r.field);
-  r.toFieldSeconds = std::chrono::duration<double>(Clock::now() - t1).count();
+  const DesignField* input = &field;
+  for (r.passes = 1; r.passes <= std::max(options.maxPasses, 1); ++r.passes) {
+    auto t = Clock::now();
+    r.curves = converter.toCurves(*input);
+    if (options.closeNetwork && r.curves.numTerminals() > 0) {
+      ClosedNetwork closed = removeOpenCurves(ws.surface(), r.curves, converter.fieldToCurves().options().graph);
+      r.removedOpenCurves += closed.removedCurves;
+      r.curves = std::move(closed.curves);
+    }
+    r.toCurvesSeconds += seconds(t);
+    if (r.curves.empty()) {
+      r.field.resize(0);
+      r.panels = PanelSet{};
+      return r;
+    }
+    t = Clock::now();
+    r.field = converter.toField(r.curves);
+    r.panels = computePanels(ws.surface(), r.field);
+    r.toFieldSeconds += seconds(t);
+    const bool small = std::any_of(r.panels.panels.begin(), r.panels.panels.end(),
+                                   [&](const Panel& p) { return p.area < minPanelArea; });
+    if (!small || r.passes == std::max(options.maxPasses, 1)) break;
+    input = &r.field;
+  }
   return r;
 }
 

@@ -85,8 +85,8 @@ OperatorResult symmetrize(const WorkSurface& ws, const Design& design, const Dir
     result.rejection = "regularisation left no curves";
     return result;
   }
-  if (reg.panels.count() == 0) {
-    result.rejection = "no panels";
+  if (reg.panels.count() < 2) {
+    result.rejection = reg.panels.count() == 0 ? "no panels" : "one panel (the curves cut nothing)";
     return result;
   }
   Design out;

@@ -221,14 +221,16 @@ TEST_F(MutationTest, SameSeedGivesByteIdenticalDesignsAndThreadsDoNotMatter) {
   for (size_t i = 0; i < names.size(); ++i) threads.emplace_back([&, i] { threaded[i] = run(names[i], 11); });
   for (auto& t : threads) t.join();
   EXPECT_EQ(threaded, serial);
+  // (side_seams' mutations are all refused since operators refuse one-panel designs: curve removal takes one of its
+  // two long seams, 25-28 % of its length, and front and back become one panel.)
   Rng rng(11);
-  const OperatorResult r = mutate(ws, exemplar("side_seams"), *field_, rng);
+  const OperatorResult r = mutate(ws, exemplar("princess_lines"), *field_, rng);
   ASSERT_TRUE(r.ok()) << r.rejection;
   std::cout << r.description << ", " << r.panels << " panels, " << r.seconds() << " s\n";
   for (const OperatorStage& st : r.stages) std::cout << "  " << st.name << " " << st.seconds << " s\n";
   EXPECT_EQ(r.description.rfind("mutate(erode=", 0), 0u) << r.description;
   EXPECT_NE(r.description.find("removed="), std::string::npos) << r.description;
-  EXPECT_EQ(r.design->lineage.parents, std::vector<std::string>{"side_seams"});
+  EXPECT_EQ(r.design->lineage.parents, std::vector<std::string>{"princess_lines"});
   EXPECT_EQ(r.design->lineage.operators, std::vector<std::string>{r.description});
   EXPECT_EQ(r.design->field->size(), ws.surface().numVertices());
   EXPECT_EQ(computePanels(ws.surface(), *r.design->field).count(), r.panels);
