@@ -22,6 +22,7 @@ struct Row {
   std::string name;
   double before = 0.0, regularised = 0.0, after = 0.0;
   bool ok = false;
+  bool mutationRefused = false; // the input was never made (not a symmetrisation failure)
 };
 
 TEST(SymmetrizeSlow, HundredDesignsGainOverTheInputRegularisedOnce) {
@@ -43,6 +44,7 @@ TEST(SymmetrizeSlow, HundredDesignsGainOverTheInputRegularisedOnce) {
       const OperatorResult m = mutate(*ws, ex, field, rng, mo);
       if (!m.ok()) {
         row.name = ex.name + " mutation rejected: " + m.rejection;
+        row.mutationRefused = true;
         return;
       }
       in = *m.design;
@@ -85,7 +87,12 @@ TEST(SymmetrizeSlow, HundredDesignsGainOverTheInputRegularisedOnce) {
               "regularised once: mean gain %.4f (worst %.4f, %d below - 0.01)\n",
               ok, kDesigns, gain / ok, worst, belowBefore, gainVsRegularised / ok, worstVsRegularised,
               belowRegularised);
-  EXPECT_EQ(ok, kDesigns);
+  // Every design made is symmetrised. Mutations may be refused: side_seams' curve removal takes one of its two long
+  // seams and leaves one panel, which operators refuse (the three with curve removal among the 90).
+  int refused = 0;
+  for (const Row& r : rows) refused += r.mutationRefused ? 1 : 0;
+  EXPECT_EQ(ok + refused, kDesigns);
+  EXPECT_LE(refused, 3);
   // Measured (default body, default streamlines): against the input curves the mean gain is -0.057 and 43 of 100
   // lose more than 0.01: the ten exemplars are exact plane sections and lose 0.6-1.6 in their first field -> curves
   // (the conversion's wiggle moves segment angles out of bin 0), and every further regularisation moves F by up to
