@@ -132,7 +132,7 @@ void correctNearCurves(const Body& body, const SurfacePolyline& segments, double
     const int ci = flatIndex(c.x(), c.y(), c.z());
     if (cellStart[ci] == cellStart[ci + 1]) continue;
     const Eigen::Vector3d n = vn[v].normalized();
-    double best2 = std::min(r2, g[v] * g[v]);
+    double best2 = r2; // the exact distance replaces the heat distance, also where the heat distance is smaller
     bool found = false;
     for (int m = cellStart[ci]; m < cellStart[ci + 1]; ++m) {
       const int i = cellSegments[m];

@@ -4,12 +4,17 @@
 // values peak at dMax, and the band's negative values are scaled by dMin / deltaD so its trough is -dMin.
 // The heat solver's factorisation is reused: each conversion is two back-substitutions plus O(#V) work.
 //
-// Near the curves (within nearRadius) the heat distance is replaced by the exact distance to the segments when
-// that is smaller (g = min(g_heat, |x - curve|), counting only segments whose face normal agrees with the
-// vertex's side of the surface): with t = h^2 the heat method smooths the distance by a few mm to cm at
-// junctions, along concave creases (the crotch) and at the domain boundary, which narrows or breaks the band.
-// Measured on the default body: without it the band broke at the crotch (heat distance 3 cm on the curve)
-// and the side-seam design lost its front/back split.
+// Near the curves (within nearRadius) the heat distance is replaced by the exact distance to the segments
+// (g = |x - curve|, counting only segments whose face normal agrees with the vertex's side of the surface; vertices
+// with no such segment within nearRadius keep the heat distance): with t = h^2 the heat method smooths the distance
+// by a few mm to cm at junctions, along concave creases (the crotch) and at the domain boundary. Where it is too
+// large it narrows or breaks the band (measured on the default body: without the correction the band broke at the
+// crotch, heat distance 3 cm on the curve, and the side-seam design lost its front/back split). Where it is too small
+// it swells the band: up to ~0.6 cm from an X junction the heat distance is <= 0 (chest_yoke's side X), and kept
+// there (g = min(g_heat, exact), as before) it put the band's concave corners off the curves, the chordal axis ran
+// 0.05-0.2 cm off the branches 1-4 cm from the junction, the junction fits followed it, and the junctions crept by
+// 0.03-0.07 cm a trip (0.8-2.8 cm in 100 round trips on eight exemplars). In the band d = (g - deltaD) dMin / deltaD
+// then holds the exact distance.
 #include "core/design/curve_network.h"
 #include "core/design/design_field.h"
 #include "core/geodesic/heat_geodesics.h"
@@ -31,7 +36,7 @@ DesignField curvesToField(const HeatGeodesicSolver& solver, const CurveNetwork& 
 DesignField curvesToField(const HeatGeodesicSolver& solver, const CurveNetwork& curves,
                           const CurvesToFieldOptions& options, Eigen::VectorXd* distance = nullptr);
 
-// g = min(g, exact distance to the segments) for vertices within radius (see above). In place.
+// g = exact distance to the segments for vertices with a segment within radius on their side (see above). In place.
 void correctNearCurves(const Body& body, const SurfacePolyline& segments, double radius, Eigen::VectorXd& g);
 
 // The scaling step alone, from a distance field g (>= 0) to a design field.

@@ -6,6 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <limits>
+
 namespace stylevo {
 namespace {
 
@@ -37,6 +40,32 @@ TEST(CurvesToField, NegativeExactlyOnTheBandAndWithinRange) {
   for (const auto& seg : net.allSegments()) {
     EXPECT_LT(interpolate(s, d, seg.start()), -0.5 * opt.dMin);
   }
+}
+
+// Near the curves the band holds the exact distance to them, junctions included: the heat distance alone is <= 0 up to
+// ~0.5 cm from a junction (it is what the trough clamps), and kept wherever it was smaller it swelled the band there.
+TEST(CurvesToField, BandHoldsTheExactDistanceNearJunctions) {
+  const Body s = makeSphere(10.0, 0.6);
+  const HeatGeodesicSolver solver(s, designFieldHeatOptions());
+  const DesignFieldOptions opt;
+  const auto net = CurveNetwork::fromPolylines(s, test::sphereX(s));
+  Eigen::VectorXd g;
+  curvesToField(solver, net, opt, &g);
+  const auto segs = segments3d(s, net);
+  int checked = 0;
+  for (int v = 0; v < s.numVertices(); ++v) {
+    const Eigen::Vector3d p = s.positions().row(v).transpose();
+    double exact = std::numeric_limits<double>::infinity();
+    for (const auto& [a, b] : segs) {
+      const Eigen::Vector3d ab = b - a;
+      const double t = ab.squaredNorm() > 0.0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+      exact = std::min(exact, (a + t * ab - p).norm());
+    }
+    if (exact >= 0.85 * opt.deltaD) continue; // crossed long edges pull their ends to 0.9 deltaD
+    EXPECT_NEAR(g[v], exact, 1e-9) << "vertex " << v;
+    ++checked;
+  }
+  EXPECT_GT(checked, 200);
 }
 
 TEST(CurvesToField, KDisjointLoopsOnASphereGiveKPlusOnePanels) {
