@@ -210,6 +210,131 @@ void relocateJunctions(std::vector<AxisCurve>& curves, const std::vector<int>& d
   }
 }
 
+// Fits every junction (degree >= 3) to the distances the field holds. In the band d = (g - deltaD) dMin / deltaD and
+// near the curves g is the exact distance to them (curves_to_field.h), so every band vertex knows how far it is from
+// the curves the field was made from. The junction x is placed (in its tangent plane) so that the star of straight
+// segments from x to each branch's first axis point at least `radius` cm out (its anchor, kept) predicts g at the
+// band vertices within radius of x best (Gauss-Newton on the squared differences); the axis points between x and
+// the anchors go. The line fits of relocateJunctions use the chordal axis 1-4 cm from the junction, which the band's
+// concave corners still pull off the branches (up to 0.1 cm), and at a T of spiral_legs' hip they put the junction
+// 1.3 cm from where its curves meet; fitted to the distances a junction made from curves through x comes back within
+// ~0.02 cm of x (measured on chest_yoke's and spiral_legs' X and T junctions). A fit is applied only where the
+// distances agree with a star of segments (root mean square difference at most maxRms, e.g. not at the forks of a
+// flat end at the domain boundary, nor on fields the operators blended) and when it moves x at most maxMove.
+void fitJunctionsToDistance(std::vector<AxisCurve>& curves, const std::vector<int>& degree, const Body& body,
+                            const std::vector<int>& bandVertices, const std::vector<double>& bandDistance,
+                            double radius, double maxMove, double maxRms,
+                            const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& surfacePoint,
+                            const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& normalAt) {
+  struct End {
+    AxisCurve* curve;
+    bool atStart;
+  };
+  std::vector<std::vector<End>> ends(degree.size());
+  for (auto& c : curves) {
+    if (c.closed()) continue;
+    if (degree[c.startNode] >= 3) ends[c.startNode].push_back({&c, true});
+    if (degree[c.endNode] >= 3) ends[c.endNode].push_back({&c, false});
+  }
+  const auto& V = body.positions();
+  for (size_t node = 0; node < ends.size(); ++node) {
+    const auto& es = ends[node];
+    if (es.size() < 3) continue;
+    const Eigen::Vector3d x0 = surfacePoint(es[0].atStart ? es[0].curve->points.front() : es[0].curve->points.back());
+    const Eigen::Vector3d n = normalAt(x0);
+    const Eigen::Vector3d e1 = n.unitOrthogonal(), e2 = n.cross(e1);
+    // Per branch: the index of its anchor (counted from the junction end) and the anchor on the surface.
+    std::vector<int> anchor(es.size());
+    std::vector<Eigen::Vector3d> a(es.size());
+    for (size_t b = 0; b < es.size(); ++b) {
+      const auto& P = es[b].curve->points;
+      const int m = static_cast<int>(P.size());
+      auto at = [&](int k) { return es[b].atStart ? P[k] : P[m - 1 - k]; };
+      int k = 1;
+      while (k < m - 1 && (at(k) - x0).norm() < radius) ++k;
+      anchor[b] = k;
+      a[b] = surfacePoint(at(k));
+    }
+    std::vector<int> verts;
+    for (size_t i = 0; i < bandVertices.size(); ++i)
+      if ((V.row(bandVertices[i]).transpose() - x0).norm() < radius) verts.push_back(static_cast<int>(i));
+    if (verts.size() < 4 * es.size()) continue;
+    // Sum of squared residuals at x (and the Gauss-Newton system in the tangent plane when H, grad are given).
+    auto evaluate = [&](const Eigen::Vector3d& x, Eigen::Matrix2d* H, Eigen::Vector2d* grad) {
+      double cost = 0.0;
+      if (H) H->setZero();
+      if (grad) grad->setZero();
+      for (int vi : verts) {
+        const Eigen::Vector3d v = V.row(bandVertices[vi]).transpose();
+        double best = std::numeric_limits<double>::infinity(), bestS = 0.0;
+        Eigen::Vector3d bestQ = v;
+        for (const Eigen::Vector3d& ab : a) {
+          const Eigen::Vector3d d = ab - x;
+          const double l2 = d.squaredNorm();
+          const double s = l2 > 0.0 ? std::clamp((v - x).dot(d) / l2, 0.0, 1.0) : 0.0;
+          const Eigen::Vector3d q = x + s * d;
+          const double dq = (v - q).norm();
+          if (dq < best) {
+            best = dq;
+            bestS = s;
+            bestQ = q;
+          }
+        }
+        const double r = best - bandDistance[vi];
+        cost += r * r;
+        if (H && best > 1e-9) {
+          // d(distance)/dx = (1 - s) (q - v) / |q - v| for the nearest segment.
+          const Eigen::Vector3d u = (1.0 - bestS) * (bestQ - v) / best;
+          const Eigen::Vector2d j(u.dot(e1), u.dot(e2));
+          *H += j * j.transpose();
+          *grad += j * r;
+        }
+      }
+      return cost;
+    };
+    const double cost0 = evaluate(x0, nullptr, nullptr);
+    Eigen::Vector2d t = Eigen::Vector2d::Zero();
+    double cost = cost0;
+    for (int iter = 0; iter < 12; ++iter) {
+      Eigen::Matrix2d H;
+      Eigen::Vector2d grad;
+      evaluate(x0 + t[0] * e1 + t[1] * e2, &H, &grad);
+      H.diagonal().array() += 1e-3 * (1.0 + H.diagonal().maxCoeff());
+      Eigen::Vector2d step = H.ldlt().solve(-grad);
+      if (!step.allFinite()) break;
+      if (step.norm() > 0.5) step *= 0.5 / step.norm();
+      double c = evaluate(x0 + (t + step)[0] * e1 + (t + step)[1] * e2, nullptr, nullptr);
+      while (c > cost && step.norm() > 1e-4) {
+        step *= 0.5;
+        c = evaluate(x0 + (t + step)[0] * e1 + (t + step)[1] * e2, nullptr, nullptr);
+      }
+      if (c > cost) break;
+      const bool converged = cost - c < 1e-9 * (1.0 + cost);
+      t += step;
+      cost = c;
+      if (converged) break;
+    }
+    if (!(cost < cost0) || t.norm() > maxMove || std::sqrt(cost / static_cast<double>(verts.size())) > maxRms) continue;
+    const Eigen::Vector3d x = x0 + t[0] * e1 + t[1] * e2;
+    for (size_t b = 0; b < es.size(); ++b) {
+      auto& pts = es[b].curve->points;
+      auto& ex = es[b].curve->exact;
+      if (!es[b].atStart) {
+        std::reverse(pts.begin(), pts.end());
+        std::reverse(ex.begin(), ex.end());
+      }
+      pts.erase(pts.begin() + 1, pts.begin() + anchor[b]);
+      ex.erase(ex.begin() + 1, ex.begin() + anchor[b]);
+      pts.front() = x;
+      ex.front() = std::nullopt;
+      if (!es[b].atStart) {
+        std::reverse(pts.begin(), pts.end());
+        std::reverse(ex.begin(), ex.end());
+      }
+    }
+  }
+}
+
 double axisLength(const AxisCurve& c) {
   double len = 0.0;
   for (size_t i = 1; i < c.points.size(); ++i) len += (c.points[i] - c.points[i - 1]).norm();
@@ -678,6 +803,23 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
     relocateJunctions(curves, degree, options_.junctionTrim, options_.junctionReach, [&](const Eigen::Vector3d& q) {
       return Eigen::Vector3d(body_.faceNormals().row(bvh_->closestPoint(q).point.face).transpose());
     });
+  if (options_.junctionFitRadius > 0.0) {
+    // Band vertices and their distance to the curves the field was made from.
+    std::vector<int> bandVertices;
+    std::vector<double> bandDistance;
+    for (int v = 0; v < static_cast<int>(field.size()); ++v)
+      if (field[v] < 0.0) {
+        bandVertices.push_back(v);
+        bandDistance.push_back(options_.field.deltaD * (1.0 + field[v] / options_.field.dMin));
+      }
+    fitJunctionsToDistance(
+        curves, degree, body_, bandVertices, bandDistance, options_.junctionFitRadius, options_.junctionFitMaxMove,
+        options_.junctionFitMaxRms,
+        [&](const Eigen::Vector3d& q) { return body_.position(bvh_->closestPoint(q).point); },
+        [&](const Eigen::Vector3d& q) {
+          return Eigen::Vector3d(body_.faceNormals().row(bvh_->closestPoint(q).point.face).transpose());
+        });
+  }
   st.seconds.snaps = lap.lap();
 
   std::vector<SurfacePolyline> polylines;

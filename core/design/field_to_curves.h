@@ -31,6 +31,13 @@ struct FieldToCurvesOptions {
   double spurLength = 8.0;        // cm: terminal curves shorter than this hanging off a junction are removed
   double junctionTrim = 1.0;      // cm: junctions move to the intersection of lines fitted to their branches
   double junctionReach = 4.0;     //     between trim and reach from them (reach <= trim: keep centroids)
+  // cm: then every junction is fitted to the distances the band's vertices within this radius hold (see
+  // fitJunctionsToDistance in the source; 0: off), where they agree with a star of segments within junctionFitMaxRms
+  // (root mean square, cm) and the fit moves it at most junctionFitMaxMove.
+  double junctionFitRadius = 3.0;
+  double junctionFitMaxRms = 0.05;
+  double junctionFitMaxMove = 2.0;
+  DesignFieldOptions field; // the band half-width and trough of the fields converted (their distance is read back)
   // cm: two junctions joined by an axis curve shorter than this are one X junction (bands crossing at a shallow
   // angle spread their junction triangles up to ~4.3 cm apart on the exemplars; the shortest junction-to-junction
   // curve a design keeps is ~6 cm). 0: no merging.

@@ -90,6 +90,40 @@ TEST(FieldToCurves, XJunctionsSurviveARoundTrip) {
   EXPECT_LT(r.hausdorff, 0.3);
 }
 
+// An X of two great circles crossing at 40 / 140 degrees (princess_lines' X at the knee is 40-50 degrees): the equator
+// and the plane through the poles' axis turned 50 degrees from x = 0, junctions at (0, 0, +-10). Ten round trips leave
+// both junctions where they are, whatever the radius of the distance fit (junctionFitRadius 2-4 cm; 0 is the line fits
+// of relocateJunctions alone). Measured: 0.001-0.056 cm after ten trips.
+TEST(FieldToCurves, AcuteXJunctionsAreFixedPoints) {
+  const Body s = makeSphere(10.0, 0.6);
+  const Eigen::Vector3d Y = Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d n(std::cos(5.0 * M_PI / 18.0), std::sin(5.0 * M_PI / 18.0), 0.0);
+  const auto eq = test::section(s, Y, 0.0), tilt = test::section(s, n, 0.0);
+  auto pieces = clipPolylines(s, eq, planeFunction(s, n, 0.0));
+  pieces = test::concat(pieces, clipPolylines(s, eq, planeFunction(s, -n, 0.0)));
+  pieces = test::concat(pieces, clipPolylines(s, tilt, planeFunction(s, Y, 0.0)));
+  pieces = test::concat(pieces, clipPolylines(s, tilt, planeFunction(s, -Y, 0.0)));
+  const CurveNetwork net = CurveNetwork::fromPolylines(s, pieces);
+  ASSERT_EQ(net.numJunctions(), 2);
+  const HeatGeodesicSolver solver(s, designFieldHeatOptions());
+  for (const double radius : {3.0, 2.0, 4.0, 0.0}) {
+    FieldToCurvesOptions o;
+    o.junctionFitRadius = radius;
+    const FieldToCurves toCurves(s, o);
+    CurveNetwork cur = net;
+    for (int trip = 1; trip <= 10; ++trip) {
+      cur = toCurves(curvesToField(solver, cur));
+      ASSERT_EQ(cur.numJunctions(), 2) << "radius " << radius << " trip " << trip;
+    }
+    for (const auto& node : cur.nodes) {
+      if (node.kind != CurveNodeKind::Junction) continue;
+      const Eigen::Vector3d target(0.0, 0.0, node.position.z() > 0.0 ? 10.0 : -10.0);
+      EXPECT_LT((node.position - target).norm(), 0.1) << "radius " << radius;
+    }
+    EXPECT_LT(hausdorffDistance(s, net, cur), 0.3) << "radius " << radius;
+  }
+}
+
 TEST(FieldToCurves, SeamsRunningIntoTheBoundaryEndOnIt) {
   const Body c = makeCylinder(5.0, 20.0, 0.5);
   // Two vertical seams from cuff to cuff (plane x = 0) and a ring: 4 boundary ends, 4 T junctions, 4 panels.

@@ -46,16 +46,17 @@ void expectHundredRoundTrips(const std::string& name, double maxMean, double max
 
 // Measured after 100 trips (mean / max, cm; default body, from the committed design files): diagonal_wrap 0.140 / 1.75,
 // back_yoke 0.121 / 1.75, raglan 0.132 / 1.65 (before: 0.210 / 4.03, 0.102 / 0.74, 0.141 / 1.14, with its junctions
-// moving 2-3 cm). Not met: the 1.0 cm max (the largest distances are within 4 cm of junctions, which still creep by
-// ~0.01 cm a trip); princess_lines gains two junctions and a panel within 100 trips (not asserted here).
+// moving 2-3 cm). With the exact distance in the band at junctions (curves_to_field.h): back_yoke 0.090 / 0.79 (goal
+// met), raglan 0.119 / 1.28 (its largest distances 1.5-2 cm from the armpit X, which still wanders by ~0.5 cm).
+// princess_lines' acute X at the knee splits into two Ts within 30 trips (not asserted here).
 TEST(RoundTripStability, DiagonalWrapHundredTrips) {
   expectHundredRoundTrips("diagonal_wrap", 0.16, 2.0);
 }
 TEST(RoundTripStability, BackYokeHundredTrips) {
-  expectHundredRoundTrips("back_yoke", 0.14, 2.0);
+  expectHundredRoundTrips("back_yoke", 0.11, 1.0);
 }
 TEST(RoundTripStability, RaglanHundredTrips) {
-  expectHundredRoundTrips("raglan", 0.15, 1.9);
+  expectHundredRoundTrips("raglan", 0.14, 1.5);
 }
 
 TEST(RoundTripStability, RegularisedDesignsAreNearAFixedPoint) {
@@ -74,8 +75,9 @@ TEST(RoundTripStability, RegularisedDesignsAreNearAFixedPoint) {
     std::printf("%s: trip 2 vs 1 %.4f cm, trip 3 vs 2 %.4f cm\n", info.name.c_str(), second, third);
     // Measured (design files, with the scalable heat queries and split X junctions merged): trip 2 vs trip 1
     // 0.007-0.017 cm, trip 3 vs trip 2 0.006-0.013 (before the stable round trip: 0.031-0.044 and 0.015-0.037);
-    // spiral_legs 0.028 and 0.021 with its 20 junctions kept (before: 0.025 and 0.033, with 24-28 junctions).
-    const double bound = info.name == "spiral_legs" ? 0.035 : 0.02;
+    // spiral_legs 0.028 and 0.021 with its 20 junctions kept (before: 0.025 and 0.033, with 24-28 junctions). With the
+    // exact distance in the band at junctions: 0.003-0.013 and 0.003-0.009, spiral_legs 0.017 and 0.011.
+    const double bound = 0.02;
     EXPECT_LE(second, bound) << info.name;
     EXPECT_LE(third, bound) << info.name;
   }
