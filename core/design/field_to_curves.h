@@ -36,14 +36,20 @@ struct FieldToCurvesOptions {
   double minFragmentLength = 5.0; // cm: free curves and closed loops shorter than this are noise
   // cm^2: panels smaller than this are removed from the field before its band is cut (removeSmallPanels: filled
   // into the band, so the curves around meet in one junction; or, alone in a free loop, with the loop). Patch
-  // erosion leaves
-  // panels of 6-33 cm^2 that the round trip cannot keep (the band is 2 cm wide: such a panel's positive core is a
-  // few cm across and shrinks or closes within a few trips, measured on 25 mutated exemplars); the exemplars'
+  // erosion leaves panels of 6-33 cm^2 that the round trip cannot keep (the band is 2 cm wide: such a panel's positive
+  // core is a few cm across and shrinks or closes within a few trips, measured on 25 mutated exemplars); the exemplars'
   // smallest real panel is 87 cm^2 (spiral_legs' two 5 cm^2 lenses where its lines cross are no panels). 0: off.
   double minPanelArea = 40.0;
   double spurLength = 8.0;    // cm: terminal curves shorter than this hanging off a junction are removed
   double junctionTrim = 1.0;  // cm: junctions move to the intersection of lines fitted to their branches
   double junctionReach = 4.0; //     between trim and reach from them (reach <= trim: keep centroids)
+  // cm: then every junction is fitted to the distances the band's vertices within this radius hold (see
+  // fitJunctionsToDistance in the source; 0: off), where they agree with a star of segments within junctionFitMaxRms
+  // (root mean square, cm) and the fit moves it at most junctionFitMaxMove.
+  double junctionFitRadius = 3.0;
+  double junctionFitMaxRms = 0.05;
+  double junctionFitMaxMove = 2.0;
+  DesignFieldOptions field; // the band half-width and trough of the fields converted (their distance is read back)
   // cm: two junctions joined by an axis curve shorter than this are one X junction (bands crossing at a shallow
   // angle spread their junction triangles up to ~4.3 cm apart on the exemplars; the shortest junction-to-junction
   // curve a design keeps is ~6 cm). 0: no merging.
