@@ -374,20 +374,40 @@ std::vector<SurfacePolyline> splitAtJunctions(const Body& body, const std::vecto
         splits[j][l].push_back(w);
       }
   }
-  // Curve ends on another curve's interior in a neighbouring face (the end lies on a shared edge): 3D test.
+  // Curve ends on another curve's interior in a neighbouring face (the end lies on a shared edge): 3D test. Each
+  // passage of the other curve within tolerance is split once, at its point nearest the end: an end within
+  // tolerance of several consecutive segments (near a joint) split each of them, at the interior foot and at the
+  // joint, and left pieces under 1 mm between the splits whose nodes did not weld into one junction (diagonal_wrap
+  // lost a shoulder seam and a panel on the default body that way).
+  struct Foot {
+    int k;
+    double t, dist;
+    Vec3 q;
+  };
   for (int i = 0; i < static_cast<int>(lines.size()); ++i) {
     if (lines[i].empty()) continue;
     for (int e = 0; e < 2; ++e) {
       const Vec3 p = body.position(e == 0 ? lines[i].front().start() : lines[i].back().end());
       for (int j = 0; j < static_cast<int>(lines.size()); ++j) {
         if (j == i) continue;
+        std::vector<Foot> feet;
         for (int k = 0; k < static_cast<int>(lines[j].size()); ++k) {
           const Vec3 a = body.position(lines[j][k].start()), b = body.position(lines[j][k].end());
           const Vec3 ab = b - a;
           const double l2 = ab.squaredNorm();
           if (l2 <= 0.0) continue;
           const double t = std::clamp((p - a).dot(ab) / l2, 0.0, 1.0);
-          if ((a + t * ab - p).norm() <= tolerance) splits[j][k].push_back(t);
+          const Vec3 q = a + t * ab;
+          if ((q - p).norm() <= tolerance) feet.push_back({k, t, (q - p).norm(), q});
+        }
+        std::sort(feet.begin(), feet.end(), [](const Foot& x, const Foot& y) { return x.dist < y.dist; });
+        std::vector<Vec3> taken;
+        for (const Foot& f : feet) {
+          bool near = false;
+          for (const Vec3& q : taken) near = near || (q - f.q).norm() <= 2.0 * tolerance;
+          if (near) continue;
+          taken.push_back(f.q);
+          splits[j][f.k].push_back(f.t);
         }
       }
     }

@@ -145,14 +145,11 @@ TEST(WorkSurface, CoarseMeshesAreRemeshedToTheBandScaleUnlessKept) {
 // handed over as other tools would (a T-pose lying along Z facing +X; a 5 cm base mesh, remeshed to 1 cm on loading)
 // and the shared real A-pose body (skipped when absent) are loaded through WorkSurface (loader, remesh, detection,
 // domain): the default streamlines are made and solve, and the ten exemplars are made and score. On the generated
-// bodies each exemplar has the panel count it has on the default body, except two not mended yet (issue 14):
-// diagonal_wrap has 4 panels on every loaded body against 3 on the default body, where one of its two diagonals does
-// not split its half of the torso (panels of 6338 / 4374 / 1692 cm^2 against 4393 / 1625 / 1661 / 4235 on the 5 cm
-// body: the recipe's front and back diagonals each split their half, so 4 is what it means and the default body's
-// design and its committed file miss a split); spiral_legs has one panel fewer on the 5 cm body (17). On the
-// real body the counts differ on five exemplars (raglan 5, set_in_sleeves 12, diagonal_wrap 4, spiral_legs 18,
-// contrast_sides 7 against 6, 10, 3, 20, 6): only their range is checked. On the 5 cm body one round trip of raglan
-// drifts no more than on the default body (within 0.03 cm; measured 0.032 against 0.021).
+// bodies each exemplar has the panel count it has on the default body (diagonal_wrap's 3 on the default body and
+// spiral_legs' 17 on the 5 cm body were junction splitting leaving 1 mm pieces at a curve's end: exemplars.cpp).
+// On the real body the counts differ on three exemplars (raglan 5, set_in_sleeves 12, contrast_sides 7 against 6,
+// 10, 6): only their range is checked. On the 5 cm body one round trip of raglan drifts no more than on the default
+// body (within 0.03 cm; measured 0.032 against 0.021).
 TEST(WorkSurface, LoadedBodiesGetTheDefaultBodysStreamlinesAndExemplars) {
   const WorkSurface& ref = defaultSurface();
   // Panels of at least 10 cm^2, as the exemplar round-trip tests count them (spiral_legs' 4-5 cm^2 slivers at the
@@ -163,7 +160,12 @@ TEST(WorkSurface, LoadedBodiesGetTheDefaultBodysStreamlinesAndExemplars) {
     return computePanels(ws.surface(), ws.converter().toField(d.curves), po).count();
   };
   std::vector<int> refPanels;
-  for (const Design& d : makeExemplars(ref.requireDomain())) refPanels.push_back(panels(ref, d));
+  std::string refCounts;
+  for (const Design& d : makeExemplars(ref.requireDomain())) {
+    refPanels.push_back(panels(ref, d));
+    refCounts += " " + std::to_string(refPanels.back());
+  }
+  std::printf("default body: panels%s\n", refCounts.c_str());
   const Design refRaglan = makeExemplar(ref.requireDomain(), "raglan");
   const double refDrift =
       curveDistance(ref.surface(), ref.converter().toCurves(ref.converter().toField(refRaglan.curves)),
@@ -207,8 +209,7 @@ TEST(WorkSurface, LoadedBodiesGetTheDefaultBodysStreamlinesAndExemplars) {
     const bool generated = l.path != real;
     for (size_t i = 0; i < designs.size(); ++i) {
       const int n = panels(*ws, designs[i]);
-      const bool known = designs[i].name == "diagonal_wrap" || designs[i].name == "spiral_legs";
-      if (generated && !known) {
+      if (generated) {
         EXPECT_EQ(n, refPanels[i]) << designs[i].name;
       }
       EXPECT_GE(n, 2) << designs[i].name;
