@@ -44,12 +44,12 @@ void expectHundredRoundTrips(const std::string& name, double maxMean, double max
   EXPECT_LE(r.steps.back().drift.max, maxMax) << name;
 }
 
-// Measured after 100 trips (mean / max, cm; default body, from the committed design files): diagonal_wrap 0.140 / 1.75,
+// Measured after 100 trips (mean / max, cm; default body, from the committed design files): diagonal_wrap 0.134 / 1.53,
 // back_yoke 0.121 / 1.75, raglan 0.132 / 1.65 (before: 0.210 / 4.03, 0.102 / 0.74, 0.141 / 1.14, with its junctions
 // moving 2-3 cm). Not met: the 1.0 cm max (the largest distances are within 4 cm of junctions, which still creep by
 // ~0.01 cm a trip); princess_lines gains two junctions and a panel within 100 trips (not asserted here).
 TEST(RoundTripStability, DiagonalWrapHundredTrips) {
-  expectHundredRoundTrips("diagonal_wrap", 0.16, 2.0);
+  expectHundredRoundTrips("diagonal_wrap", 0.15, 1.75);
 }
 TEST(RoundTripStability, BackYokeHundredTrips) {
   expectHundredRoundTrips("back_yoke", 0.14, 2.0);
