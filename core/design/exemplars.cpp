@@ -216,11 +216,20 @@ Pieces setInSleeves(const Recipe& r) {
     const Vec3 joint = side == 0 ? sk.leftShoulder : sk.rightShoulder;
     const Vec3 elbow = side == 0 ? sk.leftElbow : sk.rightElbow;
     const Vec3 wrist = side == 0 ? sk.leftWrist : sk.rightWrist;
+    // The armhole's plane passes through the armpit and over the shoulder: toward the shoulder point, but leaning
+    // out from the armpit by at most LEAN (lateral cm per cm of rise), so that below the armpit it runs down the gap
+    // between arm and torso and does not cut the torso. (The real A-pose's shoulder points lie 2.3-3.2 cm outside its
+    // armpits 10-11 cm above them: the plane through both cut the torso from the armpit to the crotch and split its
+    // front and back. On the default body the lean is 0.3 cm over 17.4.)
+    const double sgn = side == 0 ? 1.0 : -1.0;
+    const double lean = 0.02;
+    const double lateral = sgn * r.left.dot(S - A), rise = r.up.dot(S - A);
+    const Vec3 top = lateral > lean * rise ? Vec3(S - sgn * (lateral - lean * rise) * r.left) : S;
     Vec3 axis = (elbow - joint).normalized();
-    const Vec3 sa = (S - A).normalized();
+    const Vec3 sa = (top - A).normalized();
     axis = (axis - axis.dot(sa) * sa).normalized();
-    const Vec3 p = 0.5 * (S + A);
-    out = out + r.around(r.near(r.section(r.plane(p, axis)), S, 3.0), p);
+    const Vec3 p = 0.5 * (top + A);
+    out = out + r.around(r.near(r.section(r.plane(p, axis)), top, 3.0), p);
     const Vec3 forearm = (wrist - elbow).normalized();
     out = out + r.around(r.section(r.plane(elbow, forearm)), elbow);
   }
@@ -302,7 +311,12 @@ Pieces contrastSides(const Recipe& r) {
   for (int side = 0; side < 2; ++side) {
     const Vec3 A = side == 0 ? r.armpitL : r.armpitR;
     const Vec3 P = A + r.up * (hWaist - r.height(A)) + r.front * r.front.dot(r.coronalPoint - A);
-    const double radius = 0.35 * (hArm - hCrotch);
+    // The oval scales with the torso's length, but keeps clear of the front and back centre lines: at most 0.85 of
+    // the armpits' half-distance. (The real A-pose's armpits sit 55 cm above its crotch, against 46 cm on the
+    // default body, at the same half-distance, 19 cm: 0.35 of the length alone made ovals of 19.4 cm whose back
+    // halves came within 2.7 cm of the spine, and the back panel pinched in two between them.)
+    const double halfWidth = 0.5 * std::abs(r.left.dot(r.armpitL - r.armpitR));
+    const double radius = std::min(0.35 * (hArm - hCrotch), 0.85 * halfWidth);
     Eigen::VectorXd f(r.s.numVertices());
     for (int v = 0; v < r.s.numVertices(); ++v) {
       const Vec3 p = r.s.positions().row(v).transpose();
