@@ -200,7 +200,10 @@ Pieces raglan(const Recipe& r) {
     const Vec3 B = r.neckFront + r.up * 3.0 + sgn * 11.0 * r.left;
     const Vec3 n = (B - A).cross(r.front).normalized();
     Pieces cut = r.section(r.plane(A, n));
-    cut = r.clip(cut, r.above(hArm - 1.5));
+    // The loop around the shoulder is kept down to 6 cm under the armpits, where other pieces of the section (a
+    // cut into the torso) would start. (Clipped 1.5 cm under them, the loop lost its bottom on the real A-pose,
+    // whose loop runs 2.8 cm under its left armpit, and the back raglan line with its free ends: 5 panels, not 6.)
+    cut = r.clip(cut, r.above(hArm - 6.0));
     cut = r.clip(cut, side == 0 ? r.leftHalf() : r.rightHalf());
     out = out + r.near(cut, A, 4.0);
   }

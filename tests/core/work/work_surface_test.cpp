@@ -144,12 +144,12 @@ TEST(WorkSurface, CoarseMeshesAreRemeshedToTheBandScaleUnlessKept) {
 // Issue 14: a designer's own body, loaded from a file, gets everything the default body has. Two generated bodies
 // handed over as other tools would (a T-pose lying along Z facing +X; a 5 cm base mesh, remeshed to 1 cm on loading)
 // and the shared real A-pose body (skipped when absent) are loaded through WorkSurface (loader, remesh, detection,
-// domain): the default streamlines are made and solve, and the ten exemplars are made and score. On the generated
-// bodies each exemplar has the panel count it has on the default body (diagonal_wrap's 3 on the default body and
-// spiral_legs' 17 on the 5 cm body were junction splitting leaving 1 mm pieces at a curve's end: exemplars.cpp).
-// On the real body the counts differ on three exemplars (raglan 5, set_in_sleeves 12, contrast_sides 7 against 6,
-// 10, 6): only their range is checked. On the 5 cm body one round trip of raglan drifts no more than on the default
-// body (within 0.03 cm; measured 0.032 against 0.021).
+// domain): the default streamlines are made and solve, and the ten exemplars are made and score, each with the
+// panel count it has on the default body. (Mended for issue 14: diagonal_wrap's 3 panels on the default body and
+// spiral_legs' 17 on the 5 cm body were junction splitting leaving 1 mm pieces at a curve's end; on the real body
+// raglan's 5, set_in_sleeves' 12 and contrast_sides' 7 were recipes placed for the generator's proportions:
+// exemplars.cpp.) On the 5 cm body one round trip of raglan drifts no more than on the default body (within
+// 0.03 cm; measured 0.032 against 0.021).
 TEST(WorkSurface, LoadedBodiesGetTheDefaultBodysStreamlinesAndExemplars) {
   const WorkSurface& ref = defaultSurface();
   // Panels of at least 10 cm^2, as the exemplar round-trip tests count them (spiral_legs' 4-5 cm^2 slivers at the
@@ -206,14 +206,9 @@ TEST(WorkSurface, LoadedBodiesGetTheDefaultBodysStreamlinesAndExemplars) {
     const std::vector<Design> designs = makeExemplars(ws->requireDomain());
     ASSERT_EQ(designs.size(), refPanels.size());
     std::string counts;
-    const bool generated = l.path != real;
     for (size_t i = 0; i < designs.size(); ++i) {
       const int n = panels(*ws, designs[i]);
-      if (generated) {
-        EXPECT_EQ(n, refPanels[i]) << designs[i].name;
-      }
-      EXPECT_GE(n, 2) << designs[i].name;
-      EXPECT_LE(n, 50) << designs[i].name;
+      EXPECT_EQ(n, refPanels[i]) << designs[i].name;
       EXPECT_GT(ws->score(field, designs[i].curves).F, 0.0) << designs[i].name;
       counts += " " + std::to_string(n);
     }
