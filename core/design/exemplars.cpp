@@ -220,7 +220,7 @@ Pieces setInSleeves(const Recipe& r) {
     const Vec3 elbow = side == 0 ? sk.leftElbow : sk.rightElbow;
     const Vec3 wrist = side == 0 ? sk.leftWrist : sk.rightWrist;
     // The armhole's plane passes through the armpit and over the shoulder: toward the shoulder point, but leaning
-    // out from the armpit by at most LEAN (lateral cm per cm of rise), so that below the armpit it runs down the gap
+    // out from the armpit by at most `lean` (lateral cm per cm of rise), so that below the armpit it runs down the gap
     // between arm and torso and does not cut the torso. (The real A-pose's shoulder points lie 2.3-3.2 cm outside its
     // armpits 10-11 cm above them: the plane through both cut the torso from the armpit to the crotch and split its
     // front and back. On the default body the lean is 0.3 cm over 17.4.)
