@@ -158,8 +158,9 @@ TEST_F(SymmetrizeTest, KeepsTheBetterHalfAndIsDeterministicAcrossThreads) {
   std::cout << "diagonal_wrap: F " << before.F << " (left " << before.leftF << ", right " << before.rightF
             << "); keep better " << fb << ", keep worse " << fw << "\n";
   // Regularisation moves F by up to ~0.15 either way (symmetrize_slow_test: worst -0.156 against the input
-  // regularised once), more than the halves of diagonal_wrap differ after mirroring (measured: better 2.72, worse
-  // 2.83 with the 3 cm axis spacing), so the choice itself is what is asserted exactly (keep=left/right above).
+  // regularised once), more than the halves of diagonal_wrap differ after mirroring (measured: better 3.33, worse
+  // 3.37 with the 3 cm axis spacing and its four panels), so the choice itself is what is asserted exactly
+  // (keep=left/right above).
   EXPECT_GE(fb, fw - 0.15);
   EXPECT_EQ(better.design->lineage.parents, std::vector<std::string>{"diagonal_wrap"});
   for (const OperatorStage& st : better.stages) std::cout << "  " << st.name << " " << st.seconds << " s\n";
