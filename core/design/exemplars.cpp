@@ -439,9 +439,8 @@ std::vector<SurfacePolyline> splitAtJunctions(const Body& body, const std::vecto
     };
     for (int k = 0; k < n; ++k) {
       const FaceSegment& s = lines[i][k];
-      std::vector<double> ts;
-      auto it = splits[i].find(k);
-      if (it != splits[i].end()) ts = it->second;
+      const auto it = splits[i].find(k);
+      std::vector<double> ts = it != splits[i].end() ? it->second : std::vector<double>();
       std::sort(ts.begin(), ts.end());
       double prev = 0.0;
       for (double t : ts) {
