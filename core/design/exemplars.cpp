@@ -200,7 +200,10 @@ Pieces raglan(const Recipe& r) {
     const Vec3 B = r.neckFront + r.up * 3.0 + sgn * 11.0 * r.left;
     const Vec3 n = (B - A).cross(r.front).normalized();
     Pieces cut = r.section(r.plane(A, n));
-    cut = r.clip(cut, r.above(hArm - 1.5));
+    // The loop around the shoulder is kept down to 6 cm under the armpits, where other pieces of the section (a
+    // cut into the torso) would start. (Clipped 1.5 cm under them, the loop lost its bottom on the real A-pose,
+    // whose loop runs 2.8 cm under its left armpit, and the back raglan line with its free ends: 5 panels, not 6.)
+    cut = r.clip(cut, r.above(hArm - 6.0));
     cut = r.clip(cut, side == 0 ? r.leftHalf() : r.rightHalf());
     out = out + r.near(cut, A, 4.0);
   }
@@ -216,11 +219,20 @@ Pieces setInSleeves(const Recipe& r) {
     const Vec3 joint = side == 0 ? sk.leftShoulder : sk.rightShoulder;
     const Vec3 elbow = side == 0 ? sk.leftElbow : sk.rightElbow;
     const Vec3 wrist = side == 0 ? sk.leftWrist : sk.rightWrist;
+    // The armhole's plane passes through the armpit and over the shoulder: toward the shoulder point, but leaning
+    // out from the armpit by at most `lean` (lateral cm per cm of rise), so that below the armpit it runs down the gap
+    // between arm and torso and does not cut the torso. (The real A-pose's shoulder points lie 2.3-3.2 cm outside its
+    // armpits 10-11 cm above them: the plane through both cut the torso from the armpit to the crotch and split its
+    // front and back. On the default body the lean is 0.3 cm over 17.4.)
+    const double sgn = side == 0 ? 1.0 : -1.0;
+    const double lean = 0.02;
+    const double lateral = sgn * r.left.dot(S - A), rise = r.up.dot(S - A);
+    const Vec3 top = lateral > lean * rise ? Vec3(S - sgn * (lateral - lean * rise) * r.left) : S;
     Vec3 axis = (elbow - joint).normalized();
-    const Vec3 sa = (S - A).normalized();
+    const Vec3 sa = (top - A).normalized();
     axis = (axis - axis.dot(sa) * sa).normalized();
-    const Vec3 p = 0.5 * (S + A);
-    out = out + r.around(r.near(r.section(r.plane(p, axis)), S, 3.0), p);
+    const Vec3 p = 0.5 * (top + A);
+    out = out + r.around(r.near(r.section(r.plane(p, axis)), top, 3.0), p);
     const Vec3 forearm = (wrist - elbow).normalized();
     out = out + r.around(r.section(r.plane(elbow, forearm)), elbow);
   }
@@ -302,7 +314,12 @@ Pieces contrastSides(const Recipe& r) {
   for (int side = 0; side < 2; ++side) {
     const Vec3 A = side == 0 ? r.armpitL : r.armpitR;
     const Vec3 P = A + r.up * (hWaist - r.height(A)) + r.front * r.front.dot(r.coronalPoint - A);
-    const double radius = 0.35 * (hArm - hCrotch);
+    // The oval scales with the torso's length, but keeps clear of the front and back centre lines: at most 0.85 of
+    // the armpits' half-distance. (The real A-pose's armpits sit 55 cm above its crotch, against 46 cm on the
+    // default body, at the same half-distance, 19 cm: 0.35 of the length alone made ovals of 19.4 cm whose back
+    // halves came within 2.7 cm of the spine, and the back panel pinched in two between them.)
+    const double halfWidth = 0.5 * std::abs(r.left.dot(r.armpitL - r.armpitR));
+    const double radius = std::min(0.35 * (hArm - hCrotch), 0.85 * halfWidth);
     Eigen::VectorXd f(r.s.numVertices());
     for (int v = 0; v < r.s.numVertices(); ++v) {
       const Vec3 p = r.s.positions().row(v).transpose();
@@ -374,20 +391,40 @@ std::vector<SurfacePolyline> splitAtJunctions(const Body& body, const std::vecto
         splits[j][l].push_back(w);
       }
   }
-  // Curve ends on another curve's interior in a neighbouring face (the end lies on a shared edge): 3D test.
+  // Curve ends on another curve's interior in a neighbouring face (the end lies on a shared edge): 3D test. Each
+  // passage of the other curve within tolerance is split once, at its point nearest the end: an end within
+  // tolerance of several consecutive segments (near a joint) split each of them, at the interior foot and at the
+  // joint, and left pieces under 1 mm between the splits whose nodes did not weld into one junction (diagonal_wrap
+  // lost a shoulder seam and a panel on the default body that way).
+  struct Foot {
+    int k;
+    double t, dist;
+    Vec3 q;
+  };
   for (int i = 0; i < static_cast<int>(lines.size()); ++i) {
     if (lines[i].empty()) continue;
     for (int e = 0; e < 2; ++e) {
       const Vec3 p = body.position(e == 0 ? lines[i].front().start() : lines[i].back().end());
       for (int j = 0; j < static_cast<int>(lines.size()); ++j) {
         if (j == i) continue;
+        std::vector<Foot> feet;
         for (int k = 0; k < static_cast<int>(lines[j].size()); ++k) {
           const Vec3 a = body.position(lines[j][k].start()), b = body.position(lines[j][k].end());
           const Vec3 ab = b - a;
           const double l2 = ab.squaredNorm();
           if (l2 <= 0.0) continue;
           const double t = std::clamp((p - a).dot(ab) / l2, 0.0, 1.0);
-          if ((a + t * ab - p).norm() <= tolerance) splits[j][k].push_back(t);
+          const Vec3 q = a + t * ab;
+          if ((q - p).norm() <= tolerance) feet.push_back({k, t, (q - p).norm(), q});
+        }
+        std::sort(feet.begin(), feet.end(), [](const Foot& x, const Foot& y) { return x.dist < y.dist; });
+        std::vector<Vec3> taken;
+        for (const Foot& f : feet) {
+          bool near = false;
+          for (const Vec3& q : taken) near = near || (q - f.q).norm() <= 2.0 * tolerance;
+          if (near) continue;
+          taken.push_back(f.q);
+          splits[j][f.k].push_back(f.t);
         }
       }
     }
@@ -402,9 +439,8 @@ std::vector<SurfacePolyline> splitAtJunctions(const Body& body, const std::vecto
     };
     for (int k = 0; k < n; ++k) {
       const FaceSegment& s = lines[i][k];
-      std::vector<double> ts;
-      auto it = splits[i].find(k);
-      if (it != splits[i].end()) ts = it->second;
+      const auto it = splits[i].find(k);
+      std::vector<double> ts = it != splits[i].end() ? it->second : std::vector<double>();
       std::sort(ts.begin(), ts.end());
       double prev = 0.0;
       for (double t : ts) {

@@ -44,13 +44,13 @@ void expectHundredRoundTrips(const std::string& name, double maxMean, double max
   EXPECT_LE(r.steps.back().drift.max, maxMax) << name;
 }
 
-// Measured after 100 trips (mean / max, cm; default body, from the committed design files): diagonal_wrap 0.140 / 1.75,
+// Measured after 100 trips (mean / max, cm; default body, from the committed design files): diagonal_wrap 0.134 / 1.53,
 // back_yoke 0.121 / 1.75, raglan 0.132 / 1.65 (before: 0.210 / 4.03, 0.102 / 0.74, 0.141 / 1.14, with its junctions
 // moving 2-3 cm). With the exact distance in the band at junctions (curves_to_field.h): back_yoke 0.090 / 0.79 (goal
 // met), raglan 0.119 / 1.28 (its largest distances 1.5-2 cm from the armpit X, which still wanders by ~0.5 cm).
 // princess_lines' acute X at the knee splits into two Ts within 30 trips (not asserted here).
 TEST(RoundTripStability, DiagonalWrapHundredTrips) {
-  expectHundredRoundTrips("diagonal_wrap", 0.16, 2.0);
+  expectHundredRoundTrips("diagonal_wrap", 0.15, 1.75);
 }
 TEST(RoundTripStability, BackYokeHundredTrips) {
   expectHundredRoundTrips("back_yoke", 0.11, 1.0);
