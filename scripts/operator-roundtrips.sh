@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Round-trip stability on designs made by the operators (issue 11): 25 crossovers of exemplar pairs and 25 mutations
-# of exemplars on the default body (fixed seeds, so the same 50 designs every run), each regularised as the engine
+# of exemplars on the default body (fixed seeds, so the same 50 designs every run; a refused crossover or mutation is
+# drawn again with other seeds), each regularised as the engine
 # regularises its offspring, then N round trips each (default 100) with `stylevo-cli convert`, which ends with a
 # table: panel and junction counts before / after, the change of trip 2 from trip 1, the drift, and the goal.
 # Usage: scripts/operator-roundtrips.sh [BUILD_DIR] [ROUNDS] [OUT_DIR]   (defaults: build/release 100 a temp dir)
@@ -17,10 +18,31 @@ for i in $(seq 0 24); do
   a=${exemplars[$((i % 10))]}
   b=${exemplars[$(((i * 3 + 1) % 10))]}
   [ "$a" = "$b" ] && b=${exemplars[$(((i + 5) % 10))]}
-  "$cli" crossover "assets/designs/$a.json" "assets/designs/$b.json" --seed "$i" -o "$out/crossover-$i-$a-$b.json" \
-    > "$out/crossover-$i.log"
-  m=${exemplars[$(((i * 7 + 2) % 10))]}
-  "$cli" mutate "assets/designs/$m.json" --seed "$i" -o "$out/mutation-$i-$m.json" > "$out/mutation-$i.log"
+  made=0
+  for seed in "$i" $((i + 100)) $((i + 200)) $((i + 300)); do
+    if "$cli" crossover "assets/designs/$a.json" "assets/designs/$b.json" --seed "$seed" \
+      -o "$out/crossover-$i-$a-$b.json" > "$out/crossover-$i.log" 2>&1; then
+      made=1
+      break
+    fi
+    echo "operator-roundtrips: crossover $i of $a and $b with seed $seed refused: $(tail -n 1 "$out/crossover-$i.log")" >&2
+  done
+  [ "$made" = 1 ] || { echo "operator-roundtrips: no crossover $i" >&2; exit 1; }
+  # A mutation the operator refuses (e.g. one panel left: every side_seams mutation) is drawn again with the next
+  # seeds, then from the next exemplar, so there are always 25.
+  made=0
+  for k in $(seq 0 9); do
+    m=${exemplars[$(((i * 7 + 2 + k) % 10))]}
+    for seed in "$i" $((i + 100)) $((i + 200)); do
+      if "$cli" mutate "assets/designs/$m.json" --seed "$seed" -o "$out/mutation-$i-$m.json" \
+        > "$out/mutation-$i.log" 2>&1; then
+        made=1
+        break 2
+      fi
+      echo "operator-roundtrips: mutation $i of $m with seed $seed refused: $(tail -n 1 "$out/mutation-$i.log")" >&2
+    done
+  done
+  [ "$made" = 1 ] || { echo "operator-roundtrips: no mutation $i" >&2; exit 1; }
 done
 echo "operator-roundtrips: 50 designs in $out, $rounds round trips each" >&2
 "$cli" convert --roundtrips "$rounds" --every "$rounds" "$out"/crossover-*.json "$out"/mutation-*.json

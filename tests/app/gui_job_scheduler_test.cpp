@@ -93,12 +93,13 @@ TEST(JobScheduler, CancelDropsTheResultAndTheTokenTellsTheWork) {
   JobScheduler jobs;
   std::vector<int> out;
   std::atomic<bool> sawCancel{false};
-  Gate gate, started;
+  Gate gate, started, recorded;
   jobs.submit("a", "slow", [&]() -> JobScheduler::Work {
     return [&](const CancelToken& token) -> JobScheduler::Apply {
       started.release();
       gate.wait();
       sawCancel = token.cancelled();
+      recorded.release();
       return [&] { out.push_back(1); };
     };
   });
@@ -110,6 +111,9 @@ TEST(JobScheduler, CancelDropsTheResultAndTheTokenTellsTheWork) {
   EXPECT_FALSE(jobs.running("a"));
   gate.release();
   drain(jobs);
+  // The cancelled job is no longer the lane's, so drain() does not wait for it: wait until it has looked at its
+  // token (checked before it had, sawCancel was still false in about 1 run of 15 under load).
+  recorded.wait();
   EXPECT_TRUE(sawCancel);
   EXPECT_EQ(out, std::vector<int>{2});
 
