@@ -94,6 +94,21 @@ std::vector<AxisCurve> joinChains(const ChordalAxis& axis) {
   return out;
 }
 
+// The curve ends at each junction node (degree >= 3), by node.
+struct JunctionEnd {
+  AxisCurve* curve;
+  bool atStart;
+};
+std::vector<std::vector<JunctionEnd>> junctionEnds(std::vector<AxisCurve>& curves, const std::vector<int>& degree) {
+  std::vector<std::vector<JunctionEnd>> ends(degree.size());
+  for (auto& c : curves) {
+    if (c.closed()) continue;
+    if (degree[c.startNode] >= 3) ends[c.startNode].push_back({&c, true});
+    if (degree[c.endNode] >= 3) ends[c.endNode].push_back({&c, false});
+  }
+  return ends;
+}
+
 // Moves every junction (degree >= 3) to the least-squares intersection of lines fitted to its branches, and drops
 // the branch points near it: the J-triangle centroids sit where the band's corners happen to put them, the
 // branches' continuation is the better estimate.
@@ -107,16 +122,7 @@ std::vector<AxisCurve> joinChains(const ChordalAxis& axis) {
 //   skew lines slides along the branch that bends most.
 void relocateJunctions(std::vector<AxisCurve>& curves, const std::vector<int>& degree, double trim, double reach,
                        const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& normalAt) {
-  struct End {
-    AxisCurve* curve;
-    bool atStart;
-  };
-  std::vector<std::vector<End>> ends(degree.size());
-  for (auto& c : curves) {
-    if (c.closed()) continue;
-    if (degree[c.startNode] >= 3) ends[c.startNode].push_back({&c, true});
-    if (degree[c.endNode] >= 3) ends[c.endNode].push_back({&c, false});
-  }
+  const std::vector<std::vector<JunctionEnd>> ends = junctionEnds(curves, degree);
   const double maxTrim = 0.5 * reach;
   for (size_t node = 0; node < ends.size(); ++node) {
     if (ends[node].size() < 3) continue;
@@ -127,7 +133,7 @@ void relocateJunctions(std::vector<AxisCurve>& curves, const std::vector<int>& d
     const Eigen::Matrix3d T = Eigen::Matrix3d::Identity() - N;
     // Branch points from the junction outwards, in the tangent plane, with their arc lengths.
     std::vector<std::vector<Eigen::Vector3d>> branchPoints;
-    for (const End& e : ends[node]) {
+    for (const JunctionEnd& e : ends[node]) {
       std::vector<Eigen::Vector3d> pts = e.curve->points;
       if (!e.atStart) std::reverse(pts.begin(), pts.end());
       std::vector<Eigen::Vector3d> out;
@@ -183,7 +189,7 @@ void relocateJunctions(std::vector<AxisCurve>& curves, const std::vector<int>& d
       cut = std::min(maxTrim, trim / std::max(minSin, 1e-3));
     }
     if (!moved) continue;
-    for (const End& e : ends[node]) {
+    for (const JunctionEnd& e : ends[node]) {
       auto& pts = e.curve->points;
       auto& ex = e.curve->exact;
       if (!e.atStart) {
@@ -227,16 +233,7 @@ void fitJunctionsToDistance(std::vector<AxisCurve>& curves, const std::vector<in
                             double radius, double maxMove, double maxRms,
                             const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& surfacePoint,
                             const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& normalAt) {
-  struct End {
-    AxisCurve* curve;
-    bool atStart;
-  };
-  std::vector<std::vector<End>> ends(degree.size());
-  for (auto& c : curves) {
-    if (c.closed()) continue;
-    if (degree[c.startNode] >= 3) ends[c.startNode].push_back({&c, true});
-    if (degree[c.endNode] >= 3) ends[c.endNode].push_back({&c, false});
-  }
+  const std::vector<std::vector<JunctionEnd>> ends = junctionEnds(curves, degree);
   const auto& V = body.positions();
   for (size_t node = 0; node < ends.size(); ++node) {
     const auto& es = ends[node];
