@@ -823,7 +823,7 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
       }
       const Eigen::Vector3d q = c.points.back();
       const Eigen::Vector3d n = body_.faceNormals().row(bvh_->closestPoint(q).point.face).transpose();
-      if (const auto cap = caps.fit(c.points, n, options_.freeEnds)) {
+      if (const auto cap = caps.fit(c.points, n, options_.freeEndCaps)) {
         while (c.points.size() > 2 && !c.exact.back() && (c.points.back() - cap->centre).dot(cap->direction) >= 0.0) {
           c.points.pop_back();
           c.exact.pop_back();

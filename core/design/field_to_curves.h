@@ -25,7 +25,7 @@ struct FieldToCurvesOptions {
   // A terminal farther from it (a free end inside the domain) moves to the centre of its band's round cap (see
   // band_caps.h): the chordal axis stops beyond the curve's end and free curves grew on every round trip.
   bool fitFreeEnds = true;
-  BandCapOptions freeEnds;
+  BandCapOptions freeEndCaps;
   double freeEndGap = 2.0; // cm: two free ends closer than this (2 delta_d: their bands overlap) are joined. 0: off
   // A terminal snapped to the middle of a band's flat end at the boundary first loses its axis points within
   // max(flatEndTrim x its distance to that middle, flatEndTrimMin) of it: the axis bends towards the corner of the
