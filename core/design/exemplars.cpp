@@ -152,6 +152,51 @@ struct Recipe {
     return f;
   }
   Pieces coronal() const { return section(coronalField()); }
+  // Height above h (a plane's function, as above(h)), but on an arm raised more than maxRaise from hanging, the height
+  // its points would have with the arm lowered to maxRaise: turned about the shoulder joint, in the plane of up and
+  // left, by the excess. The turn fades in along the arm's first `ramp` cm from the joint and out between 10 and 14 cm
+  // from its axis (as coronalField's bend), so the function is continuous. A horizontal plane crosses a hanging or
+  // A-posed arm round its girth, but runs along a horizontal one: its section then follows the arm to the cuff or
+  // leaves it 20 cm out. With both arms within maxRaise the function is above(h) exactly.
+  Eigen::VectorXd heightWithArmsLowered(double h, double maxRaise, double ramp = 12.0) const {
+    Eigen::VectorXd f = above(h);
+    const auto& sk = a.skeleton;
+    auto smoothstep = [](double x) {
+      x = std::clamp(x, 0.0, 1.0);
+      return x * x * (3.0 - 2.0 * x);
+    };
+    for (int side = 0; side < 2; ++side) {
+      const double sgn = side == 0 ? 1.0 : -1.0;
+      const std::array<Vec3, 3> limb = side == 0 ? std::array<Vec3, 3>{sk.leftShoulder, sk.leftElbow, sk.leftWrist}
+                                                 : std::array<Vec3, 3>{sk.rightShoulder, sk.rightElbow, sk.rightWrist};
+      const Vec3 d = (limb[1] - limb[0]).normalized();
+      const double raise = std::atan2(sgn * left.dot(d), -up.dot(d));
+      const double excess = raise - maxRaise;
+      if (!(excess > 0.0)) continue;
+      const double l0 = (limb[1] - limb[0]).norm();
+      for (int v = 0; v < s.numVertices(); ++v) {
+        const Vec3 p = s.positions().row(v).transpose();
+        double best = 1e300, along = 0.0;
+        for (int k = 0; k < 2; ++k) {
+          const Vec3 ab = limb[k + 1] - limb[k];
+          const double t = std::clamp((p - limb[k]).dot(ab) / std::max(1e-12, ab.squaredNorm()), 0.0, 1.0);
+          const double dist = (p - (limb[k] + t * ab)).norm();
+          if (dist < best) {
+            best = dist;
+            along = k == 0 ? t * l0 : l0 + t * ab.norm();
+          }
+        }
+        const double w = smoothstep(along / ramp) * (1.0 - smoothstep((best - 10.0) / 4.0));
+        if (w <= 0.0) continue;
+        const double turn = w * excess;
+        const Vec3 q = p - limb[0];
+        const double x = sgn * left.dot(q), y = -up.dot(q);
+        const double lowered = up.dot(limb[0]) - (y * std::cos(turn) + x * std::sin(turn));
+        f[v] += lowered - up.dot(p);
+      }
+    }
+    return f;
+  }
 };
 
 Pieces operator+(Pieces a, const Pieces& b) {
@@ -184,7 +229,11 @@ Pieces backYoke(const Recipe& r) {
   const double hArm = 0.5 * (r.height(r.armpitL) + r.height(r.armpitR));
   const double hShoulder = 0.5 * (r.height(r.shoulderL) + r.height(r.shoulderR));
   const double hYoke = hArm + 0.45 * (hShoulder - hArm);
-  const Pieces yoke = r.clip(r.section(r.plane(r.up * hYoke, r.up)), r.backHalf());
+  // Across the arms as on an arm raised at most 60 degrees (the A-poses' range; the default body's are at 40): on a
+  // T-pose the plane ran along the arms 1-2 cm under their axis, to the cuffs (real T-pose) or off the underarm 20 cm
+  // out (generated T-poses), not over the arm's root to the top-arm seam as on the default body.
+  const double maxRaise = 60.0 * M_PI / 180.0;
+  const Pieces yoke = r.clip(r.section(r.heightWithArmsLowered(hYoke, maxRaise)), r.backHalf());
   return r.coronal() + yoke + r.torsoLoop(r.height(r.crotch) + 10.0);
 }
 
