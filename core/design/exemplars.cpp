@@ -9,6 +9,7 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <optional>
 
 namespace stylevo {
 namespace {
@@ -152,6 +153,137 @@ struct Recipe {
     return f;
   }
   Pieces coronal() const { return section(coronalField()); }
+  // The pieces with every cluster of crossings of h's zero set (consecutive crossings less than `span` cm apart
+  // along the piece) replaced by one: the stretch from `pad` cm before the cluster's first crossing to `pad` cm after
+  // its last is re-traced as a surface path between those two points. A plane section that runs along a fold of the
+  // mesh (the armpit's crease) zig-zags across a seam that crosses the fold: crossings a few millimetres apart, each a
+  // junction, with curves of a few millimetres between them that no band of the design field can hold.
+  Pieces crossOnce(const Pieces& in, const Eigen::VectorXd& h, double span = 2.0, double pad = 1.0, double near = 0.2,
+                   double touch = 0.1) const {
+    const auto& F = s.faces();
+    auto value = [&](const Eigen::Vector3d& bary, int face) {
+      return bary[0] * h[F(face, 0)] + bary[1] * h[F(face, 1)] + bary[2] * h[F(face, 2)];
+    };
+    std::optional<SurfacePathTracer> tracer;
+    Pieces out;
+    for (const SurfacePolyline& piece : in) {
+      SurfacePolyline p = piece;
+      const int n = static_cast<int>(p.size());
+      std::vector<double> len(static_cast<size_t>(n)), start(static_cast<size_t>(n) + 1, 0.0);
+      // Contacts with the zero set, as [first, last] arc positions: each crossing, and each touch (a run of the
+      // piece's points within `near` of it that does not cross it, coming within `touch`: splitAtJunctions makes a
+      // junction there too). |h| is about a distance, in cm. A clean crossing is one contact.
+      std::vector<std::pair<double, double>> contacts;
+      auto measure = [&] {
+        contacts.clear();
+        struct Run {
+          double first = 0.0, last = 0.0, closest = 1e300;
+          bool crosses = false;
+        };
+        std::optional<Run> run;
+        auto endRun = [&] {
+          if (run && !run->crosses && run->closest < touch) contacts.push_back({run->first, run->last});
+          run.reset();
+        };
+        for (int k = 0; k < n; ++k) {
+          len[k] = (s.position(p[k].end()) - s.position(p[k].start())).norm();
+          start[k + 1] = start[k] + len[k];
+          const double h0 = value(p[k].a, p[k].face), h1 = value(p[k].b, p[k].face);
+          if (std::abs(h0) < near) {
+            if (!run) run = Run{start[k], start[k]};
+            run->last = start[k];
+            run->closest = std::min(run->closest, std::abs(h0));
+          } else {
+            endRun();
+          }
+          if ((h0 >= 0.0) != (h1 >= 0.0)) {
+            const double x = start[k] + len[k] * h0 / (h0 - h1);
+            contacts.push_back({x, x});
+            if (!run) run = Run{x, x};
+            run->crosses = true;
+          }
+        }
+        endRun();
+        std::sort(contacts.begin(), contacts.end());
+      };
+      measure();
+      const bool closed = isClosed(s, p);
+      bool cluster = false; // two contacts closer than span (round the start too, on a closed piece)
+      for (size_t i = 0; i + 1 < contacts.size(); ++i)
+        cluster = cluster || contacts[i + 1].first - contacts[i].second < span;
+      if (closed && contacts.size() > 1)
+        cluster = cluster || contacts.front().first + start[n] - contacts.back().second < span;
+      if (!cluster) {
+        out.push_back(std::move(p));
+        continue;
+      }
+      if (closed) {
+        // Start a closed piece in the middle of the longest stretch without a contact, so no cluster straddles it.
+        size_t gap = contacts.size() - 1; // the stretch from the last contact round to the first
+        double widest = contacts.front().first + start[n] - contacts.back().second;
+        for (size_t i = 0; i + 1 < contacts.size(); ++i)
+          if (contacts[i + 1].first - contacts[i].second > widest) {
+            widest = contacts[i + 1].first - contacts[i].second;
+            gap = i;
+          }
+        const double mid = std::fmod(contacts[gap].second + 0.5 * widest, start[n]);
+        const int k0 = std::clamp(
+            static_cast<int>(std::upper_bound(start.begin(), start.end(), mid) - start.begin()) - 1, 0, n - 1);
+        std::rotate(p.begin(), p.begin() + k0, p.end());
+        measure();
+      }
+      // Stretches to re-trace, as [from, to] arc positions inside the piece (overlapping ones joined).
+      std::vector<std::pair<double, double>> stretches;
+      for (size_t i = 0; i < contacts.size();) {
+        size_t j = i;
+        while (j + 1 < contacts.size() && contacts[j + 1].first - contacts[j].second < span) ++j;
+        const double a = contacts[i].first - pad, b = contacts[j].second + pad;
+        if (j > i && a > 0.0 && b < start[n]) {
+          if (!stretches.empty() && a <= stretches.back().second)
+            stretches.back().second = b;
+          else
+            stretches.push_back({a, b});
+        }
+        i = j + 1;
+      }
+      if (stretches.empty()) {
+        out.push_back(std::move(p));
+        continue;
+      }
+      if (!tracer) tracer.emplace(s);
+      auto pointAt = [&](double arc, int& k) {
+        k = std::clamp(static_cast<int>(std::upper_bound(start.begin(), start.end(), arc) - start.begin()) - 1, 0,
+                       n - 1);
+        const double t = len[k] > 0.0 ? std::clamp((arc - start[k]) / len[k], 0.0, 1.0) : 0.0;
+        return Vec3(p[k].a + t * (p[k].b - p[k].a));
+      };
+      SurfacePolyline q;
+      int k = 0;          // the next segment to copy
+      Vec3 from = p[0].a; // where it starts (after a stretch: inside it)
+      for (const auto& [a, b] : stretches) {
+        int ka = 0, kb = 0;
+        const Vec3 pa = pointAt(a, ka), pb = pointAt(b, kb);
+        for (; k < ka; ++k) {
+          q.push_back(FaceSegment{p[k].face, from, p[k].b});
+          from = p[k + 1].a;
+        }
+        q.push_back(FaceSegment{p[ka].face, from, pa});
+        for (const FaceSegment& seg : tracer->path(SurfacePoint(p[ka].face, pa), SurfacePoint(p[kb].face, pb)))
+          q.push_back(seg);
+        k = kb;
+        from = pb;
+      }
+      for (; k < n; ++k) {
+        q.push_back(FaceSegment{p[k].face, from, p[k].b});
+        if (k + 1 < n) from = p[k + 1].a;
+      }
+      SurfacePolyline clean;
+      for (const FaceSegment& seg : q)
+        if ((s.position(seg.end()) - s.position(seg.start())).norm() > 1e-9) clean.push_back(seg);
+      out.push_back(std::move(clean));
+    }
+    return out;
+  }
   // Height above h (a plane's function, as above(h)), but on an arm raised more than maxRaise from hanging, the height
   // its points would have with the arm lowered to maxRaise: turned about the shoulder joint, in the plane of up and
   // left, by the excess. The turn fades in along the arm's first `ramp` cm from the joint and out between 10 and 14 cm
@@ -238,7 +370,8 @@ Pieces backYoke(const Recipe& r) {
 }
 
 Pieces raglan(const Recipe& r) {
-  Pieces out = r.coronal();
+  const Eigen::VectorXd seams = r.coronalField();
+  Pieces out = r.section(seams);
   const double hArm = 0.5 * (r.height(r.armpitL) + r.height(r.armpitR));
   for (int side = 0; side < 2; ++side) {
     const Vec3 A = side == 0 ? r.armpitL : r.armpitR;
@@ -254,7 +387,7 @@ Pieces raglan(const Recipe& r) {
     // whose loop runs 2.8 cm under its left armpit, and the back raglan line with its free ends: 5 panels, not 6.)
     cut = r.clip(cut, r.above(hArm - 6.0));
     cut = r.clip(cut, side == 0 ? r.leftHalf() : r.rightHalf());
-    out = out + r.near(cut, A, 4.0);
+    out = out + r.near(r.crossOnce(cut, seams), A, 4.0);
   }
   return out;
 }
