@@ -153,12 +153,13 @@ struct Recipe {
     return f;
   }
   Pieces coronal() const { return section(coronalField()); }
-  // The pieces with every cluster of crossings of h's zero set (consecutive crossings less than `span` cm apart
-  // along the piece) replaced by one: the stretch from `pad` cm before the cluster's first crossing to `pad` cm after
-  // its last is re-traced as a surface path between those two points. A plane section that runs along a fold of the
-  // mesh (the armpit's crease) zig-zags across a seam that crosses the fold: crossings a few millimetres apart, each a
-  // junction, with curves of a few millimetres between them that no band of the design field can hold.
-  Pieces crossOnce(const Pieces& in, const Eigen::VectorXd& h, double span = 2.0, double pad = 1.0, double near = 0.2,
+  // The pieces with every cluster of contacts with h's zero set (crossings and touches, consecutive ones less than
+  // `span` cm apart along the piece) replaced by one crossing: the stretch from `pad` cm before the cluster's first
+  // contact to `pad` cm after its last is re-traced as a surface path between those two points. A plane section that
+  // runs along a fold of the mesh (the armpit's crease) zig-zags across a seam that crosses the fold: crossings and
+  // touches a few millimetres apart, each a junction, with curves of a few millimetres between them that no band of
+  // the design field can hold. Pieces whose contacts are all further apart are returned as they are.
+  Pieces crossOnce(const Pieces& in, const Eigen::VectorXd& h, double span = 2.0, double pad = 1.0,
                    double touch = 0.1) const {
     const auto& F = s.faces();
     auto value = [&](const Eigen::Vector3d& bary, int face) {
@@ -170,49 +171,37 @@ struct Recipe {
       SurfacePolyline p = piece;
       const int n = static_cast<int>(p.size());
       std::vector<double> len(static_cast<size_t>(n)), start(static_cast<size_t>(n) + 1, 0.0);
-      // Contacts with the zero set, as [first, last] arc positions: each crossing, and each touch (a run of the
-      // piece's points within `near` of it that does not cross it, coming within `touch`: splitAtJunctions makes a
-      // junction there too). |h| is about a distance, in cm. A clean crossing is one contact.
-      std::vector<std::pair<double, double>> contacts;
+      // Contacts with the zero set, as arc positions: each crossing, and each touch (a point of the piece within
+      // `touch` of it that is a local minimum of |h| and no end of a crossing segment: the piece turns back before
+      // or after crossing; splitAtJunctions makes a junction there too). |h| is about a distance, in cm. A clean
+      // crossing is one contact. Contacts closer than 1 mm along the piece are one (their junctions weld).
+      std::vector<double> contacts;
       auto measure = [&] {
         contacts.clear();
-        struct Run {
-          double first = 0.0, last = 0.0, closest = 1e300;
-          bool crosses = false;
-        };
-        std::optional<Run> run;
-        auto endRun = [&] {
-          if (run && !run->crosses && run->closest < touch) contacts.push_back({run->first, run->last});
-          run.reset();
-        };
+        std::vector<double> hv(static_cast<size_t>(n) + 1);
         for (int k = 0; k < n; ++k) {
           len[k] = (s.position(p[k].end()) - s.position(p[k].start())).norm();
           start[k + 1] = start[k] + len[k];
-          const double h0 = value(p[k].a, p[k].face), h1 = value(p[k].b, p[k].face);
-          if (std::abs(h0) < near) {
-            if (!run) run = Run{start[k], start[k]};
-            run->last = start[k];
-            run->closest = std::min(run->closest, std::abs(h0));
-          } else {
-            endRun();
-          }
-          if ((h0 >= 0.0) != (h1 >= 0.0)) {
-            const double x = start[k] + len[k] * h0 / (h0 - h1);
-            contacts.push_back({x, x});
-            if (!run) run = Run{x, x};
-            run->crosses = true;
-          }
+          hv[k] = value(p[k].a, p[k].face);
         }
-        endRun();
-        std::sort(contacts.begin(), contacts.end());
+        hv[n] = value(p[n - 1].b, p[n - 1].face);
+        auto crosses = [&](int k) { return k >= 0 && k < n && (hv[k] >= 0.0) != (hv[k + 1] >= 0.0); };
+        auto add = [&](double x) {
+          if (contacts.empty() || x - contacts.back() > 0.1) contacts.push_back(x);
+        };
+        for (int j = 0; j <= n; ++j) {
+          const double m = std::abs(hv[j]);
+          if (m < touch && !crosses(j - 1) && !crosses(j) && (j == 0 || m <= std::abs(hv[j - 1])) &&
+              (j == n || m <= std::abs(hv[j + 1])))
+            add(start[j]);
+          if (crosses(j)) add(start[j] + len[j] * hv[j] / (hv[j] - hv[j + 1]));
+        }
       };
       measure();
       const bool closed = isClosed(s, p);
       bool cluster = false; // two contacts closer than span (round the start too, on a closed piece)
-      for (size_t i = 0; i + 1 < contacts.size(); ++i)
-        cluster = cluster || contacts[i + 1].first - contacts[i].second < span;
-      if (closed && contacts.size() > 1)
-        cluster = cluster || contacts.front().first + start[n] - contacts.back().second < span;
+      for (size_t i = 0; i + 1 < contacts.size(); ++i) cluster = cluster || contacts[i + 1] - contacts[i] < span;
+      if (closed && contacts.size() > 1) cluster = cluster || contacts.front() + start[n] - contacts.back() < span;
       if (!cluster) {
         out.push_back(std::move(p));
         continue;
@@ -220,13 +209,13 @@ struct Recipe {
       if (closed) {
         // Start a closed piece in the middle of the longest stretch without a contact, so no cluster straddles it.
         size_t gap = contacts.size() - 1; // the stretch from the last contact round to the first
-        double widest = contacts.front().first + start[n] - contacts.back().second;
+        double widest = contacts.front() + start[n] - contacts.back();
         for (size_t i = 0; i + 1 < contacts.size(); ++i)
-          if (contacts[i + 1].first - contacts[i].second > widest) {
-            widest = contacts[i + 1].first - contacts[i].second;
+          if (contacts[i + 1] - contacts[i] > widest) {
+            widest = contacts[i + 1] - contacts[i];
             gap = i;
           }
-        const double mid = std::fmod(contacts[gap].second + 0.5 * widest, start[n]);
+        const double mid = std::fmod(contacts[gap] + 0.5 * widest, start[n]);
         const int k0 = std::clamp(
             static_cast<int>(std::upper_bound(start.begin(), start.end(), mid) - start.begin()) - 1, 0, n - 1);
         std::rotate(p.begin(), p.begin() + k0, p.end());
@@ -236,8 +225,8 @@ struct Recipe {
       std::vector<std::pair<double, double>> stretches;
       for (size_t i = 0; i < contacts.size();) {
         size_t j = i;
-        while (j + 1 < contacts.size() && contacts[j + 1].first - contacts[j].second < span) ++j;
-        const double a = contacts[i].first - pad, b = contacts[j].second + pad;
+        while (j + 1 < contacts.size() && contacts[j + 1] - contacts[j] < span) ++j;
+        const double a = contacts[i] - pad, b = contacts[j] + pad;
         if (j > i && a > 0.0 && b < start[n]) {
           if (!stretches.empty() && a <= stretches.back().second)
             stretches.back().second = b;
@@ -387,6 +376,8 @@ Pieces raglan(const Recipe& r) {
     // whose loop runs 2.8 cm under its left armpit, and the back raglan line with its free ends: 5 panels, not 6.)
     cut = r.clip(cut, r.above(hArm - 6.0));
     cut = r.clip(cut, side == 0 ? r.leftHalf() : r.rightHalf());
+    // The loop runs along the armpit's crease, which the side seam crosses: on the real bodies its section zig-zagged
+    // across the seam there (3 crossings within 2.3 cm, or a crossing and a 0.1-1 mm touch: 15-19 curves, not 13).
     out = out + r.near(r.crossOnce(cut, seams), A, 4.0);
   }
   return out;
