@@ -125,7 +125,7 @@ namespace {
 TEST(WorkSurface, CoarseMeshesAreRemeshedToTheBandScaleUnlessKept) {
   // A 5 cm mesh: triangles five times wider than the design field's 1 cm band.
   const std::string path = std::string(STYLEVO_TEST_OUTPUT_DIR) + "/coarse_sphere.obj";
-  saveObj(makeSphere(30.0, 5.0), path);
+  saveObj(makeSphere(20.0, 5.0), path);
   BodySource source = BodySource::file(path);
   source.load.units = Units::Centimetre;
   const auto remeshed = WorkSurface::build(source);
@@ -141,15 +141,18 @@ TEST(WorkSurface, CoarseMeshesAreRemeshedToTheBandScaleUnlessKept) {
   EXPECT_FALSE(kept->loadReport()->remeshed);
 }
 
-// Issue 14: a designer's own body, loaded from a file, gets everything the default body has. Two generated bodies
-// handed over as other tools would (a T-pose lying along Z facing +X; a 5 cm base mesh, remeshed to 1 cm on loading)
-// and the shared real A-pose body (skipped when absent) are loaded through WorkSurface (loader, remesh, detection,
-// domain): the default streamlines are made and solve, and the ten exemplars are made and score, each with the
-// panel count it has on the default body. (Mended for issue 14: diagonal_wrap's 3 panels on the default body and
-// spiral_legs' 17 on the 5 cm body were junction splitting leaving 1 mm pieces at a curve's end; on the real body
-// raglan's 5, set_in_sleeves' 12 and contrast_sides' 7 were recipes placed for the generator's proportions:
-// exemplars.cpp.) On the 5 cm body one round trip of raglan drifts no more than on the default body (within
-// 0.03 cm; measured 0.032 against 0.021).
+// Issue 14: a designer's own body, loaded from a file, gets everything the default body has. Generated bodies handed
+// over as other tools would (a T-pose lying along Z facing +X; a 5 cm base mesh, remeshed to 1 cm on loading; a female
+// with her arms at 20 degrees, facing -Z; a male with his arms at 60 degrees, Z up, without hands and feet, open at the
+// wrists and ankles) and the shared real A- and T-pose bodies (skipped when absent) are loaded through WorkSurface
+// (loader, remesh, detection, domain): the default streamlines are made and solve, and the ten exemplars are made and
+// score, each with the panel count it has on the default body. (Mended for issue 14: diagonal_wrap's 3 panels on the
+// default body and spiral_legs' 17 on the 5 cm body were junction splitting leaving 1 mm pieces at a curve's end; on
+// the real A-pose raglan's 5, set_in_sleeves' 12 and contrast_sides' 7 were recipes placed for the generator's
+// proportions; on the T-poses back_yoke's yoke ran along the arms; on the real bodies raglan's loop zig-zagged across
+// the side seam in the armpit's crease: exemplars.cpp.) Raglan's network has the default body's 13 curves on every
+// body. On the 5 cm body one round trip of raglan drifts no more than on the default body (within 0.03 cm; measured
+// 0.032 against 0.021). The male variants are made from the default body itself (the male preset).
 TEST(WorkSurface, LoadedBodiesGetTheDefaultBodysStreamlinesAndExemplars) {
   const WorkSurface& ref = defaultSurface();
   // Panels of at least 10 cm^2, as the exemplar round-trip tests count them (spiral_legs' 4-5 cm^2 slivers at the
@@ -172,33 +175,60 @@ TEST(WorkSurface, LoadedBodiesGetTheDefaultBodysStreamlinesAndExemplars) {
                     refRaglan.curves)
           .mean;
 
-  const DefaultBody& male = test::testBody(BodyPreset::Male);
-  Eigen::Matrix3d zUpFacingPlusX; // the generator's left, up, front go to +Y, +Z, +X
-  zUpFacingPlusX.col(0) = Eigen::Vector3d::UnitY();
-  zUpFacingPlusX.col(1) = Eigen::Vector3d::UnitZ();
-  zUpFacingPlusX.col(2) = Eigen::Vector3d::UnitX();
+  ASSERT_NE(ref.bodyAnatomy(), nullptr);
+  const Body& male = ref.body();
+  const Anatomy& maleAnatomy = *ref.bodyAnatomy();
+  const DefaultBody& female = test::testBody(BodyPreset::Female);
+  // Rotations taking the generator's frame (left +X, up +Y, front +Z) to another convention: the columns are where
+  // left, up and front go.
+  auto convention = [](const Eigen::Vector3d& left, const Eigen::Vector3d& up, const Eigen::Vector3d& front) {
+    Eigen::Matrix3d R;
+    R.col(0) = left;
+    R.col(1) = up;
+    R.col(2) = front;
+    return R;
+  };
+  const Eigen::Vector3d X = Eigen::Vector3d::UnitX(), Y = Eigen::Vector3d::UnitY(), Z = Eigen::Vector3d::UnitZ();
   struct Loaded {
     std::string name, path;
   };
   std::vector<Loaded> bodies;
+  auto save = [&](const std::string& name, const std::string& file, const Body& b) {
+    const std::string path = std::string(STYLEVO_TEST_OUTPUT_DIR) + "/" + file;
+    saveObj(b, path);
+    bodies.push_back({name, path});
+  };
   {
-    const test::BodyVariant tpose = test::armsAt(male.body, male.anatomy, 90.0);
-    const std::string path = std::string(STYLEVO_TEST_OUTPUT_DIR) + "/loaded_tpose_z_up.obj";
-    saveObj(test::rotated(tpose.body, tpose.landmarks, zUpFacingPlusX, "tpose_z_up").body, path);
-    bodies.push_back({"T-pose, Z up, facing +X", path});
+    const test::BodyVariant tpose = test::armsAt(male, maleAnatomy, 90.0);
+    save("T-pose, Z up, facing +X", "loaded_tpose_z_up.obj",
+         test::rotated(tpose.body, tpose.landmarks, convention(Y, Z, X), "tpose_z_up").body);
+  }
+  save("5 cm base mesh", "loaded_5cm.obj", test::decimated(male, 850));
+  {
+    const test::BodyVariant arms = test::armsAt(female.body, female.anatomy, 20.0);
+    save("female, arms at 20 degrees, facing -Z", "loaded_female_arms20.obj",
+         test::rotated(arms.body, arms.landmarks, convention(-X, Y, -Z), "female_arms20").body);
   }
   {
-    const std::string path = std::string(STYLEVO_TEST_OUTPUT_DIR) + "/loaded_5cm.obj";
-    saveObj(test::decimated(male.body, 850), path);
-    bodies.push_back({"5 cm base mesh", path});
+    const test::BodyVariant arms = test::armsAt(male, maleAnatomy, 60.0);
+    const Body open = test::withoutRegions(arms.body, maleAnatomy.vertexRegion,
+                                           {Region::LeftHand, Region::RightHand, Region::LeftFoot, Region::RightFoot},
+                                           false, "no_hands_feet");
+    save("arms at 60 degrees, Z up, no hands or feet", "loaded_arms60_open.obj",
+         test::rotated(open, arms.landmarks, convention(X, Z, -Y), "arms60_z_up").body);
   }
-  const std::string real = std::string(STYLEVO_SHARED_BODIES_DIR) + "/garmentcode_mean_male.obj";
-  if (std::ifstream(real).good()) bodies.push_back({"shared real A-pose", real});
+  for (const auto& [name, file] :
+       {std::pair<std::string, std::string>{"shared real A-pose", "garmentcode_mean_male.obj"},
+        {"shared real T-pose", "garmentcode_mean_all_tpose.obj"}}) {
+    const std::string real = std::string(STYLEVO_SHARED_BODIES_DIR) + "/" + file;
+    if (std::ifstream(real).good()) bodies.push_back({name, real});
+  }
 
   for (const Loaded& l : bodies) {
     SCOPED_TRACE(l.name);
     const auto ws = WorkSurface::build(BodySource::file(l.path));
     ASSERT_TRUE(ws->hasDomain()) << ws->domainError();
+    EXPECT_EQ(countBoundaryLoops(ws->surface()), 5); // neck, wrists, ankles
     const StrokeSet strokes = ws->defaultStrokes();
     EXPECT_FALSE(strokes.strokes.empty());
     const DirectionField field = ws->solveField(strokes);
@@ -212,18 +242,21 @@ TEST(WorkSurface, LoadedBodiesGetTheDefaultBodysStreamlinesAndExemplars) {
       EXPECT_GT(ws->score(field, designs[i].curves).F, 0.0) << designs[i].name;
       counts += " " + std::to_string(n);
     }
+    const Design& raglan = designs[4];
+    ASSERT_EQ(raglan.name, "raglan");
+    EXPECT_EQ(raglan.curves.curves.size(), refRaglan.curves.curves.size()) << "one crossing at each armpit";
     if (l.name == "5 cm base mesh") {
       EXPECT_TRUE(ws->loadReport()->remeshed);
       EXPECT_NEAR(ws->body().meanEdgeLength(), 1.0, 0.2);
-      const Design& raglan = designs[4];
-      ASSERT_EQ(raglan.name, "raglan");
       const double drift =
           curveDistance(ws->surface(), ws->converter().toCurves(ws->converter().toField(raglan.curves)), raglan.curves)
               .mean;
       std::printf("raglan, one round trip: %.4f cm on the 5 cm body, %.4f cm on the default body\n", drift, refDrift);
       EXPECT_LE(drift, refDrift + 0.03);
     }
-    std::printf("%s: %d vertices, panels%s\n", l.name.c_str(), ws->surface().numVertices(), counts.c_str());
+    std::printf("%s: %d -> %d vertices, D_s %.1f cm, panels%s, raglan %zu curves\n", l.name.c_str(),
+                ws->loadReport()->fileVertices, ws->surface().numVertices(), ws->shoulderWidth(), counts.c_str(),
+                raglan.curves.curves.size());
   }
 }
 
