@@ -150,9 +150,10 @@ TEST(WorkSurface, CoarseMeshesAreRemeshedToTheBandScaleUnlessKept) {
 // default body and spiral_legs' 17 on the 5 cm body were junction splitting leaving 1 mm pieces at a curve's end; on
 // the real A-pose raglan's 5, set_in_sleeves' 12 and contrast_sides' 7 were recipes placed for the generator's
 // proportions; on the T-poses back_yoke's yoke ran along the arms; on the real bodies raglan's loop zig-zagged across
-// the side seam in the armpit's crease: exemplars.cpp.) Raglan's network has the default body's 13 curves on every
-// body. On the 5 cm body one round trip of raglan drifts no more than on the default body (within 0.03 cm; measured
-// 0.032 against 0.021). The male variants are made from the default body itself (the male preset).
+// the side seam in the armpit's crease: exemplars.cpp.) Raglan's and back_yoke's networks have the default body's 13
+// and 12 curves on every body (the yoke ends on both top-arm seams; on the real T-pose it ran to the cuffs: 10). On the
+// 5 cm body one round trip of raglan drifts no more than on the default body (within 0.03 cm; measured 0.032 against
+// 0.021). The male variants are made from the default body itself (the male preset).
 TEST(WorkSurface, LoadedBodiesGetTheDefaultBodysStreamlinesAndExemplars) {
   const WorkSurface& ref = defaultSurface();
   // Panels of at least 10 cm^2, as the exemplar round-trip tests count them (spiral_legs' 4-5 cm^2 slivers at the
@@ -170,6 +171,7 @@ TEST(WorkSurface, LoadedBodiesGetTheDefaultBodysStreamlinesAndExemplars) {
   }
   std::printf("default body: panels%s\n", refCounts.c_str());
   const Design refRaglan = makeExemplar(ref.requireDomain(), "raglan");
+  const Design refBackYoke = makeExemplar(ref.requireDomain(), "back_yoke");
   const double refDrift =
       curveDistance(ref.surface(), ref.converter().toCurves(ref.converter().toField(refRaglan.curves)),
                     refRaglan.curves)
@@ -245,6 +247,9 @@ TEST(WorkSurface, LoadedBodiesGetTheDefaultBodysStreamlinesAndExemplars) {
     const Design& raglan = designs[4];
     ASSERT_EQ(raglan.name, "raglan");
     EXPECT_EQ(raglan.curves.curves.size(), refRaglan.curves.curves.size()) << "one crossing at each armpit";
+    ASSERT_EQ(designs[3].name, "back_yoke");
+    EXPECT_EQ(designs[3].curves.curves.size(), refBackYoke.curves.curves.size())
+        << "the yoke ends on the top-arm seams";
     if (l.name == "5 cm base mesh") {
       EXPECT_TRUE(ws->loadReport()->remeshed);
       EXPECT_NEAR(ws->body().meanEdgeLength(), 1.0, 0.2);
