@@ -172,6 +172,26 @@ TEST(WorkSurface, LoadedBodiesGetTheDefaultBodysStreamlinesAndExemplars) {
   std::printf("default body: panels%s\n", refCounts.c_str());
   const Design refRaglan = makeExemplar(ref.requireDomain(), "raglan");
   const Design refBackYoke = makeExemplar(ref.requireDomain(), "back_yoke");
+  // Junctions with a curve to the neck (a boundary node within 15 cm of the neck's front point): back_yoke's yoke meets
+  // the top-arm seams there, one on each side. (On the generated T-pose it met the underarm seams 20 cm out along the
+  // arms, with the same curve and panel counts: no junction on the way to the neck.)
+  auto junctionsToTheNeck = [](const Design& d, const Anatomy& a) {
+    int n = 0;
+    for (int node = 0; node < static_cast<int>(d.curves.nodes.size()); ++node) {
+      if (d.curves.nodes[node].kind != CurveNodeKind::Junction) continue;
+      bool toNeck = false;
+      for (const Curve& c : d.curves.curves) {
+        if (c.closed() || (c.startNode != node && c.endNode != node)) continue;
+        const CurveNode& other = d.curves.nodes[c.startNode == node ? c.endNode : c.startNode];
+        toNeck = toNeck || (other.kind == CurveNodeKind::Boundary &&
+                            (other.position - a.landmarks.neckBase.position).norm() < 15.0);
+      }
+      n += toNeck ? 1 : 0;
+    }
+    return n;
+  };
+  const int refYokeJunctions = junctionsToTheNeck(refBackYoke, ref.surfaceAnatomy());
+  EXPECT_EQ(refYokeJunctions, 2);
   const double refDrift =
       curveDistance(ref.surface(), ref.converter().toCurves(ref.converter().toField(refRaglan.curves)),
                     refRaglan.curves)
@@ -248,8 +268,8 @@ TEST(WorkSurface, LoadedBodiesGetTheDefaultBodysStreamlinesAndExemplars) {
     ASSERT_EQ(raglan.name, "raglan");
     EXPECT_EQ(raglan.curves.curves.size(), refRaglan.curves.curves.size()) << "one crossing at each armpit";
     ASSERT_EQ(designs[3].name, "back_yoke");
-    EXPECT_EQ(designs[3].curves.curves.size(), refBackYoke.curves.curves.size())
-        << "the yoke ends on the top-arm seams";
+    EXPECT_EQ(designs[3].curves.curves.size(), refBackYoke.curves.curves.size());
+    EXPECT_EQ(junctionsToTheNeck(designs[3], ws->surfaceAnatomy()), refYokeJunctions) << "yoke on the top-arm seams";
     if (l.name == "5 cm base mesh") {
       EXPECT_TRUE(ws->loadReport()->remeshed);
       EXPECT_NEAR(ws->body().meanEdgeLength(), 1.0, 0.2);
