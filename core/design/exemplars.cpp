@@ -153,126 +153,7 @@ struct Recipe {
     return f;
   }
   Pieces coronal() const { return section(coronalField()); }
-  // The pieces with every cluster of contacts with h's zero set (crossings and touches, consecutive ones less than
-  // `span` cm apart along the piece) replaced by one crossing: the stretch from `pad` cm before the cluster's first
-  // contact to `pad` cm after its last is re-traced as a surface path between those two points. A plane section that
-  // runs along a fold of the mesh (the armpit's crease) zig-zags across a seam that crosses the fold: crossings and
-  // touches a few millimetres apart, each a junction, with curves of a few millimetres between them that no band of
-  // the design field can hold. Pieces whose contacts are all further apart are returned as they are.
-  Pieces crossOnce(const Pieces& in, const Eigen::VectorXd& h, double span = 2.0, double pad = 1.0,
-                   double touch = 0.1) const {
-    const auto& F = s.faces();
-    auto value = [&](const Eigen::Vector3d& bary, int face) {
-      return bary[0] * h[F(face, 0)] + bary[1] * h[F(face, 1)] + bary[2] * h[F(face, 2)];
-    };
-    std::optional<SurfacePathTracer> tracer;
-    Pieces out;
-    for (const SurfacePolyline& piece : in) {
-      SurfacePolyline p = piece;
-      const int n = static_cast<int>(p.size());
-      std::vector<double> len(static_cast<size_t>(n)), start(static_cast<size_t>(n) + 1, 0.0);
-      // Contacts with the zero set, as arc positions: each crossing, and each touch (a point of the piece within
-      // `touch` of it that is a local minimum of |h| and no end of a crossing segment: the piece turns back before
-      // or after crossing; splitAtJunctions makes a junction there too). |h| is about a distance, in cm. A clean
-      // crossing is one contact. Contacts closer than 1 mm along the piece are one (their junctions weld).
-      std::vector<double> contacts;
-      auto measure = [&] {
-        contacts.clear();
-        std::vector<double> hv(static_cast<size_t>(n) + 1);
-        for (int k = 0; k < n; ++k) {
-          len[k] = (s.position(p[k].end()) - s.position(p[k].start())).norm();
-          start[k + 1] = start[k] + len[k];
-          hv[k] = value(p[k].a, p[k].face);
-        }
-        hv[n] = value(p[n - 1].b, p[n - 1].face);
-        auto crosses = [&](int k) { return k >= 0 && k < n && (hv[k] >= 0.0) != (hv[k + 1] >= 0.0); };
-        auto add = [&](double x) {
-          if (contacts.empty() || x - contacts.back() > 0.1) contacts.push_back(x);
-        };
-        for (int j = 0; j <= n; ++j) {
-          const double m = std::abs(hv[j]);
-          if (m < touch && !crosses(j - 1) && !crosses(j) && (j == 0 || m <= std::abs(hv[j - 1])) &&
-              (j == n || m <= std::abs(hv[j + 1])))
-            add(start[j]);
-          if (crosses(j)) add(start[j] + len[j] * hv[j] / (hv[j] - hv[j + 1]));
-        }
-      };
-      measure();
-      const bool closed = isClosed(s, p);
-      bool cluster = false; // two contacts closer than span (round the start too, on a closed piece)
-      for (size_t i = 0; i + 1 < contacts.size(); ++i) cluster = cluster || contacts[i + 1] - contacts[i] < span;
-      if (closed && contacts.size() > 1) cluster = cluster || contacts.front() + start[n] - contacts.back() < span;
-      if (!cluster) {
-        out.push_back(std::move(p));
-        continue;
-      }
-      if (closed) {
-        // Start a closed piece in the middle of the longest stretch without a contact, so no cluster straddles it.
-        size_t gap = contacts.size() - 1; // the stretch from the last contact round to the first
-        double widest = contacts.front() + start[n] - contacts.back();
-        for (size_t i = 0; i + 1 < contacts.size(); ++i)
-          if (contacts[i + 1] - contacts[i] > widest) {
-            widest = contacts[i + 1] - contacts[i];
-            gap = i;
-          }
-        const double mid = std::fmod(contacts[gap] + 0.5 * widest, start[n]);
-        const int k0 = std::clamp(
-            static_cast<int>(std::upper_bound(start.begin(), start.end(), mid) - start.begin()) - 1, 0, n - 1);
-        std::rotate(p.begin(), p.begin() + k0, p.end());
-        measure();
-      }
-      // Stretches to re-trace, as [from, to] arc positions inside the piece (overlapping ones joined).
-      std::vector<std::pair<double, double>> stretches;
-      for (size_t i = 0; i < contacts.size();) {
-        size_t j = i;
-        while (j + 1 < contacts.size() && contacts[j + 1] - contacts[j] < span) ++j;
-        const double a = contacts[i] - pad, b = contacts[j] + pad;
-        if (j > i && a > 0.0 && b < start[n]) {
-          if (!stretches.empty() && a <= stretches.back().second)
-            stretches.back().second = b;
-          else
-            stretches.push_back({a, b});
-        }
-        i = j + 1;
-      }
-      if (stretches.empty()) {
-        out.push_back(std::move(p));
-        continue;
-      }
-      if (!tracer) tracer.emplace(s);
-      auto pointAt = [&](double arc, int& k) {
-        k = std::clamp(static_cast<int>(std::upper_bound(start.begin(), start.end(), arc) - start.begin()) - 1, 0,
-                       n - 1);
-        const double t = len[k] > 0.0 ? std::clamp((arc - start[k]) / len[k], 0.0, 1.0) : 0.0;
-        return Vec3(p[k].a + t * (p[k].b - p[k].a));
-      };
-      SurfacePolyline q;
-      int k = 0;          // the next segment to copy
-      Vec3 from = p[0].a; // where it starts (after a stretch: inside it)
-      for (const auto& [a, b] : stretches) {
-        int ka = 0, kb = 0;
-        const Vec3 pa = pointAt(a, ka), pb = pointAt(b, kb);
-        for (; k < ka; ++k) {
-          q.push_back(FaceSegment{p[k].face, from, p[k].b});
-          from = p[k + 1].a;
-        }
-        q.push_back(FaceSegment{p[ka].face, from, pa});
-        for (const FaceSegment& seg : tracer->path(SurfacePoint(p[ka].face, pa), SurfacePoint(p[kb].face, pb)))
-          q.push_back(seg);
-        k = kb;
-        from = pb;
-      }
-      for (; k < n; ++k) {
-        q.push_back(FaceSegment{p[k].face, from, p[k].b});
-        if (k + 1 < n) from = p[k + 1].a;
-      }
-      SurfacePolyline clean;
-      for (const FaceSegment& seg : q)
-        if ((s.position(seg.end()) - s.position(seg.start())).norm() > 1e-9) clean.push_back(seg);
-      out.push_back(std::move(clean));
-    }
-    return out;
-  }
+  Pieces crossOnce(const Pieces& in, const Eigen::VectorXd& h) const { return stylevo::crossOnce(s, in, h); }
   // Height above h (a plane's function, as above(h)), but on an arm raised more than maxRaise from hanging, the height
   // its points would have with the arm lowered to maxRaise: turned about the shoulder joint, in the plane of up and
   // left, by the excess. The turn fades in along the arm's first `ramp` cm from the joint and out between 10 and 14 cm
@@ -631,6 +512,121 @@ std::vector<SurfacePolyline> splitAtJunctions(const Body& body, const std::vecto
       if (!ts.empty() && ts.back() >= 1.0 - eps) flush();
     }
     flush();
+  }
+  return out;
+}
+
+std::vector<SurfacePolyline> crossOnce(const Body& s, const std::vector<SurfacePolyline>& in, const Eigen::VectorXd& h,
+                                       const CrossOnceOptions& options) {
+  const double span = options.span, pad = options.pad, touch = options.touch;
+  const auto& F = s.faces();
+  auto value = [&](const Eigen::Vector3d& bary, int face) {
+    return bary[0] * h[F(face, 0)] + bary[1] * h[F(face, 1)] + bary[2] * h[F(face, 2)];
+  };
+  std::optional<SurfacePathTracer> tracer;
+  Pieces out;
+  for (const SurfacePolyline& piece : in) {
+    SurfacePolyline p = piece;
+    const int n = static_cast<int>(p.size());
+    std::vector<double> len(static_cast<size_t>(n)), start(static_cast<size_t>(n) + 1, 0.0);
+    // Contacts with the zero set, as arc positions: each crossing, and each touch (a point of the piece within
+    // `touch` of it that is a local minimum of |h| and no end of a crossing segment: the piece turns back before
+    // or after crossing; splitAtJunctions makes a junction there too). |h| is about a distance, in cm. A clean
+    // crossing is one contact. Contacts closer than 1 mm along the piece are one (their junctions weld).
+    std::vector<double> contacts;
+    auto measure = [&] {
+      contacts.clear();
+      std::vector<double> hv(static_cast<size_t>(n) + 1);
+      for (int k = 0; k < n; ++k) {
+        len[k] = (s.position(p[k].end()) - s.position(p[k].start())).norm();
+        start[k + 1] = start[k] + len[k];
+        hv[k] = value(p[k].a, p[k].face);
+      }
+      hv[n] = value(p[n - 1].b, p[n - 1].face);
+      auto crosses = [&](int k) { return k >= 0 && k < n && (hv[k] >= 0.0) != (hv[k + 1] >= 0.0); };
+      auto add = [&](double x) {
+        if (contacts.empty() || x - contacts.back() > 0.1) contacts.push_back(x);
+      };
+      for (int j = 0; j <= n; ++j) {
+        const double m = std::abs(hv[j]);
+        if (m < touch && !crosses(j - 1) && !crosses(j) && (j == 0 || m <= std::abs(hv[j - 1])) &&
+            (j == n || m <= std::abs(hv[j + 1])))
+          add(start[j]);
+        if (crosses(j)) add(start[j] + len[j] * hv[j] / (hv[j] - hv[j + 1]));
+      }
+    };
+    measure();
+    const bool closed = isClosed(s, p);
+    bool cluster = false; // two contacts closer than span (round the start too, on a closed piece)
+    for (size_t i = 0; i + 1 < contacts.size(); ++i) cluster = cluster || contacts[i + 1] - contacts[i] < span;
+    if (closed && contacts.size() > 1) cluster = cluster || contacts.front() + start[n] - contacts.back() < span;
+    if (!cluster) {
+      out.push_back(std::move(p));
+      continue;
+    }
+    if (closed) {
+      // Start a closed piece in the middle of the longest stretch without a contact, so no cluster straddles it.
+      size_t gap = contacts.size() - 1; // the stretch from the last contact round to the first
+      double widest = contacts.front() + start[n] - contacts.back();
+      for (size_t i = 0; i + 1 < contacts.size(); ++i)
+        if (contacts[i + 1] - contacts[i] > widest) {
+          widest = contacts[i + 1] - contacts[i];
+          gap = i;
+        }
+      const double mid = std::fmod(contacts[gap] + 0.5 * widest, start[n]);
+      const int k0 =
+          std::clamp(static_cast<int>(std::upper_bound(start.begin(), start.end(), mid) - start.begin()) - 1, 0, n - 1);
+      std::rotate(p.begin(), p.begin() + k0, p.end());
+      measure();
+    }
+    // Stretches to re-trace, as [from, to] arc positions inside the piece (overlapping ones joined).
+    std::vector<std::pair<double, double>> stretches;
+    for (size_t i = 0; i < contacts.size();) {
+      size_t j = i;
+      while (j + 1 < contacts.size() && contacts[j + 1] - contacts[j] < span) ++j;
+      const double a = contacts[i] - pad, b = contacts[j] + pad;
+      if (j > i && a > 0.0 && b < start[n]) {
+        if (!stretches.empty() && a <= stretches.back().second)
+          stretches.back().second = b;
+        else
+          stretches.push_back({a, b});
+      }
+      i = j + 1;
+    }
+    if (stretches.empty()) {
+      out.push_back(std::move(p));
+      continue;
+    }
+    if (!tracer) tracer.emplace(s);
+    auto pointAt = [&](double arc, int& k) {
+      k = std::clamp(static_cast<int>(std::upper_bound(start.begin(), start.end(), arc) - start.begin()) - 1, 0, n - 1);
+      const double t = len[k] > 0.0 ? std::clamp((arc - start[k]) / len[k], 0.0, 1.0) : 0.0;
+      return Vec3(p[k].a + t * (p[k].b - p[k].a));
+    };
+    SurfacePolyline q;
+    int k = 0;          // the next segment to copy
+    Vec3 from = p[0].a; // where it starts (after a stretch: inside it)
+    for (const auto& [a, b] : stretches) {
+      int ka = 0, kb = 0;
+      const Vec3 pa = pointAt(a, ka), pb = pointAt(b, kb);
+      for (; k < ka; ++k) {
+        q.push_back(FaceSegment{p[k].face, from, p[k].b});
+        from = p[k + 1].a;
+      }
+      q.push_back(FaceSegment{p[ka].face, from, pa});
+      for (const FaceSegment& seg : tracer->path(SurfacePoint(p[ka].face, pa), SurfacePoint(p[kb].face, pb)))
+        q.push_back(seg);
+      k = kb;
+      from = pb;
+    }
+    for (; k < n; ++k) {
+      q.push_back(FaceSegment{p[k].face, from, p[k].b});
+      if (k + 1 < n) from = p[k + 1].a;
+    }
+    SurfacePolyline clean;
+    for (const FaceSegment& seg : q)
+      if ((s.position(seg.end()) - s.position(seg.start())).norm() > 1e-9) clean.push_back(seg);
+    out.push_back(std::move(clean));
   }
   return out;
 }

@@ -42,6 +42,21 @@ std::vector<SurfacePolyline> exemplarPieces(const GarmentDomain& domain, const s
 // crossings become nodes of the junction graph.
 std::vector<SurfacePolyline> splitAtJunctions(const Body& body, const std::vector<SurfacePolyline>& lines,
                                               double tolerance = 0.05);
+struct CrossOnceOptions {
+  double span = 2.0;  // cm: contacts closer than this along a piece are one cluster
+  double pad = 1.0;   // cm: the re-traced stretch starts and ends this far outside the cluster
+  double touch = 0.1; // |h| (about cm) under which a point that turns back toward the zero set is a contact
+};
+// The pieces with every cluster of contacts with h's zero set (crossings, and touches: a point within `touch` of it
+// that is a local minimum of |h| and no end of a crossing segment; consecutive contacts less than `span` cm apart
+// along the piece; contacts 1 mm apart are one) replaced by one crossing: the stretch from `pad` cm before the
+// cluster's first contact to `pad` cm after its last is re-traced as a surface path between those two points (a
+// closed piece is first started away from its clusters). Pieces without such a cluster, and clusters within `pad` of
+// an open piece's end, are left as they are. A plane section that runs along a fold of the mesh (the armpit's crease)
+// zig-zags across a seam that crosses the fold: crossings and touches a few millimetres apart, each a junction once
+// split (splitAtJunctions), with curves of a few millimetres between them that no band of the design field can hold.
+std::vector<SurfacePolyline> crossOnce(const Body& body, const std::vector<SurfacePolyline>& pieces,
+                                       const Eigen::VectorXd& h, const CrossOnceOptions& options = {});
 // Removes curves with a free (Terminal) end until none is left: the network becomes closed.
 CurveNetwork closeNetwork(const Body& body, CurveNetwork network, const JunctionGraphOptions& graph = {});
 
