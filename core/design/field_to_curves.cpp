@@ -9,7 +9,9 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -538,7 +540,7 @@ void smoothQuadratic(AxisCurve& c, double halfWidth) {
   if (closed) p[n - 1] = p[0];
 }
 
-void resample(AxisCurve& c, double spacing, bool compensateChords) {
+void resample(AxisCurve& c, double spacing) {
   const auto& p = c.points;
   const int n = static_cast<int>(p.size());
   if (n < 2 || spacing <= 0.0) return;
@@ -561,26 +563,194 @@ void resample(AxisCurve& c, double spacing, bool compensateChords) {
   }
   q.push_back(p.back());
   ex.push_back(c.exact.back());
-  // The points are joined by surface paths, chords of the curve between them that lie inside its bend by 2/3 of
-  // their sagitta r^2 kappa / 8 on average: moved outwards by r^2 kappa / 12 (kappa from the new points' second
-  // difference), the chords run on the curve on average, so the next round trip finds the curve where it was rather
-  // than cut inwards (a flow that never stops).
-  if (compensateChords && q.size() >= 3) {
-    const bool closed = c.closed() && (q.front() - q.back()).norm() < 1e-9;
-    const int m = static_cast<int>(q.size());
-    std::vector<Eigen::Vector3d> r = q;
-    for (int i = closed ? 0 : 1; i < m - 1; ++i) {
-      const Eigen::Vector3d& prev = q[i > 0 ? i - 1 : m - 2];
-      const Eigen::Vector3d& next = q[i + 1];
-      r[i] = q[i] - (prev + next - 2.0 * q[i]) / 12.0;
-    }
-    if (closed) r[m - 1] = r[0];
-    q = std::move(r);
-  }
   c.points = std::move(q);
   c.exact = std::move(ex);
 }
 
+// The points are joined by surface paths, chords of the curve between them that lie inside its bend by 2/3 of their
+// sagitta r^2 kappa / 8 on average: moved outwards by r^2 kappa / 12 (kappa from the points' second difference), the
+// chords run on the curve on average, so the next round trip finds the curve where it was rather than cut inwards (a
+// flow that never stops). The ends (and the closing point of a closed curve) stay.
+void compensateChords(AxisCurve& c) {
+  auto& q = c.points;
+  if (q.size() < 3) return;
+  const bool closed = c.closed() && (q.front() - q.back()).norm() < 1e-9;
+  const int m = static_cast<int>(q.size());
+  std::vector<Eigen::Vector3d> r = q;
+  for (int i = closed ? 0 : 1; i < m - 1; ++i) {
+    const Eigen::Vector3d& prev = q[i > 0 ? i - 1 : m - 2];
+    const Eigen::Vector3d& next = q[i + 1];
+    r[i] = q[i] - (prev + next - 2.0 * q[i]) / 12.0;
+  }
+  if (closed) r[m - 1] = r[0];
+  q = std::move(r);
+}
+
+// Band vertices (their positions and the distance g to the curves the field was made from, read back from d), in a
+// hash grid of cells `cell` cm wide, for the radius queries of fitCurveToDistance.
+class BandDistance {
+public:
+  BandDistance(const Body& body, const DesignField& field, const DesignFieldOptions& o, double cell) : cell_(cell) {
+    for (int v = 0; v < static_cast<int>(field.size()); ++v) {
+      if (!(field[v] < 0.0)) continue;
+      const Eigen::Vector3d p = body.positions().row(v).transpose();
+      const int i = static_cast<int>(pos_.size());
+      pos_.push_back(p);
+      dist_.push_back(o.deltaD * (1.0 + field[v] / o.dMin));
+      cells_[key(p)].push_back(i);
+    }
+  }
+  // Calls f(position, distance) for every band vertex within r (<= cell) of q.
+  template <class F>
+  void within(const Eigen::Vector3d& q, double r, F&& f) const {
+    const Eigen::Vector3i c = index(q);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const auto it = cells_.find(pack(c + Eigen::Vector3i(dx, dy, dz)));
+          if (it == cells_.end()) continue;
+          for (int i : it->second)
+            if ((pos_[i] - q).squaredNorm() < r * r) f(pos_[i], dist_[i]);
+        }
+  }
+
+private:
+  Eigen::Vector3i index(const Eigen::Vector3d& p) const {
+    return Eigen::Vector3i(static_cast<int>(std::floor(p.x() / cell_)), static_cast<int>(std::floor(p.y() / cell_)),
+                           static_cast<int>(std::floor(p.z() / cell_)));
+  }
+  static std::int64_t pack(const Eigen::Vector3i& c) {
+    return ((static_cast<std::int64_t>(c.x()) & 0x1fffff) << 42) |
+           ((static_cast<std::int64_t>(c.y()) & 0x1fffff) << 21) | (static_cast<std::int64_t>(c.z()) & 0x1fffff);
+  }
+  std::int64_t key(const Eigen::Vector3d& p) const { return pack(index(p)); }
+  double cell_;
+  std::vector<Eigen::Vector3d> pos_;
+  std::vector<double> dist_;
+  std::unordered_map<std::int64_t, std::vector<int>> cells_;
+};
+
+// Moves every point of a curve (at least endGuard cm of arc length from its ends: junctions, boundary and free ends
+// have their own fits) across the curve to where the distances the band holds put the curve the field was made from.
+// In the band g is the exact distance to those curves (curves_to_field.h), so each band vertex v within `radius` of
+// the point, g_v from the curve, has its foot on the curve g_v away from v across it: a parabola fitted (least
+// squares, tricube weights along the curve) to the feet of the vertices on both sides gives the curve's place at the
+// point. The quadratic smoothing before it (3 cm half-width, wide enough to remove the chordal axis' zigzag) is
+// biased where a curve is not a parabola over 6 cm (~h^4 times its fourth derivative a trip: contrast_sides' side
+// curves, with bends a few cm long, rose by 1 cm in 100 trips); the fit of the exact distances has no zigzag to
+// remove and works over a smaller window. A point is left where it is when its window holds fewer than minSide
+// feet on either side, the feet scatter about the parabola by more than maxRms (a field not made from curves, a
+// second curve within radius) or the move is larger than maxMove. The move fades in over `ramp` cm past endGuard.
+struct CurveFitStats {
+  int fitted = 0, skipped = 0;
+};
+void fitCurveToDistance(AxisCurve& c, const BandDistance& band, double radius, double endGuard, double ramp,
+                        double maxRms, double maxMove, int minSide,
+                        const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& normalAt, CurveFitStats& st) {
+  auto& p = c.points;
+  const int n = static_cast<int>(p.size());
+  if (n < 3) return;
+  const bool closed = c.closed() && (p.front() - p.back()).norm() < 1e-9;
+  std::vector<double> s(n, 0.0);
+  for (int i = 1; i < n; ++i) s[i] = s[i - 1] + (p[i] - p[i - 1]).norm();
+  const double total = s.back();
+  std::vector<Eigen::Vector3d> q = p;
+  for (int i = closed ? 0 : 1; i < n - 1; ++i) {
+    if (c.exact[i]) continue;
+    double fade = 1.0;
+    if (!closed) {
+      const double fromEnd = std::min(s[i], total - s[i]);
+      if (fromEnd <= endGuard) continue;
+      fade = ramp > 0.0 ? std::min(1.0, (fromEnd - endGuard) / ramp) : 1.0;
+    }
+    const Eigen::Vector3d& x0 = p[i];
+    const Eigen::Vector3d nrm = normalAt(x0);
+    const Eigen::Vector3d& prev = p[i > 0 ? i - 1 : n - 2];
+    const Eigen::Vector3d& next = p[i + 1];
+    Eigen::Vector3d t = next - prev;
+    t -= t.dot(nrm) * nrm;
+    if (!(t.norm() > 1e-9)) continue;
+    t.normalize();
+    const Eigen::Vector3d m = nrm.cross(t).normalized();
+    struct Sample {
+      double x, y, g, w;
+    };
+    std::vector<Sample> samples;
+    band.within(x0, radius, [&](const Eigen::Vector3d& v, double g) {
+      const Eigen::Vector3d d = v - x0;
+      const double x = t.dot(d), y = m.dot(d);
+      const double r = std::abs(x) / radius;
+      if (r >= 1.0) return;
+      double w = 1.0 - r * r * r;
+      samples.push_back({x, y, g, w * w * w});
+    });
+    double coef[3] = {0.0, 0.0, 0.0}; // f(x) = coef[0] + coef[1] x + coef[2] x^2
+    bool ok = false;
+    double rms = 0.0;
+    for (int iter = 0; iter < 4; ++iter) {
+      double a[3][3] = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}}, b[3] = {0.0, 0.0, 0.0};
+      int side[2] = {0, 0};
+      std::vector<std::array<double, 3>> feet; // x, y, w
+      for (const Sample& sm : samples) {
+        const double e = sm.y - (coef[0] + coef[1] * sm.x + coef[2] * sm.x * sm.x);
+        // The side of the curve a vertex is on is ambiguous close to it (the first estimate is the smoothed axis);
+        // once fitted, vertices whose distance disagrees with the parabola's (another curve nearby) are left out.
+        if (iter == 0 && std::abs(e) < 0.15) continue;
+        const double sg = e >= 0.0 ? 1.0 : -1.0;
+        const double slope = coef[1] + 2.0 * coef[2] * sm.x;
+        const double len = std::sqrt(1.0 + slope * slope);
+        const double fx = sm.x + sg * sm.g * slope / len, fy = sm.y - sg * sm.g / len;
+        if (iter >= 2 && std::abs(fy - (coef[0] + coef[1] * fx + coef[2] * fx * fx)) > 4.0 * maxRms) continue;
+        ++side[e >= 0.0];
+        feet.push_back({fx, fy, sm.w});
+      }
+      if (side[0] < minSide || side[1] < minSide) {
+        ok = false;
+        break;
+      }
+      for (const auto& [fx, fy, w] : feet) {
+        const double basis[3] = {1.0, fx, fx * fx};
+        for (int k = 0; k < 3; ++k) {
+          for (int l = 0; l < 3; ++l) a[k][l] += w * basis[k] * basis[l];
+          b[k] += w * basis[k] * fy;
+        }
+      }
+      Eigen::Matrix3d A;
+      Eigen::Vector3d B;
+      for (int k = 0; k < 3; ++k) {
+        B[k] = b[k];
+        for (int l = 0; l < 3; ++l) A(k, l) = a[k][l];
+      }
+      Eigen::LDLT<Eigen::Matrix3d> ldlt(A);
+      if (ldlt.info() != Eigen::Success || !ldlt.isPositive() || !(std::abs(A.determinant()) > 1e-12 * A.trace())) {
+        ok = false;
+        break;
+      }
+      const Eigen::Vector3d sol = ldlt.solve(B);
+      if (!sol.allFinite()) {
+        ok = false;
+        break;
+      }
+      for (int k = 0; k < 3; ++k) coef[k] = sol[k];
+      double sw = 0.0, se = 0.0;
+      for (const auto& [fx, fy, w] : feet) {
+        const double e = fy - (coef[0] + coef[1] * fx + coef[2] * fx * fx);
+        sw += w;
+        se += w * e * e;
+      }
+      rms = sw > 0.0 ? std::sqrt(se / sw) : 0.0;
+      ok = true;
+    }
+    if (!ok || rms > maxRms || std::abs(coef[0]) > maxMove) {
+      ++st.skipped;
+      continue;
+    }
+    q[i] = x0 + fade * coef[0] * m;
+    ++st.fitted;
+  }
+  if (closed) q[n - 1] = q[0];
+  p = std::move(q);
+}
 } // namespace
 
 FieldToCurves::FieldToCurves(const Body& body, FieldToCurvesOptions options)
@@ -926,11 +1096,23 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
   st.seconds.snaps = lap.lap();
 
   std::vector<SurfacePolyline> polylines;
+  std::optional<BandDistance> bandDistance;
+  if (options_.curveFitRadius > 0.0) bandDistance.emplace(body_, field, options_.field, options_.curveFitRadius);
+  CurveFitStats fitStats;
   for (auto& c : curves) {
     CpuLap curveLap;
     smooth(c, options_.smoothingIterations, options_.smoothingWeight);
     smoothQuadratic(c, options_.smoothingHalfWidth);
-    resample(c, options_.resampleSpacing, options_.compensateChords);
+    resample(c, options_.resampleSpacing);
+    if (bandDistance)
+      fitCurveToDistance(
+          c, *bandDistance, options_.curveFitRadius, options_.curveFitEndGuard, options_.curveFitRamp,
+          options_.curveFitMaxRms, options_.curveFitMaxMove, options_.curveFitMinSide,
+          [&](const Eigen::Vector3d& q) {
+            return Eigen::Vector3d(body_.faceNormals().row(bvh_->closestPoint(q).point.face).transpose());
+          },
+          fitStats);
+    if (options_.compensateChords && options_.resampleSpacing > 0.0) compensateChords(c);
     std::vector<SurfacePoint> sp(c.points.size());
     for (size_t i = 0; i < c.points.size(); ++i) {
       if (c.exact[i]) {
@@ -989,6 +1171,8 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
   }
   lap.lap();
 
+  st.fittedPoints = fitStats.fitted;
+  st.unfittedPoints = fitStats.skipped;
   CurveNetwork net = CurveNetwork::fromPolylines(body_, polylines, options_.graph);
   // Spurs left on the projected network (a terminal curve shorter than spurLength hanging off a junction,
   // e.g. at the corner of a band's flat end at a cuff or in the fold of an armpit) are removed, repeatedly;

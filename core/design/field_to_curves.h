@@ -72,6 +72,17 @@ struct FieldToCurvesOptions {
   double smoothingHalfWidth = 3.0; // cm: local quadratic regression window (0: none)
   double resampleSpacing = 1.5;    // cm: resample the smoothed axis at this spacing (0 keeps its points)
   bool compensateChords = true;    // move the resampled points out by 2/3 of their chords' sagitta
+  // cm: then every resampled point at least curveFitEndGuard (+ curveFitRamp, over which the move fades in) from its
+  // curve's ends is moved across the curve to where the band's distances put the curve the field was made from: a
+  // parabola fitted to the feet of the band vertices within this radius (at least curveFitMinSide on either side;
+  // skipped where their root mean square scatter about it exceeds curveFitMaxRms cm or the move curveFitMaxMove cm).
+  // See fitCurveToDistance in the source. 0: off.
+  double curveFitRadius = 2.0;
+  double curveFitEndGuard = 3.0; // cm
+  double curveFitRamp = 2.0;     // cm
+  double curveFitMaxRms = 0.05;  // cm
+  double curveFitMaxMove = 0.5;  // cm
+  int curveFitMinSide = 3;
   JunctionGraphOptions graph;
 };
 
@@ -81,9 +92,10 @@ struct FieldToCurvesStats {
   int terminalTriangles = 0, sleeveTriangles = 0, junctionTriangles = 0;
   int prunedBranches = 0, mergedJunctions = 0, mergedLinks = 0, droppedFragments = 0, boundarySnaps = 0,
       failedPaths = 0, skippedPoints = 0;
-  int freeEnds = 0, fittedFreeEnds = 0; // free ends inside the domain, and those moved to their cap's centre
-  int joinedFreeEnds = 0;               // pairs of free ends closer than freeEndGap joined
-  int removedPanels = 0;                // panels under minPanelArea removed (removeSmallPanels)
+  int freeEnds = 0, fittedFreeEnds = 0;     // free ends inside the domain, and those moved to their cap's centre
+  int joinedFreeEnds = 0;                   // pairs of free ends closer than freeEndGap joined
+  int removedPanels = 0;                    // panels under minPanelArea removed (removeSmallPanels)
+  int fittedPoints = 0, unfittedPoints = 0; // curve points moved by fitCurveToDistance, and those it left alone
   // Wall time of each stage (s): band cut, decimation (with Delaunay flips), chordal axis, boundary snaps and
   // junction relocation, smoothing + resampling + projection to the body, surface paths, junction graph and
   // network clean-up (spurs, bubbles, forks, fragments).
