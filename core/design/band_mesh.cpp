@@ -131,7 +131,8 @@ BandMesh buildBandMesh(const Body& body, const DesignField& field) {
     }
     return vertexIndex[v];
   };
-  const std::vector<double> scale = sideScales(body, field);
+  band.sideScale = sideScales(body, field);
+  const std::vector<double>& scale = band.sideScale;
   auto crossing = [&](int f, int k) {
     const int a = F(f, k), b = F(f, (k + 1) % 3);
     if (crossingIndex[3 * f + k] >= 0) return crossingIndex[3 * f + k];

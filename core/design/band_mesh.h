@@ -26,6 +26,9 @@ struct BandMesh {
   TriMesh mesh;                     // vertex i <-> points[i]
   std::vector<SurfacePoint> points; // where each band vertex lies on the body
   int skippedFaces = 0;             // negative face parts OpenMesh refused (non-manifold); 0 on sane input
+  // Per body vertex next to the zero set: the slope of the field on its side (0: none), by which the crossings divide
+  // the values before interpolating (see sideScales in the source), so that they fall where the distance is deltaD.
+  std::vector<double> sideScale;
 };
 
 BandMesh buildBandMesh(const Body& body, const DesignField& field);

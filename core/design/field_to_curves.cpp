@@ -832,6 +832,15 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
   const int nbe = static_cast<int>(boundaryEdges_.size());
   std::vector<int> edgeInterval(nbe, -1);
   std::vector<SurfacePoint> intervalMiddle;
+  // Each flat end's boundary loop (its edges and their arc lengths) and where along it the flat end starts and ends.
+  struct FlatEnd {
+    std::vector<int> edges;
+    std::vector<double> s; // arc length at each edge's first vertex, and the loop's length last
+    double start = 0.0, end = 0.0;
+    // The arc length of its first and last negative vertex and their distance to the curves (g, read back from d).
+    double firstS = 0.0, firstG = 0.0, lastS = 0.0, lastG = 0.0;
+  };
+  std::vector<FlatEnd> flatEnds;
   {
     std::unordered_map<int, int> edgeFrom; // boundary edge by its first vertex
     for (int e = 0; e < nbe; ++e) edgeFrom[F(boundaryEdges_[e][0], boundaryEdges_[e][1])] = e;
@@ -875,10 +884,18 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
         int i1 = i0;
         while (val(i1 + 1) < 0.0) ++i1;
         auto at = [&](int i) { return s[((i % n) + n) % n] + total * std::floor(static_cast<double>(i) / n); };
-        const double a0 = val(i0 - 1), b0 = val(i0);
-        const double sStart = at(i0 - 1) + len[((i0 - 1) % n + n) % n] * a0 / (a0 - b0);
-        const double a1 = val(i1), b1 = val(i1 + 1);
-        const double sEnd = at(i1) + len[((i1 % n) + n) % n] * a1 / (a1 - b1);
+        // The crossings of the band's edge with the boundary, where the band mesh puts them: each value divided by the
+        // slope of its side (band_mesh.h; the raw values put them next to the positive vertex, up to an edge off).
+        auto crossingAt = [&](int i) {
+          double a = val(i), b = val(i + 1);
+          const int va = edgeV(loop[((i % n) + n) % n], 0), vb = edgeV(loop[(((i + 1) % n) + n) % n], 0);
+          if (band.sideScale[va] > 0.0 && band.sideScale[vb] > 0.0) {
+            a /= band.sideScale[va];
+            b /= band.sideScale[vb];
+          }
+          return at(i) + len[((i % n) + n) % n] * a / (a - b);
+        };
+        const double sStart = crossingAt(i0 - 1), sEnd = crossingAt(i1);
         const int id = static_cast<int>(intervalMiddle.size());
         for (int i = i0 - 1; i <= i1; ++i) edgeInterval[loop[((i % n) + n) % n]] = id;
         double sm = std::fmod(0.5 * (sStart + sEnd), total);
@@ -891,10 +908,42 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
         bary[k] = 1.0 - t;
         bary[(k + 1) % 3] = t;
         intervalMiddle.push_back(SurfacePoint(f, bary));
+        auto distanceAt = [&](int vi) { return options_.field.deltaD * (1.0 + val(vi) / options_.field.dMin); };
+        flatEnds.push_back({loop, s, sStart, sEnd, at(i0), distanceAt(i0), at(i1), distanceAt(i1)});
         off = i1 - first; // continue after the run
       }
     }
   }
+  // The point at arc length sArc (unwrapped) of flat end id's loop.
+  auto flatEndPoint = [&](int id, double sArc) {
+    const FlatEnd& fe = flatEnds[id];
+    const int n = static_cast<int>(fe.edges.size());
+    const double total = fe.s[n];
+    double sm = std::fmod(sArc, total);
+    if (sm < 0.0) sm += total;
+    const int i =
+        std::clamp(static_cast<int>(std::upper_bound(fe.s.begin(), fe.s.end(), sm) - fe.s.begin()) - 1, 0, n - 1);
+    const double len = fe.s[i + 1] - fe.s[i];
+    const double t = len > 0.0 ? std::clamp((sm - fe.s[i]) / len, 0.0, 1.0) : 0.0;
+    const auto& [f, k] = boundaryEdges_[fe.edges[i]];
+    Eigen::Vector3d bary = Eigen::Vector3d::Zero();
+    bary[k] = 1.0 - t;
+    bary[(k + 1) % 3] = t;
+    return SurfacePoint(f, bary);
+  };
+  // Where on flat end id a curve arriving along `arrival` (unit, towards the boundary) ends. Its band reaches deltaD
+  // beyond its end on the side it runs towards (there the nearest point of the curve is its end) and deltaD /
+  // sin(theta) back on the other (theta the angle between curve and boundary; more where the curve bends), so the
+  // middle is where it ends only when it meets the boundary square on. On the forward side every band vertex of the
+  // boundary is as far from the end as its distance g says: the end is g back from the flat end's last vertex there.
+  auto flatEndTarget = [&](int id, const Eigen::Vector3d& arrival) {
+    const FlatEnd& fe = flatEnds[id];
+    if (!options_.flatEndForward || !arrival.allFinite()) return intervalMiddle[id];
+    const Eigen::Vector3d along = body_.position(flatEndPoint(id, fe.end)) - body_.position(flatEndPoint(id, fe.start));
+    const double sEnd = arrival.dot(along) >= 0.0 ? fe.lastS - fe.lastG : fe.firstS + fe.firstG;
+    if (!(sEnd > fe.start && sEnd < fe.end)) return intervalMiddle[id];
+    return flatEndPoint(id, sEnd);
+  };
   auto boundaryEdgeOf = [&](const SurfacePoint& p) {
     for (int k = 0; k < 3; ++k) {
       if (p.bary[(k + 2) % 3] != 0.0) continue;
@@ -947,10 +996,10 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
     AxisCurve& c = *snaps[i].curve;
     const int end = snaps[i].end;
     const int id = snaps[i].interval;
-    const SurfacePoint bp = id >= 0 && closestSnap[id] == i ? intervalMiddle[id] : snaps[i].point;
+    SurfacePoint bp = id >= 0 && closestSnap[id] == i ? intervalMiddle[id] : snaps[i].point;
     {
       ++st.boundarySnaps;
-      const Eigen::Vector3d pos = body_.position(bp);
+      Eigen::Vector3d pos = body_.position(bp);
       if (id >= 0 && closestSnap[id] == i) {
         // The axis bends towards the corner of the flat end where it stops: its last points (within 2.5 times
         // the terminal's distance from the middle) go, so the curve runs straight into the middle. Left in, the
@@ -965,6 +1014,19 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
           c.points.pop_back();
           c.exact.pop_back();
         }
+        // The direction the curve arrives from: its axis over the 3 cm before the points kept.
+        const Eigen::Vector3d last = c.points.back();
+        Eigen::Vector3d from = c.points.front();
+        double arc = 0.0;
+        for (size_t k = c.points.size() - 1; k > 0; --k) {
+          arc += (c.points[k] - c.points[k - 1]).norm();
+          if (arc >= 3.0) {
+            from = c.points[k - 1];
+            break;
+          }
+        }
+        bp = flatEndTarget(id, (last - from).normalized());
+        pos = body_.position(bp);
         if (end == 0) {
           std::reverse(c.points.begin(), c.points.end());
           std::reverse(c.exact.begin(), c.exact.end());

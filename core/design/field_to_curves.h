@@ -32,7 +32,12 @@ struct FieldToCurvesOptions {
   // flat end where it stops, over about a band width. The floor makes the result insensitive to the factor (the
   // factor alone passed only in 2.25-3; with the floor 0-4 give the same curves within noise, see the tests).
   double flatEndTrim = 2.5;
-  double flatEndTrimMin = 3.0;    // cm
+  double flatEndTrimMin = 3.0; // cm
+  // The end goes where the distances of the flat end's vertices on the side the curve runs towards put it (there the
+  // nearest point of the curve is its end), rather than to the flat end's middle: where a curve meets the boundary at
+  // theta the middle is (1 / sin(theta) - 1) deltaD / 2 behind its end (on a grid a 25 degree end slid 0.2-1 cm a
+  // trip). false: the middle.
+  bool flatEndForward = true;
   double minFragmentLength = 5.0; // cm: free curves and closed loops shorter than this are noise
   // cm^2: panels smaller than this are removed from the field before its band is cut (removeSmallPanels: filled
   // into the band, so the curves around meet in one junction; or, alone in a free loop, with the loop). Patch

@@ -151,6 +151,48 @@ TEST(FieldToCurves, SeamsRunningIntoTheBoundaryEndOnIt) {
   EXPECT_LT(r.hausdorff, 1.0); // measured 0.8 cm: the cuff ends are snapped to the closest boundary point
 }
 
+// A straight seam meeting the domain boundary at a shallow angle: its band's flat end on the boundary runs from
+// delta_d / sin(theta) behind the seam's end (the acute side) to delta_d ahead of it (the obtuse side, where the
+// nearest point of the seam is its end), so the middle of the flat end is not where the seam ends. A line across a
+// flat 30 x 30 cm grid (1 cm cells) from its edge z = 0 (x = 8.13) at 25 and 40 degrees to the edge x = 30 (at 65 and
+// 50 degrees): over ten round trips both ends stay where they were (measured: within 0.001 cm) and the line stays
+// straight. Ended at the middle of the flat end (flatEndForward false) the 25 degree end slid 0.5 cm in 3 trips.
+TEST(FieldToCurves, ShallowBoundaryEndsStayWhereTheyAre) {
+  const Body g = makeGrid(30, 30, 1.0);
+  const HeatGeodesicSolver solver(g, designFieldHeatOptions());
+  FieldToCurvesOptions middle;
+  middle.flatEndForward = false;
+  const FieldToCurves toCurves(g), toMiddle(g, middle);
+  for (const double deg : {25.0, 40.0}) {
+    const double a = deg * M_PI / 180.0;
+    const Eigen::Vector3d n(-std::sin(a), 0.0, std::cos(a)), start(8.13, 0.0, 0.0);
+    const CurveNetwork original = CurveNetwork::fromPolylines(g, test::section(g, n, n.dot(start)));
+    ASSERT_EQ(original.count(CurveNodeKind::Boundary), 2) << deg;
+    // The largest distance of an end of `net` from the nearest original end.
+    auto endOffset = [&](const CurveNetwork& net) {
+      double worst = 0.0;
+      for (const auto& node : net.nodes) {
+        double nearest = std::numeric_limits<double>::infinity();
+        for (const auto& e : original.nodes) nearest = std::min(nearest, (node.position - e.position).norm());
+        worst = std::max(worst, nearest);
+      }
+      return worst;
+    };
+    CurveNetwork cur = original;
+    for (int trip = 1; trip <= 10; ++trip) {
+      cur = toCurves(curvesToField(solver, cur));
+      ASSERT_EQ(cur.numCurves(), 1) << deg << " degrees, trip " << trip;
+      ASSERT_EQ(cur.count(CurveNodeKind::Boundary), 2) << deg << " degrees, trip " << trip;
+      EXPECT_LT(endOffset(cur), 0.05) << deg << " degrees, trip " << trip;
+    }
+    EXPECT_LT(hausdorffDistance(g, original, cur), 0.2) << deg; // measured 0.02 (25 degrees) and 0.14
+    if (deg > 30.0) continue;
+    cur = original;
+    for (int trip = 1; trip <= 3; ++trip) cur = toMiddle(curvesToField(solver, cur));
+    EXPECT_GT(endOffset(cur), 0.3) << deg;
+  }
+}
+
 TEST(FieldToCurves, NoiseGivesNoCrashAndNoDanglingFragments) {
   const Body s = makeSphere(10.0, 0.6);
   const FieldToCurves toCurves(s);
