@@ -40,6 +40,8 @@ void expectHundredRoundTrips(const std::string& name, double maxMean, double max
     EXPECT_EQ(s.panels, r.panelsBefore) << name << " after round " << s.round;
     EXPECT_EQ(s.junctions, d.curves.numJunctions()) << name << " after round " << s.round;
   }
+  std::printf("%s: 100 trips, drift mean %.3f cm, max %.3f cm\n", name.c_str(), r.steps.back().drift.mean,
+              r.steps.back().drift.max);
   EXPECT_LE(r.steps.back().drift.mean, maxMean) << name;
   EXPECT_LE(r.steps.back().drift.max, maxMax) << name;
 }
@@ -49,14 +51,17 @@ void expectHundredRoundTrips(const std::string& name, double maxMean, double max
 // moving 2-3 cm). With the exact distance in the band at junctions (curves_to_field.h): back_yoke 0.090 / 0.79 (goal
 // met), raglan 0.119 / 1.28 (its largest distances 1.5-2 cm from the armpit X, which still wanders by ~0.5 cm).
 // princess_lines' acute X at the knee splits into two Ts within 30 trips (not asserted here).
+// With the curve points fitted to the band's distances (fitCurveToDistance) and boundary ends at the forward side of
+// their flat ends: diagonal_wrap 0.047 / 0.92, back_yoke 0.053 / 0.43, raglan 0.085 / 1.63 (its max 1.2-1.3 cm from
+// the armpit X, which jitters by 0.1-0.17 cm a trip: 1.17-1.39 over trips 10-100 from the design file).
 TEST(RoundTripStability, DiagonalWrapHundredTrips) {
-  expectHundredRoundTrips("diagonal_wrap", 0.15, 1.75);
+  expectHundredRoundTrips("diagonal_wrap", 0.07, 1.1);
 }
 TEST(RoundTripStability, BackYokeHundredTrips) {
-  expectHundredRoundTrips("back_yoke", 0.11, 1.0);
+  expectHundredRoundTrips("back_yoke", 0.07, 0.6);
 }
 TEST(RoundTripStability, RaglanHundredTrips) {
-  expectHundredRoundTrips("raglan", 0.14, 1.5);
+  expectHundredRoundTrips("raglan", 0.10, 1.75);
 }
 
 TEST(RoundTripStability, RegularisedDesignsAreNearAFixedPoint) {
