@@ -148,7 +148,7 @@ TEST(FieldToCurves, SeamsRunningIntoTheBoundaryEndOnIt) {
   EXPECT_EQ(r.curves.numTerminals(), 0);
   EXPECT_EQ(r.panelsBefore, 4);
   EXPECT_EQ(r.panelsAfter, 4);
-  EXPECT_LT(r.hausdorff, 1.0); // measured 0.8 cm: the cuff ends are snapped to the closest boundary point
+  EXPECT_LT(r.hausdorff, 0.1); // measured 0.005 cm (the ends where their flat ends put them, the curves fitted)
 }
 
 // A straight seam meeting the domain boundary at a shallow angle: its band's flat end on the boundary runs from
