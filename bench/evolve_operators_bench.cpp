@@ -4,7 +4,9 @@
 // ("regularise" stages) and in its curves -> field trials (curve removal), per stage in ms.
 #include "core/design/exemplars.h"
 #include "core/evolve/mutation.h"
+#include "core/evolve/regularize.h"
 #include "core/evolve/symmetrize.h"
+#include "core/util/cpu_timer.h"
 
 #include <benchmark/benchmark.h>
 
@@ -58,6 +60,31 @@ void BM_FieldToCurves(benchmark::State& state) {
   state.SetLabel(d.name);
   const DesignField field = f.ws->converter().toField(d.curves);
   for (auto _ : state) benchmark::DoNotOptimize(f.ws->converter().toCurves(field));
+}
+
+// regularize() as every operator calls it on its field (here an exemplar's own field: one pass, no open curves):
+// field -> curves, closing the network, curves -> field and the panels of the result. The issue-11 goal is 40 ms
+// on one core; counters: its two halves (ms, wall), the passes made and the thread's CPU time.
+void BM_Regularize(benchmark::State& state) {
+  Fixture& f = fixture();
+  const Design& d = f.designs[static_cast<size_t>(state.range(0))];
+  state.SetLabel(d.name);
+  const DesignField field = f.ws->converter().toField(d.curves);
+  double toCurves = 0.0, toField = 0.0, passes = 0.0, cpu = 0.0;
+  for (auto _ : state) {
+    const double c0 = threadCpuSeconds();
+    const Regularized r = regularize(*f.ws, field);
+    cpu += threadCpuSeconds() - c0;
+    toCurves += r.toCurvesSeconds;
+    toField += r.toFieldSeconds;
+    passes += r.passes;
+    benchmark::DoNotOptimize(r.panels);
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["toCurves_ms"] = 1000.0 * toCurves / n;
+  state.counters["toField_ms"] = 1000.0 * toField / n;
+  state.counters["passes"] = passes / n;
+  state.counters["cpu_ms"] = 1000.0 * cpu / n; // this thread's CPU time: what the goal counts, whatever the load
 }
 
 // Full mutation (erosion + regularisation, curve removal + regularisation); seeds 1, 2, ... one per iteration.
@@ -115,6 +142,7 @@ void designArgs(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_CurvesToField)->Apply(designArgs)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FieldToCurves)->Apply(designArgs)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Regularize)->DenseRange(0, 9)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Mutate)->Apply(designArgs)->Iterations(4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MutateErosionOnly)->Apply(designArgs)->Iterations(4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Symmetrize)->Apply(designArgs)->Iterations(4)->Unit(benchmark::kMillisecond);

@@ -35,13 +35,20 @@ int cmdConvert(const cli::Args& args) {
   app->add_option("-o,--output", out, "write the design after the last round trip (curves and field; one design)");
   FieldToCurvesOptions toCurves;
   bool custom = false, fitness = false;
+  auto shortNumber = [](double x) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", x);
+    return std::string(text);
+  };
   app->add_option_function<int>(
          "--smoothing", [&](int n) { toCurves.smoothingIterations = n, custom = true; },
-         "field -> curves: Laplacian passes over the chordal axis (default 3)")
+         "field -> curves: Laplacian passes over the chordal axis (default " +
+             std::to_string(toCurves.smoothingIterations) + ")")
       ->check(CLI::NonNegativeNumber);
   app->add_option_function<double>(
          "--resample", [&](double cm) { toCurves.resampleSpacing = cm, custom = true; },
-         "field -> curves: resampling spacing of the smoothed axis, cm (default 0.5)")
+         "field -> curves: resampling spacing of the smoothed axis, cm (default " +
+             shortNumber(toCurves.resampleSpacing) + ")")
       ->check(CLI::NonNegativeNumber);
   app->add_flag("--fitness", fitness, "print F (default streamlines) of the original and of the last round trip");
   cli::addSurfaceOptions(*app, surfaceArgs);

@@ -3,40 +3,37 @@
 #include "core/util/error.h"
 
 #include <algorithm>
-#include <numeric>
 #include <string>
 #include <utility>
 
 namespace stylevo {
-namespace {
-
-int findRoot(std::vector<int>& parent, int x) {
-  while (parent[x] != x) x = parent[x] = parent[parent[x]];
-  return x;
-}
-
-} // namespace
 
 int positiveComponents(const Body& body, const DesignField& field, Eigen::VectorXi& labels) {
+  // Flood fill over the edges, read from the cotan Laplacian's sparsity: every mesh edge is a stored entry of it
+  // (setFromTriplets keeps explicit zeros), and each vertex's neighbours are contiguous there, where a union-find over
+  // the faces' half-edges visited every edge twice in face order (1-2 ms on the default body, three times per
+  // regularisation). A component's label is the order of its lowest vertex, as before.
   const int nv = body.numVertices();
-  std::vector<int> parent(nv);
-  std::iota(parent.begin(), parent.end(), 0);
-  const auto& F = body.faces();
-  const auto& adj = body.faceAdjacency();
-  for (int f = 0; f < body.numFaces(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      const int a = F(f, k), b = F(f, (k + 1) % 3);
-      if (a > b && adj(f, k) >= 0) continue; // an interior edge once: seen from the face across
-      if (field[a] > 0.0 && field[b] > 0.0) parent[findRoot(parent, a)] = findRoot(parent, b);
-    }
+  const SparseMatrix& L = body.cotanLaplacian();
   labels = Eigen::VectorXi::Constant(nv, -1);
-  std::vector<int> rootLabel(nv, -1);
+  std::vector<int> stack;
   int count = 0;
-  for (int v = 0; v < nv; ++v) {
-    if (!(field[v] > 0.0)) continue;
-    const int r = findRoot(parent, v);
-    if (rootLabel[r] < 0) rootLabel[r] = count++;
-    labels[v] = rootLabel[r];
+  for (int s = 0; s < nv; ++s) {
+    if (labels[s] >= 0 || !(field[s] > 0.0)) continue;
+    labels[s] = count;
+    stack.push_back(s);
+    while (!stack.empty()) {
+      const int v = stack.back();
+      stack.pop_back();
+      for (SparseMatrix::InnerIterator it(L, v); it; ++it) {
+        const int u = static_cast<int>(it.index());
+        if (labels[u] < 0 && field[u] > 0.0) {
+          labels[u] = count;
+          stack.push_back(u);
+        }
+      }
+    }
+    ++count;
   }
   return count;
 }
