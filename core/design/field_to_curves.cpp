@@ -9,7 +9,9 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -538,7 +540,7 @@ void smoothQuadratic(AxisCurve& c, double halfWidth) {
   if (closed) p[n - 1] = p[0];
 }
 
-void resample(AxisCurve& c, double spacing, bool compensateChords) {
+void resample(AxisCurve& c, double spacing) {
   const auto& p = c.points;
   const int n = static_cast<int>(p.size());
   if (n < 2 || spacing <= 0.0) return;
@@ -561,26 +563,194 @@ void resample(AxisCurve& c, double spacing, bool compensateChords) {
   }
   q.push_back(p.back());
   ex.push_back(c.exact.back());
-  // The points are joined by surface paths, chords of the curve between them that lie inside its bend by 2/3 of
-  // their sagitta r^2 kappa / 8 on average: moved outwards by r^2 kappa / 12 (kappa from the new points' second
-  // difference), the chords run on the curve on average, so the next round trip finds the curve where it was rather
-  // than cut inwards (a flow that never stops).
-  if (compensateChords && q.size() >= 3) {
-    const bool closed = c.closed() && (q.front() - q.back()).norm() < 1e-9;
-    const int m = static_cast<int>(q.size());
-    std::vector<Eigen::Vector3d> r = q;
-    for (int i = closed ? 0 : 1; i < m - 1; ++i) {
-      const Eigen::Vector3d& prev = q[i > 0 ? i - 1 : m - 2];
-      const Eigen::Vector3d& next = q[i + 1];
-      r[i] = q[i] - (prev + next - 2.0 * q[i]) / 12.0;
-    }
-    if (closed) r[m - 1] = r[0];
-    q = std::move(r);
-  }
   c.points = std::move(q);
   c.exact = std::move(ex);
 }
 
+// The points are joined by surface paths, chords of the curve between them that lie inside its bend by 2/3 of their
+// sagitta r^2 kappa / 8 on average: moved outwards by r^2 kappa / 12 (kappa from the points' second difference), the
+// chords run on the curve on average, so the next round trip finds the curve where it was rather than cut inwards (a
+// flow that never stops). The ends (and the closing point of a closed curve) stay.
+void compensateChords(AxisCurve& c) {
+  auto& q = c.points;
+  if (q.size() < 3) return;
+  const bool closed = c.closed() && (q.front() - q.back()).norm() < 1e-9;
+  const int m = static_cast<int>(q.size());
+  std::vector<Eigen::Vector3d> r = q;
+  for (int i = closed ? 0 : 1; i < m - 1; ++i) {
+    const Eigen::Vector3d& prev = q[i > 0 ? i - 1 : m - 2];
+    const Eigen::Vector3d& next = q[i + 1];
+    r[i] = q[i] - (prev + next - 2.0 * q[i]) / 12.0;
+  }
+  if (closed) r[m - 1] = r[0];
+  q = std::move(r);
+}
+
+// Band vertices (their positions and the distance g to the curves the field was made from, read back from d), in a
+// hash grid of cells `cell` cm wide, for the radius queries of fitCurveToDistance.
+class BandDistance {
+public:
+  BandDistance(const Body& body, const DesignField& field, const DesignFieldOptions& o, double cell) : cell_(cell) {
+    for (int v = 0; v < static_cast<int>(field.size()); ++v) {
+      if (!(field[v] < 0.0)) continue;
+      const Eigen::Vector3d p = body.positions().row(v).transpose();
+      const int i = static_cast<int>(pos_.size());
+      pos_.push_back(p);
+      dist_.push_back(o.deltaD * (1.0 + field[v] / o.dMin));
+      cells_[key(p)].push_back(i);
+    }
+  }
+  // Calls f(position, distance) for every band vertex within r (<= cell) of q.
+  template <class F>
+  void within(const Eigen::Vector3d& q, double r, F&& f) const {
+    const Eigen::Vector3i c = index(q);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const auto it = cells_.find(pack(c + Eigen::Vector3i(dx, dy, dz)));
+          if (it == cells_.end()) continue;
+          for (int i : it->second)
+            if ((pos_[i] - q).squaredNorm() < r * r) f(pos_[i], dist_[i]);
+        }
+  }
+
+private:
+  Eigen::Vector3i index(const Eigen::Vector3d& p) const {
+    return Eigen::Vector3i(static_cast<int>(std::floor(p.x() / cell_)), static_cast<int>(std::floor(p.y() / cell_)),
+                           static_cast<int>(std::floor(p.z() / cell_)));
+  }
+  static std::int64_t pack(const Eigen::Vector3i& c) {
+    return ((static_cast<std::int64_t>(c.x()) & 0x1fffff) << 42) |
+           ((static_cast<std::int64_t>(c.y()) & 0x1fffff) << 21) | (static_cast<std::int64_t>(c.z()) & 0x1fffff);
+  }
+  std::int64_t key(const Eigen::Vector3d& p) const { return pack(index(p)); }
+  double cell_;
+  std::vector<Eigen::Vector3d> pos_;
+  std::vector<double> dist_;
+  std::unordered_map<std::int64_t, std::vector<int>> cells_;
+};
+
+// Moves every point of a curve (at least endGuard cm of arc length from its ends: junctions, boundary and free ends
+// have their own fits) across the curve to where the distances the band holds put the curve the field was made from.
+// In the band g is the exact distance to those curves (curves_to_field.h), so each band vertex v within `radius` of
+// the point, g_v from the curve, has its foot on the curve g_v away from v across it: a parabola fitted (least
+// squares, tricube weights along the curve) to the feet of the vertices on both sides gives the curve's place at the
+// point. The quadratic smoothing before it (3 cm half-width, wide enough to remove the chordal axis' zigzag) is
+// biased where a curve is not a parabola over 6 cm (~h^4 times its fourth derivative a trip: contrast_sides' side
+// curves, with bends a few cm long, rose by 1 cm in 100 trips); the fit of the exact distances has no zigzag to
+// remove and works over a smaller window. A point is left where it is when its window holds fewer than minSide
+// feet on either side, the feet scatter about the parabola by more than maxRms (a field not made from curves, a
+// second curve within radius) or the move is larger than maxMove. The move fades in over `ramp` cm past endGuard.
+struct CurveFitStats {
+  int fitted = 0, skipped = 0;
+};
+void fitCurveToDistance(AxisCurve& c, const BandDistance& band, double radius, double endGuard, double ramp,
+                        double maxRms, double maxMove, int minSide,
+                        const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& normalAt, CurveFitStats& st) {
+  auto& p = c.points;
+  const int n = static_cast<int>(p.size());
+  if (n < 3) return;
+  const bool closed = c.closed() && (p.front() - p.back()).norm() < 1e-9;
+  std::vector<double> s(n, 0.0);
+  for (int i = 1; i < n; ++i) s[i] = s[i - 1] + (p[i] - p[i - 1]).norm();
+  const double total = s.back();
+  std::vector<Eigen::Vector3d> q = p;
+  for (int i = closed ? 0 : 1; i < n - 1; ++i) {
+    if (c.exact[i]) continue;
+    double fade = 1.0;
+    if (!closed) {
+      const double fromEnd = std::min(s[i], total - s[i]);
+      if (fromEnd <= endGuard) continue;
+      fade = ramp > 0.0 ? std::min(1.0, (fromEnd - endGuard) / ramp) : 1.0;
+    }
+    const Eigen::Vector3d& x0 = p[i];
+    const Eigen::Vector3d nrm = normalAt(x0);
+    const Eigen::Vector3d& prev = p[i > 0 ? i - 1 : n - 2];
+    const Eigen::Vector3d& next = p[i + 1];
+    Eigen::Vector3d t = next - prev;
+    t -= t.dot(nrm) * nrm;
+    if (!(t.norm() > 1e-9)) continue;
+    t.normalize();
+    const Eigen::Vector3d m = nrm.cross(t).normalized();
+    struct Sample {
+      double x, y, g, w;
+    };
+    std::vector<Sample> samples;
+    band.within(x0, radius, [&](const Eigen::Vector3d& v, double g) {
+      const Eigen::Vector3d d = v - x0;
+      const double x = t.dot(d), y = m.dot(d);
+      const double r = std::abs(x) / radius;
+      if (r >= 1.0) return;
+      double w = 1.0 - r * r * r;
+      samples.push_back({x, y, g, w * w * w});
+    });
+    double coef[3] = {0.0, 0.0, 0.0}; // f(x) = coef[0] + coef[1] x + coef[2] x^2
+    bool ok = false;
+    double rms = 0.0;
+    for (int iter = 0; iter < 4; ++iter) {
+      double a[3][3] = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}}, b[3] = {0.0, 0.0, 0.0};
+      int side[2] = {0, 0};
+      std::vector<std::array<double, 3>> feet; // x, y, w
+      for (const Sample& sm : samples) {
+        const double e = sm.y - (coef[0] + coef[1] * sm.x + coef[2] * sm.x * sm.x);
+        // The side of the curve a vertex is on is ambiguous close to it (the first estimate is the smoothed axis);
+        // once fitted, vertices whose distance disagrees with the parabola's (another curve nearby) are left out.
+        if (iter == 0 && std::abs(e) < 0.15) continue;
+        const double sg = e >= 0.0 ? 1.0 : -1.0;
+        const double slope = coef[1] + 2.0 * coef[2] * sm.x;
+        const double len = std::sqrt(1.0 + slope * slope);
+        const double fx = sm.x + sg * sm.g * slope / len, fy = sm.y - sg * sm.g / len;
+        if (iter >= 2 && std::abs(fy - (coef[0] + coef[1] * fx + coef[2] * fx * fx)) > 4.0 * maxRms) continue;
+        ++side[e >= 0.0];
+        feet.push_back({fx, fy, sm.w});
+      }
+      if (side[0] < minSide || side[1] < minSide) {
+        ok = false;
+        break;
+      }
+      for (const auto& [fx, fy, w] : feet) {
+        const double basis[3] = {1.0, fx, fx * fx};
+        for (int k = 0; k < 3; ++k) {
+          for (int l = 0; l < 3; ++l) a[k][l] += w * basis[k] * basis[l];
+          b[k] += w * basis[k] * fy;
+        }
+      }
+      Eigen::Matrix3d A;
+      Eigen::Vector3d B;
+      for (int k = 0; k < 3; ++k) {
+        B[k] = b[k];
+        for (int l = 0; l < 3; ++l) A(k, l) = a[k][l];
+      }
+      Eigen::LDLT<Eigen::Matrix3d> ldlt(A);
+      if (ldlt.info() != Eigen::Success || !ldlt.isPositive() || !(std::abs(A.determinant()) > 1e-12 * A.trace())) {
+        ok = false;
+        break;
+      }
+      const Eigen::Vector3d sol = ldlt.solve(B);
+      if (!sol.allFinite()) {
+        ok = false;
+        break;
+      }
+      for (int k = 0; k < 3; ++k) coef[k] = sol[k];
+      double sw = 0.0, se = 0.0;
+      for (const auto& [fx, fy, w] : feet) {
+        const double e = fy - (coef[0] + coef[1] * fx + coef[2] * fx * fx);
+        sw += w;
+        se += w * e * e;
+      }
+      rms = sw > 0.0 ? std::sqrt(se / sw) : 0.0;
+      ok = true;
+    }
+    if (!ok || rms > maxRms || std::abs(coef[0]) > maxMove) {
+      ++st.skipped;
+      continue;
+    }
+    q[i] = x0 + fade * coef[0] * m;
+    ++st.fitted;
+  }
+  if (closed) q[n - 1] = q[0];
+  p = std::move(q);
+}
 } // namespace
 
 FieldToCurves::FieldToCurves(const Body& body, FieldToCurvesOptions options)
@@ -662,6 +832,15 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
   const int nbe = static_cast<int>(boundaryEdges_.size());
   std::vector<int> edgeInterval(nbe, -1);
   std::vector<SurfacePoint> intervalMiddle;
+  // Each flat end's boundary loop (its edges and their arc lengths) and where along it the flat end starts and ends.
+  struct FlatEnd {
+    std::vector<int> edges;
+    std::vector<double> s; // arc length at each edge's first vertex, and the loop's length last
+    double start = 0.0, end = 0.0;
+    // The arc length of its first and last negative vertex and their distance to the curves (g, read back from d).
+    double firstS = 0.0, firstG = 0.0, lastS = 0.0, lastG = 0.0;
+  };
+  std::vector<FlatEnd> flatEnds;
   {
     std::unordered_map<int, int> edgeFrom; // boundary edge by its first vertex
     for (int e = 0; e < nbe; ++e) edgeFrom[F(boundaryEdges_[e][0], boundaryEdges_[e][1])] = e;
@@ -705,10 +884,18 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
         int i1 = i0;
         while (val(i1 + 1) < 0.0) ++i1;
         auto at = [&](int i) { return s[((i % n) + n) % n] + total * std::floor(static_cast<double>(i) / n); };
-        const double a0 = val(i0 - 1), b0 = val(i0);
-        const double sStart = at(i0 - 1) + len[((i0 - 1) % n + n) % n] * a0 / (a0 - b0);
-        const double a1 = val(i1), b1 = val(i1 + 1);
-        const double sEnd = at(i1) + len[((i1 % n) + n) % n] * a1 / (a1 - b1);
+        // The crossings of the band's edge with the boundary, where the band mesh puts them: each value divided by the
+        // slope of its side (band_mesh.h; the raw values put them next to the positive vertex, up to an edge off).
+        auto crossingAt = [&](int i) {
+          double a = val(i), b = val(i + 1);
+          const int va = edgeV(loop[((i % n) + n) % n], 0), vb = edgeV(loop[(((i + 1) % n) + n) % n], 0);
+          if (band.sideScale[va] > 0.0 && band.sideScale[vb] > 0.0) {
+            a /= band.sideScale[va];
+            b /= band.sideScale[vb];
+          }
+          return at(i) + len[((i % n) + n) % n] * a / (a - b);
+        };
+        const double sStart = crossingAt(i0 - 1), sEnd = crossingAt(i1);
         const int id = static_cast<int>(intervalMiddle.size());
         for (int i = i0 - 1; i <= i1; ++i) edgeInterval[loop[((i % n) + n) % n]] = id;
         double sm = std::fmod(0.5 * (sStart + sEnd), total);
@@ -721,10 +908,42 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
         bary[k] = 1.0 - t;
         bary[(k + 1) % 3] = t;
         intervalMiddle.push_back(SurfacePoint(f, bary));
+        auto distanceAt = [&](int vi) { return options_.field.deltaD * (1.0 + val(vi) / options_.field.dMin); };
+        flatEnds.push_back({loop, s, sStart, sEnd, at(i0), distanceAt(i0), at(i1), distanceAt(i1)});
         off = i1 - first; // continue after the run
       }
     }
   }
+  // The point at arc length sArc (unwrapped) of flat end id's loop.
+  auto flatEndPoint = [&](int id, double sArc) {
+    const FlatEnd& fe = flatEnds[id];
+    const int n = static_cast<int>(fe.edges.size());
+    const double total = fe.s[n];
+    double sm = std::fmod(sArc, total);
+    if (sm < 0.0) sm += total;
+    const int i =
+        std::clamp(static_cast<int>(std::upper_bound(fe.s.begin(), fe.s.end(), sm) - fe.s.begin()) - 1, 0, n - 1);
+    const double len = fe.s[i + 1] - fe.s[i];
+    const double t = len > 0.0 ? std::clamp((sm - fe.s[i]) / len, 0.0, 1.0) : 0.0;
+    const auto& [f, k] = boundaryEdges_[fe.edges[i]];
+    Eigen::Vector3d bary = Eigen::Vector3d::Zero();
+    bary[k] = 1.0 - t;
+    bary[(k + 1) % 3] = t;
+    return SurfacePoint(f, bary);
+  };
+  // Where on flat end id a curve arriving along `arrival` (unit, towards the boundary) ends. Its band reaches deltaD
+  // beyond its end on the side it runs towards (there the nearest point of the curve is its end) and deltaD /
+  // sin(theta) back on the other (theta the angle between curve and boundary; more where the curve bends), so the
+  // middle is where it ends only when it meets the boundary square on. On the forward side every band vertex of the
+  // boundary is as far from the end as its distance g says: the end is g back from the flat end's last vertex there.
+  auto flatEndTarget = [&](int id, const Eigen::Vector3d& arrival) {
+    const FlatEnd& fe = flatEnds[id];
+    if (!options_.flatEndForward || !arrival.allFinite()) return intervalMiddle[id];
+    const Eigen::Vector3d along = body_.position(flatEndPoint(id, fe.end)) - body_.position(flatEndPoint(id, fe.start));
+    const double sEnd = arrival.dot(along) >= 0.0 ? fe.lastS - fe.lastG : fe.firstS + fe.firstG;
+    if (!(sEnd > fe.start && sEnd < fe.end)) return intervalMiddle[id];
+    return flatEndPoint(id, sEnd);
+  };
   auto boundaryEdgeOf = [&](const SurfacePoint& p) {
     for (int k = 0; k < 3; ++k) {
       if (p.bary[(k + 2) % 3] != 0.0) continue;
@@ -777,10 +996,10 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
     AxisCurve& c = *snaps[i].curve;
     const int end = snaps[i].end;
     const int id = snaps[i].interval;
-    const SurfacePoint bp = id >= 0 && closestSnap[id] == i ? intervalMiddle[id] : snaps[i].point;
+    SurfacePoint bp = id >= 0 && closestSnap[id] == i ? intervalMiddle[id] : snaps[i].point;
     {
       ++st.boundarySnaps;
-      const Eigen::Vector3d pos = body_.position(bp);
+      Eigen::Vector3d pos = body_.position(bp);
       if (id >= 0 && closestSnap[id] == i) {
         // The axis bends towards the corner of the flat end where it stops: its last points (within 2.5 times
         // the terminal's distance from the middle) go, so the curve runs straight into the middle. Left in, the
@@ -795,6 +1014,19 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
           c.points.pop_back();
           c.exact.pop_back();
         }
+        // The direction the curve arrives from: its axis over the 3 cm before the points kept.
+        const Eigen::Vector3d last = c.points.back();
+        Eigen::Vector3d from = c.points.front();
+        double arc = 0.0;
+        for (size_t k = c.points.size() - 1; k > 0; --k) {
+          arc += (c.points[k] - c.points[k - 1]).norm();
+          if (arc >= 3.0) {
+            from = c.points[k - 1];
+            break;
+          }
+        }
+        bp = flatEndTarget(id, (last - from).normalized());
+        pos = body_.position(bp);
         if (end == 0) {
           std::reverse(c.points.begin(), c.points.end());
           std::reverse(c.exact.begin(), c.exact.end());
@@ -926,11 +1158,23 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
   st.seconds.snaps = lap.lap();
 
   std::vector<SurfacePolyline> polylines;
+  std::optional<BandDistance> bandDistance;
+  if (options_.curveFitRadius > 0.0) bandDistance.emplace(body_, field, options_.field, options_.curveFitRadius);
+  CurveFitStats fitStats;
   for (auto& c : curves) {
     CpuLap curveLap;
     smooth(c, options_.smoothingIterations, options_.smoothingWeight);
     smoothQuadratic(c, options_.smoothingHalfWidth);
-    resample(c, options_.resampleSpacing, options_.compensateChords);
+    resample(c, options_.resampleSpacing);
+    if (bandDistance)
+      fitCurveToDistance(
+          c, *bandDistance, options_.curveFitRadius, options_.curveFitEndGuard, options_.curveFitRamp,
+          options_.curveFitMaxRms, options_.curveFitMaxMove, options_.curveFitMinSide,
+          [&](const Eigen::Vector3d& q) {
+            return Eigen::Vector3d(body_.faceNormals().row(bvh_->closestPoint(q).point.face).transpose());
+          },
+          fitStats);
+    if (options_.compensateChords && options_.resampleSpacing > 0.0) compensateChords(c);
     std::vector<SurfacePoint> sp(c.points.size());
     for (size_t i = 0; i < c.points.size(); ++i) {
       if (c.exact[i]) {
@@ -989,6 +1233,8 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
   }
   lap.lap();
 
+  st.fittedPoints = fitStats.fitted;
+  st.unfittedPoints = fitStats.skipped;
   CurveNetwork net = CurveNetwork::fromPolylines(body_, polylines, options_.graph);
   // Spurs left on the projected network (a terminal curve shorter than spurLength hanging off a junction,
   // e.g. at the corner of a band's flat end at a cuff or in the fold of an armpit) are removed, repeatedly;
