@@ -152,8 +152,8 @@ TEST(WorkSurface, CoarseMeshesAreRemeshedToTheBandScaleUnlessKept) {
 // proportions; on the T-poses back_yoke's yoke ran along the arms; on the real bodies raglan's loop zig-zagged across
 // the side seam in the armpit's crease: exemplars.cpp.) Raglan's and back_yoke's networks have the default body's 13
 // and 12 curves on every body (the yoke ends on both top-arm seams; on the real T-pose it ran to the cuffs: 10). On the
-// 5 cm body one round trip of raglan drifts no more than on the default body (within 0.03 cm; measured 0.022 against
-// 0.018). The male variants are made from the default body itself (the male preset).
+// 5 cm body one round trip of raglan drifts no more than on the default body (within 0.03 cm; measured 0.015 against
+// 0.013). The male variants are made from the default body itself (the male preset).
 TEST(WorkSurface, LoadedBodiesGetTheDefaultBodysStreamlinesAndExemplars) {
   const WorkSurface& ref = defaultSurface();
   // Panels of at least 10 cm^2, as the exemplar round-trip tests count them (spiral_legs' 4-5 cm^2 slivers at the
