@@ -36,6 +36,17 @@ inline BodyMeasurements testMeasurements(BodyPreset preset, BodySize size) {
   return m;
 }
 
+// Rotation taking the generator's frame (left +X, up +Y, front +Z) to another axis convention: the columns are where
+// left, up and front go.
+inline Eigen::Matrix3d axisConvention(const Eigen::Vector3d& left, const Eigen::Vector3d& up,
+                                      const Eigen::Vector3d& front) {
+  Eigen::Matrix3d R;
+  R.col(0) = left;
+  R.col(1) = up;
+  R.col(2) = front;
+  return R;
+}
+
 // The default body (makeDefaultBody()), shared by the process.
 inline const DefaultBody& defaultBody() {
   static const DefaultBody body = makeDefaultBody();

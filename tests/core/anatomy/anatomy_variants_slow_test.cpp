@@ -37,15 +37,7 @@
 namespace stylevo {
 namespace {
 
-// Rotation taking the generator's frame (left +X, up +Y, front +Z) to another convention: the columns are where
-// left, up and front go.
-Eigen::Matrix3d convention(const Eigen::Vector3d& left, const Eigen::Vector3d& up, const Eigen::Vector3d& front) {
-  Eigen::Matrix3d R;
-  R.col(0) = left;
-  R.col(1) = up;
-  R.col(2) = front;
-  return R;
-}
+const auto convention = test::axisConvention; // rotations to other axis conventions
 const Eigen::Vector3d X = Eigen::Vector3d::UnitX(), Y = Eigen::Vector3d::UnitY(), Z = Eigen::Vector3d::UnitZ();
 
 // The loader's remeshing of a body outside the work scale (mesh_loader.cpp: RemeshOptions with the target edge).

@@ -201,15 +201,7 @@ TEST(WorkSurface, LoadedBodiesGetTheDefaultBodysStreamlinesAndExemplars) {
   const Body& male = ref.body();
   const Anatomy& maleAnatomy = *ref.bodyAnatomy();
   const DefaultBody& female = test::testBody(BodyPreset::Female);
-  // Rotations taking the generator's frame (left +X, up +Y, front +Z) to another convention: the columns are where
-  // left, up and front go.
-  auto convention = [](const Eigen::Vector3d& left, const Eigen::Vector3d& up, const Eigen::Vector3d& front) {
-    Eigen::Matrix3d R;
-    R.col(0) = left;
-    R.col(1) = up;
-    R.col(2) = front;
-    return R;
-  };
+  const auto convention = test::axisConvention; // rotations to other axis conventions
   const Eigen::Vector3d X = Eigen::Vector3d::UnitX(), Y = Eigen::Vector3d::UnitY(), Z = Eigen::Vector3d::UnitZ();
   struct Loaded {
     std::string name, path;
