@@ -50,11 +50,11 @@ void expectHundredRoundTrips(const std::string& name, double maxMean, double max
 // back_yoke 0.121 / 1.75, raglan 0.132 / 1.65 (before: 0.210 / 4.03, 0.102 / 0.74, 0.141 / 1.14, with its junctions
 // moving 2-3 cm). With the exact distance in the band at junctions (curves_to_field.h): back_yoke 0.090 / 0.79 (goal
 // met), raglan 0.119 / 1.28 (its largest distances 1.5-2 cm from the armpit X, which still wanders by ~0.5 cm).
-// princess_lines' acute X at the knee split into two Ts within 30 trips (not asserted here).
+// princess_lines' acute X at the knee split into two Ts within 30 trips.
 // With the curve points fitted to the band's distances (fitCurveToDistance) and boundary ends at the forward side of
 // their flat ends: diagonal_wrap 0.047 / 0.92, back_yoke 0.053 / 0.43, raglan 0.085 / 1.63 (its max 1.2-1.3 cm from
 // the armpit X, which jitters by 0.1-0.17 cm a trip: 1.17-1.39 over trips 10-100 from the design file); princess_lines'
-// knee X no longer splits (from its design file: 4 -> 4 junctions, 0.054 / 0.75 after 100 trips; not asserted here).
+// knee X no longer splits (4 -> 4 junctions, 0.054 / 0.75 after 100 trips).
 TEST(RoundTripStability, DiagonalWrapHundredTrips) {
   expectHundredRoundTrips("diagonal_wrap", 0.07, 1.1);
 }
@@ -63,6 +63,9 @@ TEST(RoundTripStability, BackYokeHundredTrips) {
 }
 TEST(RoundTripStability, RaglanHundredTrips) {
   expectHundredRoundTrips("raglan", 0.10, 1.75);
+}
+TEST(RoundTripStability, PrincessLinesHundredTrips) {
+  expectHundredRoundTrips("princess_lines", 0.07, 1.0); // the goal: its knee X split before the curve fit
 }
 
 TEST(RoundTripStability, RegularisedDesignsAreNearAFixedPoint) {
