@@ -587,20 +587,27 @@ void compensateChords(AxisCurve& c) {
 }
 
 // Band vertices (their positions and the distance g to the curves the field was made from, read back from d), in a
-// hash grid of cells `cell` cm wide, for the radius queries of fitCurveToDistance.
+// hash grid of cells `cell` cm wide, for the radius queries of fitCurveToDistance. The vertices of the panels too
+// small to keep (where `filled`, when not empty, differs from the field) are stored with g = NaN: the band distances
+// around such a panel are to curves that field -> curves replaces by one, and a fit near them would put those curves
+// back (measured: a mutation's 6.7 cm^2 sliver between two seams came back on every round trip).
 class BandDistance {
 public:
-  BandDistance(const Body& body, const DesignField& field, const DesignFieldOptions& o, double cell) : cell_(cell) {
+  BandDistance(const Body& body, const DesignField& field, const DesignField& filled, const DesignFieldOptions& o,
+               double cell)
+      : cell_(cell) {
+    const bool anyFilled = filled.size() == field.size();
     for (int v = 0; v < static_cast<int>(field.size()); ++v) {
-      if (!(field[v] < 0.0)) continue;
+      const bool wasFilled = anyFilled && filled[v] != field[v] && !(field[v] < 0.0);
+      if (!(field[v] < 0.0) && !wasFilled) continue;
       const Eigen::Vector3d p = body.positions().row(v).transpose();
       const int i = static_cast<int>(pos_.size());
       pos_.push_back(p);
-      dist_.push_back(o.deltaD * (1.0 + field[v] / o.dMin));
+      dist_.push_back(wasFilled ? std::numeric_limits<double>::quiet_NaN() : o.deltaD * (1.0 + field[v] / o.dMin));
       cells_[key(p)].push_back(i);
     }
   }
-  // Calls f(position, distance) for every band vertex within r (<= cell) of q.
+  // Calls f(position, distance) for every band vertex within r (<= cell) of q (distance NaN: a filled panel's).
   template <class F>
   void within(const Eigen::Vector3d& q, double r, F&& f) const {
     const Eigen::Vector3i c = index(q);
@@ -640,7 +647,8 @@ private:
 // curves, with bends a few cm long, rose by 1 cm in 100 trips); the fit of the exact distances has no zigzag to
 // remove and works over a smaller window. A point is left where it is when its window holds fewer than minSide
 // feet on either side, the feet scatter about the parabola by more than maxRms (a field not made from curves, a
-// second curve within radius) or the move is larger than maxMove. The move fades in over `ramp` cm past endGuard.
+// second curve within radius), the move is larger than maxMove, or a filled panel's vertex is within radius (see
+// BandDistance). The move fades in over `ramp` cm past endGuard.
 struct CurveFitStats {
   int fitted = 0, skipped = 0;
 };
@@ -676,7 +684,12 @@ void fitCurveToDistance(AxisCurve& c, const BandDistance& band, double radius, d
       double x, y, g, w;
     };
     std::vector<Sample> samples;
+    bool nearFilled = false;
     band.within(x0, radius, [&](const Eigen::Vector3d& v, double g) {
+      if (std::isnan(g)) {
+        nearFilled = true;
+        return;
+      }
       const Eigen::Vector3d d = v - x0;
       const double x = t.dot(d), y = m.dot(d);
       const double r = std::abs(x) / radius;
@@ -684,6 +697,10 @@ void fitCurveToDistance(AxisCurve& c, const BandDistance& band, double radius, d
       double w = 1.0 - r * r * r;
       samples.push_back({x, y, g, w * w * w});
     });
+    if (nearFilled) {
+      ++st.skipped;
+      continue;
+    }
     double coef[3] = {0.0, 0.0, 0.0}; // f(x) = coef[0] + coef[1] x + coef[2] x^2
     bool ok = false;
     double rms = 0.0;
@@ -1159,7 +1176,8 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
 
   std::vector<SurfacePolyline> polylines;
   std::optional<BandDistance> bandDistance;
-  if (options_.curveFitRadius > 0.0) bandDistance.emplace(body_, field, options_.field, options_.curveFitRadius);
+  if (options_.curveFitRadius > 0.0)
+    bandDistance.emplace(body_, field, filled, options_.field, options_.curveFitRadius);
   CurveFitStats fitStats;
   for (auto& c : curves) {
     CpuLap curveLap;

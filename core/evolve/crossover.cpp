@@ -177,10 +177,8 @@ OperatorResult runCrossover(const WorkSurface& ws, const Design& a, const Design
     res.rejection = "empty result (no curves)";
     return res;
   }
-  if (res.panels < 2) {
-    res.rejection = res.panels == 0 ? "empty result (no panels)" : "one panel (the curves cut nothing)";
-    return res;
-  }
+  res.rejection = regularizedPanelsFault(r);
+  if (!res.rejection.empty()) return res;
   if (res.panels > options.maxPanels) {
     res.rejection = std::to_string(res.panels) + " panels > " + std::to_string(options.maxPanels);
     return res;

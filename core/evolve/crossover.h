@@ -76,7 +76,8 @@ CrossoverWeights crossoverWeights(const WorkSurface& ws, const CrossoverPlan& pl
                                   const CrossoverOptions& options = {});
 
 // Throws Error for designs of another surface; returns a rejection (no design) for: no undefined vertices, an empty
-// result, one panel (curves that cut nothing), too many panels. Checks stop between stages (throws Cancelled).
+// result, one panel (curves that cut nothing), a panel under minPanelArea left by regularisation
+// (regularizedPanelsFault), too many panels. Checks stop between stages (throws Cancelled).
 OperatorResult crossover(const WorkSurface& ws, const Design& a, const Design& b, Rng& rng,
                          const CrossoverOptions& options = {}, const StopToken& stop = {});
 OperatorResult crossover(const WorkSurface& ws, const Design& a, const Design& b, const CrossoverSelection& selection,

@@ -45,6 +45,7 @@ OperatorResult mutate(const WorkSurface& ws, const Design& design, const Directi
 
   std::string erosionText = "erode=off";
   bool regularised = false;
+  std::string panelsFault; // of the last regularisation
   if (options.erosion) {
     t = Clock::now();
     const ErosionResult e = erodeRandomPanels(ws, d, panels, rng, options);
@@ -66,6 +67,7 @@ OperatorResult mutate(const WorkSurface& ws, const Design& design, const Directi
       curves = reg.curves;
       d = reg.field;
       panels = reg.panels;
+      panelsFault = regularizedPanelsFault(reg);
       regularised = true;
     }
   }
@@ -105,10 +107,11 @@ OperatorResult mutate(const WorkSurface& ws, const Design& design, const Directi
     curves = reg.curves;
     d = reg.field;
     panels = reg.panels;
+    panelsFault = regularizedPanelsFault(reg);
   }
   result.panels = panels.count();
-  if (panels.count() < 2) {
-    result.rejection = panels.count() == 0 ? "no panels" : "one panel (the curves cut nothing)";
+  if (!panelsFault.empty()) {
+    result.rejection = panelsFault;
     return result;
   }
   Design out;

@@ -8,7 +8,8 @@
 //   removed length exceeds removalFraction of the total. The curves that met a removed one at a junction are
 //   straightened across the old junction (joined into one and re-routed by a surface path near it).
 // Each step is regularised (regularize.h: curves with a free end and panels too small to keep are taken out); a
-// result with fewer than two panels is rejected (its curves cut nothing).
+// result with fewer than two panels (its curves cut nothing) or with a panel under minPanelArea that regularisation
+// could not remove is rejected (regularizedPanelsFault).
 #include "core/design/design.h"
 #include "core/evolve/operator_result.h"
 #include "core/evolve/rng.h"

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <iomanip>
+#include <sstream>
 
 namespace stylevo {
 
@@ -13,6 +15,7 @@ Regularized regularize(const WorkSurface& ws, const DesignField& field, const Re
   const DesignConverter& converter = ws.converter();
   const double minPanelArea = converter.fieldToCurves().options().minPanelArea;
   Regularized r;
+  r.minPanelArea = minPanelArea;
   const DesignField* input = &field;
   for (r.passes = 1; r.passes <= std::max(options.maxPasses, 1); ++r.passes) {
     auto t = Clock::now();
@@ -32,12 +35,31 @@ Regularized regularize(const WorkSurface& ws, const DesignField& field, const Re
     r.field = converter.toField(r.curves);
     r.panels = computePanels(ws.surface(), r.field);
     r.toFieldSeconds += seconds(t);
-    const bool small = std::any_of(r.panels.panels.begin(), r.panels.panels.end(),
-                                   [&](const Panel& p) { return p.area < minPanelArea; });
-    if (!small || r.passes == std::max(options.maxPasses, 1)) break;
+    r.smallPanels = static_cast<int>(std::count_if(r.panels.panels.begin(), r.panels.panels.end(),
+                                                   [&](const Panel& p) { return p.area < minPanelArea; }));
+    r.smallestArea = 0.0;
+    for (const Panel& p : r.panels.panels)
+      r.smallestArea = r.smallestArea == 0.0 ? p.area : std::min(r.smallestArea, p.area);
+    if (r.smallPanels == 0 || r.passes == std::max(options.maxPasses, 1)) break;
     input = &r.field;
   }
   return r;
+}
+
+std::string regularizedPanelsFault(const Regularized& r) {
+  const int n = r.panels.count();
+  if (n == 0) return "no panels";
+  if (n == 1) return "one panel (the curves cut nothing)";
+  if (r.smallPanels == 0) return "";
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(1);
+  if (r.smallPanels == 1)
+    out << "a " << r.smallestArea << " cm^2 panel";
+  else
+    out << r.smallPanels << " small panels (smallest " << r.smallestArea << " cm^2)";
+  out << " after " << r.passes << (r.passes == 1 ? " regularisation pass" : " regularisation passes") << ", under the "
+      << r.minPanelArea << " cm^2 minimum";
+  return out.str();
 }
 
 } // namespace stylevo

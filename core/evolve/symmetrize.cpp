@@ -85,10 +85,8 @@ OperatorResult symmetrize(const WorkSurface& ws, const Design& design, const Dir
     result.rejection = "regularisation left no curves";
     return result;
   }
-  if (reg.panels.count() < 2) {
-    result.rejection = reg.panels.count() == 0 ? "no panels" : "one panel (the curves cut nothing)";
-    return result;
-  }
+  result.rejection = regularizedPanelsFault(reg);
+  if (!result.rejection.empty()) return result;
   Design out;
   out.curves = reg.curves;
   out.field = reg.field;

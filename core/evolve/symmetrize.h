@@ -2,7 +2,7 @@
 // Symmetrisation (paper §4.3): F_left and F_right by Eq. (2) on the two halves of the curves (split at the sagittal
 // plane); the better half's design field is copied onto the other half through the left<->right map of the domain's
 // anatomy (vertex-exact on generated bodies, interpolated at the mirrored surface point on loaded bodies), then
-// regularised.
+// regularised. A result with fewer than two panels or a panel under minPanelArea is rejected (regularizedPanelsFault).
 #include "core/design/design.h"
 #include "core/evolve/operator_result.h"
 #include "core/evolve/stop_token.h"

@@ -236,6 +236,51 @@ TEST_F(MutationTest, SameSeedGivesByteIdenticalDesignsAndThreadsDoNotMatter) {
   EXPECT_EQ(computePanels(ws.surface(), *r.design->field).count(), r.panels);
 }
 
+// What regularisation cannot remove, the operators refuse: a design with a panel under the conversion's minPanelArea
+// is no fixed point of the round trip (the next regularisation fills the panel). Whatever the converter makes of
+// these seeds, a design returned has no such panel, and a refusal says why.
+// back_yoke with seed 3 left a 6.7 cm^2 sliver between its front neck seam and the neckline after 3 passes: each
+// pass filled it, and the curve fit to the band distances (still the distances to the seam there) put the seam back.
+// The fit now leaves points near a filled panel alone, and the sliver goes in one pass (5 -> 4 panels).
+TEST_F(MutationTest, NoDesignReturnedHasAPanelUnderTheMinimum) {
+  const WorkSurface& ws = *ws_;
+  const double minArea = ws.converter().fieldToCurves().options().minPanelArea;
+  for (const auto& [name, seed] : std::vector<std::pair<std::string, int>>{{"back_yoke", 3}, {"side_seams", 214}}) {
+    Rng rng(static_cast<std::uint64_t>(seed));
+    const OperatorResult r = mutate(ws, exemplar(name), *field_, rng);
+    std::cout << name << " seed " << seed << ": " << r.description << ", "
+              << (r.ok() ? std::to_string(r.panels) + " panels" : "refused: " + r.rejection) << "\n";
+    if (name == "back_yoke") {
+      ASSERT_TRUE(r.ok()) << r.rejection;
+      EXPECT_EQ(r.panels, 4);
+    }
+    if (!r.ok()) {
+      EXPECT_FALSE(r.rejection.empty());
+      continue;
+    }
+    const PanelSet panels = computePanels(ws.surface(), *r.design->field);
+    EXPECT_EQ(panels.count(), r.panels);
+    for (const Panel& p : panels.panels) EXPECT_GE(p.area, minArea) << name << " seed " << seed;
+  }
+}
+
+TEST(RegularizedPanelsFault, NamesTheFaultOrNothing) {
+  Regularized r;
+  r.minPanelArea = 40.0;
+  EXPECT_EQ(regularizedPanelsFault(r), "no panels");
+  r.panels.panels.resize(1);
+  EXPECT_EQ(regularizedPanelsFault(r), "one panel (the curves cut nothing)");
+  r.panels.panels.resize(3);
+  EXPECT_EQ(regularizedPanelsFault(r), "");
+  r.passes = 3;
+  r.smallPanels = 1;
+  r.smallestArea = 5.94;
+  EXPECT_EQ(regularizedPanelsFault(r), "a 5.9 cm^2 panel after 3 regularisation passes, under the 40.0 cm^2 minimum");
+  r.smallPanels = 2;
+  EXPECT_EQ(regularizedPanelsFault(r),
+            "2 small panels (smallest 5.9 cm^2) after 3 regularisation passes, under the 40.0 cm^2 minimum");
+}
+
 TEST_F(MutationTest, StopTokenCancels) {
   std::atomic<bool> flag{true};
   Rng rng(1);
