@@ -321,33 +321,106 @@ Pieces diagonalWrap(const Recipe& r) {
 }
 
 Pieces spiralLegs(const Recipe& r) {
-  Pieces out = r.coronal();
+  const Eigen::VectorXd seams = r.coronalField();
+  Pieces out = r.section(seams);
   const auto& sk = r.a.skeleton;
   const double hLoop = r.height(r.crotch) - 5.0;
-  const double pitch = 40.0; // cm of leg per turn
+  const std::vector<bool>& rim = r.s.boundaryVertices();
+  const auto& F = r.s.faces();
   for (int side = 0; side < 2; ++side) {
     const Vec3 hipJ = side == 0 ? sk.leftHip : sk.rightHip;
     const Vec3 ankle = side == 0 ? sk.leftAnkle : sk.rightAnkle;
-    const Vec3 axis = (ankle - hipJ).normalized();
-    const Vec3 anchor = hipJ + axis * ((r.height(hipJ) - hLoop) / std::max(1e-9, -r.up.dot(axis)));
-    out = out + r.around(r.section(r.plane(r.up * hLoop, r.up)), anchor);
-    // Double helix: zero set of sin(theta - 2 pi s / pitch) on this leg's side of the sagittal plane.
-    Eigen::VectorXd f(r.s.numVertices());
+    const double legLength = (ankle - hipJ).norm();
+    const Vec3 axis = (ankle - hipJ) / std::max(1e-9, legLength);
     const double sgn = side == 0 ? 1.0 : -1.0;
+    auto onThisSide = [&](const Vec3& p) { return sgn * r.left.dot(p - r.mid) > 0.0; };
+    const double tLoop = (r.height(hipJ) - hLoop) / std::max(1e-9, -r.up.dot(axis));
+    const Pieces loop = r.around(r.section(r.plane(r.up * hLoop, r.up)), hipJ + axis * tLoop);
+    out = out + loop;
+    // The leg's frame: t along the axis from the hip joint, theta round it from the front.
     Vec3 e1 = r.front - r.front.dot(axis) * axis;
     e1.normalize();
     const Vec3 e2 = sgn * axis.cross(e1);
+    auto angle = [&](const Vec3& p) {
+      const Vec3 q = p - hipJ;
+      const Vec3 radial = q - q.dot(axis) * axis;
+      return std::atan2(radial.dot(e2), radial.dot(e1));
+    };
+    // Where a ring round the leg crosses the side seams: their angles and mean t (none if not exactly two).
+    auto seamCrossings = [&](const Pieces& ring, std::vector<double>& angles, double& t) {
+      angles.clear();
+      t = 0.0;
+      for (const SurfacePolyline& piece : ring)
+        for (const FaceSegment& seg : piece) {
+          auto value = [&](const Eigen::Vector3d& bary) {
+            return bary[0] * seams[F(seg.face, 0)] + bary[1] * seams[F(seg.face, 1)] + bary[2] * seams[F(seg.face, 2)];
+          };
+          const double va = value(seg.a), vb = value(seg.b);
+          if ((va >= 0.0) == (vb >= 0.0)) continue;
+          const Vec3 pa = r.s.position(seg.start()), pb = r.s.position(seg.end());
+          const Vec3 x = pa + (va / (va - vb)) * (pb - pa);
+          angles.push_back(angle(x));
+          t += axis.dot(x - hipJ);
+        }
+      if (angles.size() != 2) angles.clear();
+      if (!angles.empty()) t /= 2.0;
+    };
+    // The ankle cuff's place along the leg: the mean over its rim (the domain's boundary vertices on this leg's lower
+    // part). Without a cuff (a domain that ends above the knee) the helix runs to the ankle joint's level.
+    double tCuff = 0.0;
+    int rimCount = 0;
     for (int v = 0; v < r.s.numVertices(); ++v) {
       const Vec3 p = r.s.positions().row(v).transpose();
-      const Vec3 q = p - hipJ;
-      const double t = q.dot(axis);
-      const Vec3 radial = q - t * axis;
-      const double theta = std::atan2(radial.dot(e2), radial.dot(e1));
-      const bool onLeg = sgn * r.left.dot(p - r.mid) > 0.0 && r.height(p) < hLoop + 3.0;
-      f[v] = onLeg ? std::sin(theta - 2.0 * M_PI * t / pitch) : 1.0;
+      const double t = axis.dot(p - hipJ);
+      if (!rim[v] || !onThisSide(p) || t < 0.6 * legLength) continue;
+      tCuff += t;
+      ++rimCount;
+    }
+    tCuff = rimCount > 0 ? tCuff / rimCount : legLength;
+    // Double helix: the zero set of sin(theta - phi(t)) on this leg's side of the sagittal plane, phi linear in t. The
+    // helices run from the side seams an eighth of the loop-to-cuff length under the hip loop, 1.5 turns, to the seams
+    // an eighth above the cuff: a T on a seam at each end. They are clipped halfway between those ends and the loop or
+    // the cuff; the stubs past their first and last crossings have free ends and go with the network's closing. The
+    // seams' angles are measured on rings round the leg at both ends (on the thigh the seams follow the torso's
+    // coronal plane, not the leg's, until 60% down it). (With a fixed 40 cm pitch from the hip joint to the cuff the
+    // helices crossed the inner seam wherever the leg's length put them: on the default body 8.5 cm above the cuff,
+    // reaching it 4.4 cm from the seam. The wedge between them was 5 cm^2 outside the bands, under the converter's 40
+    // cm^2 minimum panel, and the first round trip filled it. A helix meeting the loop or the cuff between the seams
+    // leaves a corner a quarter of the girth wide and a quarter turn high at 30 degrees: 11-22 cm^2 outside the
+    // bands on the loop, a few cm^2 at the cuff.)
+    auto ringAt = [&](double t) { return r.around(r.section(r.plane(hipJ + axis * t, axis)), hipJ + axis * t); };
+    std::vector<double> startSeams, endSeams;
+    double unused = 0.0;
+    const double tStart = tLoop + 0.125 * (tCuff - tLoop), tEnd = tCuff - 0.125 * (tCuff - tLoop);
+    seamCrossings(ringAt(tStart), startSeams, unused);
+    seamCrossings(ringAt(tEnd), endSeams, unused);
+    if (startSeams.empty()) startSeams = {0.5 * M_PI, -0.5 * M_PI};
+    if (endSeams.empty()) endSeams = {0.5 * M_PI, -0.5 * M_PI};
+    // The start on the inner or outer seam and the turn to a seam at the end that is closest to 1.5 turns.
+    const double target = 3.0 * M_PI;
+    double thetaStart = startSeams[0], turn = 0.0;
+    bool found = false;
+    for (double a0 : startSeams)
+      for (double b : endSeams) {
+        double d = b - a0;
+        d += 2.0 * M_PI * std::round((target - d) / (2.0 * M_PI));
+        if (!found || std::abs(d - target) < std::abs(turn - target)) {
+          turn = d;
+          thetaStart = a0;
+        }
+        found = true;
+      }
+    const double rate = turn / std::max(1.0, tEnd - tStart); // radians per cm of leg
+    Eigen::VectorXd f(r.s.numVertices());
+    for (int v = 0; v < r.s.numVertices(); ++v) {
+      const Vec3 p = r.s.positions().row(v).transpose();
+      const double t = axis.dot(p - hipJ);
+      const bool onLeg = onThisSide(p) && r.height(p) < hLoop + 3.0;
+      f[v] = onLeg ? std::sin(angle(p) - thetaStart - rate * (t - tStart)) : 1.0;
     }
     Pieces helix = r.section(f);
-    helix = r.clip(helix, r.below(hLoop));
+    helix = r.clip(helix, r.plane(hipJ + axis * (0.5 * (tLoop + tStart)), axis));
+    helix = r.clip(helix, r.plane(hipJ + axis * (0.5 * (tEnd + tCuff)), -axis));
     out = out + helix;
   }
   return out;
