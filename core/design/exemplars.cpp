@@ -265,7 +265,8 @@ Pieces raglan(const Recipe& r) {
 }
 
 Pieces setInSleeves(const Recipe& r) {
-  Pieces out = r.coronal();
+  const Eigen::VectorXd seams = r.coronalField();
+  Pieces out = r.section(seams);
   const auto& sk = r.a.skeleton;
   for (int side = 0; side < 2; ++side) {
     const Vec3 S = side == 0 ? r.shoulderL : r.shoulderR;
@@ -286,7 +287,12 @@ Pieces setInSleeves(const Recipe& r) {
     const Vec3 sa = (top - A).normalized();
     axis = (axis - axis.dot(sa) * sa).normalized();
     const Vec3 p = 0.5 * (top + A);
-    out = out + r.around(r.near(r.section(r.plane(p, axis)), top, 3.0), p);
+    // On a T-pose the shoulder point sits over the armpit, and the plane, nearly vertical, grazes the torso's side wall
+    // under the armpit: the armhole crossed the underarm seam twice, 2.3 cm apart, on the real T-pose (24 curves, not
+    // 21). One crossing there: the armhole's two true crossings (underarm, shoulder) are half its length apart.
+    CrossOnceOptions once;
+    once.span = 4.0;
+    out = out + stylevo::crossOnce(r.s, r.around(r.near(r.section(r.plane(p, axis)), top, 3.0), p), seams, once);
     const Vec3 forearm = (wrist - elbow).normalized();
     out = out + r.around(r.section(r.plane(elbow, forearm)), elbow);
   }
