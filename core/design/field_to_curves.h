@@ -43,7 +43,7 @@ struct FieldToCurvesOptions {
   // into the band, so the curves around meet in one junction; or, alone in a free loop, with the loop). Patch
   // erosion leaves panels of 6-33 cm^2 that the round trip cannot keep (the band is 2 cm wide: such a panel's positive
   // core is a few cm across and shrinks or closes within a few trips, measured on 25 mutated exemplars); the exemplars'
-  // smallest real panel is 87 cm^2 (spiral_legs' two 5 cm^2 lenses where its lines cross are no panels). 0: off.
+  // smallest panel is 117 cm^2 (spiral_legs on the real bodies; 152 on the default body). 0: off.
   double minPanelArea = 40.0;
   double spurLength = 8.0;    // cm: terminal curves shorter than this hanging off a junction are removed
   double junctionTrim = 1.0;  // cm: junctions move to the intersection of lines fitted to their branches

@@ -24,8 +24,8 @@ const DesignConverter& converter() {
   return c;
 }
 
-// Panels of at least 10 cm^2 (twice the noise threshold of PanelOptions): spiral_legs has four slivers of 4-5 cm^2
-// between its helix ends and the ankle cuffs (two just over the 5 cm^2 threshold), which the round trips close.
+// Panels of at least 10 cm^2 (twice the noise threshold of PanelOptions). (spiral_legs had wedges of 4-5 cm^2
+// between its helix ends and the ankle cuffs, which the round trips closed; its helices now end on the seams.)
 PanelOptions designPanels() {
   PanelOptions o;
   o.minArea = 10.0;

@@ -5,8 +5,8 @@
 //   kept, drift bounded;
 // - the flat-end trim radius (factor and floor) does not change the result (the factor alone used to pass only in
 //   2.25-3x).
-// Panels are counted from 10 cm^2 (twice PanelOptions' noise threshold): spiral_legs' 4-5 cm^2 slivers at the ankle
-// cuffs close within a few trips.
+// Panels are counted from 10 cm^2 (twice PanelOptions' noise threshold). (spiral_legs' 4-5 cm^2 wedges at the ankle
+// cuffs, which closed on the first trip, are gone from its recipe: no exemplar has a panel under 40 cm^2.)
 #include "core/anatomy/body_generator.h"
 #include "core/design/exemplars.h"
 #include "core/design/round_trip.h"

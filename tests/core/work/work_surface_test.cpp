@@ -3,6 +3,7 @@
 
 #include "core/design/design_io.h"
 #include "core/design/exemplars.h"
+#include "core/design/field_to_curves.h"
 #include "core/design/round_trip.h"
 #include "core/mesh/mesh_loader.h"
 #include "core/mesh/primitives.h"
@@ -12,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -156,17 +158,25 @@ TEST(WorkSurface, CoarseMeshesAreRemeshedToTheBandScaleUnlessKept) {
 // 0.013). The male variants are made from the default body itself (the male preset).
 TEST(WorkSurface, LoadedBodiesGetTheDefaultBodysStreamlinesAndExemplars) {
   const WorkSurface& ref = defaultSurface();
-  // Panels of at least 10 cm^2, as the exemplar round-trip tests count them (spiral_legs' 4-5 cm^2 slivers at the
-  // ankle cuffs come and go with the mesh).
+  // Panels of at least 10 cm^2, as the exemplar round-trip tests count them. No exemplar may have a panel under the
+  // converter's minimum: field -> curves would fill it on the first round trip (spiral_legs' 5 cm^2 wedges between a
+  // helix and the inner seam at the ankle cuffs did, 20 -> 18 panels).
   PanelOptions po;
   po.minArea = 10.0;
+  const double minPanelArea = FieldToCurvesOptions{}.minPanelArea;
   auto panels = [&](const WorkSurface& ws, const Design& d) {
-    return computePanels(ws.surface(), ws.converter().toField(d.curves), po).count();
+    const DesignField field = ws.converter().toField(d.curves);
+    double smallest = 1e300; // over the components PanelOptions' default counts (5 cm^2 and up)
+    for (const Panel& p : computePanels(ws.surface(), field).panels) smallest = std::min(smallest, p.area);
+    EXPECT_GE(smallest, minPanelArea) << d.name;
+    return computePanels(ws.surface(), field, po).count();
   };
   std::vector<int> refPanels;
+  std::vector<size_t> refCurves;
   std::string refCounts;
   for (const Design& d : makeExemplars(ref.requireDomain())) {
     refPanels.push_back(panels(ref, d));
+    refCurves.push_back(d.curves.curves.size());
     refCounts += " " + std::to_string(refPanels.back());
   }
   std::printf("default body: panels%s\n", refCounts.c_str());
@@ -259,6 +269,13 @@ TEST(WorkSurface, LoadedBodiesGetTheDefaultBodysStreamlinesAndExemplars) {
     const Design& raglan = designs[4];
     ASSERT_EQ(raglan.name, "raglan");
     EXPECT_EQ(raglan.curves.curves.size(), refRaglan.curves.curves.size()) << "one crossing at each armpit";
+    // One crossing of the underarm seam per armhole (on the real T-pose the armhole's plane grazes the torso's side
+    // wall: 24 curves), and spiral_legs' helices from seam to seam on every leg length (with a fixed pitch the real
+    // T-pose had 35 curves against 45: where the helices crossed the seams depended on the leg's length).
+    for (size_t i = 0; i < designs.size(); ++i) {
+      if (designs[i].name != "set_in_sleeves" && designs[i].name != "spiral_legs") continue;
+      EXPECT_EQ(designs[i].curves.curves.size(), refCurves[i]) << designs[i].name;
+    }
     ASSERT_EQ(designs[3].name, "back_yoke");
     EXPECT_EQ(designs[3].curves.curves.size(), refBackYoke.curves.curves.size());
     EXPECT_EQ(junctionsToTheNeck(designs[3], ws->surfaceAnatomy()), refYokeJunctions) << "yoke on the top-arm seams";
@@ -271,9 +288,10 @@ TEST(WorkSurface, LoadedBodiesGetTheDefaultBodysStreamlinesAndExemplars) {
       std::printf("raglan, one round trip: %.4f cm on the 5 cm body, %.4f cm on the default body\n", drift, refDrift);
       EXPECT_LE(drift, refDrift + 0.03);
     }
-    std::printf("%s: %d -> %d vertices, D_s %.1f cm, panels%s, raglan %zu curves\n", l.name.c_str(),
-                ws->loadReport()->fileVertices, ws->surface().numVertices(), ws->shoulderWidth(), counts.c_str(),
-                raglan.curves.curves.size());
+    std::printf(
+        "%s: %d -> %d vertices, D_s %.1f cm, panels%s, curves: raglan %zu, set_in_sleeves %zu, spiral_legs %zu\n",
+        l.name.c_str(), ws->loadReport()->fileVertices, ws->surface().numVertices(), ws->shoulderWidth(),
+        counts.c_str(), raglan.curves.curves.size(), designs[5].curves.curves.size(), designs[7].curves.curves.size());
   }
 }
 
