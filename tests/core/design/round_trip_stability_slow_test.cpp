@@ -85,7 +85,8 @@ TEST(RoundTripStability, RegularisedDesignsAreNearAFixedPoint) {
     // Measured (design files, with the scalable heat queries and split X junctions merged): trip 2 vs trip 1
     // 0.007-0.017 cm, trip 3 vs trip 2 0.006-0.013 (before the stable round trip: 0.031-0.044 and 0.015-0.037);
     // spiral_legs 0.028 and 0.021 with its 20 junctions kept (before: 0.025 and 0.033, with 24-28 junctions). With the
-    // exact distance in the band at junctions: 0.003-0.013 and 0.003-0.009, spiral_legs 0.017 and 0.011.
+    // exact distance in the band at junctions: 0.003-0.013 and 0.003-0.009, spiral_legs 0.017 and 0.011; with its
+    // helices from seam to seam (no ankle wedges), spiral_legs 0.0025 and 0.0026.
     const double bound = 0.02;
     EXPECT_LE(second, bound) << info.name;
     EXPECT_LE(third, bound) << info.name;
