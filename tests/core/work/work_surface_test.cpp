@@ -160,16 +160,18 @@ TEST(WorkSurface, LoadedBodiesGetTheDefaultBodysStreamlinesAndExemplars) {
   const WorkSurface& ref = defaultSurface();
   // Panels of at least 10 cm^2, as the exemplar round-trip tests count them. No exemplar may have a panel under the
   // converter's minimum: field -> curves would fill it on the first round trip (spiral_legs' 5 cm^2 wedges between a
-  // helix and the inner seam at the ankle cuffs did, 20 -> 18 panels).
-  PanelOptions po;
-  po.minArea = 10.0;
-  const double minPanelArea = FieldToCurvesOptions{}.minPanelArea;
+  // helix and the inner seam at the ankle cuffs did, 20 -> 18 panels). The smallest is taken over the components
+  // PanelOptions' default counts (5 cm^2 and up).
+  const double countFrom = 10.0, minPanelArea = FieldToCurvesOptions{}.minPanelArea;
   auto panels = [&](const WorkSurface& ws, const Design& d) {
-    const DesignField field = ws.converter().toField(d.curves);
-    double smallest = 1e300; // over the components PanelOptions' default counts (5 cm^2 and up)
-    for (const Panel& p : computePanels(ws.surface(), field).panels) smallest = std::min(smallest, p.area);
+    int n = 0;
+    double smallest = 1e300;
+    for (const Panel& p : computePanels(ws.surface(), ws.converter().toField(d.curves)).panels) {
+      smallest = std::min(smallest, p.area);
+      n += p.area >= countFrom ? 1 : 0;
+    }
     EXPECT_GE(smallest, minPanelArea) << d.name;
-    return computePanels(ws.surface(), field, po).count();
+    return n;
   };
   std::vector<int> refPanels;
   std::vector<size_t> refCurves;
