@@ -371,18 +371,21 @@ Pieces spiralLegs(const Recipe& r) {
       if (angles.size() != 2) angles.clear();
       if (!angles.empty()) t /= 2.0;
     };
-    // The ankle cuff's place along the leg: the mean over its rim (the domain's boundary vertices on this leg's lower
-    // part). Without a cuff (a domain that ends above the knee) the helix runs to the ankle joint's level.
+    // The leg's cuff or hem: its place along the leg is the mean over its rim (the domain's boundary vertices on this
+    // leg under the loop, within 15 cm of the leg's axis). A leg shorter than 40 cm from the loop to it (a shorty's
+    // hem at mid-thigh) has no room for the helices' 1.5 turns between their two ends: it keeps the loop only. (Run
+    // from the loop as if to the ankle, the helices left the shorty's hem 2-3 cm from its seams: 10 cm^2 panels.)
     double tCuff = 0.0;
     int rimCount = 0;
     for (int v = 0; v < r.s.numVertices(); ++v) {
       const Vec3 p = r.s.positions().row(v).transpose();
       const double t = axis.dot(p - hipJ);
-      if (!rim[v] || !onThisSide(p) || t < 0.6 * legLength) continue;
+      if (!rim[v] || !onThisSide(p) || t < tLoop + 2.0 || (p - hipJ - t * axis).norm() > 15.0) continue;
       tCuff += t;
       ++rimCount;
     }
     tCuff = rimCount > 0 ? tCuff / rimCount : legLength;
+    if (tCuff - tLoop < 40.0) continue;
     // Double helix: the zero set of sin(theta - phi(t)) on this leg's side of the sagittal plane, phi linear in t. The
     // helices run from the side seams an eighth of the loop-to-cuff length under the hip loop, 1.5 turns, to the seams
     // an eighth above the cuff: a T on a seam at each end. They are clipped halfway between those ends and the loop or
