@@ -255,17 +255,47 @@ namespace {
 // Collapses interior vertex v into one of its neighbours: the nearest one for which the collapse is topologically
 // legal and turns no remaining face by more than the allowed deviation (nor makes it degenerate). Boundary
 // neighbours are preferred (each collapse then removes v for good). Returns whether v went.
+// One outgoing halfedge v -> a of a vertex's one-ring, with its face (v, a, b) when it has one.
+struct Spoke {
+  TriMesh::HalfedgeHandle h;
+  VH a, b; // b invalid: no face on this side (boundary halfedge)
+  Eigen::Vector3d pa, pb, n0;
+  double l0 = 0.0;
+};
+
+// OpenMesh's TriConnectivity::is_collapse_ok(v -> w) for an interior vertex v whose whole one-ring (all nc spokes,
+// each with its face) is at hand, without its calls into the library: for such a v the edge and both vertices are
+// live and neither of its boundary tests can fail (every halfedge at v has a face), so what is left is that the two
+// vertices opposite the edge differ and that v and w share no other neighbour (the link condition). Same answer, no
+// mesh change (OpenMesh's version tags the rings' vertices, which nothing here reads).
+bool linkConditionOk(TriMesh& mesh, const Spoke* ring, int nc, const Spoke& target) {
+  const VH w = target.a, vl = target.b;
+  const VH vr = mesh.to_vertex_handle(mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(target.h)));
+  if (vl == vr) return false;
+  // The neighbours of w, walked around it (outgoing halfedges, next of opposite).
+  std::array<VH, 64> around;
+  int na = 0;
+  const auto h0 = mesh.halfedge_handle(w);
+  auto hw = h0;
+  do {
+    if (na == static_cast<int>(around.size())) return mesh.is_collapse_ok(target.h); // a huge ring: the library
+    around[na++] = mesh.to_vertex_handle(hw);
+    hw = mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(hw));
+  } while (hw != h0);
+  for (int j = 0; j < nc; ++j) {
+    const VH x = ring[j].a;
+    if (x == vl || x == vr) continue;
+    for (int i = 0; i < na; ++i)
+      if (around[i] == x) return false;
+  }
+  return true;
+}
+
 bool collapseInterior(TriMesh& mesh, VH v, double minCos) {
   const Eigen::Vector3d pv = toEigen(mesh.point(v));
   // The one-ring, read once: every outgoing halfedge v -> a with its face (v, a, b) when it has one. The geometric
-  // test below is the cheaper one, so it runs before OpenMesh's topological is_collapse_ok (both must pass; neither
-  // changes the mesh, so the order does not change which neighbour is chosen).
-  struct Spoke {
-    TriMesh::HalfedgeHandle h;
-    VH a, b; // b invalid: no face on this side (boundary halfedge)
-    Eigen::Vector3d pa, pb, n0;
-    double l0 = 0.0;
-  };
+  // test below is the cheaper one, so it runs before the topological one (both must pass; neither changes the mesh,
+  // so the order does not change which neighbour is chosen).
   std::array<Spoke, 32> ring;
   std::array<std::pair<double, int>, 32> cand;
   int nc = 0;
@@ -291,6 +321,9 @@ bool collapseInterior(TriMesh& mesh, VH v, double minCos) {
     cand[nc] = {mesh.is_boundary(sp.a) ? d : d + 1e30, nc}; // boundary targets first
     ++nc;
   }
+  bool interior = true; // every spoke has its face: v is an interior vertex
+  for (int j = 0; j < nc; ++j)
+    if (!ring[j].b.is_valid()) interior = false;
   std::sort(cand.begin(), cand.begin() + nc, [](const auto& a, const auto& b) { return a.first < b.first; });
   for (int i = 0; i < nc; ++i) {
     const Spoke& target = ring[cand[i].second];
@@ -322,7 +355,8 @@ bool collapseInterior(TriMesh& mesh, VH v, double minCos) {
         }
       }
     }
-    if (!ok || !mesh.is_collapse_ok(h)) continue;
+    if (!ok || !(complete && interior ? linkConditionOk(mesh, ring.data(), nc, target) : mesh.is_collapse_ok(h)))
+      continue;
     mesh.collapse(h);
     return true;
   }
@@ -364,7 +398,7 @@ bool flipOutInterior(TriMesh& mesh, VH v, double minCos) {
 
 } // namespace
 
-DecimationStats decimateBand(TriMesh& mesh, double maxNormalDeviationDeg) {
+DecimationStats decimateBand(TriMesh& mesh, double maxNormalDeviationDeg, bool collectGarbage) {
   DecimationStats stats;
   for (auto vh : mesh.vertices()) {
     if (mesh.is_isolated(vh)) {
@@ -402,7 +436,7 @@ DecimationStats decimateBand(TriMesh& mesh, double maxNormalDeviationDeg) {
       break;
     }
   }
-  mesh.garbage_collection();
+  if (collectGarbage) mesh.garbage_collection();
   stats.interiorAfter = countInterior(mesh);
   return stats;
 }
@@ -420,16 +454,41 @@ struct AxisMesh {
   Eigen::Vector3d centroid(int f) const { return (P[tri[f][0]] + P[tri[f][1]] + P[tri[f][2]]) / 3.0; }
 };
 
+// The order OpenMesh's garbage_collection leaves n elements in (deleted(i): element i is deleted): it fills the first
+// deleted slot with the last live element, repeatedly, from both ends. order[k] = the element at index k afterwards.
+template <class Deleted>
+std::vector<int> collectedOrder(int n, Deleted deleted) {
+  std::vector<int> slot(static_cast<size_t>(n));
+  std::iota(slot.begin(), slot.end(), 0);
+  if (n == 0) return slot;
+  int i0 = 0, i1 = n - 1;
+  while (true) {
+    while (!deleted(slot[i0]) && i0 < i1) ++i0;
+    while (deleted(slot[i1]) && i0 < i1) --i1;
+    if (i0 >= i1) break;
+    std::swap(slot[i0], slot[i1]);
+  }
+  slot.resize(deleted(slot[i0]) ? i0 : i0 + 1);
+  return slot;
+}
+
+// The flat triangle mesh of a decimated band, its vertices and faces in the order garbage collection leaves them in
+// (so the axis is the same whether or not decimateBand collected the garbage).
 AxisMesh axisMesh(const TriMesh& mesh) {
   AxisMesh m;
-  for (auto vh : mesh.vertices()) {
-    m.P.push_back(toEigen(mesh.point(vh)));
-    m.boundary.push_back(mesh.is_boundary(vh));
+  const std::vector<int> vertexOrder =
+      collectedOrder(static_cast<int>(mesh.n_vertices()), [&](int i) { return mesh.status(VH(i)).deleted(); });
+  const std::vector<int> faceOrder = collectedOrder(
+      static_cast<int>(mesh.n_faces()), [&](int i) { return mesh.status(TriMesh::FaceHandle(i)).deleted(); });
+  std::vector<int> vertexIndex(mesh.n_vertices(), -1);
+  for (const int i : vertexOrder) {
+    vertexIndex[i] = static_cast<int>(m.P.size());
+    m.P.push_back(toEigen(mesh.point(VH(i))));
+    m.boundary.push_back(mesh.is_boundary(VH(i)));
   }
   std::vector<int> faceIndex(mesh.n_faces(), -1);
-  for (auto fh : mesh.faces()) {
-    if (mesh.status(fh).deleted()) continue;
-    faceIndex[fh.idx()] = static_cast<int>(m.tri.size());
+  for (const int i : faceOrder) {
+    faceIndex[i] = static_cast<int>(m.tri.size());
     m.tri.push_back({0, 0, 0});
   }
   m.oppFace.assign(m.tri.size(), {-1, -1, -1});
@@ -443,7 +502,7 @@ AxisMesh axisMesh(const TriMesh& mesh) {
     int k = 0;
     for (auto h : mesh.fh_range(fh)) {
       if (k < 3) {
-        m.tri[f][k] = mesh.from_vertex_handle(h).idx();
+        m.tri[f][k] = vertexIndex[mesh.from_vertex_handle(h).idx()];
         halfedgeSlot[h.idx()] = {f, k};
       }
       ++k;

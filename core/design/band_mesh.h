@@ -39,9 +39,11 @@ struct DecimationStats {
   int flips = 0;         // Delaunay flips after decimation
 };
 
-// In place: decimate to the boundary vertices, then flip to Delaunay. Runs garbage collection (so
-// BandMesh::points no longer matches vertex indices; positions stay in the mesh).
-DecimationStats decimateBand(TriMesh& mesh, double maxNormalDeviationDeg = 90.0);
+// In place: decimate to the boundary vertices, then flip to Delaunay. With collectGarbage, runs garbage collection
+// (so BandMesh::points no longer matches vertex indices; positions stay in the mesh); without it the removed
+// elements stay in the mesh, marked deleted (OpenMesh's ranges skip them), which saves the collection's time
+// (~5 % of a regularisation). chordalAxis gives the same axis either way.
+DecimationStats decimateBand(TriMesh& mesh, double maxNormalDeviationDeg = 90.0, bool collectGarbage = true);
 
 struct ChordalAxisOptions {
   int minSleeve = 3;              // prune T-to-J branches through fewer S triangles (§3.3)
@@ -63,6 +65,8 @@ struct ChordalAxis {
   int prunedBranches = 0, mergedJunctions = 0;
 };
 
+// decimatedBand may hold deleted elements (decimateBand without garbage collection): its live vertices and faces
+// are taken in the order garbage collection would leave them in.
 ChordalAxis chordalAxis(const TriMesh& decimatedBand, const ChordalAxisOptions& options = {});
 
 } // namespace stylevo

@@ -655,6 +655,11 @@ void fitCurveToDistance(AxisCurve& c, const BandDistance& band, double radius, d
   for (int i = 1; i < n; ++i) s[i] = s[i - 1] + (p[i] - p[i - 1]).norm();
   const double total = s.back();
   std::vector<Eigen::Vector3d> q = p;
+  struct Sample {
+    double x, y, g, w;
+  };
+  std::vector<Sample> samples;             // the band vertices around a point, reused from point to point
+  std::vector<std::array<double, 3>> feet; // their feet on the curve: x, y, w
   for (int i = closed ? 0 : 1; i < n - 1; ++i) {
     if (c.exact[i]) continue;
     double fade = 1.0;
@@ -672,10 +677,7 @@ void fitCurveToDistance(AxisCurve& c, const BandDistance& band, double radius, d
     if (!(t.norm() > 1e-9)) continue;
     t.normalize();
     const Eigen::Vector3d m = nrm.cross(t).normalized();
-    struct Sample {
-      double x, y, g, w;
-    };
-    std::vector<Sample> samples;
+    samples.clear();
     band.within(x0, radius, [&](const Eigen::Vector3d& v, double g) {
       const Eigen::Vector3d d = v - x0;
       const double x = t.dot(d), y = m.dot(d);
@@ -690,7 +692,7 @@ void fitCurveToDistance(AxisCurve& c, const BandDistance& band, double radius, d
     for (int iter = 0; iter < 4; ++iter) {
       double a[3][3] = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}}, b[3] = {0.0, 0.0, 0.0};
       int side[2] = {0, 0};
-      std::vector<std::array<double, 3>> feet; // x, y, w
+      feet.clear();
       for (const Sample& sm : samples) {
         const double e = sm.y - (coef[0] + coef[1] * sm.x + coef[2] * sm.x * sm.x);
         // The side of the curve a vertex is on is ambiguous close to it (the first estimate is the smoothed axis);
@@ -786,7 +788,7 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
   st.bandVertices = static_cast<int>(band.mesh.n_vertices());
   st.bandFaces = static_cast<int>(band.mesh.n_faces());
   if (st.bandFaces == 0) return result;
-  st.decimation = decimateBand(band.mesh, options_.maxNormalDeviationDeg);
+  st.decimation = decimateBand(band.mesh, options_.maxNormalDeviationDeg, /*collectGarbage=*/false);
   st.seconds.decimation = lap.lap();
   const ChordalAxis axis = chordalAxis(band.mesh, options_.axis);
   st.terminalTriangles = axis.terminalTriangles;
