@@ -203,6 +203,7 @@ int delaunayFlips(TriMesh& mesh) {
   std::vector<TriMesh::EdgeHandle> queue;
   std::vector<char> queued(mesh.n_edges(), 0);
   for (auto eh : mesh.edges()) {
+    if (mesh.is_boundary(eh)) continue; // never flipped, and never queued again (not an inner edge of a face pair)
     queue.push_back(eh);
     queued[eh.idx()] = 1;
   }

@@ -11,7 +11,8 @@
 
 namespace stylevo {
 
-DesignField scaleDesignField(const Body& body, const Eigen::VectorXd& distance, const DesignFieldOptions& options) {
+DesignField scaleDesignField(const Body& body, const Eigen::VectorXd& distance, const DesignFieldOptions& options,
+                             Eigen::VectorXi* components) {
   const double delta = options.deltaD;
   DesignField d = distance.cwiseMax(0.0).array() - delta;
   Eigen::VectorXi comp;
@@ -29,6 +30,7 @@ DesignField scaleDesignField(const Body& body, const Eigen::VectorXd& distance, 
       d[v] *= options.dMin / delta;
     // d[v] == 0 exactly (g == deltaD) stays 0: on the band's edge.
   }
+  if (components) *components = std::move(comp);
   return d;
 }
 
@@ -166,7 +168,7 @@ void correctNearCurves(const Body& body, const SurfacePolyline& segments, double
 }
 
 DesignField curvesToField(const HeatGeodesicSolver& solver, const CurveNetwork& curves,
-                          const CurvesToFieldOptions& options, Eigen::VectorXd* distance) {
+                          const CurvesToFieldOptions& options, Eigen::VectorXd* distance, Eigen::VectorXi* components) {
   if (curves.empty()) throw Error("curves to field: the design has no curves");
   const SurfacePolyline segments = curves.allSegments();
   Eigen::VectorXd g = solver.distance(segments);
@@ -189,7 +191,7 @@ DesignField curvesToField(const HeatGeodesicSolver& solver, const CurveNetwork& 
       const int v = bary[k1] >= bary[k2] ? v1 : v2;
       g[v] = inside;
     }
-  DesignField d = scaleDesignField(solver.body(), g, options.field);
+  DesignField d = scaleDesignField(solver.body(), g, options.field, components);
   if (distance) *distance = std::move(g);
   return d;
 }

@@ -30,16 +30,20 @@ struct CurvesToFieldOptions {
   double nearRadius = 3.0; // cm: exact distance correction within this distance of the curves (0: heat only)
 };
 
-// The raw distance g is returned through `distance` when non-null. Throws Error when the network is empty.
+// The raw distance g is returned through `distance` when non-null, the field's positive components (the labels of
+// positiveComponents, panels.h) through `components`. Throws Error when the network is empty.
 DesignField curvesToField(const HeatGeodesicSolver& solver, const CurveNetwork& curves,
                           const DesignFieldOptions& options = {}, Eigen::VectorXd* distance = nullptr);
 DesignField curvesToField(const HeatGeodesicSolver& solver, const CurveNetwork& curves,
-                          const CurvesToFieldOptions& options, Eigen::VectorXd* distance = nullptr);
+                          const CurvesToFieldOptions& options, Eigen::VectorXd* distance = nullptr,
+                          Eigen::VectorXi* components = nullptr);
 
 // g = exact distance to the segments for vertices with a segment within radius on their side (see above). In place.
 void correctNearCurves(const Body& body, const SurfacePolyline& segments, double radius, Eigen::VectorXd& g);
 
-// The scaling step alone, from a distance field g (>= 0) to a design field.
-DesignField scaleDesignField(const Body& body, const Eigen::VectorXd& distance, const DesignFieldOptions& options = {});
+// The scaling step alone, from a distance field g (>= 0) to a design field; its positive components through
+// `components` when non-null (the scaling keeps every value's sign).
+DesignField scaleDesignField(const Body& body, const Eigen::VectorXd& distance, const DesignFieldOptions& options = {},
+                             Eigen::VectorXi* components = nullptr);
 
 } // namespace stylevo

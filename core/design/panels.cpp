@@ -38,17 +38,31 @@ int positiveComponents(const Body& body, const DesignField& field, Eigen::Vector
   return count;
 }
 
-PanelSet computePanels(const Body& body, const DesignField& field, const PanelOptions& options) {
+namespace {
+
+void checkField(const Body& body, const DesignField& field) {
   if (field.size() != body.numVertices())
     throw Error("design field: " + std::to_string(field.size()) + " values for a body with " +
                 std::to_string(body.numVertices()) + " vertices");
   if (!field.allFinite()) throw Error("design field: contains NaN or infinity");
-  Eigen::VectorXi comp;
-  const int n = positiveComponents(body, field, comp);
+}
+
+PanelSet panelsOfComponents(const Body& body, const DesignField& field, const Eigen::VectorXi& comp, int n,
+                            const PanelOptions& options) {
   std::vector<double> area(n, 0.0), length(n, 0.0);
   const auto& F = body.faces();
   const auto& adj = body.faceAdjacency();
+  const Eigen::VectorXd& faceArea = body.faceAreas();
   for (int f = 0; f < body.numFaces(); ++f) {
+    // A face with all corners positive (most of them) adds its whole area, the same value the clipping below gives
+    // (Body computes it with the same operations), and its boundary edges whole.
+    if (field[F(f, 0)] > 0.0 && field[F(f, 1)] > 0.0 && field[F(f, 2)] > 0.0) {
+      const int c = comp[F(f, 2)];
+      area[c] += faceArea[f];
+      for (int k = 0; k < 3; ++k)
+        if (adj(f, k) < 0) length[c] += (body.corner(f, (k + 1) % 3) - body.corner(f, k)).norm();
+      continue;
+    }
     int c = -1;
     Eigen::Vector3d p[3];
     double d[3];
@@ -104,6 +118,25 @@ PanelSet computePanels(const Body& body, const DesignField& field, const PanelOp
     set.panels[newIndex[comp[v]]].vertices.push_back(v);
   }
   return set;
+}
+
+} // namespace
+
+PanelSet computePanels(const Body& body, const DesignField& field, const PanelOptions& options) {
+  checkField(body, field);
+  Eigen::VectorXi comp;
+  const int n = positiveComponents(body, field, comp);
+  return panelsOfComponents(body, field, comp, n, options);
+}
+
+PanelSet computePanels(const Body& body, const DesignField& field, const Eigen::VectorXi& components,
+                       const PanelOptions& options) {
+  checkField(body, field);
+  if (components.size() != field.size())
+    throw Error("panels: " + std::to_string(components.size()) + " component labels for a field of " +
+                std::to_string(field.size()) + " values");
+  const int n = components.size() > 0 ? components.maxCoeff() + 1 : 0;
+  return panelsOfComponents(body, field, components, n, options);
 }
 
 int removeSmallPanels(const Body& body, DesignField& field, double minArea) {

@@ -36,6 +36,10 @@ struct PanelSet {
 
 // Throws Error when field.size() != body.numVertices() or the field has NaN.
 PanelSet computePanels(const Body& body, const DesignField& field, const PanelOptions& options = {});
+// The same from the field's positive components when they are at hand (positiveComponents of field, or of any field
+// with the same signs, e.g. the distance minus deltaD that curvesToField scales): saves their flood fill.
+PanelSet computePanels(const Body& body, const DesignField& field, const Eigen::VectorXi& components,
+                       const PanelOptions& options = {});
 
 // Connected components of positive vertices (edges with both ends > 0): #V labels, -1 for d <= 0. Returns the
 // number of components.

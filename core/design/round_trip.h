@@ -17,7 +17,10 @@ public:
   DesignConverter(const DesignConverter&) = delete;
   DesignConverter& operator=(const DesignConverter&) = delete;
 
-  DesignField toField(const CurveNetwork& curves) const { return curvesToField(solver_, curves, toFieldOptions_); }
+  // components: the field's positive components when non-null (for computePanels).
+  DesignField toField(const CurveNetwork& curves, Eigen::VectorXi* components = nullptr) const {
+    return curvesToField(solver_, curves, toFieldOptions_, nullptr, components);
+  }
   CurveNetwork toCurves(const DesignField& field) const { return fieldToCurves_.convert(field).curves; }
   // Panels of a network through its design field.
   PanelSet panels(const CurveNetwork& curves) const { return computePanels(body_, toField(curves)); }

@@ -164,8 +164,9 @@ CurveRemovalResult removeCurves(const WorkSurface& ws, const CurveNetwork& curve
     DesignField nextField;
     PanelSet nextPanels;
     if (accept) {
-      nextField = ws.converter().toField(next);
-      nextPanels = computePanels(surface, nextField);
+      Eigen::VectorXi components; // from the field's scaling: no second flood fill
+      nextField = ws.converter().toField(next, &components);
+      nextPanels = computePanels(surface, nextField, components);
       trial.merges = panelMerges(r.panels, nextPanels);
       for (const PanelMerge& m : trial.merges) trial.worstRatio = std::max(trial.worstRatio, m.worstRatio);
       accept = trial.worstRatio <= options.compactnessRatio;

@@ -29,8 +29,9 @@ Regularized regularize(const WorkSurface& ws, const DesignField& field, const Re
       return r;
     }
     t = Clock::now();
-    r.field = converter.toField(r.curves);
-    r.panels = computePanels(ws.surface(), r.field);
+    Eigen::VectorXi components; // the field's positive components, from its scaling: no second flood fill
+    r.field = converter.toField(r.curves, &components);
+    r.panels = computePanels(ws.surface(), r.field, components);
     r.toFieldSeconds += seconds(t);
     const bool small = std::any_of(r.panels.panels.begin(), r.panels.panels.end(),
                                    [&](const Panel& p) { return p.area < minPanelArea; });
