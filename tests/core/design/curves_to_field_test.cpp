@@ -77,8 +77,13 @@ TEST(CurvesToField, KDisjointLoopsOnASphereGiveKPlusOnePanels) {
       loops = test::concat(loops, test::section(s, Eigen::Vector3d::UnitY(), -8.0 + 16.0 * (i + 0.5) / k));
     const auto net = CurveNetwork::fromPolylines(s, loops);
     ASSERT_EQ(net.numCurves(), k);
-    const DesignField d = curvesToField(solver, net);
+    Eigen::VectorXi comp;
+    const DesignField d = curvesToField(solver, net, CurvesToFieldOptions{}, nullptr, &comp);
     EXPECT_EQ(computePanels(s, d).count(), k + 1) << k << " loops";
+    // The components handed over are the scaled field's own.
+    Eigen::VectorXi own;
+    positiveComponents(s, d, own);
+    EXPECT_EQ(comp, own);
   }
 }
 

@@ -361,8 +361,21 @@ TEST(BandMesh, BoundaryIsTheZeroContour) {
       EXPECT_NEAR(interpolate(s, d, band.points[vh.idx()]), 0.0, 1e-3);
     }
   }
+  TriMesh uncollected = band.mesh; // decimated below without garbage collection, as field -> curves does
   const DecimationStats st = decimateBand(band.mesh);
   EXPECT_GT(st.interiorBefore, 0);
+  {
+    // Without the collection the same vertices go and the axis is the same, point for point.
+    const DecimationStats su = decimateBand(uncollected, 90.0, /*collectGarbage=*/false);
+    EXPECT_EQ(su.interiorBefore, st.interiorBefore);
+    EXPECT_EQ(su.interiorAfter, st.interiorAfter);
+    EXPECT_EQ(su.flips, st.flips);
+    EXPECT_GT(uncollected.n_vertices(), band.mesh.n_vertices()); // the deleted elements are still there
+    const ChordalAxis a = chordalAxis(band.mesh), b = chordalAxis(uncollected);
+    EXPECT_EQ(a.nodePositions, b.nodePositions);
+    ASSERT_EQ(a.chains.size(), b.chains.size());
+    for (size_t i = 0; i < a.chains.size(); ++i) EXPECT_EQ(a.chains[i].points, b.chains[i].points);
+  }
   EXPECT_LE(st.interiorAfter, st.interiorBefore / 100); // a few blocked collapses are allowed
   // Only contour vertices (almost) remain, and the triangulation still covers the band.
   double after = 0.0;

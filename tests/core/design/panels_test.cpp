@@ -47,6 +47,17 @@ TEST(Panels, KBandsGiveKPlusOnePanels) {
     const PanelSet p = computePanels(s, d);
     EXPECT_EQ(p.count(), k + 1) << k << " bands";
     for (int v = 0; v < s.numVertices(); ++v) EXPECT_EQ(p.vertexPanel[v] < 0, d[v] <= 0.0);
+    // From the components of a field with the same signs (as curvesToField hands them over): the same panels.
+    Eigen::VectorXi comp;
+    positiveComponents(s, DesignField(3.0 * d), comp);
+    const PanelSet q = computePanels(s, d, comp);
+    ASSERT_EQ(q.count(), p.count());
+    for (int i = 0; i < p.count(); ++i) {
+      EXPECT_EQ(q.panels[i].area, p.panels[i].area);
+      EXPECT_EQ(q.panels[i].boundaryLength, p.panels[i].boundaryLength);
+      EXPECT_EQ(q.panels[i].vertices, p.panels[i].vertices);
+    }
+    EXPECT_THROW(computePanels(s, d, Eigen::VectorXi(comp.head(3))), Error);
   }
 }
 
