@@ -11,12 +11,16 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstdint>
 #include <functional>
 #include <limits>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <unordered_map>
+#include <utility>
 
 namespace stylevo {
 namespace {
@@ -331,6 +335,396 @@ void fitJunctionsToDistance(std::vector<AxisCurve>& curves, const std::vector<in
         std::reverse(pts.begin(), pts.end());
         std::reverse(ex.begin(), ex.end());
       }
+    }
+  }
+}
+
+// Fits every junction (degree >= 3) and its branches' first points to the band's distances, after smoothing,
+// resampling and fitCurveToDistance (which leaves the points within its end guard where the axis put them). The
+// parameters: the junction x in its tangent plane and, per branch, the offset across the branch of each point within
+// `length` cm of arc from x; the points beyond (to length + 3 cm) are held, so the model runs into the fitted curve.
+// The model: per branch a Catmull-Rom curve through x, its points and the held ones; the data: the band vertices
+// within length + 2 cm of x whose nearest model point (on a segment whose normal agrees with theirs, as in
+// correctNearCurves) lies at most 1.5 cm past the last free point, each with its distance g to the curves the field
+// was made from. Gauss-Newton on the squared differences (Huber weights past 0.1 cm: the vertices pulled into the
+// band where a curve crosses a long edge hold 0.9 deltaD, not their distance), with a small penalty on each branch's
+// second differences. Unlike the star of fitJunctionsToDistance (whose straight chords miss the branches' bend
+// around a limb or through the armpit's fold by 0.2-0.3 cm) and unlike line fits to the axis (which runs down the
+// middle of the overlap where two acute bands meet, 3-6 cm), every branch point in the overlap is placed where the
+// distances put it: the band vertices between two branches are nearer one of them by exactly their distance to it.
+// Applied where the root mean square difference is at most maxRms, x moves at most maxMove and no point more than
+// maxMove / 2.
+struct BranchFitStats {
+  int fitted = 0, refused = 0;
+};
+void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<int>& degree, const Body& body,
+                         const std::vector<int>& bandVertices, const std::vector<double>& bandDistance, double length,
+                         double smoothness, double maxMove, double maxRms,
+                         const std::function<std::pair<Eigen::Vector3d, int>(const Eigen::Vector3d&)>& surfaceAt,
+                         BranchFitStats& stats) {
+  const std::vector<std::vector<JunctionEnd>> ends = junctionEnds(curves, degree);
+  const auto& V = body.positions();
+  constexpr int kSub = 4;                  // samples per span of the Catmull-Rom model
+  constexpr double kNormalAgreement = 0.5; // as in correctNearCurves
+  constexpr double kHuber = 0.1;           // cm
+  const double held = 3.0;                 // cm of held points beyond the free ones
+  auto vertexNormal = [&](int v) {
+    Eigen::Vector3d n = Eigen::Vector3d::Zero();
+    for (const auto fh : body.mesh().vf_range(TriMesh::VertexHandle(v)))
+      n += body.faceAreas()[fh.idx()] * body.faceNormals().row(fh.idx()).transpose();
+    return n.norm() > 0.0 ? Eigen::Vector3d(n.normalized()) : n;
+  };
+  for (size_t node = 0; node < ends.size(); ++node) {
+    const auto& es = ends[node];
+    if (es.size() < 3) continue;
+    const size_t nb = es.size();
+    const auto [x0, face0] = surfaceAt(es[0].atStart ? es[0].curve->points.front() : es[0].curve->points.back());
+    const Eigen::Vector3d n0 = body.faceNormals().row(face0).transpose();
+    const Eigen::Vector3d e1 = n0.unitOrthogonal(), e2 = n0.cross(e1);
+    // Per branch, from the junction outwards: the control points (0 = x), how many are free (1..nFree), their
+    // directions across the branch and normals, and the curve index of each control.
+    struct Branch {
+      std::vector<Eigen::Vector3d> c, across, normal;
+      int nFree = 0;
+    };
+    std::vector<Branch> br(nb);
+    int np = 2;
+    std::vector<std::vector<int>> param(nb); // parameter index of each control's offset (-1: held; control 0: x)
+    bool ok = true;
+    for (size_t b = 0; b < nb && ok; ++b) {
+      const auto& P = es[b].curve->points;
+      const auto& X = es[b].curve->exact;
+      const int m = static_cast<int>(P.size());
+      auto at = [&](int k) { return es[b].atStart ? k : m - 1 - k; };
+      double total = 0.0;
+      for (int k = 1; k < m; ++k) total += (P[k] - P[k - 1]).norm();
+      // A curve with junctions at both ends lends each its nearer half.
+      const bool shared = degree[es[b].curve->startNode] >= 3 && degree[es[b].curve->endNode] >= 3;
+      const double freeLength = shared ? std::min(length, 0.5 * total - 0.5) : length;
+      Branch& B = br[b];
+      B.c.push_back(x0);
+      param[b].push_back(-1);
+      double s = 0.0;
+      bool freeSoFar = true;
+      for (int k = 1; k < m; ++k) {
+        s += (P[at(k)] - P[at(k - 1)]).norm();
+        if (s > length + held) break;
+        // Free: within freeLength, before any held point (a boundary snap, the curve's far end).
+        freeSoFar = freeSoFar && s <= freeLength && k < m - 1 && !X[at(k)];
+        // On the surface: smoothed in space, the axis cuts across folds (the armpit) by up to a few mm.
+        B.c.push_back(surfaceAt(P[at(k)]).first);
+        param[b].push_back(freeSoFar ? np++ : -1);
+        if (freeSoFar) ++B.nFree;
+      }
+      if (B.c.size() < 3) ok = false;
+      for (size_t k = 0; k < B.c.size(); ++k) {
+        const Eigen::Vector3d nk = body.faceNormals().row(surfaceAt(B.c[k]).second).transpose();
+        const Eigen::Vector3d t = B.c[std::min(k + 1, B.c.size() - 1)] - B.c[k > 0 ? k - 1 : 0];
+        Eigen::Vector3d a = nk.cross(t);
+        a = a.norm() > 0.0 ? Eigen::Vector3d(a.normalized()) : Eigen::Vector3d::Zero();
+        B.across.push_back(a);
+        B.normal.push_back(nk);
+      }
+    }
+    if (!ok) continue;
+    // Dense samples: per branch, per sample, the weights on its controls (Catmull-Rom, ends mirrored).
+    struct Sample {
+      std::array<int, 4> k;
+      std::array<double, 4> w;
+      int span;
+    };
+    std::vector<std::vector<Sample>> samples(nb);
+    for (size_t b = 0; b < nb; ++b) {
+      const int K = static_cast<int>(br[b].c.size()) - 1;
+      for (int i = 0; i < K; ++i)
+        for (int j = 0; j <= kSub; ++j) {
+          if (j == kSub && i + 1 < K) continue;
+          const double u = static_cast<double>(j) / kSub, u2 = u * u, u3 = u2 * u;
+          double w[4] = {0.5 * (-u + 2.0 * u2 - u3), 0.5 * (2.0 - 5.0 * u2 + 3.0 * u3), 0.5 * (u + 4.0 * u2 - 3.0 * u3),
+                         0.5 * (-u2 + u3)};
+          int idx[4] = {i - 1, i, i + 1, i + 2};
+          Sample sm;
+          sm.span = i;
+          // Mirrored phantoms: c[-1] = 2 c[0] - c[1], c[K+1] = 2 c[K] - c[K-1].
+          std::array<double, 4> ww = {0.0, 0.0, 0.0, 0.0};
+          std::array<int, 4> kk = {i - 1, i, i + 1, i + 2};
+          for (int q = 0; q < 4; ++q) {
+            int c = idx[q];
+            if (c < 0) {
+              ww[1] += 2.0 * w[q]; // c[0] is kk[1] when i == 0
+              ww[2] -= w[q];
+            } else if (c > K) {
+              ww[2] += 2.0 * w[q]; // c[K] is kk[2] when i + 1 == K
+              ww[1] -= w[q];
+            } else {
+              ww[q] += w[q];
+            }
+          }
+          for (int q = 0; q < 4; ++q) kk[q] = std::clamp(kk[q], 0, K);
+          sm.k = kk;
+          sm.w = ww;
+          samples[b].push_back(sm);
+        }
+    }
+    auto controls = [&](const Eigen::VectorXd& p) {
+      std::vector<std::vector<Eigen::Vector3d>> c(nb);
+      const Eigen::Vector3d x = x0 + p[0] * e1 + p[1] * e2;
+      for (size_t b = 0; b < nb; ++b) {
+        c[b] = br[b].c;
+        c[b][0] = x;
+        for (size_t k = 1; k < c[b].size(); ++k)
+          if (param[b][k] >= 0) c[b][k] += p[param[b][k]] * br[b].across[k];
+      }
+      return c;
+    };
+    // Every sample is projected onto the tangent plane of the surface at its place (refreshed every iteration): the
+    // curves run on the surface, and through the armpit's fold the model's chords pass up to a few mm above it.
+    struct Plane {
+      Eigen::Vector3d o, n;
+      int face;
+    };
+    std::vector<std::vector<Plane>> planes(nb);
+    auto rawDense = [&](const std::vector<std::vector<Eigen::Vector3d>>& c) {
+      std::vector<std::vector<Eigen::Vector3d>> d(nb);
+      for (size_t b = 0; b < nb; ++b)
+        for (const Sample& sm : samples[b]) {
+          Eigen::Vector3d q = Eigen::Vector3d::Zero();
+          for (int q4 = 0; q4 < 4; ++q4) q += sm.w[q4] * c[b][sm.k[q4]];
+          d[b].push_back(q);
+        }
+      return d;
+    };
+    auto refreshPlanes = [&](const std::vector<std::vector<Eigen::Vector3d>>& c) {
+      const auto d = rawDense(c);
+      for (size_t b = 0; b < nb; ++b) {
+        planes[b].resize(d[b].size());
+        for (size_t i = 0; i < d[b].size(); ++i) {
+          const auto [o, face] = surfaceAt(d[b][i]);
+          planes[b][i] = {o, body.faceNormals().row(face).transpose(), face};
+        }
+      }
+    };
+    auto dense = [&](const std::vector<std::vector<Eigen::Vector3d>>& c) {
+      auto d = rawDense(c);
+      for (size_t b = 0; b < nb; ++b)
+        for (size_t i = 0; i < d[b].size(); ++i) {
+          const Plane& pl = planes[b][i];
+          d[b][i] -= pl.n * pl.n.dot(d[b][i] - pl.o);
+        }
+      return d;
+    };
+    // The derivative of control k of branch b by parameter j (3-vector), accumulated into a row.
+    auto addControlDerivative = [&](size_t b, int k, double weight, const Eigen::Vector3d& u, Eigen::VectorXd& row) {
+      if (k == 0) {
+        row[0] += weight * u.dot(e1);
+        row[1] += weight * u.dot(e2);
+      } else if (param[b][k] >= 0) {
+        row[param[b][k]] += weight * u.dot(br[b].across[k]);
+      }
+    };
+    struct Nearest {
+      double dist = std::numeric_limits<double>::infinity();
+      size_t branch = 0;
+      int seg = 0;
+      double u = 0.0;
+      Eigen::Vector3d q;
+    };
+    const auto& F = body.faces();
+    auto corner = [&](int face, int v) { return F(face, 0) == v || F(face, 1) == v || F(face, 2) == v; };
+    auto nearest = [&](const std::vector<std::vector<Eigen::Vector3d>>& d, const Eigen::Vector3d& v,
+                       const Eigen::Vector3d& vn, int vid) {
+      Nearest side, any;
+      for (size_t b = 0; b < nb; ++b)
+        for (size_t i = 0; i + 1 < d[b].size(); ++i) {
+          const Eigen::Vector3d ab = d[b][i + 1] - d[b][i];
+          const double l2 = ab.squaredNorm();
+          const double u = l2 > 0.0 ? std::clamp((v - d[b][i]).dot(ab) / l2, 0.0, 1.0) : 0.0;
+          const Eigen::Vector3d q = d[b][i] + u * ab;
+          const double dq = (v - q).norm();
+          if (dq >= any.dist && dq >= side.dist) continue;
+          const Nearest cand{dq, b, static_cast<int>(i), u, q};
+          if (dq < any.dist) any = cand;
+          // As correctNearCurves: segments whose normal agrees with the vertex's, and those through its own faces.
+          const Eigen::Vector3d sn = planes[b][i].n + planes[b][i + 1].n;
+          if (dq < side.dist && (sn.dot(vn) >= kNormalAgreement * sn.norm() || corner(planes[b][i].face, vid) ||
+                                 corner(planes[b][i + 1].face, vid)))
+            side = cand;
+        }
+      return std::isfinite(side.dist) ? side : any;
+    };
+    // The data.
+    double reach = 0.0;
+    for (const Branch& B : br) {
+      double s = 0.0;
+      for (int k = 1; k <= B.nFree + 1 && k < static_cast<int>(B.c.size()); ++k) s += (B.c[k] - B.c[k - 1]).norm();
+      reach = std::max(reach, s + 1.5);
+    }
+    struct Datum {
+      Eigen::Vector3d v, n;
+      double g;
+      int id;
+    };
+    std::vector<Datum> data;
+    {
+      refreshPlanes(controls(Eigen::VectorXd::Zero(np)));
+      const auto d0 = dense(controls(Eigen::VectorXd::Zero(np)));
+      for (size_t i = 0; i < bandVertices.size(); ++i) {
+        const Eigen::Vector3d v = V.row(bandVertices[i]).transpose();
+        if ((v - x0).norm() >= reach) continue;
+        const Eigen::Vector3d vn = vertexNormal(bandVertices[i]);
+        const Nearest nv = nearest(d0, v, vn, bandVertices[i]);
+        if (!std::isfinite(nv.dist)) continue;
+        // At most 1.5 cm past the last free control (its span index <= nFree, plus part of the next).
+        const int span = samples[nv.branch][nv.seg].span;
+        if (span > br[nv.branch].nFree) continue;
+        data.push_back({v, vn, bandDistance[i], bandVertices[i]});
+      }
+    }
+    if (data.size() < 4 * nb || np <= 2) continue;
+    const double lambda = smoothness;
+    // Cost (and the Gauss-Newton system): Huber-weighted squared differences plus the second differences' penalty.
+    auto evaluate = [&](const Eigen::VectorXd& p, Eigen::MatrixXd* H, Eigen::VectorXd* grad, double* dataCost) {
+      const auto c = controls(p);
+      const auto d = dense(c);
+      double cost = 0.0, dc = 0.0;
+      if (H) H->setZero(np, np);
+      if (grad) grad->setZero(np);
+      Eigen::VectorXd row(np);
+      for (const Datum& dt : data) {
+        const Nearest nv = nearest(d, dt.v, dt.n, dt.id);
+        const double r = nv.dist - dt.g;
+        const double a = std::abs(r);
+        const double w = a <= kHuber ? 1.0 : kHuber / a;
+        cost += a <= kHuber ? r * r : kHuber * (2.0 * a - kHuber);
+        dc += r * r;
+        if (H && nv.dist > 1e-9) {
+          const Eigen::Vector3d u = (nv.q - dt.v) / nv.dist;
+          row.setZero();
+          const Sample& s0 = samples[nv.branch][nv.seg];
+          const Sample& s1 = samples[nv.branch][nv.seg + 1];
+          const Eigen::Vector3d& pn0 = planes[nv.branch][nv.seg].n;
+          const Eigen::Vector3d& pn1 = planes[nv.branch][nv.seg + 1].n;
+          const Eigen::Vector3d u0 = u - pn0 * pn0.dot(u), u1 = u - pn1 * pn1.dot(u);
+          for (int q4 = 0; q4 < 4; ++q4) {
+            addControlDerivative(nv.branch, s0.k[q4], (1.0 - nv.u) * s0.w[q4], u0, row);
+            addControlDerivative(nv.branch, s1.k[q4], nv.u * s1.w[q4], u1, row);
+          }
+          *H += w * row * row.transpose();
+          *grad += w * row * r;
+        }
+      }
+      if (lambda > 0.0)
+        for (size_t b = 0; b < nb; ++b)
+          for (int k = 1; k <= br[b].nFree + 1 && k + 1 < static_cast<int>(c[b].size()); ++k) {
+            const Eigen::Vector3d dd = c[b][k - 1] - 2.0 * c[b][k] + c[b][k + 1];
+            cost += lambda * dd.squaredNorm();
+            if (H)
+              for (int axis = 0; axis < 3; ++axis) {
+                row.setZero();
+                const Eigen::Vector3d ua = Eigen::Vector3d::Unit(axis);
+                addControlDerivative(b, k - 1, 1.0, ua, row);
+                addControlDerivative(b, k, -2.0, ua, row);
+                addControlDerivative(b, k + 1, 1.0, ua, row);
+                *H += lambda * row * row.transpose();
+                *grad += lambda * row * dd[axis];
+              }
+          }
+      if (dataCost) *dataCost = dc;
+      return cost;
+    };
+    auto solve = [&](Eigen::VectorXd p) {
+      double cost = std::numeric_limits<double>::infinity();
+      for (int iter = 0; iter < 20; ++iter) {
+        Eigen::MatrixXd H;
+        Eigen::VectorXd grad;
+        refreshPlanes(controls(p));
+        cost = evaluate(p, &H, &grad, nullptr);
+        H.diagonal().array() += 1e-4 * (1.0 + H.diagonal().maxCoeff());
+        Eigen::VectorXd step = H.ldlt().solve(-grad);
+        if (!step.allFinite()) break;
+        if (step.norm() > 0.5) step *= 0.5 / step.norm();
+        double c = evaluate(p + step, nullptr, nullptr, nullptr);
+        while (c > cost && step.norm() > 1e-4) {
+          step *= 0.5;
+          c = evaluate(p + step, nullptr, nullptr, nullptr);
+        }
+        if (c > cost) break;
+        const bool converged = cost - c < 1e-10 * (1.0 + cost);
+        p += step;
+        cost = c;
+        if (converged) break;
+      }
+      double dataCost = 0.0;
+      evaluate(p, nullptr, nullptr, &dataCost);
+      return std::make_pair(p, dataCost);
+    };
+    auto [p, dataCost] = solve(Eigen::VectorXd::Zero(np));
+    // The line fits' estimate can be 1-1.5 cm off (raglan's armpits), where the fit from it stops in a local minimum:
+    // there it is repeated from the best of a grid of translations of x (the free points following, fading out).
+    if (std::sqrt(dataCost / static_cast<double>(data.size())) > maxRms) {
+      std::vector<std::vector<double>> fadeOf(nb);
+      for (size_t b = 0; b < nb; ++b) {
+        std::vector<double> arc(br[b].c.size(), 0.0);
+        for (size_t k = 1; k < arc.size(); ++k) arc[k] = arc[k - 1] + (br[b].c[k] - br[b].c[k - 1]).norm();
+        const double end = arc[std::min<size_t>(br[b].nFree + 1, arc.size() - 1)];
+        for (size_t k = 0; k < arc.size(); ++k) fadeOf[b].push_back(std::max(0.0, 1.0 - arc[k] / end));
+      }
+      Eigen::VectorXd best = Eigen::VectorXd::Zero(np);
+      refreshPlanes(controls(best));
+      double bestCost = evaluate(best, nullptr, nullptr, nullptr);
+      for (int i = -3; i <= 3; ++i)
+        for (int j = -3; j <= 3; ++j) {
+          Eigen::VectorXd g = Eigen::VectorXd::Zero(np);
+          const Eigen::Vector3d t = 0.5 * (i * e1 + j * e2);
+          g[0] = 0.5 * i;
+          g[1] = 0.5 * j;
+          for (size_t b = 0; b < nb; ++b)
+            for (size_t k = 1; k < br[b].c.size(); ++k)
+              if (param[b][k] >= 0) g[param[b][k]] = fadeOf[b][k] * t.dot(br[b].across[k]);
+          refreshPlanes(controls(g));
+          const double c = evaluate(g, nullptr, nullptr, nullptr);
+          if (c < bestCost) {
+            bestCost = c;
+            best = g;
+          }
+        }
+      auto retry = solve(best);
+      if (retry.second < dataCost) std::tie(p, dataCost) = retry;
+    }
+    const double rms = std::sqrt(dataCost / static_cast<double>(data.size()));
+    const double move = p.head<2>().norm();
+    const double maxOffset = p.tail(np - 2).cwiseAbs().maxCoeff();
+    if (std::getenv("XDBG"))
+      std::fprintf(stderr, "branchfit node %zu at (%.1f %.1f %.1f) nb %zu data %zu np %d rms %.3f move %.3f off %.3f\n",
+                   node, x0.x(), x0.y(), x0.z(), nb, data.size(), np, rms, move, maxOffset);
+    if (std::getenv("XDBG") && std::atoi(std::getenv("XDBG")) >= 2 && !(rms <= maxRms)) {
+      const auto dd = dense(controls(p));
+      const auto d0 = dense(controls(Eigen::VectorXd::Zero(np)));
+      for (const Datum& dt : data) {
+        const Nearest nv = nearest(dd, dt.v, dt.n, dt.id);
+        const Nearest z0 = nearest(d0, dt.v, dt.n, dt.id);
+        std::fprintf(stderr, "  v (%.2f %.2f %.2f) g %.3f fit %.3f (b%zu s%d) start %.3f (b%zu) vn.n0 %.2f\n", dt.v.x(),
+                     dt.v.y(), dt.v.z(), dt.g, nv.dist, nv.branch, samples[nv.branch][nv.seg].span, z0.dist,
+                     z0.branch, dt.n.dot(n0));
+      }
+      for (size_t b = 0; b < nb; ++b) {
+        std::fprintf(stderr, "  branch %zu nFree %d:", b, br[b].nFree);
+        const auto cc = controls(p);
+        for (size_t k = 0; k < cc[b].size(); ++k)
+          std::fprintf(stderr, " (%.2f %.2f %.2f)", cc[b][k].x(), cc[b][k].y(), cc[b][k].z());
+        std::fprintf(stderr, "\n");
+      }
+    }
+    if (!(rms <= maxRms) || move > maxMove || maxOffset > 0.5 * maxMove) {
+      ++stats.refused;
+      continue;
+    }
+    ++stats.fitted;
+    const auto c = controls(p);
+    for (size_t b = 0; b < nb; ++b) {
+      auto& pts = es[b].curve->points;
+      const int m = static_cast<int>(pts.size());
+      for (int k = 0; k <= br[b].nFree; ++k) pts[es[b].atStart ? k : m - 1 - k] = c[b][k];
     }
   }
 }
@@ -1138,17 +1532,18 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
     relocateJunctions(curves, degree, options_.junctionTrim, options_.junctionReach, [&](const Eigen::Vector3d& q) {
       return Eigen::Vector3d(body_.faceNormals().row(bvh_->closestPoint(q).point.face).transpose());
     });
-  if (options_.junctionFitRadius > 0.0) {
-    // Band vertices and their distance to the curves the field was made from.
-    std::vector<int> bandVertices;
-    std::vector<double> bandDistance;
+  // Band vertices and their distance to the curves the field was made from, for the junction fits.
+  std::vector<int> junctionBandVertices;
+  std::vector<double> junctionBandDistance;
+  if (options_.junctionFitRadius > 0.0)
     for (int v = 0; v < static_cast<int>(field.size()); ++v)
       if (field[v] < 0.0) {
-        bandVertices.push_back(v);
-        bandDistance.push_back(options_.field.deltaD * (1.0 + field[v] / options_.field.dMin));
+        junctionBandVertices.push_back(v);
+        junctionBandDistance.push_back(options_.field.deltaD * (1.0 + field[v] / options_.field.dMin));
       }
+  if (options_.junctionFitRadius > 0.0) {
     fitJunctionsToDistance(
-        curves, degree, body_, bandVertices, bandDistance, options_.junctionFitRadius, options_.junctionFitMaxMove,
+        curves, degree, body_, junctionBandVertices, junctionBandDistance, options_.junctionFitRadius, options_.junctionFitMaxMove,
         options_.junctionFitMaxRms,
         [&](const Eigen::Vector3d& q) { return body_.position(bvh_->closestPoint(q).point); },
         [&](const Eigen::Vector3d& q) {
@@ -1162,7 +1557,6 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
   if (options_.curveFitRadius > 0.0) bandDistance.emplace(body_, field, options_.field, options_.curveFitRadius);
   CurveFitStats fitStats;
   for (auto& c : curves) {
-    CpuLap curveLap;
     smooth(c, options_.smoothingIterations, options_.smoothingWeight);
     smoothQuadratic(c, options_.smoothingHalfWidth);
     resample(c, options_.resampleSpacing);
@@ -1174,6 +1568,23 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
             return Eigen::Vector3d(body_.faceNormals().row(bvh_->closestPoint(q).point.face).transpose());
           },
           fitStats);
+  }
+  if (options_.junctionBranchFitLength > 0.0 && options_.junctionFitRadius > 0.0) {
+    BranchFitStats branchStats;
+    fitJunctionBranches(
+        curves, degree, body_, junctionBandVertices, junctionBandDistance, options_.junctionBranchFitLength,
+        options_.junctionBranchFitSmoothness, options_.junctionFitMaxMove, options_.junctionBranchFitMaxRms,
+        [&](const Eigen::Vector3d& q) {
+          const SurfacePoint sp = bvh_->closestPoint(q).point;
+          return std::make_pair(body_.position(sp), sp.face);
+        },
+        branchStats);
+    st.branchFits = branchStats.fitted;
+    st.refusedBranchFits = branchStats.refused;
+  }
+  st.seconds.projection += lap.lap();
+  for (auto& c : curves) {
+    CpuLap curveLap;
     if (options_.compensateChords && options_.resampleSpacing > 0.0) compensateChords(c);
     std::vector<SurfacePoint> sp(c.points.size());
     for (size_t i = 0; i < c.points.size(); ++i) {

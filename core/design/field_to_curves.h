@@ -54,6 +54,13 @@ struct FieldToCurvesOptions {
   double junctionFitRadius = 3.0;
   double junctionFitMaxRms = 0.05;
   double junctionFitMaxMove = 2.0;
+  // cm: after smoothing, resampling and fitCurveToDistance, every junction and its branches' points within this arc
+  // length of it are fitted to the band's distances together (curved branches; see fitJunctionBranches in the
+  // source), where the root mean square difference is at most junctionBranchFitMaxRms cm. The second differences
+  // of each branch's points cost junctionBranchFitSmoothness times their square. 0: off.
+  double junctionBranchFitLength = 5.0;
+  double junctionBranchFitMaxRms = 0.05;
+  double junctionBranchFitSmoothness = 0.2;
   DesignFieldOptions field; // the band half-width and trough of the fields converted (their distance is read back)
   // cm: two junctions joined by an axis curve shorter than this are one X junction (bands crossing at a shallow
   // angle spread their junction triangles up to ~4.3 cm apart on the exemplars; the shortest junction-to-junction
@@ -101,6 +108,7 @@ struct FieldToCurvesStats {
   int joinedFreeEnds = 0;                   // pairs of free ends closer than freeEndGap joined
   int removedPanels = 0;                    // panels under minPanelArea removed (removeSmallPanels)
   int fittedPoints = 0, unfittedPoints = 0; // curve points moved by fitCurveToDistance, and those it left alone
+  int branchFits = 0, refusedBranchFits = 0; // junctions fitted with their branches (fitJunctionBranches), refused
   // Wall time of each stage (s): band cut, decimation (with Delaunay flips), chordal axis, boundary snaps and
   // junction relocation, smoothing + resampling + projection to the body, surface paths, junction graph and
   // network clean-up (spurs, bubbles, forks, fragments).
