@@ -11,14 +11,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <cstdint>
 #include <functional>
 #include <limits>
 #include <optional>
 #include <string>
-#include <tuple>
 #include <unordered_map>
 #include <utility>
 
@@ -234,13 +231,15 @@ void relocateJunctions(std::vector<AxisCurve>& curves, const std::vector<int>& d
 // ~0.02 cm of x (measured on chest_yoke's and spiral_legs' X and T junctions). A fit is applied only where the
 // distances agree with a star of segments (root mean square difference at most maxRms, e.g. not at the forks of a
 // flat end at the domain boundary, nor on fields the operators blended) and when it moves x at most maxMove.
-void fitJunctionsToDistance(std::vector<AxisCurve>& curves, const std::vector<int>& degree, const Body& body,
-                            const std::vector<int>& bandVertices, const std::vector<double>& bandDistance,
-                            double radius, double maxMove, double maxRms,
-                            const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& surfacePoint,
-                            const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& normalAt) {
+std::vector<bool> fitJunctionsToDistance(std::vector<AxisCurve>& curves, const std::vector<int>& degree,
+                                         const Body& body, const std::vector<int>& bandVertices,
+                                         const std::vector<double>& bandDistance, double radius, double maxMove,
+                                         double maxRms,
+                                         const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& surfacePoint,
+                                         const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& normalAt) {
   const std::vector<std::vector<JunctionEnd>> ends = junctionEnds(curves, degree);
   const auto& V = body.positions();
+  std::vector<bool> fitted(ends.size(), false);
   for (size_t node = 0; node < ends.size(); ++node) {
     const auto& es = ends[node];
     if (es.size() < 3) continue;
@@ -319,6 +318,7 @@ void fitJunctionsToDistance(std::vector<AxisCurve>& curves, const std::vector<in
       if (converged) break;
     }
     if (!(cost < cost0) || t.norm() > maxMove || std::sqrt(cost / static_cast<double>(verts.size())) > maxRms) continue;
+    fitted[node] = true;
     const Eigen::Vector3d x = x0 + t[0] * e1 + t[1] * e2;
     for (size_t b = 0; b < es.size(); ++b) {
       auto& pts = es[b].curve->points;
@@ -337,10 +337,12 @@ void fitJunctionsToDistance(std::vector<AxisCurve>& curves, const std::vector<in
       }
     }
   }
+  return fitted;
 }
 
-// Fits every junction (degree >= 3) and its branches' first points to the band's distances, after smoothing,
-// resampling and fitCurveToDistance (which leaves the points within its end guard where the axis put them). The
+// Fits every junction (degree >= 3) that fitJunctionsToDistance refused (`skip`: those it fitted) and its branches'
+// first points to the band's distances, after smoothing, resampling and fitCurveToDistance (which leaves the points
+// within its end guard where the axis put them). The
 // parameters: the junction x in its tangent plane and, per branch, the offset across the branch of each point within
 // `length` cm of arc from x; the points beyond (to length + 3 cm) are held, so the model runs into the fitted curve.
 // The model: per branch a Catmull-Rom curve through x, its points and the held ones; the data: the band vertices
@@ -352,14 +354,23 @@ void fitJunctionsToDistance(std::vector<AxisCurve>& curves, const std::vector<in
 // around a limb or through the armpit's fold by 0.2-0.3 cm) and unlike line fits to the axis (which runs down the
 // middle of the overlap where two acute bands meet, 3-6 cm), every branch point in the overlap is placed where the
 // distances put it: the band vertices between two branches are nearer one of them by exactly their distance to it.
-// Applied where the root mean square difference is at most maxRms, x moves at most maxMove and no point more than
-// maxMove / 2.
+// The model's samples are projected onto the surface (its tangent planes, refreshed every iteration) and its points
+// start on it: through the armpit's fold the axis, smoothed in space, and the chords between its points run up to a
+// few mm off the surface, and fitted there the armpit X stopped 0.5-1 cm out along the underarm seam (root mean square
+// 0.1-0.2 cm). Applied where the root mean square difference is at most maxRms, x moves at most maxMove and no
+// point more than maxMove / 2.
+// Measured (default body, 100 round trips from the design files, mean / max cm, before -> after): raglan 0.080 / 1.301
+// -> 0.062 / 0.874, set_in_sleeves 0.096 / 1.510 -> 0.064 / 0.936, princess_lines 0.054 / 0.751 -> 0.041 / 0.468,
+// spiral_legs 0.133 -> 0.106 mean; the other six the same or better. Applied to every junction (also those the star
+// fits), the penalty's pull on the branches' bends moved back_yoke's and diagonal_wrap's T and acute junctions by
+// ~0.008 cm a trip (max 0.43 -> 0.56 and 0.92 -> 1.02 cm); with the penalty at 0.05 instead of 0.2 chest_yoke's
+// branches drifted (0.38 -> 1.15 cm), and without it the acute junctions jumped.
 struct BranchFitStats {
   int fitted = 0, refused = 0;
 };
 void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<int>& degree, const Body& body,
-                         const std::vector<int>& bandVertices, const std::vector<double>& bandDistance, double length,
-                         double smoothness, double maxMove, double maxRms,
+                         const std::vector<int>& bandVertices, const std::vector<double>& bandDistance,
+                         const std::vector<bool>& skip, double length, double smoothness, double maxMove, double maxRms,
                          const std::function<std::pair<Eigen::Vector3d, int>(const Eigen::Vector3d&)>& surfaceAt,
                          BranchFitStats& stats) {
   const std::vector<std::vector<JunctionEnd>> ends = junctionEnds(curves, degree);
@@ -368,6 +379,9 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<int>&
   constexpr double kNormalAgreement = 0.5; // as in correctNearCurves
   constexpr double kHuber = 0.1;           // cm
   const double held = 3.0;                 // cm of held points beyond the free ones
+  constexpr int kIterations = 10;          // Gauss-Newton steps
+  constexpr int kPlaneRefreshes = 3;       // of them, those that first project the samples onto the surface anew
+  constexpr double kCandidateSlack = 1.0;  // cm: segments farther than the nearest + this at the start are not tried
   auto vertexNormal = [&](int v) {
     Eigen::Vector3d n = Eigen::Vector3d::Zero();
     for (const auto fh : body.mesh().vf_range(TriMesh::VertexHandle(v)))
@@ -376,15 +390,15 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<int>&
   };
   for (size_t node = 0; node < ends.size(); ++node) {
     const auto& es = ends[node];
-    if (es.size() < 3) continue;
+    if (es.size() < 3 || (node < skip.size() && skip[node])) continue;
     const size_t nb = es.size();
     const auto [x0, face0] = surfaceAt(es[0].atStart ? es[0].curve->points.front() : es[0].curve->points.back());
     const Eigen::Vector3d n0 = body.faceNormals().row(face0).transpose();
     const Eigen::Vector3d e1 = n0.unitOrthogonal(), e2 = n0.cross(e1);
-    // Per branch, from the junction outwards: the control points (0 = x), how many are free (1..nFree), their
-    // directions across the branch and normals, and the curve index of each control.
+    // Per branch, from the junction outwards: the control points (0 = x), how many are free (1..nFree) and their
+    // directions across the branch (in the tangent plane).
     struct Branch {
-      std::vector<Eigen::Vector3d> c, across, normal;
+      std::vector<Eigen::Vector3d> c, across;
       int nFree = 0;
     };
     std::vector<Branch> br(nb);
@@ -423,7 +437,6 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<int>&
         Eigen::Vector3d a = nk.cross(t);
         a = a.norm() > 0.0 ? Eigen::Vector3d(a.normalized()) : Eigen::Vector3d::Zero();
         B.across.push_back(a);
-        B.normal.push_back(nk);
       }
     }
     if (!ok) continue;
@@ -440,16 +453,15 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<int>&
         for (int j = 0; j <= kSub; ++j) {
           if (j == kSub && i + 1 < K) continue;
           const double u = static_cast<double>(j) / kSub, u2 = u * u, u3 = u2 * u;
-          double w[4] = {0.5 * (-u + 2.0 * u2 - u3), 0.5 * (2.0 - 5.0 * u2 + 3.0 * u3), 0.5 * (u + 4.0 * u2 - 3.0 * u3),
-                         0.5 * (-u2 + u3)};
-          int idx[4] = {i - 1, i, i + 1, i + 2};
+          const double w[4] = {0.5 * (-u + 2.0 * u2 - u3), 0.5 * (2.0 - 5.0 * u2 + 3.0 * u3),
+                               0.5 * (u + 4.0 * u2 - 3.0 * u3), 0.5 * (-u2 + u3)};
           Sample sm;
           sm.span = i;
           // Mirrored phantoms: c[-1] = 2 c[0] - c[1], c[K+1] = 2 c[K] - c[K-1].
           std::array<double, 4> ww = {0.0, 0.0, 0.0, 0.0};
           std::array<int, 4> kk = {i - 1, i, i + 1, i + 2};
           for (int q = 0; q < 4; ++q) {
-            int c = idx[q];
+            const int c = kk[q];
             if (c < 0) {
               ww[1] += 2.0 * w[q]; // c[0] is kk[1] when i == 0
               ww[2] -= w[q];
@@ -531,25 +543,30 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<int>&
     };
     const auto& F = body.faces();
     auto corner = [&](int face, int v) { return F(face, 0) == v || F(face, 1) == v || F(face, 2) == v; };
+    // The nearest model segment to v among `candidates` (branch, segment; all when null).
     auto nearest = [&](const std::vector<std::vector<Eigen::Vector3d>>& d, const Eigen::Vector3d& v,
-                       const Eigen::Vector3d& vn, int vid) {
+                       const Eigen::Vector3d& vn, int vid, const std::vector<std::pair<int, int>>* candidates) {
       Nearest side, any;
-      for (size_t b = 0; b < nb; ++b)
-        for (size_t i = 0; i + 1 < d[b].size(); ++i) {
-          const Eigen::Vector3d ab = d[b][i + 1] - d[b][i];
-          const double l2 = ab.squaredNorm();
-          const double u = l2 > 0.0 ? std::clamp((v - d[b][i]).dot(ab) / l2, 0.0, 1.0) : 0.0;
-          const Eigen::Vector3d q = d[b][i] + u * ab;
-          const double dq = (v - q).norm();
-          if (dq >= any.dist && dq >= side.dist) continue;
-          const Nearest cand{dq, b, static_cast<int>(i), u, q};
-          if (dq < any.dist) any = cand;
-          // As correctNearCurves: segments whose normal agrees with the vertex's, and those through its own faces.
-          const Eigen::Vector3d sn = planes[b][i].n + planes[b][i + 1].n;
-          if (dq < side.dist && (sn.dot(vn) >= kNormalAgreement * sn.norm() || corner(planes[b][i].face, vid) ||
-                                 corner(planes[b][i + 1].face, vid)))
-            side = cand;
-        }
+      auto visit = [&](size_t b, size_t i) {
+        const Eigen::Vector3d ab = d[b][i + 1] - d[b][i];
+        const double l2 = ab.squaredNorm();
+        const double u = l2 > 0.0 ? std::clamp((v - d[b][i]).dot(ab) / l2, 0.0, 1.0) : 0.0;
+        const Eigen::Vector3d q = d[b][i] + u * ab;
+        const double dq = (v - q).norm();
+        if (dq >= any.dist && dq >= side.dist) return;
+        const Nearest cand{dq, b, static_cast<int>(i), u, q};
+        if (dq < any.dist) any = cand;
+        // As correctNearCurves: segments whose normal agrees with the vertex's, and those through its own faces.
+        const Eigen::Vector3d sn = planes[b][i].n + planes[b][i + 1].n;
+        if (dq < side.dist && (sn.dot(vn) >= kNormalAgreement * sn.norm() || corner(planes[b][i].face, vid) ||
+                               corner(planes[b][i + 1].face, vid)))
+          side = cand;
+      };
+      if (candidates)
+        for (const auto& [b, i] : *candidates) visit(static_cast<size_t>(b), static_cast<size_t>(i));
+      else
+        for (size_t b = 0; b < nb; ++b)
+          for (size_t i = 0; i + 1 < d[b].size(); ++i) visit(b, i);
       return std::isfinite(side.dist) ? side : any;
     };
     // The data.
@@ -563,6 +580,7 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<int>&
       Eigen::Vector3d v, n;
       double g;
       int id;
+      std::vector<std::pair<int, int>> candidates; // the model segments it may be nearest to
     };
     std::vector<Datum> data;
     {
@@ -572,12 +590,21 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<int>&
         const Eigen::Vector3d v = V.row(bandVertices[i]).transpose();
         if ((v - x0).norm() >= reach) continue;
         const Eigen::Vector3d vn = vertexNormal(bandVertices[i]);
-        const Nearest nv = nearest(d0, v, vn, bandVertices[i]);
+        const Nearest nv = nearest(d0, v, vn, bandVertices[i], nullptr);
         if (!std::isfinite(nv.dist)) continue;
         // At most 1.5 cm past the last free control (its span index <= nFree, plus part of the next).
         const int span = samples[nv.branch][nv.seg].span;
         if (span > br[nv.branch].nFree) continue;
-        data.push_back({v, vn, bandDistance[i], bandVertices[i]});
+        Datum dt{v, vn, bandDistance[i], bandVertices[i], {}};
+        for (size_t b = 0; b < nb; ++b)
+          for (size_t k = 0; k + 1 < d0[b].size(); ++k) {
+            const Eigen::Vector3d ab = d0[b][k + 1] - d0[b][k];
+            const double l2 = ab.squaredNorm();
+            const double u = l2 > 0.0 ? std::clamp((v - d0[b][k]).dot(ab) / l2, 0.0, 1.0) : 0.0;
+            if ((v - d0[b][k] - u * ab).norm() <= nv.dist + kCandidateSlack)
+              dt.candidates.push_back({static_cast<int>(b), static_cast<int>(k)});
+          }
+        data.push_back(std::move(dt));
       }
     }
     if (data.size() < 4 * nb || np <= 2) continue;
@@ -591,7 +618,7 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<int>&
       if (grad) grad->setZero(np);
       Eigen::VectorXd row(np);
       for (const Datum& dt : data) {
-        const Nearest nv = nearest(d, dt.v, dt.n, dt.id);
+        const Nearest nv = nearest(d, dt.v, dt.n, dt.id, &dt.candidates);
         const double r = nv.dist - dt.g;
         const double a = std::abs(r);
         const double w = a <= kHuber ? 1.0 : kHuber / a;
@@ -634,10 +661,10 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<int>&
     };
     auto solve = [&](Eigen::VectorXd p) {
       double cost = std::numeric_limits<double>::infinity();
-      for (int iter = 0; iter < 20; ++iter) {
+      for (int iter = 0; iter < kIterations; ++iter) {
         Eigen::MatrixXd H;
         Eigen::VectorXd grad;
-        refreshPlanes(controls(p));
+        if (iter < kPlaneRefreshes) refreshPlanes(controls(p));
         cost = evaluate(p, &H, &grad, nullptr);
         H.diagonal().array() += 1e-4 * (1.0 + H.diagonal().maxCoeff());
         Eigen::VectorXd step = H.ldlt().solve(-grad);
@@ -658,63 +685,10 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<int>&
       evaluate(p, nullptr, nullptr, &dataCost);
       return std::make_pair(p, dataCost);
     };
-    auto [p, dataCost] = solve(Eigen::VectorXd::Zero(np));
-    // The line fits' estimate can be 1-1.5 cm off (raglan's armpits), where the fit from it stops in a local minimum:
-    // there it is repeated from the best of a grid of translations of x (the free points following, fading out).
-    if (std::sqrt(dataCost / static_cast<double>(data.size())) > maxRms) {
-      std::vector<std::vector<double>> fadeOf(nb);
-      for (size_t b = 0; b < nb; ++b) {
-        std::vector<double> arc(br[b].c.size(), 0.0);
-        for (size_t k = 1; k < arc.size(); ++k) arc[k] = arc[k - 1] + (br[b].c[k] - br[b].c[k - 1]).norm();
-        const double end = arc[std::min<size_t>(br[b].nFree + 1, arc.size() - 1)];
-        for (size_t k = 0; k < arc.size(); ++k) fadeOf[b].push_back(std::max(0.0, 1.0 - arc[k] / end));
-      }
-      Eigen::VectorXd best = Eigen::VectorXd::Zero(np);
-      refreshPlanes(controls(best));
-      double bestCost = evaluate(best, nullptr, nullptr, nullptr);
-      for (int i = -3; i <= 3; ++i)
-        for (int j = -3; j <= 3; ++j) {
-          Eigen::VectorXd g = Eigen::VectorXd::Zero(np);
-          const Eigen::Vector3d t = 0.5 * (i * e1 + j * e2);
-          g[0] = 0.5 * i;
-          g[1] = 0.5 * j;
-          for (size_t b = 0; b < nb; ++b)
-            for (size_t k = 1; k < br[b].c.size(); ++k)
-              if (param[b][k] >= 0) g[param[b][k]] = fadeOf[b][k] * t.dot(br[b].across[k]);
-          refreshPlanes(controls(g));
-          const double c = evaluate(g, nullptr, nullptr, nullptr);
-          if (c < bestCost) {
-            bestCost = c;
-            best = g;
-          }
-        }
-      auto retry = solve(best);
-      if (retry.second < dataCost) std::tie(p, dataCost) = retry;
-    }
+    const auto [p, dataCost] = solve(Eigen::VectorXd::Zero(np));
     const double rms = std::sqrt(dataCost / static_cast<double>(data.size()));
     const double move = p.head<2>().norm();
     const double maxOffset = p.tail(np - 2).cwiseAbs().maxCoeff();
-    if (std::getenv("XDBG"))
-      std::fprintf(stderr, "branchfit node %zu at (%.1f %.1f %.1f) nb %zu data %zu np %d rms %.3f move %.3f off %.3f\n",
-                   node, x0.x(), x0.y(), x0.z(), nb, data.size(), np, rms, move, maxOffset);
-    if (std::getenv("XDBG") && std::atoi(std::getenv("XDBG")) >= 2 && !(rms <= maxRms)) {
-      const auto dd = dense(controls(p));
-      const auto d0 = dense(controls(Eigen::VectorXd::Zero(np)));
-      for (const Datum& dt : data) {
-        const Nearest nv = nearest(dd, dt.v, dt.n, dt.id);
-        const Nearest z0 = nearest(d0, dt.v, dt.n, dt.id);
-        std::fprintf(stderr, "  v (%.2f %.2f %.2f) g %.3f fit %.3f (b%zu s%d) start %.3f (b%zu) vn.n0 %.2f\n", dt.v.x(),
-                     dt.v.y(), dt.v.z(), dt.g, nv.dist, nv.branch, samples[nv.branch][nv.seg].span, z0.dist,
-                     z0.branch, dt.n.dot(n0));
-      }
-      for (size_t b = 0; b < nb; ++b) {
-        std::fprintf(stderr, "  branch %zu nFree %d:", b, br[b].nFree);
-        const auto cc = controls(p);
-        for (size_t k = 0; k < cc[b].size(); ++k)
-          std::fprintf(stderr, " (%.2f %.2f %.2f)", cc[b][k].x(), cc[b][k].y(), cc[b][k].z());
-        std::fprintf(stderr, "\n");
-      }
-    }
     if (!(rms <= maxRms) || move > maxMove || maxOffset > 0.5 * maxMove) {
       ++stats.refused;
       continue;
@@ -1541,10 +1515,11 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
         junctionBandVertices.push_back(v);
         junctionBandDistance.push_back(options_.field.deltaD * (1.0 + field[v] / options_.field.dMin));
       }
+  std::vector<bool> starFitted;
   if (options_.junctionFitRadius > 0.0) {
-    fitJunctionsToDistance(
-        curves, degree, body_, junctionBandVertices, junctionBandDistance, options_.junctionFitRadius, options_.junctionFitMaxMove,
-        options_.junctionFitMaxRms,
+    starFitted = fitJunctionsToDistance(
+        curves, degree, body_, junctionBandVertices, junctionBandDistance, options_.junctionFitRadius,
+        options_.junctionFitMaxMove, options_.junctionFitMaxRms,
         [&](const Eigen::Vector3d& q) { return body_.position(bvh_->closestPoint(q).point); },
         [&](const Eigen::Vector3d& q) {
           return Eigen::Vector3d(body_.faceNormals().row(bvh_->closestPoint(q).point.face).transpose());
@@ -1572,7 +1547,7 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
   if (options_.junctionBranchFitLength > 0.0 && options_.junctionFitRadius > 0.0) {
     BranchFitStats branchStats;
     fitJunctionBranches(
-        curves, degree, body_, junctionBandVertices, junctionBandDistance, options_.junctionBranchFitLength,
+        curves, degree, body_, junctionBandVertices, junctionBandDistance, starFitted, options_.junctionBranchFitLength,
         options_.junctionBranchFitSmoothness, options_.junctionFitMaxMove, options_.junctionBranchFitMaxRms,
         [&](const Eigen::Vector3d& q) {
           const SurfacePoint sp = bvh_->closestPoint(q).point;

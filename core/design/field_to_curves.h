@@ -54,10 +54,11 @@ struct FieldToCurvesOptions {
   double junctionFitRadius = 3.0;
   double junctionFitMaxRms = 0.05;
   double junctionFitMaxMove = 2.0;
-  // cm: after smoothing, resampling and fitCurveToDistance, every junction and its branches' points within this arc
-  // length of it are fitted to the band's distances together (curved branches; see fitJunctionBranches in the
-  // source), where the root mean square difference is at most junctionBranchFitMaxRms cm. The second differences
-  // of each branch's points cost junctionBranchFitSmoothness times their square. 0: off.
+  // cm: after smoothing, resampling and fitCurveToDistance, every junction the star fit above refused (it is refused
+  // where branches bend, e.g. through the armpit's fold: 0.19-0.3 cm) is fitted to the band's distances together with
+  // its branches' points within this arc length of it (curved branches; see fitJunctionBranches in the source), where
+  // the root mean square difference is at most junctionBranchFitMaxRms cm. The second differences of each branch's
+  // points cost junctionBranchFitSmoothness times their square. 0: off.
   double junctionBranchFitLength = 5.0;
   double junctionBranchFitMaxRms = 0.05;
   double junctionBranchFitSmoothness = 0.2;
@@ -104,10 +105,10 @@ struct FieldToCurvesStats {
   int terminalTriangles = 0, sleeveTriangles = 0, junctionTriangles = 0;
   int prunedBranches = 0, mergedJunctions = 0, mergedLinks = 0, droppedFragments = 0, boundarySnaps = 0,
       failedPaths = 0, skippedPoints = 0;
-  int freeEnds = 0, fittedFreeEnds = 0;     // free ends inside the domain, and those moved to their cap's centre
-  int joinedFreeEnds = 0;                   // pairs of free ends closer than freeEndGap joined
-  int removedPanels = 0;                    // panels under minPanelArea removed (removeSmallPanels)
-  int fittedPoints = 0, unfittedPoints = 0; // curve points moved by fitCurveToDistance, and those it left alone
+  int freeEnds = 0, fittedFreeEnds = 0;      // free ends inside the domain, and those moved to their cap's centre
+  int joinedFreeEnds = 0;                    // pairs of free ends closer than freeEndGap joined
+  int removedPanels = 0;                     // panels under minPanelArea removed (removeSmallPanels)
+  int fittedPoints = 0, unfittedPoints = 0;  // curve points moved by fitCurveToDistance, and those it left alone
   int branchFits = 0, refusedBranchFits = 0; // junctions fitted with their branches (fitJunctionBranches), refused
   // Wall time of each stage (s): band cut, decimation (with Delaunay flips), chordal axis, boundary snaps and
   // junction relocation, smoothing + resampling + projection to the body, surface paths, junction graph and
