@@ -55,6 +55,8 @@ void expectHundredRoundTrips(const std::string& name, double maxMean, double max
 // their flat ends: diagonal_wrap 0.047 / 0.92, back_yoke 0.053 / 0.43, raglan 0.085 / 1.63 (its max 1.2-1.3 cm from
 // the armpit X, which jitters by 0.1-0.17 cm a trip: 1.17-1.39 over trips 10-100 from the design file); princess_lines'
 // knee X no longer splits (4 -> 4 junctions, 0.054 / 0.75 after 100 trips).
+// With the junctions the star fit refuses fitted together with their branches' first 5 cm (fitJunctionBranches):
+// raglan 0.062 / 0.86 (the goal; was 0.085 / 1.63), princess_lines 0.041 / 0.47, diagonal_wrap and back_yoke the same.
 TEST(RoundTripStability, DiagonalWrapHundredTrips) {
   expectHundredRoundTrips("diagonal_wrap", 0.07, 1.1);
 }
@@ -62,10 +64,10 @@ TEST(RoundTripStability, BackYokeHundredTrips) {
   expectHundredRoundTrips("back_yoke", 0.07, 0.6);
 }
 TEST(RoundTripStability, RaglanHundredTrips) {
-  expectHundredRoundTrips("raglan", 0.10, 1.75);
+  expectHundredRoundTrips("raglan", 0.08, 1.0); // the goal
 }
 TEST(RoundTripStability, PrincessLinesHundredTrips) {
-  expectHundredRoundTrips("princess_lines", 0.07, 1.0); // the goal: its knee X split before the curve fit
+  expectHundredRoundTrips("princess_lines", 0.06, 0.7); // its knee X split before the curve fit
 }
 
 TEST(RoundTripStability, RegularisedDesignsAreNearAFixedPoint) {
