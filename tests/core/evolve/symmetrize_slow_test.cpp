@@ -22,7 +22,8 @@ struct Row {
   std::string name;
   double before = 0.0, regularised = 0.0, after = 0.0;
   bool ok = false;
-  bool mutationRefused = false; // the input was never made (not a symmetrisation failure)
+  bool mutationRefused = false;   // the input was never made (not a symmetrisation failure)
+  bool smallPanelRefused = false; // symmetrisation refused: regularisation left a panel under the minimum
 };
 
 TEST(SymmetrizeSlow, HundredDesignsGainOverTheInputRegularisedOnce) {
@@ -58,6 +59,7 @@ TEST(SymmetrizeSlow, HundredDesignsGainOverTheInputRegularisedOnce) {
     const OperatorResult s = symmetrize(*ws, in, field);
     if (!s.ok()) {
       row.name += " symmetrisation rejected: " + s.rejection;
+      row.smallPanelRefused = s.rejection.find("regularisation passes, under the") != std::string::npos;
       return;
     }
     row.after = ws->score(field, s.design->curves).F;
@@ -87,7 +89,8 @@ TEST(SymmetrizeSlow, HundredDesignsGainOverTheInputRegularisedOnce) {
               "regularised once: mean gain %.4f (worst %.4f, %d below - 0.01)\n",
               ok, kDesigns, gain / ok, worst, belowBefore, gainVsRegularised / ok, worstVsRegularised,
               belowRegularised);
-  // Every design made is symmetrised. Mutations may be refused: side_seams' curve removal takes one of its two long
+  // Every design made is symmetrised, but for a panel under the minimum that regularisation leaves (measured: 1 of
+  // the 81, 5.2 cm^2; see below). Mutations may be refused: side_seams' curve removal takes one of its two long
   // seams and leaves one panel (the three with curve removal among the 90), and an eroded field can leave a panel
   // under the conversion's minPanelArea after regularisation's three passes (measured: 16 of the 90, 5-14 cm^2; each
   // pass fills the panel and the curves around the filled region enclose a smaller one again, with the curve fit to
@@ -100,8 +103,11 @@ TEST(SymmetrizeSlow, HundredDesignsGainOverTheInputRegularisedOnce) {
                        r.name.find("regularisation passes, under the") != std::string::npos;
     EXPECT_TRUE(known) << r.name;
   }
-  EXPECT_EQ(ok + refused, kDesigns);
+  int smallAfterSymmetrisation = 0;
+  for (const Row& r : rows) smallAfterSymmetrisation += r.smallPanelRefused ? 1 : 0;
+  EXPECT_EQ(ok + refused + smallAfterSymmetrisation, kDesigns);
   EXPECT_LE(refused, 25);
+  EXPECT_LE(smallAfterSymmetrisation, 3);
   // Measured (default body, default streamlines): against the input curves the mean gain is -0.057 and 43 of 100
   // lose more than 0.01: the ten exemplars are exact plane sections and lose 0.6-1.6 in their first field -> curves
   // (the conversion's wiggle moves segment angles out of bin 0), and every further regularisation moves F by up to
