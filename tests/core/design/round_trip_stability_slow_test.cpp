@@ -1,8 +1,7 @@
 // Stability of regularisation (issue 11): curves -> field -> curves repeated on the exemplars of the default body.
 // - all ten over three round trips: junction and panel counts kept, and a regularised design is near a fixed point
 //   (the change of trip 2 from trip 1, and of trip 3 from trip 2, at most 0.02 cm on average: the issue's goal);
-// - diagonal_wrap and back_yoke (whose junctions wandered most before) and raglan over 100 round trips: counts
-//   kept, drift bounded;
+// - all ten over 100 round trips: counts kept, drift bounded (the issue's goal, or tighter where measured lower);
 // - the flat-end trim radius (factor and floor) does not change the result (the factor alone used to pass only in
 //   2.25-3x).
 // Panels are counted from 10 cm^2 (twice PanelOptions' noise threshold). (spiral_legs' 4-5 cm^2 wedges at the ankle
@@ -68,6 +67,14 @@ TEST(RoundTripStability, RaglanHundredTrips) {
 }
 TEST(RoundTripStability, PrincessLinesHundredTrips) {
   expectHundredRoundTrips("princess_lines", 0.06, 0.7); // its knee X split before the curve fit
+}
+// The other six at the issue's goal (mean <= 0.15, max <= 1.0 cm), so that all ten are checked over 100 trips.
+// Measured: side_seams 0.044 / 0.30, chest_yoke 0.044 / 0.38, zip_line 0.043 / 0.33, contrast_sides 0.062 / 0.62,
+// set_in_sleeves 0.068 / 0.95 (its armpit X wanders: 0.92-1.19 over trips 10-100), spiral_legs 0.078 / 0.65 (0.54
+// from its design file). About 20 s.
+TEST(RoundTripStability, OtherSixExemplarsHundredTrips) {
+  for (const char* name : {"side_seams", "chest_yoke", "zip_line", "contrast_sides", "set_in_sleeves", "spiral_legs"})
+    expectHundredRoundTrips(name, 0.15, 1.0);
 }
 
 TEST(RoundTripStability, RegularisedDesignsAreNearAFixedPoint) {
