@@ -17,6 +17,12 @@ namespace {
 using Pieces = std::vector<SurfacePolyline>;
 using Vec3 = Eigen::Vector3d;
 
+// A vertex field h at a point of a face given by its barycentric coordinates (linear in the face).
+double fieldAt(const Body& b, const Eigen::VectorXd& h, int face, const Eigen::Vector3d& bary) {
+  const auto& F = b.faces();
+  return bary[0] * h[F(face, 0)] + bary[1] * h[F(face, 1)] + bary[2] * h[F(face, 2)];
+}
+
 double pieceLength(const Body& b, const SurfacePolyline& p) {
   double l = 0.0;
   for (const auto& s : p) l += (b.position(s.end()) - b.position(s.start())).norm();
@@ -332,7 +338,6 @@ Pieces spiralLegs(const Recipe& r) {
   const auto& sk = r.a.skeleton;
   const double hLoop = r.height(r.crotch) - 5.0;
   const std::vector<bool>& rim = r.s.boundaryVertices();
-  const auto& F = r.s.faces();
   for (int side = 0; side < 2; ++side) {
     const Vec3 hipJ = side == 0 ? sk.leftHip : sk.rightHip;
     const Vec3 ankle = side == 0 ? sk.leftAnkle : sk.rightAnkle;
@@ -358,10 +363,7 @@ Pieces spiralLegs(const Recipe& r) {
       t = 0.0;
       for (const SurfacePolyline& piece : ring)
         for (const FaceSegment& seg : piece) {
-          auto value = [&](const Eigen::Vector3d& bary) {
-            return bary[0] * seams[F(seg.face, 0)] + bary[1] * seams[F(seg.face, 1)] + bary[2] * seams[F(seg.face, 2)];
-          };
-          const double va = value(seg.a), vb = value(seg.b);
+          const double va = fieldAt(r.s, seams, seg.face, seg.a), vb = fieldAt(r.s, seams, seg.face, seg.b);
           if ((va >= 0.0) == (vb >= 0.0)) continue;
           const Vec3 pa = r.s.position(seg.start()), pb = r.s.position(seg.end());
           const Vec3 x = pa + (va / (va - vb)) * (pb - pa);
@@ -601,10 +603,7 @@ std::vector<SurfacePolyline> splitAtJunctions(const Body& body, const std::vecto
 std::vector<SurfacePolyline> crossOnce(const Body& s, const std::vector<SurfacePolyline>& in, const Eigen::VectorXd& h,
                                        const CrossOnceOptions& options) {
   const double span = options.span, pad = options.pad, touch = options.touch;
-  const auto& F = s.faces();
-  auto value = [&](const Eigen::Vector3d& bary, int face) {
-    return bary[0] * h[F(face, 0)] + bary[1] * h[F(face, 1)] + bary[2] * h[F(face, 2)];
-  };
+  auto value = [&](const Eigen::Vector3d& bary, int face) { return fieldAt(s, h, face, bary); };
   std::optional<SurfacePathTracer> tracer;
   Pieces out;
   for (const SurfacePolyline& piece : in) {
