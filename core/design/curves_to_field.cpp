@@ -120,12 +120,6 @@ void correctNearCurves(const Body& body, const SurfacePolyline& segments, double
     q.reach2 = reach * reach;
     q.n = FN.row(segments[i].face).transpose();
   }
-  // Vertex normals: area-weighted face normals (only the vertices near a curve use them).
-  std::vector<Eigen::Vector3d> vn(body.numVertices(), Eigen::Vector3d::Zero());
-  for (int f = 0; f < body.numFaces(); ++f) {
-    const Eigen::Vector3d an = body.faceAreas()[f] * FN.row(f).transpose();
-    for (int k = 0; k < 3; ++k) vn[body.faces()(f, k)] += an;
-  }
   const double r2 = radius * radius;
   for (int v = 0; v < body.numVertices(); ++v) {
     const Eigen::Vector3d p = body.positions().row(v).transpose();
@@ -133,7 +127,7 @@ void correctNearCurves(const Body& body, const SurfacePolyline& segments, double
     if ((c.array() < lo.array()).any() || (c.array() > hi.array()).any()) continue;
     const int ci = flatIndex(c.x(), c.y(), c.z());
     if (cellStart[ci] == cellStart[ci + 1]) continue;
-    const Eigen::Vector3d n = vn[v].normalized();
+    const Eigen::Vector3d n = body.vertexNormals().row(v).transpose();
     double best2 = r2; // the exact distance replaces the heat distance, also where the heat distance is smaller
     bool found = false;
     for (int m = cellStart[ci]; m < cellStart[ci + 1]; ++m) {

@@ -382,12 +382,6 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<int>&
   constexpr int kIterations = 10;          // Gauss-Newton steps
   constexpr int kPlaneRefreshes = 3;       // of them, those that first project the samples onto the surface anew
   constexpr double kCandidateSlack = 1.0;  // cm: segments farther than the nearest + this at the start are not tried
-  auto vertexNormal = [&](int v) {
-    Eigen::Vector3d n = Eigen::Vector3d::Zero();
-    for (const auto fh : body.mesh().vf_range(TriMesh::VertexHandle(v)))
-      n += body.faceAreas()[fh.idx()] * body.faceNormals().row(fh.idx()).transpose();
-    return n.norm() > 0.0 ? Eigen::Vector3d(n.normalized()) : n;
-  };
   for (size_t node = 0; node < ends.size(); ++node) {
     const auto& es = ends[node];
     if (es.size() < 3 || (node < skip.size() && skip[node])) continue;
@@ -399,6 +393,7 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<int>&
     // directions across the branch (in the tangent plane).
     struct Branch {
       std::vector<Eigen::Vector3d> c, across;
+      std::vector<int> face; // of each control (on the surface)
       int nFree = 0;
     };
     std::vector<Branch> br(nb);
@@ -417,6 +412,7 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<int>&
       const double freeLength = shared ? std::min(length, 0.5 * total - 0.5) : length;
       Branch& B = br[b];
       B.c.push_back(x0);
+      B.face.push_back(face0);
       param[b].push_back(-1);
       double s = 0.0;
       bool freeSoFar = true;
@@ -426,13 +422,15 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<int>&
         // Free: within freeLength, before any held point (a boundary snap, the curve's far end).
         freeSoFar = freeSoFar && s <= freeLength && k < m - 1 && !X[at(k)];
         // On the surface: smoothed in space, the axis cuts across folds (the armpit) by up to a few mm.
-        B.c.push_back(surfaceAt(P[at(k)]).first);
+        const auto [onSurface, face] = surfaceAt(P[at(k)]);
+        B.c.push_back(onSurface);
+        B.face.push_back(face);
         param[b].push_back(freeSoFar ? np++ : -1);
         if (freeSoFar) ++B.nFree;
       }
       if (B.c.size() < 3) ok = false;
       for (size_t k = 0; k < B.c.size(); ++k) {
-        const Eigen::Vector3d nk = body.faceNormals().row(surfaceAt(B.c[k]).second).transpose();
+        const Eigen::Vector3d nk = body.faceNormals().row(B.face[k]).transpose();
         const Eigen::Vector3d t = B.c[std::min(k + 1, B.c.size() - 1)] - B.c[k > 0 ? k - 1 : 0];
         Eigen::Vector3d a = nk.cross(t);
         a = a.norm() > 0.0 ? Eigen::Vector3d(a.normalized()) : Eigen::Vector3d::Zero();
@@ -589,7 +587,7 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<int>&
       for (size_t i = 0; i < bandVertices.size(); ++i) {
         const Eigen::Vector3d v = V.row(bandVertices[i]).transpose();
         if ((v - x0).norm() >= reach) continue;
-        const Eigen::Vector3d vn = vertexNormal(bandVertices[i]);
+        const Eigen::Vector3d vn = body.vertexNormals().row(bandVertices[i]).transpose();
         const Nearest nv = nearest(d0, v, vn, bandVertices[i], nullptr);
         if (!std::isfinite(nv.dist)) continue;
         // At most 1.5 cm past the last free control (its span index <= nFree, plus part of the next).

@@ -127,6 +127,13 @@ void Body::buildGeometry(bool reuse) {
     faceNormals_.row(f) = (len > 0 ? Eigen::Vector3d(n / len) : Eigen::Vector3d(0, 0, 0)).transpose();
     for (int k = 0; k < 3; ++k) vertexAreas_(faces_(f, k)) += faceAreas_(f) / 3.0;
   }
+  vertexNormals_ = Eigen::MatrixX3d::Zero(nv, 3);
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) vertexNormals_.row(faces_(f, k)) += faceAreas_(f) * faceNormals_.row(f);
+  for (int i = 0; i < nv; ++i) {
+    const double len = vertexNormals_.row(i).norm();
+    if (len > 0) vertexNormals_.row(i) /= len;
+  }
   double edgeSum = 0.0;
   int edgeCount = 0;
   for (const auto& eh : mesh_.edges()) {

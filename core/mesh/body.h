@@ -58,6 +58,8 @@ public:
   const Eigen::MatrixX3d& faceNormals() const { return faceNormals_; }
   const Eigen::VectorXd& faceAreas() const { return faceAreas_; }
   const Eigen::VectorXd& vertexAreas() const { return vertexAreas_; }
+  // #V by 3 unit vertex normals: the area-weighted sum of the incident faces' normals.
+  const Eigen::MatrixX3d& vertexNormals() const { return vertexNormals_; }
   double totalArea() const { return faceAreas_.sum(); }
   double meanEdgeLength() const { return meanEdgeLength_; }
   Eigen::Vector3d bboxMin() const { return positions_.colwise().minCoeff(); }
@@ -104,6 +106,7 @@ private:
   Eigen::MatrixX3d faceNormals_;
   Eigen::VectorXd faceAreas_;
   Eigen::VectorXd vertexAreas_;
+  Eigen::MatrixX3d vertexNormals_;
   double meanEdgeLength_ = 0.0;
   Eigen::MatrixX3i faceAdjacency_;
   Eigen::MatrixX3i faceAdjacencyEdge_;
