@@ -14,6 +14,12 @@ TEST(Body, SphereAreaAndClosedness) {
   EXPECT_FALSE(s.hasBoundary());
   EXPECT_NEAR(s.totalArea(), 4 * M_PI * 100.0, 0.01 * 4 * M_PI * 100.0);
   EXPECT_NEAR(s.vertexAreas().sum(), s.totalArea(), 1e-9);
+  // Area-weighted vertex normals: unit, and on a sphere within a few degrees of the radial direction.
+  for (int v = 0; v < s.numVertices(); ++v) {
+    const Eigen::Vector3d n = s.vertexNormals().row(v).transpose();
+    ASSERT_NEAR(n.norm(), 1.0, 1e-12) << "vertex " << v;
+    ASSERT_GT(n.dot(s.positions().row(v).transpose().normalized()), std::cos(2.0 * M_PI / 180.0)) << "vertex " << v;
+  }
   for (int f = 0; f < s.numFaces(); ++f) {
     // Outward normals on a sphere centred at the origin.
     const Eigen::Vector3d c = (s.corner(f, 0) + s.corner(f, 1) + s.corner(f, 2)) / 3.0;
@@ -99,6 +105,7 @@ TEST(Body, WithPositionsEqualsAFreshlyBuiltBody) {
   EXPECT_NE(moved.fingerprint().geometryHash, src.fingerprint().geometryHash);
   EXPECT_LT((moved.faceNormals() - fresh.faceNormals()).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_LT((moved.vertexAreas() - fresh.vertexAreas()).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((moved.vertexNormals() - fresh.vertexNormals()).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_NEAR(moved.meanEdgeLength(), fresh.meanEdgeLength(), 1e-12);
   EXPECT_LT(maxAbsDiff(moved.cotanLaplacian(), fresh.cotanLaplacian()), 1e-12);
   EXPECT_LT(maxAbsDiff(moved.gradient(), fresh.gradient()), 1e-12);
