@@ -127,6 +127,65 @@ TEST(FieldToCurves, AcuteXJunctionsAreFixedPoints) {
   }
 }
 
+// Two T junctions whose stem leaves acutely and bends: on a sphere of radius 10 the equator and the northern arc of a
+// small circle (radius 7.2 cm, its plane through P = (10, 0, 0) tilted towards the pole), which leaves the equator at
+// P and at Q at ~55 degrees and bends away from it. The star of straight segments of fitJunctionsToDistance does not
+// fit these junctions' distances and is refused; fitJunctionBranches fits each junction with its branches' first 5 cm
+// as curves. Measured after 1 / 20 round trips: the junctions 0.59 / 0.66 cm from the original ones with the branch
+// fit (both fitted on the first trip; the star fit takes them later), 1.19 / 1.12 cm without it (the line fits of
+// relocateJunctions); the curves' Hausdorff distance 0.24 / 0.31 against 0.56 / 0.48 cm.
+TEST(FieldToCurves, JunctionsOfBentBranchesAreFittedWithTheirBranches) {
+  const Body s = makeSphere(10.0, 0.6);
+  const Eigen::Vector3d Y = Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d n = Eigen::Vector3d(1.0, 0.9, 0.5).normalized();
+  const double c = n.dot(Eigen::Vector3d(10.0, 0.0, 0.0));
+  const auto eq = test::section(s, Y, 0.0);
+  auto pieces = clipPolylines(s, eq, planeFunction(s, n, -c));
+  pieces = test::concat(pieces, clipPolylines(s, eq, planeFunction(s, -n, c)));
+  pieces = test::concat(pieces, clipPolylines(s, test::section(s, n, c), planeFunction(s, Y, 0.0)));
+  const CurveNetwork net = CurveNetwork::fromPolylines(s, pieces);
+  ASSERT_EQ(net.numJunctions(), 2);
+  const HeatGeodesicSolver solver(s, designFieldHeatOptions());
+  auto junctionOffset = [&](const CurveNetwork& cur) {
+    double worst = 0.0;
+    for (const auto& node : cur.nodes) {
+      if (node.kind != CurveNodeKind::Junction) continue;
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const auto& e : net.nodes) nearest = std::min(nearest, (node.position - e.position).norm());
+      worst = std::max(worst, nearest);
+    }
+    return worst;
+  };
+  struct Run {
+    int branchFits = 0;
+    double offset1 = 0.0, offset20 = 0.0, hausdorff20 = 0.0;
+  };
+  auto run = [&](double length) {
+    FieldToCurvesOptions o;
+    o.junctionBranchFitLength = length;
+    const FieldToCurves toCurves(s, o);
+    CurveNetwork cur = net;
+    Run out;
+    for (int trip = 1; trip <= 20; ++trip) {
+      const FieldToCurvesResult r = toCurves.convert(curvesToField(solver, cur));
+      cur = r.curves;
+      EXPECT_EQ(cur.numJunctions(), 2) << "length " << length << " trip " << trip;
+      if (trip == 1) out.branchFits = r.stats.branchFits, out.offset1 = junctionOffset(cur);
+    }
+    out.offset20 = junctionOffset(cur);
+    out.hausdorff20 = hausdorffDistance(s, net, cur);
+    return out;
+  };
+  const Run fitted = run(5.0), lines = run(0.0);
+  EXPECT_EQ(fitted.branchFits, 2);
+  EXPECT_EQ(lines.branchFits, 0);
+  EXPECT_LT(fitted.offset1, 0.7);
+  EXPECT_LT(fitted.offset20, 0.8);
+  EXPECT_LT(fitted.hausdorff20, 0.4);
+  EXPECT_GT(lines.offset1, 1.5 * fitted.offset1);
+  EXPECT_GT(lines.offset20, 1.5 * fitted.offset20);
+}
+
 TEST(FieldToCurves, SeamsRunningIntoTheBoundaryEndOnIt) {
   const Body c = makeCylinder(5.0, 20.0, 0.5);
   // Two vertical seams from cuff to cuff (plane x = 0) and a ring: 4 boundary ends, 4 T junctions, 4 panels.
