@@ -350,16 +350,21 @@ std::vector<bool> fitJunctionsToDistance(std::vector<AxisCurve>& curves, const s
 // correctNearCurves) lies at most 1.5 cm past the last free point, each with its distance g to the curves the field
 // was made from. Gauss-Newton on the squared differences (Huber weights past 0.1 cm: the vertices pulled into the
 // band where a curve crosses a long edge hold 0.9 deltaD, not their distance), with a small penalty on each branch's
-// second differences. Unlike the star of fitJunctionsToDistance (whose straight chords miss the branches' bend
+// second differences, then refitted from there with a penalty on the second differences of the offsets' change (see
+// the two solves in the body). Unlike the star of fitJunctionsToDistance (whose straight chords miss the branches' bend
 // around a limb or through the armpit's fold by 0.2-0.3 cm) and unlike line fits to the axis (which runs down the
 // middle of the overlap where two acute bands meet, 3-6 cm), every branch point in the overlap is placed where the
 // distances put it: the band vertices between two branches are nearer one of them by exactly their distance to it.
 // The model's samples are projected onto the surface (its tangent planes, refreshed every iteration) and its points
 // start on it: through the armpit's fold the axis, smoothed in space, and the chords between its points run up to a
 // few mm off the surface, and fitted there the armpit X stopped 0.5-1 cm out along the underarm seam (root mean square
-// 0.1-0.2 cm). Applied where the root mean square difference is at most maxRms, x moves at most maxMove and no
-// point more than maxMove / 2.
-// Measured (default body, 100 round trips from the design files, mean / max cm, before -> after): raglan 0.080 / 1.301
+// 0.1-0.2 cm). Applied where x moves at most maxMove and no point more than maxMove / 2: in full where the root mean
+// square difference is at most maxRms, fading out to none at 2 maxRms.
+// Measured with the refit and the fade (default body, 100 round trips, max cm, before -> after): raglan 0.858 -> 0.619,
+// set_in_sleeves 0.952 -> 0.925, diagonal_wrap 0.916 -> 0.651, princess_lines 0.468 -> 0.400, spiral_legs 0.543 ->
+// 0.671, the other five the same; 50 designs the operators made (scripts/operator-roundtrips.sh) meeting issue 11's
+// goal 33 -> 38 (the same designs). The fit alone (without the refit and the fade), default body, 100 round trips from
+// the design files, mean / max cm, before -> after: raglan 0.080 / 1.301
 // -> 0.062 / 0.874, set_in_sleeves 0.096 / 1.510 -> 0.064 / 0.936, princess_lines 0.054 / 0.751 -> 0.041 / 0.468,
 // spiral_legs 0.133 -> 0.106 mean; the other six the same or better. Applied to every junction (also those the star
 // fits), the penalty's pull on the branches' bends moved back_yoke's and diagonal_wrap's T and acute junctions by
@@ -607,8 +612,27 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<int>&
     }
     if (data.size() < 4 * nb || np <= 2) continue;
     const double lambda = smoothness;
-    // Cost (and the Gauss-Newton system): Huber-weighted squared differences plus the second differences' penalty.
-    auto evaluate = [&](const Eigen::VectorXd& p, Eigen::MatrixXd* H, Eigen::VectorXd* grad, double* dataCost) {
+    // The second differences of the offsets across the branches (the junction's move counted across each branch's
+    // first chord), as linear functions of the parameters: the refit's penalty.
+    std::vector<Eigen::VectorXd> offsetCurvature;
+    for (size_t b = 0; b < nb; ++b) {
+      auto offsetRow = [&](int k) {
+        Eigen::VectorXd row = Eigen::VectorXd::Zero(np);
+        if (k == 0) {
+          row[0] = br[b].across[0].dot(e1);
+          row[1] = br[b].across[0].dot(e2);
+        } else if (param[b][k] >= 0) {
+          row[param[b][k]] = 1.0;
+        }
+        return row;
+      };
+      for (int k = 1; k <= br[b].nFree + 1 && k + 1 < static_cast<int>(br[b].c.size()); ++k)
+        offsetCurvature.push_back(offsetRow(k - 1) - 2.0 * offsetRow(k) + offsetRow(k + 1));
+    }
+    // Cost (and the Gauss-Newton system): Huber-weighted squared differences plus a penalty: the second differences
+    // of the branches' points, or with `reference` those of the offsets' change from it (see the two solves below).
+    auto evaluate = [&](const Eigen::VectorXd& p, const Eigen::VectorXd* reference, Eigen::MatrixXd* H,
+                        Eigen::VectorXd* grad, double* dataCost) {
       const auto c = controls(p);
       const auto d = dense(c);
       double cost = 0.0, dc = 0.0;
@@ -638,7 +662,18 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<int>&
           *grad += w * row * r;
         }
       }
-      if (lambda > 0.0)
+      if (lambda > 0.0 && reference) {
+        const Eigen::VectorXd change = p - *reference;
+        for (const Eigen::VectorXd& dd : offsetCurvature) {
+          const double x = dd.dot(change);
+          cost += lambda * x * x;
+          if (H) {
+            *H += lambda * dd * dd.transpose();
+            *grad += lambda * dd * x;
+          }
+        }
+      }
+      if (lambda > 0.0 && !reference)
         for (size_t b = 0; b < nb; ++b)
           for (int k = 1; k <= br[b].nFree + 1 && k + 1 < static_cast<int>(c[b].size()); ++k) {
             const Eigen::Vector3d dd = c[b][k - 1] - 2.0 * c[b][k] + c[b][k + 1];
@@ -657,21 +692,22 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<int>&
       if (dataCost) *dataCost = dc;
       return cost;
     };
-    auto solve = [&](Eigen::VectorXd p) {
+    // Gauss-Newton from p, the penalty as evaluate's `reference` says.
+    auto solve = [&](Eigen::VectorXd p, const Eigen::VectorXd* reference) {
       double cost = std::numeric_limits<double>::infinity();
       for (int iter = 0; iter < kIterations; ++iter) {
         Eigen::MatrixXd H;
         Eigen::VectorXd grad;
         if (iter < kPlaneRefreshes) refreshPlanes(controls(p));
-        cost = evaluate(p, &H, &grad, nullptr);
+        cost = evaluate(p, reference, &H, &grad, nullptr);
         H.diagonal().array() += 1e-4 * (1.0 + H.diagonal().maxCoeff());
         Eigen::VectorXd step = H.ldlt().solve(-grad);
         if (!step.allFinite()) break;
         if (step.norm() > 0.5) step *= 0.5 / step.norm();
-        double c = evaluate(p + step, nullptr, nullptr, nullptr);
+        double c = evaluate(p + step, reference, nullptr, nullptr, nullptr);
         while (c > cost && step.norm() > 1e-4) {
           step *= 0.5;
-          c = evaluate(p + step, nullptr, nullptr, nullptr);
+          c = evaluate(p + step, reference, nullptr, nullptr, nullptr);
         }
         if (c > cost) break;
         const bool converged = cost - c < 1e-10 * (1.0 + cost);
@@ -679,15 +715,28 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<int>&
         cost = c;
         if (converged) break;
       }
-      double dataCost = 0.0;
-      evaluate(p, nullptr, nullptr, &dataCost);
-      return std::make_pair(p, dataCost);
+      return p;
     };
-    const auto [p, dataCost] = solve(Eigen::VectorXd::Zero(np));
+    // Two solves. The first costs the branches' second differences: without a penalty the points the distances
+    // hardly determine (where acute bands overlap, in the armpit's fold) jump from trip to trip. But that penalty
+    // pulls every bent branch straighter, and the junction with it, by a little on every trip: 0.04 cm a trip at a
+    // mutated design's crotch junction, whose branches bend by 90 degrees within 2 cm (2.1 cm in 100 trips). The
+    // refit starts from the first solution and costs instead the second differences of the offsets' change from
+    // it: where the distances determine the branches they alone place them, where they do not the branches stay as
+    // the first solve left them. (Second differences of the offsets from the axis' points instead kept the axis'
+    // own offset in the armpit: raglan 0.86 -> 1.18 cm, set_in_sleeves 0.95 -> 1.88 cm after 100 trips.)
+    const Eigen::VectorXd first = solve(Eigen::VectorXd::Zero(np), nullptr);
+    const Eigen::VectorXd p = solve(first, &first);
+    double dataCost = 0.0;
+    evaluate(p, &first, nullptr, nullptr, &dataCost);
     const double rms = std::sqrt(dataCost / static_cast<double>(data.size()));
     const double move = p.head<2>().norm();
     const double maxOffset = p.tail(np - 2).cwiseAbs().maxCoeff();
-    if (!(rms <= maxRms) || move > maxMove || maxOffset > 0.5 * maxMove) {
+    // Applied in full up to maxRms, and fading out to none at 2 maxRms: a fit refused outright at a little over
+    // maxRms left the junction where the axis put it, 0.5-1.7 cm from the fit's place (set_in_sleeves' armpits,
+    // fits of 0.053-0.057 cm RMS), and the junction jumped there and back between trips.
+    const double weight = std::clamp(2.0 - rms / maxRms, 0.0, 1.0);
+    if (!(weight > 0.0) || move > maxMove || maxOffset > 0.5 * maxMove) {
       ++stats.refused;
       continue;
     }
@@ -696,7 +745,10 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<int>&
     for (size_t b = 0; b < nb; ++b) {
       auto& pts = es[b].curve->points;
       const int m = static_cast<int>(pts.size());
-      for (int k = 0; k <= br[b].nFree; ++k) pts[es[b].atStart ? k : m - 1 - k] = c[b][k];
+      for (int k = 0; k <= br[b].nFree; ++k) {
+        Eigen::Vector3d& q = pts[es[b].atStart ? k : m - 1 - k];
+        q = weight >= 1.0 ? c[b][k] : Eigen::Vector3d(q + weight * (c[b][k] - q));
+      }
     }
   }
 }

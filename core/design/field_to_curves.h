@@ -57,8 +57,9 @@ struct FieldToCurvesOptions {
   // cm: after smoothing, resampling and fitCurveToDistance, every junction the star fit above refused (it is refused
   // where branches bend, e.g. through the armpit's fold: 0.19-0.3 cm) is fitted to the band's distances together with
   // its branches' points within this arc length of it (curved branches; see fitJunctionBranches in the source), where
-  // the root mean square difference is at most junctionBranchFitMaxRms cm. The second differences of each branch's
-  // points cost junctionBranchFitSmoothness times their square. 0: off.
+  // the root mean square difference is at most junctionBranchFitMaxRms cm (fading out to none at twice that). The
+  // second differences of each branch's points cost junctionBranchFitSmoothness times their square, and in the refit
+  // those of the offsets' change. 0: off.
   double junctionBranchFitLength = 5.0;
   double junctionBranchFitMaxRms = 0.05;
   double junctionBranchFitSmoothness = 0.2;

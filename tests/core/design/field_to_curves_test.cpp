@@ -131,9 +131,9 @@ TEST(FieldToCurves, AcuteXJunctionsAreFixedPoints) {
 // small circle (radius 7.2 cm, its plane through P = (10, 0, 0) tilted towards the pole), which leaves the equator at
 // P and at Q at ~55 degrees and bends away from it. The star of straight segments of fitJunctionsToDistance does not
 // fit these junctions' distances and is refused; fitJunctionBranches fits each junction with its branches' first 5 cm
-// as curves. Measured after 1 / 20 round trips: the junctions 0.59 / 0.66 cm from the original ones with the branch
+// as curves. Measured after 1 / 20 round trips: the junctions 0.18 / 0.53 cm from the original ones with the branch
 // fit (both fitted on the first trip; the star fit takes them later), 1.19 / 1.12 cm without it (the line fits of
-// relocateJunctions); the curves' Hausdorff distance 0.24 / 0.31 against 0.56 / 0.48 cm.
+// relocateJunctions); the curves' Hausdorff distance after 20 trips 0.41 against 0.48 cm.
 TEST(FieldToCurves, JunctionsOfBentBranchesAreFittedWithTheirBranches) {
   const Body s = makeSphere(10.0, 0.6);
   const Eigen::Vector3d Y = Eigen::Vector3d::UnitY();
@@ -179,10 +179,10 @@ TEST(FieldToCurves, JunctionsOfBentBranchesAreFittedWithTheirBranches) {
   const Run fitted = run(5.0), lines = run(0.0);
   EXPECT_EQ(fitted.branchFits, 2);
   EXPECT_EQ(lines.branchFits, 0);
-  EXPECT_LT(fitted.offset1, 0.7);
-  EXPECT_LT(fitted.offset20, 0.8);
-  EXPECT_LT(fitted.hausdorff20, 0.4);
-  EXPECT_GT(lines.offset1, 1.5 * fitted.offset1);
+  EXPECT_LT(fitted.offset1, 0.3);
+  EXPECT_LT(fitted.offset20, 0.7);
+  EXPECT_LT(fitted.hausdorff20, 0.5);
+  EXPECT_GT(lines.offset1, 3.0 * fitted.offset1);
   EXPECT_GT(lines.offset20, 1.5 * fitted.offset20);
 }
 
