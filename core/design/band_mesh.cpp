@@ -451,6 +451,7 @@ struct AxisMesh {
   std::vector<std::array<int, 3>> oppEdge; // which edge of that face
   std::vector<int> type;                   // number of boundary edges
   std::vector<bool> boundary;              // per vertex
+  std::vector<DomainEdge> domainEdge;      // per vertex (all None when none is given)
   Eigen::Vector3d mid(int f, int k) const { return 0.5 * (P[tri[f][k]] + P[tri[f][(k + 1) % 3]]); }
   Eigen::Vector3d centroid(int f) const { return (P[tri[f][0]] + P[tri[f][1]] + P[tri[f][2]]) / 3.0; }
 };
@@ -475,7 +476,7 @@ std::vector<int> collectedOrder(int n, Deleted deleted) {
 
 // The flat triangle mesh of a decimated band, its vertices and faces in the order garbage collection leaves them in
 // (so the axis is the same whether or not decimateBand collected the garbage).
-AxisMesh axisMesh(const TriMesh& mesh) {
+AxisMesh axisMesh(const TriMesh& mesh, const std::vector<DomainEdge>& domainEdge) {
   AxisMesh m;
   const std::vector<int> vertexOrder =
       collectedOrder(static_cast<int>(mesh.n_vertices()), [&](int i) { return mesh.status(VH(i)).deleted(); });
@@ -486,6 +487,7 @@ AxisMesh axisMesh(const TriMesh& mesh) {
     vertexIndex[i] = static_cast<int>(m.P.size());
     m.P.push_back(toEigen(mesh.point(VH(i))));
     m.boundary.push_back(mesh.is_boundary(VH(i)));
+    m.domainEdge.push_back(static_cast<size_t>(i) < domainEdge.size() ? domainEdge[i] : DomainEdge::None);
   }
   std::vector<int> faceIndex(mesh.n_faces(), -1);
   for (const int i : faceOrder) {
@@ -536,8 +538,9 @@ int findRoot(std::vector<int>& parent, int x) {
 
 } // namespace
 
-ChordalAxis chordalAxis(const TriMesh& decimatedBand, const ChordalAxisOptions& options) {
-  const AxisMesh m = axisMesh(decimatedBand);
+ChordalAxis chordalAxis(const TriMesh& decimatedBand, const ChordalAxisOptions& options,
+                        const std::vector<DomainEdge>& domainEdge) {
+  const AxisMesh m = axisMesh(decimatedBand, domainEdge);
   const int nf = static_cast<int>(m.tri.size());
   ChordalAxis axis;
   for (int f = 0; f < nf; ++f) {
@@ -547,10 +550,14 @@ ChordalAxis chordalAxis(const TriMesh& decimatedBand, const ChordalAxisOptions& 
     if (m.type[f] == 3) ++axis.isolatedTriangles;
   }
   auto isKey = [&](int f) { return m.type[f] == 0 || m.type[f] == 2; };
+  auto chordEdge = [&](int f, int k) {
+    return std::max(m.domainEdge[m.tri[f][k]], m.domainEdge[m.tri[f][(k + 1) % 3]]);
+  };
 
   struct RawChain {
     int a = -1, b = -1; // key triangles (-1: closed S loop)
     std::vector<Eigen::Vector3d> mids;
+    std::vector<DomainEdge> edges; // per mid: the larger of its chord's two ends
     int sleeves = 0;
     bool alive = true;
   };
@@ -569,6 +576,7 @@ ChordalAxis chordalAxis(const TriMesh& decimatedBand, const ChordalAxisOptions& 
       int cf = f, ck = k;
       while (true) {
         c.mids.push_back(m.mid(cf, ck));
+        c.edges.push_back(chordEdge(cf, ck));
         const int g = m.oppFace[cf][ck], gk = m.oppEdge[cf][ck];
         if (isKey(g)) {
           edgeUsed[g][gk] = true;
@@ -599,6 +607,7 @@ ChordalAxis chordalAxis(const TriMesh& decimatedBand, const ChordalAxisOptions& 
       sleeveUsed[cf] = true;
       ++c.sleeves;
       c.mids.push_back(m.mid(cf, ck));
+      c.edges.push_back(chordEdge(cf, ck));
       const int g = m.oppFace[cf][ck], gk = m.oppEdge[cf][ck];
       if (g == f) break;
       int next = -1;
@@ -609,6 +618,7 @@ ChordalAxis chordalAxis(const TriMesh& decimatedBand, const ChordalAxisOptions& 
       ck = next;
     }
     c.mids.push_back(c.mids.front());
+    c.edges.push_back(c.edges.front());
     chains.push_back(std::move(c));
   }
 
@@ -738,23 +748,125 @@ ChordalAxis chordalAxis(const TriMesh& decimatedBand, const ChordalAxisOptions& 
   }
   axis.nodePositions.resize(sum.size());
   for (size_t i = 0; i < sum.size(); ++i) axis.nodePositions[i] = sum[i] / members[i];
-  axis.nodeDegree.assign(sum.size(), 0);
+  axis.openEnd.assign(sum.size(), 0);
+  // Runs along the domain boundary over a filled panel (minOpenLength). A chain's elements are its start node, its
+  // chords' midpoints and its end node; an element lies on the boundary when its chord (a node: its key triangle) has
+  // an end on a body vertex of the domain boundary. Between the band's far contour and the boundary every chord
+  // does; a band's own chords end on its two contours.
+  auto keyEdge = [&](int f) {
+    return std::max({m.domainEdge[m.tri[f][0]], m.domainEdge[m.tri[f][1]], m.domainEdge[m.tri[f][2]]});
+  };
+  auto openNode = [&](const Eigen::Vector3d& p) {
+    axis.nodePositions.push_back(p);
+    axis.openEnd.push_back(1);
+    return static_cast<int>(axis.nodePositions.size()) - 1;
+  };
+  std::vector<int> lostChains(sum.size(), 0);      // per node: chain ends cut away from it
+  std::vector<std::vector<DomainEdge>> pointEdges; // per output chain (open ones), per point
   for (const auto& c : chains) {
     if (!c.alive) continue;
-    ChordalAxis::Chain out;
-    if (c.a >= 0) {
-      out.startNode = nodeOf[findRoot(parent, c.a)];
-      out.endNode = nodeOf[findRoot(parent, c.b)];
-      ++axis.nodeDegree[out.startNode];
-      ++axis.nodeDegree[out.endNode];
-      out.points.push_back(axis.nodePositions[out.startNode]);
-      out.points.insert(out.points.end(), c.mids.begin(), c.mids.end());
-      out.points.push_back(axis.nodePositions[out.endNode]);
-    } else {
+    if (c.a < 0) {
+      ChordalAxis::Chain out;
       out.points = c.mids;
+      axis.chains.push_back(std::move(out));
+      pointEdges.emplace_back(c.edges);
+      continue;
     }
-    axis.chains.push_back(std::move(out));
+    const int na = nodeOf[findRoot(parent, c.a)], nb = nodeOf[findRoot(parent, c.b)];
+    const int n = static_cast<int>(c.mids.size());
+    auto edgeAt = [&](int k) { return k == 0 ? keyEdge(c.a) : k == n + 1 ? keyEdge(c.b) : c.edges[k - 1]; };
+    std::vector<Eigen::Vector3d> pos;
+    pos.reserve(static_cast<size_t>(n) + 2);
+    pos.push_back(axis.nodePositions[na]);
+    pos.insert(pos.end(), c.mids.begin(), c.mids.end());
+    pos.push_back(axis.nodePositions[nb]);
+    std::vector<bool> cut(static_cast<size_t>(n) + 2, false);
+    if (!domainEdge.empty() && options.minOpenLength > 0.0) {
+      for (int r0 = 0; r0 < n + 2;) {
+        if (edgeAt(r0) == DomainEdge::None) {
+          ++r0;
+          continue;
+        }
+        int r1 = r0;
+        while (r1 + 1 < n + 2 && edgeAt(r1 + 1) != DomainEdge::None) ++r1;
+        bool filled = false;
+        for (int k = r0; k <= r1; ++k) filled = filled || edgeAt(k) == DomainEdge::Filled;
+        double length = 0.0; // from the element before the run to the one after it
+        for (int k = std::max(r0 - 1, 0); k < std::min(r1 + 1, n + 1); ++k) length += (pos[k + 1] - pos[k]).norm();
+        const bool whole = n > 0 ? r0 <= 1 && r1 >= n : r0 == 0 && r1 == 1; // every chord of the chain
+        if (filled && (whole || length >= options.minOpenLength)) {
+          ++axis.openRuns;
+          for (int k = whole ? 0 : r0; k <= (whole ? n + 1 : r1); ++k) cut[k] = true;
+        }
+        r0 = r1 + 1;
+      }
+    }
+    // The pieces left, each ending at the chain's node or, next to a cut, at a new open end.
+    bool keptA = false, keptB = false;
+    for (int p0 = 0; p0 < n + 2;) {
+      if (cut[p0]) {
+        ++p0;
+        continue;
+      }
+      int p1 = p0;
+      while (p1 + 1 < n + 2 && !cut[p1 + 1]) ++p1;
+      if (p1 > p0) {
+        ChordalAxis::Chain out;
+        keptA = keptA || p0 == 0;
+        keptB = keptB || p1 == n + 1;
+        out.startNode = p0 == 0 ? na : openNode(pos[p0]);
+        out.endNode = p1 == n + 1 ? nb : openNode(pos[p1]);
+        out.points.assign(pos.begin() + p0, pos.begin() + p1 + 1);
+        axis.chains.push_back(std::move(out));
+        pointEdges.emplace_back();
+        for (int k = p0; k <= p1; ++k) pointEdges.back().push_back(edgeAt(k));
+      }
+      p0 = p1 + 1;
+    }
+    if (!keptA) ++lostChains[na];
+    if (!keptB) ++lostChains[nb];
   }
+  auto degrees = [&] {
+    axis.nodeDegree.assign(axis.nodePositions.size(), 0);
+    for (const auto& c : axis.chains)
+      if (c.startNode >= 0) {
+        ++axis.nodeDegree[c.startNode];
+        ++axis.nodeDegree[c.endNode];
+      }
+  };
+  degrees();
+  // A node left with one chain by the cuts: the chain ends at its last chord with no end on the boundary, and runs
+  // on from there onto it (the node's centroid and the chords next to it reach across the filled panel, off the
+  // curve).
+  bool moved = false;
+  for (size_t i = 0; i < axis.chains.size(); ++i) {
+    auto& c = axis.chains[i];
+    if (c.startNode < 0) continue;
+    for (int end = 0; end < 2; ++end) {
+      const int node = end == 0 ? c.startNode : c.endNode;
+      if (node >= static_cast<int>(lostChains.size()) || lostChains[node] == 0 || axis.nodeDegree[node] != 1) continue;
+      auto& edges = pointEdges[i];
+      if (end == 0) {
+        std::reverse(c.points.begin(), c.points.end());
+        std::reverse(edges.begin(), edges.end());
+      }
+      size_t keep = c.points.size() - 1; // the points before the node
+      while (keep > 1 && edges[keep - 1] != DomainEdge::None) --keep;
+      if (keep >= 2) {
+        c.points.resize(keep);
+        edges.resize(keep);
+        (end == 0 ? c.startNode : c.endNode) = openNode(c.points.back());
+        moved = true;
+      } else {
+        axis.openEnd[node] = 1;
+      }
+      if (end == 0) {
+        std::reverse(c.points.begin(), c.points.end());
+        std::reverse(edges.begin(), edges.end());
+      }
+    }
+  }
+  if (moved) degrees();
   return axis;
 }
 

@@ -1,6 +1,7 @@
 #include "core/design/field_to_curves.h"
 
 #include "core/design/panels.h"
+#include "core/geodesic/heat_geodesics.h"
 #include "core/mesh/bvh.h"
 #include "core/mesh/surface_path.h"
 #include "core/util/cpu_timer.h"
@@ -1175,7 +1176,23 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
   if (st.bandFaces == 0) return result;
   st.decimation = decimateBand(band.mesh, options_.maxNormalDeviationDeg, /*collectGarbage=*/false);
   st.seconds.decimation = lap.lap();
-  const ChordalAxis axis = chordalAxis(band.mesh, options_.axis);
+  // The band's vertices on the domain boundary (body vertices there), where a panel was filled: where the band runs
+  // along the boundary over a filled panel its axis is no curve (ChordalAxisOptions::minOpenLength).
+  std::vector<DomainEdge> domainEdge;
+  if (filled.size() > 0) {
+    domainEdge.assign(band.points.size(), DomainEdge::None);
+    const auto& onBoundary = body_.boundaryVertices();
+    for (size_t i = 0; i < band.points.size(); ++i) {
+      const SurfacePoint& p = band.points[i];
+      for (int k = 0; k < 3; ++k) {
+        if (p.bary[k] != 1.0) continue; // a body vertex (a crossing's coordinates are clamped inside its edge)
+        const int v = body_.faces()(p.face, k);
+        if (onBoundary[v]) domainEdge[i] = filled[v] != field[v] ? DomainEdge::Filled : DomainEdge::Boundary;
+      }
+    }
+  }
+  const ChordalAxis axis = chordalAxis(band.mesh, options_.axis, domainEdge);
+  st.openRuns = axis.openRuns;
   st.terminalTriangles = axis.terminalTriangles;
   st.sleeveTriangles = axis.sleeveTriangles;
   st.junctionTriangles = axis.junctionTriangles;
@@ -1331,6 +1348,49 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
     if (!(sEnd > fe.start && sEnd < fe.end)) return intervalMiddle[id];
     return flatEndPoint(id, sEnd);
   };
+  // Whether the straight way from q to the boundary point p runs inside the band (the filled panel is band now):
+  // sampled every 0.5 cm, each sample on the surface.
+  auto throughBand = [&](const Eigen::Vector3d& q, const SurfacePoint& p) {
+    const Eigen::Vector3d end = body_.position(p);
+    const int samples = static_cast<int>(std::ceil((end - q).norm() / 0.5));
+    for (int i = 1; i < samples; ++i) {
+      const Eigen::Vector3d x = q + (end - q) * (static_cast<double>(i) / samples);
+      if (!(interpolate(body_, input, bvh_->closestPoint(x).point) < 0.0)) return false;
+    }
+    return true;
+  };
+  // The domain boundary ahead of q along `direction` (in the tangent plane at q) within openEndReach, reached through
+  // the band; failing that, the nearest boundary point so reached.
+  auto boundaryAhead = [&](const Eigen::Vector3d& q, const Eigen::Vector3d& direction) -> std::optional<SurfacePoint> {
+    const Eigen::Vector3d n = body_.faceNormals().row(bvh_->closestPoint(q).point.face).transpose();
+    Eigen::Vector3d t = direction - direction.dot(n) * n;
+    if (!(t.norm() > 1e-9)) return std::nullopt;
+    t.normalize();
+    const Eigen::Vector3d across = n.cross(t);
+    double best = options_.openEndReach;
+    std::optional<SurfacePoint> hit;
+    for (const auto& [f, k] : boundaryEdges_) {
+      const Eigen::Vector3d a = body_.corner(f, k) - q, b = body_.corner(f, (k + 1) % 3) - q;
+      const double va = a.dot(across), vb = b.dot(across);
+      if ((va > 0.0 && vb > 0.0) || (va < 0.0 && vb < 0.0) || va == vb) continue;
+      const double u = va / (va - vb); // along the edge, where it crosses the line through q along t
+      const Eigen::Vector3d x = a + u * (b - a);
+      const double ahead = x.dot(t);
+      // Ahead of q, nearer than the best so far, and no farther from the tangent plane than ahead (not the boundary
+      // of another part of the body seen through it).
+      if (!(ahead > 0.0 && ahead < best && std::abs(x.dot(n)) <= ahead)) continue;
+      best = ahead;
+      Eigen::Vector3d bary = Eigen::Vector3d::Zero();
+      bary[k] = 1.0 - u;
+      bary[(k + 1) % 3] = u;
+      hit = SurfacePoint(f, bary);
+    }
+    if (hit && throughBand(q, *hit)) return hit;
+    double dist = 0.0;
+    const SurfacePoint nearest = closestBoundary(q, dist);
+    if (!boundaryEdges_.empty() && dist <= options_.openEndReach && throughBand(q, nearest)) return nearest;
+    return std::nullopt;
+  };
   auto boundaryEdgeOf = [&](const SurfacePoint& p) {
     for (int k = 0; k < 3; ++k) {
       if (p.bary[(k + 2) % 3] != 0.0) continue;
@@ -1358,6 +1418,47 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
       const int node = end == 0 ? c.startNode : c.endNode;
       if (degree[node] != 1) continue;
       const Eigen::Vector3d q = end == 0 ? c.points.front() : c.points.back();
+      if (axis.openEnd[node]) {
+        // The run along the boundary this curve met went: the curve runs on onto the boundary, no flat end there.
+        // Its last points (within openEndTrim) go first: the band's concave corners where it met the filled band pull
+        // them to one side (0.1 cm on a grid), and the direction is taken over the 3 cm before the points kept.
+        if (end == 0) {
+          std::reverse(c.points.begin(), c.points.end());
+          std::reverse(c.exact.begin(), c.exact.end());
+        }
+        size_t keep = c.points.size(); // the points kept
+        double arc = 0.0;
+        while (keep > 2 && !c.exact[keep - 1] && !c.exact[keep - 2]) {
+          const double step = (c.points[keep - 1] - c.points[keep - 2]).norm();
+          if (arc + step > options_.openEndTrim) break;
+          arc += step;
+          --keep;
+        }
+        const Eigen::Vector3d last = c.points[keep - 1];
+        Eigen::Vector3d from = c.points.front();
+        arc = 0.0;
+        for (size_t k = keep - 1; k > 0; --k) {
+          arc += (c.points[k] - c.points[k - 1]).norm();
+          if (arc >= 3.0) {
+            from = c.points[k - 1];
+            break;
+          }
+        }
+        const auto hit = boundaryAhead(last, last - from);
+        if (hit) {
+          c.points.resize(keep);
+          c.exact.resize(keep);
+        }
+        if (end == 0) {
+          std::reverse(c.points.begin(), c.points.end());
+          std::reverse(c.exact.begin(), c.exact.end());
+        }
+        if (hit) {
+          snaps.push_back({&c, end, *hit, 0.0, -1});
+          ++st.openEnds;
+          continue;
+        }
+      }
       double dist = 0.0;
       const SurfacePoint bp = closestBoundary(q, dist);
       if (boundaryEdges_.empty() || dist > options_.boundarySnapDistance) {

@@ -1,7 +1,8 @@
 #pragma once
 // Field -> curves (paper §3.3, Fig. 6; ALGORITHMS.md "Field -> curves"): band mesh cut at the exact zero
 // contour, decimated to its boundary vertices, chordal axis with pruning and X-junction merging (band_mesh.h),
-// then: terminals close to the domain boundary are extended onto it (a seam running into a cuff), the axis is
+// then: terminals close to the domain boundary are extended onto it (a seam running into a cuff; a curve whose axis
+// ran on along the boundary over a filled panel, cut out by chordalAxis, along its direction), the axis is
 // smoothed (junctions, terminals and boundary ends fixed), every point is projected to the closest body face
 // (FaceBvh), consecutive points are joined by surface paths, the junction graph is rebuilt, and free fragments
 // (no junction, shorter than minFragmentLength) are dropped as noise.
@@ -22,6 +23,11 @@ struct FieldToCurvesOptions {
   ChordalAxisOptions axis;             // pruning (minSleeve = 3) and X merging (1 cm ~ deltaD)
   double maxNormalDeviationDeg = 90.0; // decimater's normal-flip guard
   double boundarySnapDistance = 2.0;   // cm: a terminal this close to the domain boundary is extended onto it
+  // cm: a curve whose axis ran on along the domain boundary over a filled panel (ChordalAxisOptions::minOpenLength)
+  // ends at the chord before that run and is extended along its direction onto the boundary, up to this far and
+  // through the band; failing that, to the nearest boundary point so reached.
+  double openEndReach = 10.0;
+  double openEndTrim = 1.5; // cm: such an end first loses its axis points this close to it (see the source)
   // A terminal farther from it (a free end inside the domain) moves to the centre of its band's round cap (see
   // band_caps.h): the chordal axis stops beyond the curve's end and free curves grew on every round trip.
   bool fitFreeEnds = true;
@@ -108,6 +114,7 @@ struct FieldToCurvesStats {
   int freeEnds = 0, fittedFreeEnds = 0;      // free ends inside the domain, and those moved to their cap's centre
   int joinedFreeEnds = 0;                    // pairs of free ends closer than freeEndGap joined
   int removedPanels = 0;                     // panels under minPanelArea removed (removeSmallPanels)
+  int openRuns = 0, openEnds = 0;            // axis runs along the boundary over them cut, curve ends run onto it
   int fittedPoints = 0, unfittedPoints = 0;  // curve points moved by fitCurveToDistance, and those it left alone
   int branchFits = 0, refusedBranchFits = 0; // junctions fitted with their branches (fitJunctionBranches), refused
   // Wall time of each stage (s): band cut, decimation (with Delaunay flips), chordal axis, boundary snaps and

@@ -48,8 +48,9 @@ int positiveComponents(const Body& body, const DesignField& field, Eigen::Vector
 // Removes the panels (positive components, measured as computePanels measures them) smaller than minArea from a
 // design field, in place, and returns how many went. A small panel whose band also borders other panels or the
 // domain boundary (a panel among curves that meet) is filled into the band: its vertices become slightly negative,
-// so field -> curves joins the curves around it in one junction. A small panel alone in a ring of band (a free
-// loop round it) goes with its ring: the ring's vertices become slightly positive, so the loop is gone.
+// so field -> curves joins the curves around it in one junction (against the domain boundary, the band's axis along
+// the boundary is cut out: band_mesh.h). A small panel alone in a ring of band (a free loop round it) goes with its
+// ring: the ring's vertices become slightly positive, so the loop is gone.
 int removeSmallPanels(const Body& body, DesignField& field, double minArea);
 
 } // namespace stylevo

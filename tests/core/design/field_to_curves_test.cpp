@@ -332,6 +332,70 @@ TEST(FieldToCurves, PanelsTooSmallToKeepAreRemoved) {
   }
 }
 
+// A seam 1.63 cm from the domain boundary's edge z = 0 of a flat 30 x 30 cm grid, from edge to edge, and a seam
+// from its middle (x = 15.13) up to the edge z = 30 at 90 or 60 degrees to it (a T): the strip between the first seam
+// and the edge, ~17 cm^2, is under minPanelArea. Filled into the band (removeSmallPanels), the band runs along the edge
+// over the whole strip; taken as a curve, its axis ran midway between the band's far contour and the edge and left a
+// thinner strip on every conversion (17.2 -> 12.6 -> 7.9 -> 5.6 cm^2). Cut out (minOpenLength), the strip goes in one
+// conversion, the stem runs on onto the edge where its line meets it (measured: 0.004 cm off at 90 degrees, 0.035 at
+// 60), and the next conversion keeps it there.
+TEST(FieldToCurves, AStripAlongTheBoundaryGoesInOneConversion) {
+  const Body g = makeGrid(30, 30, 1.0);
+  const HeatGeodesicSolver solver(g, designFieldHeatOptions());
+  const Eigen::Vector3d X = Eigen::Vector3d::UnitX(), Z = Eigen::Vector3d::UnitZ();
+  const double z0 = 1.63, x0 = 15.13;
+  FieldToCurvesOptions off;
+  off.axis.minOpenLength = 0.0;
+  const FieldToCurves toCurves(g), uncut(g, off);
+  for (const double deg : {90.0, 60.0}) {
+    const double a = deg * M_PI / 180.0;
+    const Eigen::Vector3d foot(x0, 0.0, z0), n(std::sin(a), 0.0, -std::cos(a)); // the stem's line: n.x = n.foot
+    const auto line = test::section(g, Z, z0);
+    auto pieces = clipPolylines(g, line, planeFunction(g, X, -x0));
+    pieces = test::concat(pieces, clipPolylines(g, line, planeFunction(g, -X, x0)));
+    pieces = test::concat(pieces, test::clippedSection(g, n, n.dot(foot), Z, z0));
+    const DesignField d = curvesToField(solver, CurveNetwork::fromPolylines(g, pieces));
+    const PanelSet before = computePanels(g, d);
+    ASSERT_EQ(before.count(), 3) << deg;
+    const double minArea = toCurves.options().minPanelArea;
+    auto smallest = [](const PanelSet& ps) {
+      double m = std::numeric_limits<double>::infinity();
+      for (const auto& p : ps.panels) m = std::min(m, p.area);
+      return m;
+    };
+    EXPECT_LT(smallest(before), minArea) << deg;
+    // Where the stem's line meets the edge z = 0.
+    const Eigen::Vector3d target = foot - (z0 / std::tan(a)) * X - z0 * Z;
+    const FieldToCurvesResult r = toCurves.convert(d);
+    EXPECT_EQ(r.stats.removedPanels, 1) << deg;
+    ASSERT_EQ(r.curves.numCurves(), 1) << deg;
+    EXPECT_EQ(r.curves.numJunctions(), 0) << deg;
+    ASSERT_EQ(r.curves.count(CurveNodeKind::Boundary), 2) << deg;
+    auto lowerEnd = [](const CurveNetwork& net) {
+      Eigen::Vector3d low(0.0, 0.0, std::numeric_limits<double>::infinity());
+      for (const auto& node : net.nodes)
+        if (node.position.z() < low.z()) low = node.position;
+      return low;
+    };
+    EXPECT_LT((lowerEnd(r.curves) - target).norm(), 0.05) << deg;
+    const DesignField next = curvesToField(solver, r.curves);
+    const PanelSet after = computePanels(g, next);
+    EXPECT_EQ(after.count(), 2) << deg;
+    EXPECT_GE(smallest(after), minArea) << deg;
+    // A fixed point: the next conversion keeps the stem and its end.
+    const CurveNetwork again = toCurves(next);
+    ASSERT_EQ(again.numCurves(), 1) << deg;
+    EXPECT_LT((lowerEnd(again) - target).norm(), 0.05) << deg;
+    EXPECT_LT(hausdorffDistance(g, r.curves, again), 0.1) << deg;
+    // Uncut, the axis along the edge is a curve again and encloses a thinner strip.
+    const CurveNetwork thinner = uncut(d);
+    EXPECT_EQ(thinner.numJunctions(), 1) << deg;
+    const PanelSet left = computePanels(g, curvesToField(solver, thinner));
+    EXPECT_EQ(left.count(), 3) << deg;
+    EXPECT_LT(smallest(left), smallest(before)) << deg;
+  }
+}
+
 TEST(FieldToCurves, DegenerateFields) {
   const Body s = makeSphere(5.0, 0.6);
   const FieldToCurves toCurves(s);
