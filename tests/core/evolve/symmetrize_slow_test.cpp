@@ -89,12 +89,13 @@ TEST(SymmetrizeSlow, HundredDesignsGainOverTheInputRegularisedOnce) {
               "regularised once: mean gain %.4f (worst %.4f, %d below - 0.01)\n",
               ok, kDesigns, gain / ok, worst, belowBefore, gainVsRegularised / ok, worstVsRegularised,
               belowRegularised);
-  // Every design made is symmetrised, but for a panel under the minimum that regularisation leaves (measured: 1 of
-  // the 81, 5.2 cm^2; see below). Mutations may be refused: side_seams' curve removal takes one of its two long
-  // seams and leaves one panel (the three with curve removal among the 90), and an eroded field can leave a panel
-  // under the conversion's minPanelArea after regularisation's three passes (measured: 16 of the 90, 5-14 cm^2; each
-  // pass fills the panel and the curves around the filled region enclose a smaller one again, with the curve fit to
-  // the band distances on or off alike), which operators refuse since the next round trip would change the design.
+  // Every design made is symmetrised, but for a panel under the minimum that regularisation leaves (measured: none of
+  // the 97; see below). Mutations may be refused: side_seams' curve removal takes one of its two long seams and leaves
+  // one panel (the three with curve removal among the 90, the only refusals measured), and an eroded field could leave
+  // a panel under the conversion's minPanelArea after regularisation's three passes, which operators refuse since the
+  // next round trip would change the design: 16 of the 90 (5-14 cm^2, all strips against the neckline) while the
+  // chordal axis of the band filled over such a strip ran along the neckline and enclosed a thinner one on every pass
+  // (33.7 -> 14.5 -> 6.7 cm^2); with that axis cut out (band_mesh.h) none.
   int refused = 0;
   for (const Row& r : rows) {
     if (!r.mutationRefused) continue;
@@ -106,14 +107,12 @@ TEST(SymmetrizeSlow, HundredDesignsGainOverTheInputRegularisedOnce) {
   int smallAfterSymmetrisation = 0;
   for (const Row& r : rows) smallAfterSymmetrisation += r.smallPanelRefused ? 1 : 0;
   EXPECT_EQ(ok + refused + smallAfterSymmetrisation, kDesigns);
-  EXPECT_LE(refused, 25);
-  EXPECT_LE(smallAfterSymmetrisation, 3);
-  // Measured (default body, default streamlines): against the input curves the mean gain is -0.057 and 43 of 100
-  // lose more than 0.01: the ten exemplars are exact plane sections and lose 0.6-1.6 in their first field -> curves
-  // (the conversion's wiggle moves segment angles out of bin 0), and every further regularisation moves F by up to
-  // +-0.3 whatever the operator. So the bound (F after >= F before - 0.01) is not met; what the operator
-  // itself adds is measured against the input regularised once: mean +0.083, worst -0.065 (zip_line: its back-centre
-  // curve lies on the sagittal plane and its length moves between the halves), 10 of 100 below -0.01.
+  EXPECT_LE(refused, 3);
+  EXPECT_LE(smallAfterSymmetrisation, 1);
+  // Measured (default body, default streamlines): against the input curves the mean gain is +0.055 and 25 of the 97
+  // lose more than 0.01 (worst -0.154): a regularisation alone moves F by -0.10 to +0.06 whatever the operator. So the
+  // issue's bound (F after >= F before - 0.01) is not met; what the operator itself adds is measured against the input
+  // regularised once: mean +0.066, worst -0.113 (an eroded princess_lines), 7 of 97 below -0.01.
   EXPECT_GT(gainVsRegularised / ok, 0.0);
   // With the smoother axis (6 passes, 3 cm spacing): mean +0.122 against the regularised input, worst -0.156, 10 of
   // 100 below -0.01; against the input itself mean -0.033, 51 below -0.01.
