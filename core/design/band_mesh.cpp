@@ -762,7 +762,7 @@ ChordalAxis chordalAxis(const TriMesh& decimatedBand, const ChordalAxisOptions& 
     return static_cast<int>(axis.nodePositions.size()) - 1;
   };
   std::vector<int> lostChains(sum.size(), 0);      // per node: chain ends cut away from it
-  std::vector<std::vector<DomainEdge>> pointEdges; // per output chain (open ones), per point
+  std::vector<std::vector<DomainEdge>> pointEdges; // per output chain: each point's DomainEdge
   for (const auto& c : chains) {
     if (!c.alive) continue;
     if (c.a < 0) {
