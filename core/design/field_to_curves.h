@@ -25,7 +25,9 @@ struct FieldToCurvesOptions {
   double boundarySnapDistance = 2.0;   // cm: a terminal this close to the domain boundary is extended onto it
   // cm: a curve whose axis ran on along the domain boundary over a filled panel (ChordalAxisOptions::minOpenLength)
   // ends at the chord before that run and is extended along its direction onto the boundary, up to this far and
-  // through the band; failing that, to the nearest boundary point so reached.
+  // through the band; failing that, to the nearest boundary point so reached (measured over symmetrize_slow_test's 90
+  // mutations: 197 such ends, all reached along their direction, 0.4-8.7 cm, median 2.9; shoulder and centre-front
+  // seams that met a strip along the neckline).
   double openEndReach = 10.0;
   double openEndTrim = 1.5; // cm: such an end first loses its axis points this close to it (see the source)
   // A terminal farther from it (a free end inside the domain) moves to the centre of its band's round cap (see
