@@ -364,8 +364,9 @@ std::vector<bool> fitJunctionsToDistance(std::vector<AxisCurve>& curves, const s
 // Measured with the refit and the fade (default body, 100 round trips, max cm, before -> after): raglan 0.858 -> 0.619,
 // set_in_sleeves 0.952 -> 0.925, diagonal_wrap 0.916 -> 0.651, princess_lines 0.468 -> 0.400, spiral_legs 0.543 ->
 // 0.671, the other five the same; 50 designs the operators made (scripts/operator-roundtrips.sh) meeting issue 11's
-// goal 33 -> 38 (the same designs). The fit alone (without the refit and the fade), default body, 100 round trips from
-// the design files, mean / max cm, before -> after: raglan 0.080 / 1.301
+// goal 33 -> 38 (the start build's 50; 42 of the 50 this build makes, with the neckline cut). The fit alone (without
+// the refit and the fade), default body, 100 round trips from the design files, mean / max cm, before -> after: raglan
+// 0.080 / 1.301
 // -> 0.062 / 0.874, set_in_sleeves 0.096 / 1.510 -> 0.064 / 0.936, princess_lines 0.054 / 0.751 -> 0.041 / 0.468,
 // spiral_legs 0.133 -> 0.106 mean; the other six the same or better. Applied to every junction (also those the star
 // fits), the penalty's pull on the branches' bends moved back_yoke's and diagonal_wrap's T and acute junctions by
