@@ -4,7 +4,8 @@
 // BM_Regularise: one field -> curves -> field (what every offspring goes through), with the per-stage thread CPU
 // times as counters (ms): band cut, decimation, chordal axis, snaps (boundary snaps + junction relocation),
 // projection (smoothing, resampling, closest points), paths, cleanup (junction graph, spurs, fragments); then
-// heat (the heat-method distance), near (exact distance near the curves + crossed-edge fix), scale.
+// heat (the heat-method distance), near (exact distance near the curves + crossed-edge fix), scale. Its second
+// argument 0 runs it without the corner fits (FieldToCurvesOptions::cornerFitAngle).
 #include "core/anatomy/body_generator.h"
 #include "core/design/exemplars.h"
 #include "core/design/round_trip.h"
@@ -60,7 +61,10 @@ void BM_Regularise(benchmark::State& state) {
   state.SetLabel(d.name);
   const DesignField field = f.converter.toField(d.curves);
   const HeatGeodesicSolver solver(f.body.domain.surface, designFieldHeatOptions());
-  const FieldToCurves toCurves(f.body.domain.surface);
+  // The second argument 0 turns the corner fits off (FieldToCurvesOptions::cornerFitAngle), to measure their cost.
+  FieldToCurvesOptions options;
+  if (state.range(1) == 0) options.cornerFitAngle = 0.0;
+  const FieldToCurves toCurves(f.body.domain.surface, options);
   FieldToCurvesStats::Seconds sum;
   double heat = 0.0, near = 0.0, scale = 0.0, cpu = 0.0;
   for (auto _ : state) {
@@ -125,5 +129,5 @@ void BM_RoundTripDrift(benchmark::State& state) {
 
 BENCHMARK(BM_CurvesToField)->DenseRange(0, 9)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FieldToCurves)->DenseRange(0, 9)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Regularise)->DenseRange(0, 9)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Regularise)->ArgsProduct({benchmark::CreateDenseRange(0, 9, 1), {0, 1}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RoundTripDrift)->DenseRange(0, 9)->Iterations(1)->Unit(benchmark::kSecond);

@@ -341,21 +341,22 @@ std::vector<bool> fitJunctionsToDistance(std::vector<AxisCurve>& curves, const s
   return fitted;
 }
 
-// Fits every junction (degree >= 3) that fitJunctionsToDistance refused (`skip`: those it fitted) and its branches'
-// first points to the band's distances, after smoothing, resampling and fitCurveToDistance (which leaves the points
-// within its end guard where the axis put them). The
-// parameters: the junction x in its tangent plane and, per branch, the offset across the branch of each point within
-// `length` cm of arc from x; the points beyond (to length + 3 cm) are held, so the model runs into the fitted curve.
-// The model: per branch a Catmull-Rom curve through x, its points and the held ones; the data: the band vertices
-// within length + 2 cm of x whose nearest model point (on a segment whose normal agrees with theirs, as in
-// correctNearCurves) lies at most 1.5 cm past the last free point, each with its distance g to the curves the field
-// was made from. Gauss-Newton on the squared differences (Huber weights past 0.1 cm: the vertices pulled into the
-// band where a curve crosses a long edge hold 0.9 deltaD, not their distance), with a small penalty on each branch's
-// second differences, then refitted from there with a penalty on the second differences of the offsets' change (see
-// the two solves in the body). Unlike the star of fitJunctionsToDistance (whose straight chords miss the branches' bend
-// around a limb or through the armpit's fold by 0.2-0.3 cm) and unlike line fits to the axis (which runs down the
-// middle of the overlap where two acute bands meet, 3-6 cm), every branch point in the overlap is placed where the
-// distances put it: the band vertices between two branches are nearer one of them by exactly their distance to it.
+// Fits every node marked in fitNode (the junctions fitJunctionsToDistance refused; or the corners of cutAtCorners,
+// with `corners`) and its branches' first points to the band's distances, after smoothing, resampling and
+// fitCurveToDistance (which leaves the points within its end guard where the axis put them). A curve between two
+// nodes marked in ownsHalf (junctions and corners) lends each its nearer half. `applied` (when not null) says by
+// node which fits were applied. The parameters: the junction x in its tangent plane and, per branch, the offset across
+// the branch of each point within `length` cm of arc from x; the points beyond (to length + 3 cm) are held, so the
+// model runs into the fitted curve. The model: per branch a Catmull-Rom curve through x, its points and the held ones;
+// the data: the band vertices within length + 2 cm of x whose nearest model point (on a segment whose normal agrees
+// with theirs, as in correctNearCurves) lies at most 1.5 cm past the last free point, each with its distance g to the
+// curves the field was made from. Gauss-Newton on the squared differences (Huber weights past 0.1 cm: the vertices
+// pulled into the band where a curve crosses a long edge hold 0.9 deltaD, not their distance), with a small penalty on
+// each branch's second differences, then refitted from there with a penalty on the second differences of the offsets'
+// change (see the two solves in the body). Unlike the star of fitJunctionsToDistance (whose straight chords miss the
+// branches' bend around a limb or through the armpit's fold by 0.2-0.3 cm) and unlike line fits to the axis (which runs
+// down the middle of the overlap where two acute bands meet, 3-6 cm), every branch point in the overlap is placed where
+// the distances put it: the band vertices between two branches are nearer one of them by exactly their distance to it.
 // The model's samples are projected onto the surface (its tangent planes, refreshed every iteration) and its points
 // start on it: through the armpit's fold the axis, smoothed in space, and the chords between its points run up to a
 // few mm off the surface, and fitted there the armpit X stopped 0.5-1 cm out along the underarm seam (root mean square
@@ -375,12 +376,19 @@ std::vector<bool> fitJunctionsToDistance(std::vector<AxisCurve>& curves, const s
 struct BranchFitStats {
   int fitted = 0, refused = 0;
 };
-void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<int>& degree, const Body& body,
-                         const std::vector<int>& bandVertices, const std::vector<double>& bandDistance,
-                         const std::vector<bool>& skip, double length, double smoothness, double maxMove, double maxRms,
-                         const std::function<std::pair<Eigen::Vector3d, int>(const Eigen::Vector3d&)>& surfaceAt,
-                         BranchFitStats& stats) {
-  const std::vector<std::vector<JunctionEnd>> ends = junctionEnds(curves, degree);
+using SurfaceAt = std::function<std::pair<Eigen::Vector3d, int>(const Eigen::Vector3d&)>;
+void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<bool>& fitNode,
+                         const std::vector<bool>& ownsHalf, bool corners, const Body& body,
+                         const std::vector<int>& bandVertices, const std::vector<double>& bandDistance, double length,
+                         double smoothness, double maxMove, double maxRms, const SurfaceAt& surfaceAt,
+                         BranchFitStats& stats, std::vector<bool>* applied = nullptr) {
+  std::vector<std::vector<JunctionEnd>> ends(fitNode.size());
+  for (auto& c : curves) {
+    if (c.closed()) continue;
+    if (fitNode[c.startNode]) ends[c.startNode].push_back({&c, true});
+    if (fitNode[c.endNode]) ends[c.endNode].push_back({&c, false});
+  }
+  if (applied) applied->assign(fitNode.size(), false);
   const auto& V = body.positions();
   constexpr int kSub = 4;                  // samples per span of the Catmull-Rom model
   constexpr double kNormalAgreement = 0.5; // as in correctNearCurves
@@ -389,9 +397,10 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<int>&
   constexpr int kIterations = 10;          // Gauss-Newton steps
   constexpr int kPlaneRefreshes = 3;       // of them, those that first project the samples onto the surface anew
   constexpr double kCandidateSlack = 1.0;  // cm: segments farther than the nearest + this at the start are not tried
+  constexpr double kUnmodelled = 0.5;      // cm: see the data below (corners only)
   for (size_t node = 0; node < ends.size(); ++node) {
     const auto& es = ends[node];
-    if (es.size() < 3 || (node < skip.size() && skip[node])) continue;
+    if (es.size() < 2) continue;
     const size_t nb = es.size();
     const auto [x0, face0] = surfaceAt(es[0].atStart ? es[0].curve->points.front() : es[0].curve->points.back());
     const Eigen::Vector3d n0 = body.faceNormals().row(face0).transpose();
@@ -414,8 +423,7 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<int>&
       auto at = [&](int k) { return es[b].atStart ? k : m - 1 - k; };
       double total = 0.0;
       for (int k = 1; k < m; ++k) total += (P[k] - P[k - 1]).norm();
-      // A curve with junctions at both ends lends each its nearer half.
-      const bool shared = degree[es[b].curve->startNode] >= 3 && degree[es[b].curve->endNode] >= 3;
+      const bool shared = ownsHalf[es[b].curve->startNode] && ownsHalf[es[b].curve->endNode];
       const double freeLength = shared ? std::min(length, 0.5 * total - 0.5) : length;
       Branch& B = br[b];
       B.c.push_back(x0);
@@ -600,6 +608,10 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<int>&
         // At most 1.5 cm past the last free control (its span index <= nFree, plus part of the next).
         const int span = samples[nv.branch][nv.seg].span;
         if (span > br[nv.branch].nFree) continue;
+        // A corner's model is its curve alone: a vertex nearer another curve (the distance disagreeing by more than
+        // kUnmodelled at the start) is left out, or every vertex around a junction or another corner within reach
+        // counts against it (root mean square 1-2.5 cm on a mutation's jogs at the crotch).
+        if (corners && std::abs(nv.dist - bandDistance[i]) > kUnmodelled) continue;
         Datum dt{v, vn, bandDistance[i], bandVertices[i], {}};
         for (size_t b = 0; b < nb; ++b)
           for (size_t k = 0; k + 1 < d0[b].size(); ++k) {
@@ -743,6 +755,7 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<int>&
       continue;
     }
     ++stats.fitted;
+    if (applied) (*applied)[node] = true;
     const auto c = controls(p);
     for (size_t b = 0; b < nb; ++b) {
       auto& pts = es[b].curve->points;
@@ -752,6 +765,96 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<int>&
         q = weight >= 1.0 ? c[b][k] : Eigen::Vector3d(q + weight * (c[b][k] - q));
       }
     }
+  }
+}
+
+// Corners (FieldToCurvesOptions::cornerFitAngle). Smoothed and then fitted as parabolas (fitCurveToDistance, whose
+// fit fails within ~2 cm of a corner and leaves the smoothed points there), a curve's corner is cut a little more on
+// every round trip: a right angle across a flat grid by 0.46 cm on the first trip and 1.3 cm in 20; mutations leave
+// jogs of two right angles 2-3 cm apart at the crotch, which 100 round trips smoothed away (1.1-1.9 cm). A corner is
+// a point where the curve turns by more than minTurn degrees between the chords to the points two before and two
+// after it (3 cm at the resampling's 1.5 cm; a circle of radius r turns by 172 / r degrees, so only bends tighter
+// than ~3.4 cm radius qualify at 50 degrees) and most there, at least endGuard from the curve's ends (the junction,
+// boundary and free-end fits own those) and clear of points already on the surface. The curves are cut there, each
+// corner a node of two curve ends, fitted to the band's distances as a junction of two branches is
+// (fitJunctionBranches: the point and both branches' points within its length; the penalty on the branches'
+// second differences does not cost the angle at the corner), and joined again, the corner kept on the surface where
+// the fit put it (chord compensation, which assumes a smooth bend, would move it outwards).
+struct CornerCut {
+  std::vector<AxisCurve> pieces; // every curve, cut at its corners (the pieces of a curve consecutive, in order)
+  std::vector<int> source;       // per piece: the index of its curve
+  int corners = 0;
+};
+
+CornerCut cutAtCorners(const std::vector<AxisCurve>& curves, std::vector<int>& degree, double minTurn, double endGuard,
+                       const SurfaceAt& surfaceAt, const Body& body) {
+  CornerCut cut;
+  for (size_t ci = 0; ci < curves.size(); ++ci) {
+    const AxisCurve& c = curves[ci];
+    const int n = static_cast<int>(c.points.size());
+    std::vector<int> at; // the corners' point indices
+    if (!c.closed() && n >= 7) {
+      std::vector<double> s(n, 0.0);
+      for (int i = 1; i < n; ++i) s[i] = s[i - 1] + (c.points[i] - c.points[i - 1]).norm();
+      std::vector<double> turn(n, 0.0);
+      for (int i = 2; i + 2 < n; ++i) {
+        const Eigen::Vector3d nr = body.faceNormals().row(surfaceAt(c.points[i]).second).transpose();
+        Eigen::Vector3d a = c.points[i] - c.points[i - 2], b = c.points[i + 2] - c.points[i];
+        a -= nr * nr.dot(a);
+        b -= nr * nr.dot(b);
+        if (a.norm() > 1e-9 && b.norm() > 1e-9)
+          turn[i] = std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180.0 / M_PI;
+      }
+      for (int i = 2; i + 2 < n; ++i) {
+        if (turn[i] < minTurn || turn[i] < turn[i - 1] || turn[i] < turn[i + 1]) continue;
+        if (s[i] < endGuard || s[n - 1] - s[i] < endGuard) continue;
+        bool onSurface = false;
+        for (int k = i - 2; k <= i + 2; ++k) onSurface = onSurface || c.exact[k].has_value();
+        if (onSurface) continue;
+        at.push_back(i);
+      }
+    }
+    int start = 0, startNode = c.startNode;
+    for (int i : at) {
+      AxisCurve piece;
+      piece.points.assign(c.points.begin() + start, c.points.begin() + i + 1);
+      piece.exact.assign(c.exact.begin() + start, c.exact.begin() + i + 1);
+      piece.startNode = startNode;
+      piece.endNode = startNode = static_cast<int>(degree.size());
+      degree.push_back(2);
+      start = i;
+      cut.pieces.push_back(std::move(piece));
+      cut.source.push_back(static_cast<int>(ci));
+      ++cut.corners;
+    }
+    AxisCurve rest = c;
+    if (start > 0) {
+      rest.points.erase(rest.points.begin(), rest.points.begin() + start);
+      rest.exact.erase(rest.exact.begin(), rest.exact.begin() + start);
+      rest.startNode = startNode;
+    }
+    cut.pieces.push_back(std::move(rest));
+    cut.source.push_back(static_cast<int>(ci));
+  }
+  return cut;
+}
+
+// Joins the pieces of cutAtCorners into their curves again; a corner whose fit was applied (`applied`, by node) is
+// kept where it is on the surface.
+void joinAtCorners(std::vector<AxisCurve>& curves, const CornerCut& cut, const std::vector<bool>& applied,
+                   const std::function<SurfacePoint(const Eigen::Vector3d&)>& closestPoint) {
+  for (size_t k = 0; k < cut.pieces.size();) {
+    AxisCurve& c = curves[cut.source[k]];
+    c.points = cut.pieces[k].points;
+    c.exact = cut.pieces[k].exact;
+    size_t j = k + 1;
+    for (; j < cut.pieces.size() && cut.source[j] == cut.source[k]; ++j) {
+      const AxisCurve& next = cut.pieces[j];
+      if (applied[next.startNode]) c.exact.back() = closestPoint(c.points.back());
+      c.points.insert(c.points.end(), next.points.begin() + 1, next.points.end());
+      c.exact.insert(c.exact.end(), next.exact.begin() + 1, next.exact.end());
+    }
+    k = j;
   }
 }
 
@@ -1716,16 +1819,41 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
           },
           fitStats);
   }
+  auto surfaceAt = [&](const Eigen::Vector3d& q) {
+    const SurfacePoint sp = bvh_->closestPoint(q).point;
+    return std::make_pair(body_.position(sp), sp.face);
+  };
+  if (options_.cornerFitAngle > 0.0 && options_.junctionBranchFitLength > 0.0 && options_.junctionFitRadius > 0.0) {
+    std::vector<int> cornerDegree = degree;
+    CornerCut cut =
+        cutAtCorners(curves, cornerDegree, options_.cornerFitAngle, options_.curveFitEndGuard, surfaceAt, body_);
+    if (cut.corners > 0) {
+      std::vector<bool> fitNode(cornerDegree.size(), false), ownsHalf(cornerDegree.size(), false);
+      for (size_t k = 0; k < cornerDegree.size(); ++k) {
+        fitNode[k] = k >= degree.size();
+        ownsHalf[k] = fitNode[k] || cornerDegree[k] >= 3;
+      }
+      BranchFitStats cornerStats;
+      std::vector<bool> applied;
+      fitJunctionBranches(cut.pieces, fitNode, ownsHalf, /*corners=*/true, body_, junctionBandVertices,
+                          junctionBandDistance, options_.junctionBranchFitLength, options_.junctionBranchFitSmoothness,
+                          options_.junctionFitMaxMove, options_.junctionBranchFitMaxRms, surfaceAt, cornerStats,
+                          &applied);
+      st.corners = cut.corners;
+      st.cornerFits = cornerStats.fitted;
+      joinAtCorners(curves, cut, applied, [&](const Eigen::Vector3d& q) { return bvh_->closestPoint(q).point; });
+    }
+  }
   if (options_.junctionBranchFitLength > 0.0 && options_.junctionFitRadius > 0.0) {
     BranchFitStats branchStats;
-    fitJunctionBranches(
-        curves, degree, body_, junctionBandVertices, junctionBandDistance, starFitted, options_.junctionBranchFitLength,
-        options_.junctionBranchFitSmoothness, options_.junctionFitMaxMove, options_.junctionBranchFitMaxRms,
-        [&](const Eigen::Vector3d& q) {
-          const SurfacePoint sp = bvh_->closestPoint(q).point;
-          return std::make_pair(body_.position(sp), sp.face);
-        },
-        branchStats);
+    std::vector<bool> fitNode(degree.size(), false), ownsHalf(degree.size(), false);
+    for (size_t k = 0; k < degree.size(); ++k) {
+      ownsHalf[k] = degree[k] >= 3;
+      fitNode[k] = ownsHalf[k] && !(k < starFitted.size() && starFitted[k]);
+    }
+    fitJunctionBranches(curves, fitNode, ownsHalf, /*corners=*/false, body_, junctionBandVertices, junctionBandDistance,
+                        options_.junctionBranchFitLength, options_.junctionBranchFitSmoothness,
+                        options_.junctionFitMaxMove, options_.junctionBranchFitMaxRms, surfaceAt, branchStats);
     st.branchFits = branchStats.fitted;
     st.refusedBranchFits = branchStats.refused;
   }

@@ -71,6 +71,9 @@ struct FieldToCurvesOptions {
   double junctionBranchFitLength = 5.0;
   double junctionBranchFitMaxRms = 0.05;
   double junctionBranchFitSmoothness = 0.2;
+  // degrees: a corner of a curve (its points turning by more than this between the chords 3 cm before and after) is
+  // fitted as a junction of two branches is, and kept as a corner (see fitCorners in the source). 0: off.
+  double cornerFitAngle = 50.0;
   DesignFieldOptions field; // the band half-width and trough of the fields converted (their distance is read back)
   // cm: two junctions joined by an axis curve shorter than this are one X junction (bands crossing at a shallow
   // angle spread their junction triangles up to ~4.3 cm apart on the exemplars; the shortest junction-to-junction
@@ -120,6 +123,7 @@ struct FieldToCurvesStats {
   int openRuns = 0, openEnds = 0;            // axis runs along the boundary over them cut, curve ends run onto it
   int fittedPoints = 0, unfittedPoints = 0;  // curve points moved by fitCurveToDistance, and those it left alone
   int branchFits = 0, refusedBranchFits = 0; // junctions fitted with their branches (fitJunctionBranches), refused
+  int corners = 0, cornerFits = 0;           // corners cut (cornerFitAngle) and of them fitted
   // Wall time of each stage (s): band cut, decimation (with Delaunay flips), chordal axis, boundary snaps and
   // junction relocation, smoothing + resampling + projection to the body, surface paths, junction graph and
   // network clean-up (spurs, bubbles, forks, fragments).

@@ -127,6 +127,28 @@ TEST(FieldToCurves, AcuteXJunctionsAreFixedPoints) {
   }
 }
 
+// Twenty round trips of `net` on `body` with `options`, `check(trip, result)` after each: `offset` of the curves after
+// the first and the last, and their Hausdorff distance from `net` after the last.
+struct TwentyTrips {
+  double offset1 = 0.0, offset20 = 0.0, hausdorff20 = 0.0;
+};
+template <class Offset, class Check>
+TwentyTrips twentyTrips(const Body& body, const HeatGeodesicSolver& solver, const CurveNetwork& net,
+                        const FieldToCurvesOptions& options, Offset&& offset, Check&& check) {
+  const FieldToCurves toCurves(body, options);
+  CurveNetwork cur = net;
+  TwentyTrips out;
+  for (int trip = 1; trip <= 20; ++trip) {
+    const FieldToCurvesResult r = toCurves.convert(curvesToField(solver, cur));
+    cur = r.curves;
+    check(trip, r);
+    if (trip == 1) out.offset1 = offset(cur);
+  }
+  out.offset20 = offset(cur);
+  out.hausdorff20 = hausdorffDistance(body, net, cur);
+  return out;
+}
+
 // Two T junctions whose stem leaves acutely and bends: on a sphere of radius 10 the equator and the northern arc of a
 // small circle (radius 7.2 cm, its plane through P = (10, 0, 0) tilted towards the pole), which leaves the equator at
 // P and at Q at ~55 degrees and bends away from it. The star of straight segments of fitJunctionsToDistance does not
@@ -163,17 +185,14 @@ TEST(FieldToCurves, JunctionsOfBentBranchesAreFittedWithTheirBranches) {
   auto run = [&](double length) {
     FieldToCurvesOptions o;
     o.junctionBranchFitLength = length;
-    const FieldToCurves toCurves(s, o);
-    CurveNetwork cur = net;
     Run out;
-    for (int trip = 1; trip <= 20; ++trip) {
-      const FieldToCurvesResult r = toCurves.convert(curvesToField(solver, cur));
-      cur = r.curves;
-      EXPECT_EQ(cur.numJunctions(), 2) << "length " << length << " trip " << trip;
-      if (trip == 1) out.branchFits = r.stats.branchFits, out.offset1 = junctionOffset(cur);
-    }
-    out.offset20 = junctionOffset(cur);
-    out.hausdorff20 = hausdorffDistance(s, net, cur);
+    const TwentyTrips t = twentyTrips(s, solver, net, o, junctionOffset, [&](int trip, const FieldToCurvesResult& r) {
+      EXPECT_EQ(r.curves.numJunctions(), 2) << "length " << length << " trip " << trip;
+      if (trip == 1) out.branchFits = r.stats.branchFits;
+    });
+    out.offset1 = t.offset1;
+    out.offset20 = t.offset20;
+    out.hausdorff20 = t.hausdorff20;
     return out;
   };
   const Run fitted = run(5.0), lines = run(0.0);
@@ -184,6 +203,52 @@ TEST(FieldToCurves, JunctionsOfBentBranchesAreFittedWithTheirBranches) {
   EXPECT_LT(fitted.hausdorff20, 0.5);
   EXPECT_GT(lines.offset1, 3.0 * fitted.offset1);
   EXPECT_GT(lines.offset20, 1.5 * fitted.offset20);
+}
+
+// A seam with a right-angled corner (an L across a flat 30 x 30 cm grid from the edge z = 0 to the edge x = 30, the
+// corner at (8.13, 15.2)): smoothed and fitted as a parabola is fitted, the corner is cut by a little more on every
+// round trip; fitted as a corner it stays where it is.
+TEST(FieldToCurves, CornersStayCorners) {
+  const Body g = makeGrid(30, 30, 1.0);
+  const HeatGeodesicSolver solver(g, designFieldHeatOptions());
+  const Eigen::Vector3d X = Eigen::Vector3d::UnitX(), Z = Eigen::Vector3d::UnitZ(), corner(8.13, 0.0, 15.2);
+  auto pieces = clipPolylines(g, test::section(g, X, corner.x()), planeFunction(g, -Z, corner.z()));
+  pieces = test::concat(pieces, clipPolylines(g, test::section(g, Z, corner.z()), planeFunction(g, X, -corner.x())));
+  const CurveNetwork original = CurveNetwork::fromPolylines(g, pieces);
+  ASSERT_EQ(original.numCurves(), 1);
+  ASSERT_EQ(original.count(CurveNodeKind::Boundary), 2);
+  ASSERT_NEAR(polylineLength(g, original.curves[0].segments), corner.z() + 30.0 - corner.x(), 0.01);
+  // The distance from the corner to the nearest point of the curves.
+  auto cornerOffset = [&](const CurveNetwork& net) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const auto& c : net.curves)
+      for (const auto& sg : c.segments) {
+        const Eigen::Vector3d a = g.position(sg.start()), ab = g.position(sg.end()) - a;
+        const double t = ab.squaredNorm() > 0.0 ? std::clamp((corner - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+        nearest = std::min(nearest, (a + t * ab - corner).norm());
+      }
+    return nearest;
+  };
+  auto run = [&](double angle) {
+    FieldToCurvesOptions o;
+    o.cornerFitAngle = angle;
+    return twentyTrips(g, solver, original, o, cornerOffset, [&](int trip, const FieldToCurvesResult& r) {
+      EXPECT_EQ(r.curves.numCurves(), 1) << angle << " degrees, trip " << trip;
+      EXPECT_EQ(r.stats.cornerFits, angle > 0.0 ? 1 : 0) << angle << " degrees, trip " << trip;
+    });
+  };
+  // The corner is found and kept whatever the angle that makes a corner, from 40 to 65 degrees (measured at 50: 0.016
+  // cm from the corner after one trip, 0.17 after 20; Hausdorff distance 0.25 cm).
+  const TwentyTrips cut = run(0.0);
+  for (const double angle : {40.0, 50.0, 65.0}) {
+    const TwentyTrips kept = run(angle);
+    EXPECT_LT(kept.offset1, 0.05) << angle;
+    EXPECT_LT(kept.offset20, 0.3) << angle;
+    EXPECT_LT(kept.hausdorff20, 0.35) << angle;
+    EXPECT_GT(cut.offset20, 4.0 * kept.offset20) << angle;
+  }
+  EXPECT_GT(cut.offset1, 0.3);  // measured 0.46
+  EXPECT_GT(cut.offset20, 1.0); // measured 1.33
 }
 
 TEST(FieldToCurves, SeamsRunningIntoTheBoundaryEndOnIt) {
