@@ -72,7 +72,8 @@ struct FieldToCurvesOptions {
   double junctionBranchFitMaxRms = 0.05;
   double junctionBranchFitSmoothness = 0.2;
   // degrees: a corner of a curve (its points turning by more than this between the chords 3 cm before and after) is
-  // fitted as a junction of two branches is, and kept as a corner (see fitCorners in the source). 0: off.
+  // fitted as a junction of two branches is, and kept as a corner (see cutAtCorners in the source; it needs the
+  // branch fits above). 0: off.
   double cornerFitAngle = 50.0;
   DesignFieldOptions field; // the band half-width and trough of the fields converted (their distance is read back)
   // cm: two junctions joined by an axis curve shorter than this are one X junction (bands crossing at a shallow
