@@ -4,12 +4,16 @@
 # drawn again with other seeds), each regularised as the engine
 # regularises its offspring, then N round trips each (default 100) with `stylevo-cli convert`, which ends with a
 # table: panel and junction counts before / after, the change of trip 2 from trip 1, the drift, and the goal.
-# Usage: scripts/operator-roundtrips.sh [BUILD_DIR] [ROUNDS] [OUT_DIR]   (defaults: build/release 100 a temp dir)
+# Usage: scripts/operator-roundtrips.sh [BUILD_DIR] [ROUNDS] [OUT_DIR] [SEED_BASE]
+#   (defaults: build/release 100 a temp dir 0). SEED_BASE > 0 draws another 50 designs (every seed + SEED_BASE): the
+#   default 50 are the ones earlier work was measured on, so measure a change on a second set too.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cli="${1:-build/release}/app/stylevo-cli"
 rounds="${2:-100}"
 out="${3:-$(mktemp -d)}"
+base="${4:-0}"
+[[ "$base" =~ ^[0-9]+$ ]] || { echo "operator-roundtrips: SEED_BASE must be a non-negative integer, not '$base'" >&2; exit 2; }
 [ -x "$cli" ] || { echo "operator-roundtrips: no $cli (build the stylevo-cli target first)" >&2; exit 2; }
 mkdir -p "$out"
 exemplars=(side_seams princess_lines chest_yoke back_yoke raglan set_in_sleeves diagonal_wrap spiral_legs zip_line
@@ -19,7 +23,7 @@ for i in $(seq 0 24); do
   b=${exemplars[$(((i * 3 + 1) % 10))]}
   [ "$a" = "$b" ] && b=${exemplars[$(((i + 5) % 10))]}
   made=0
-  for seed in "$i" $((i + 100)) $((i + 200)) $((i + 300)); do
+  for seed in $((base + i)) $((base + i + 100)) $((base + i + 200)) $((base + i + 300)); do
     if "$cli" crossover "assets/designs/$a.json" "assets/designs/$b.json" --seed "$seed" \
       -o "$out/crossover-$i-$a-$b.json" > "$out/crossover-$i.log" 2>&1; then
       made=1
@@ -33,7 +37,7 @@ for i in $(seq 0 24); do
   made=0
   for k in $(seq 0 9); do
     m=${exemplars[$(((i * 7 + 2 + k) % 10))]}
-    for seed in "$i" $((i + 100)) $((i + 200)); do
+    for seed in $((base + i)) $((base + i + 100)) $((base + i + 200)); do
       if "$cli" mutate "assets/designs/$m.json" --seed "$seed" -o "$out/mutation-$i-$m.json" \
         > "$out/mutation-$i.log" 2>&1; then
         made=1
