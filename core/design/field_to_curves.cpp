@@ -98,19 +98,24 @@ std::vector<AxisCurve> joinChains(const ChordalAxis& axis) {
   return out;
 }
 
-// The curve ends at each junction node (degree >= 3), by node.
+// The curve ends at each node where `at(node)` holds, by node (numNodes of them).
 struct JunctionEnd {
   AxisCurve* curve;
   bool atStart;
 };
-std::vector<std::vector<JunctionEnd>> junctionEnds(std::vector<AxisCurve>& curves, const std::vector<int>& degree) {
-  std::vector<std::vector<JunctionEnd>> ends(degree.size());
+template <class At>
+std::vector<std::vector<JunctionEnd>> nodeEnds(std::vector<AxisCurve>& curves, size_t numNodes, At&& at) {
+  std::vector<std::vector<JunctionEnd>> ends(numNodes);
   for (auto& c : curves) {
     if (c.closed()) continue;
-    if (degree[c.startNode] >= 3) ends[c.startNode].push_back({&c, true});
-    if (degree[c.endNode] >= 3) ends[c.endNode].push_back({&c, false});
+    if (at(c.startNode)) ends[c.startNode].push_back({&c, true});
+    if (at(c.endNode)) ends[c.endNode].push_back({&c, false});
   }
   return ends;
+}
+// The curve ends at each junction node (degree >= 3), by node.
+std::vector<std::vector<JunctionEnd>> junctionEnds(std::vector<AxisCurve>& curves, const std::vector<int>& degree) {
+  return nodeEnds(curves, degree.size(), [&](int node) { return degree[node] >= 3; });
 }
 
 // Moves every junction (degree >= 3) to the least-squares intersection of lines fitted to its branches, and drops
@@ -382,12 +387,7 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<bool>
                          const std::vector<int>& bandVertices, const std::vector<double>& bandDistance, double length,
                          double smoothness, double maxMove, double maxRms, const SurfaceAt& surfaceAt,
                          BranchFitStats& stats, std::vector<bool>* applied = nullptr) {
-  std::vector<std::vector<JunctionEnd>> ends(fitNode.size());
-  for (auto& c : curves) {
-    if (c.closed()) continue;
-    if (fitNode[c.startNode]) ends[c.startNode].push_back({&c, true});
-    if (fitNode[c.endNode]) ends[c.endNode].push_back({&c, false});
-  }
+  const auto ends = nodeEnds(curves, fitNode.size(), [&](int node) { return fitNode[node]; });
   if (applied) applied->assign(fitNode.size(), false);
   const auto& V = body.positions();
   constexpr int kSub = 4;                  // samples per span of the Catmull-Rom model
@@ -783,12 +783,14 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<bool>
 struct CornerCut {
   std::vector<AxisCurve> pieces; // every curve, cut at its corners (the pieces of a curve consecutive, in order)
   std::vector<int> source;       // per piece: the index of its curve
+  int firstCorner = 0;           // the corners are nodes firstCorner (the curves' node count) onwards
   int corners = 0;
 };
 
-CornerCut cutAtCorners(const std::vector<AxisCurve>& curves, std::vector<int>& degree, double minTurn, double endGuard,
+CornerCut cutAtCorners(const std::vector<AxisCurve>& curves, int numNodes, double minTurn, double endGuard,
                        const SurfaceAt& surfaceAt, const Body& body) {
   CornerCut cut;
+  cut.firstCorner = numNodes;
   for (size_t ci = 0; ci < curves.size(); ++ci) {
     const AxisCurve& c = curves[ci];
     const int n = static_cast<int>(c.points.size());
@@ -820,8 +822,7 @@ CornerCut cutAtCorners(const std::vector<AxisCurve>& curves, std::vector<int>& d
       piece.points.assign(c.points.begin() + start, c.points.begin() + i + 1);
       piece.exact.assign(c.exact.begin() + start, c.exact.begin() + i + 1);
       piece.startNode = startNode;
-      piece.endNode = startNode = static_cast<int>(degree.size());
-      degree.push_back(2);
+      piece.endNode = startNode = cut.firstCorner + cut.corners;
       start = i;
       cut.pieces.push_back(std::move(piece));
       cut.source.push_back(static_cast<int>(ci));
@@ -839,11 +840,15 @@ CornerCut cutAtCorners(const std::vector<AxisCurve>& curves, std::vector<int>& d
   return cut;
 }
 
-// Joins the pieces of cutAtCorners into their curves again; a corner whose fit was applied (`applied`, by node) is
-// kept where it is on the surface.
+// Joins the pieces of cutAtCorners into their curves again (a curve without corners is one piece, left as it was);
+// a corner whose fit was applied (`applied`, by node) is kept where it is on the surface.
 void joinAtCorners(std::vector<AxisCurve>& curves, const CornerCut& cut, const std::vector<bool>& applied,
                    const std::function<SurfacePoint(const Eigen::Vector3d&)>& closestPoint) {
   for (size_t k = 0; k < cut.pieces.size();) {
+    if (k + 1 == cut.pieces.size() || cut.source[k + 1] != cut.source[k]) {
+      ++k;
+      continue;
+    }
     AxisCurve& c = curves[cut.source[k]];
     c.points = cut.pieces[k].points;
     c.exact = cut.pieces[k].exact;
@@ -1824,14 +1829,15 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
     return std::make_pair(body_.position(sp), sp.face);
   };
   if (options_.cornerFitAngle > 0.0 && options_.junctionBranchFitLength > 0.0 && options_.junctionFitRadius > 0.0) {
-    std::vector<int> cornerDegree = degree;
-    CornerCut cut =
-        cutAtCorners(curves, cornerDegree, options_.cornerFitAngle, options_.curveFitEndGuard, surfaceAt, body_);
+    CornerCut cut = cutAtCorners(curves, static_cast<int>(degree.size()), options_.cornerFitAngle,
+                                 options_.curveFitEndGuard, surfaceAt, body_);
     if (cut.corners > 0) {
-      std::vector<bool> fitNode(cornerDegree.size(), false), ownsHalf(cornerDegree.size(), false);
-      for (size_t k = 0; k < cornerDegree.size(); ++k) {
+      // The corners are fitted; junctions and corners own half of a curve between two of them.
+      const size_t nodes = degree.size() + static_cast<size_t>(cut.corners);
+      std::vector<bool> fitNode(nodes, false), ownsHalf(nodes, false);
+      for (size_t k = 0; k < nodes; ++k) {
         fitNode[k] = k >= degree.size();
-        ownsHalf[k] = fitNode[k] || cornerDegree[k] >= 3;
+        ownsHalf[k] = fitNode[k] || degree[k] >= 3;
       }
       BranchFitStats cornerStats;
       std::vector<bool> applied;
