@@ -52,6 +52,15 @@ void PopulationPanel::draw(AppState& app, const ThumbnailCache& thumbnails, floa
   const Population& pop = *app.population;
   if (run.active() && pop.source && pop.source->index != run.shownGeneration())
     ImGui::TextColored(kBusyTextColor, "Preparing generation %d ...", run.shownGeneration());
+  if (run.active() && run.progress.fieldPending) {
+    // The engine applies new streamlines between generations (the one in flight finishes with the old field).
+    if (run.progress.state == RunState::Running)
+      ImGui::TextColored(kBusyTextColor, "New streamlines: applied when generation %d is done",
+                         run.progress.generation);
+    else
+      ImGui::TextColored(kBusyTextColor, "Re-scoring generation %d against the new streamlines ...",
+                         run.progress.published);
+  }
   if (run.active()) {
     ImGui::Checkbox("design space", &designSpace);
     helpMarker("Every design of the session: F (Eq. 2) against the total seam length, coloured by generation (blue "

@@ -273,10 +273,14 @@ bool Viewer::replayDrawing() {
 
 bool Viewer::settleGrid() {
   const auto start = std::chrono::steady_clock::now();
-  // During a run the grid must show the generation chosen (the newest unless browsing).
+  // During a run the grid must show the generation chosen (the newest unless browsing), scored against the newest
+  // streamlines: a sketched stroke reaches the engine as a setField that re-publishes the generation re-scored, and
+  // the grid is made again when it lands, so a grid shown before that is about to go away.
   auto shownMatches = [this] {
-    return !app_.evolution.active() ||
-           (app_.population->source && app_.population->source->index == app_.evolution.shownGeneration());
+    if (!app_.evolution.active()) return true;
+    const EngineProgress p = app_.evolution.engine->progress();
+    return !p.fieldPending && p.streamlines == app_.evolution.streamlines && app_.population->source &&
+           app_.population->source->index == app_.evolution.shownGeneration();
   };
   while (app_.busy() || !app_.population || !shownMatches() || !thumbnails_.complete(*app_.population)) {
     if (std::chrono::steady_clock::now() - start > std::chrono::minutes(5)) {

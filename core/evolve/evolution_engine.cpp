@@ -2,6 +2,7 @@
 
 #include "core/util/error.h"
 
+#include <algorithm>
 #include <optional>
 
 namespace stylevo {
@@ -154,7 +155,6 @@ EngineProgress EvolutionEngine::progress() const {
   EngineProgress p;
   p.state = static_cast<RunState>(state_.load());
   p.published = latest()->index;
-  p.streamlines = streamlines_.load();
   const std::int64_t t0 = generationStart_.load();
   if (t0 != 0) {
     p.generation = stepProgress_.generation.load(std::memory_order_relaxed);
@@ -163,10 +163,11 @@ EngineProgress EvolutionEngine::progress() const {
     p.stage = static_cast<StepStage>(stepProgress_.stage.load(std::memory_order_relaxed));
     p.elapsed = static_cast<double>(nowNs() - t0) * 1e-9;
   }
-  if (p.state == RunState::Failed) {
-    std::lock_guard<std::mutex> lock(queueMutex_);
-    p.error = error_;
-  }
+  std::lock_guard<std::mutex> lock(queueMutex_); // held by the runner only between its steps, never while working
+  p.streamlines = streamlines_.load(); // under the lock: applyField stores it before applyingField_ is cleared
+  p.fieldPending = applyingField_ || std::any_of(queue_.begin(), queue_.end(),
+                                                 [](const Command& c) { return c.kind == Command::Kind::Field; });
+  if (p.state == RunState::Failed) p.error = error_;
   return p;
 }
 

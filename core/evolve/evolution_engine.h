@@ -67,9 +67,10 @@ struct EngineProgress {
   int generation = 0;      // the generation in flight (published + 1 while running)
   int done = 0, total = 0; // offspring finished / 5n of the generation in flight
   StepStage stage = StepStage::Idle;
-  double elapsed = 0.0; // seconds since the generation in flight started (0 when idle)
-  int streamlines = 0;  // version of the streamlines the newest published generation is scored against
-  std::string error;    // why the run failed (state Failed)
+  double elapsed = 0.0;      // seconds since the generation in flight started (0 when idle)
+  int streamlines = 0;       // version of the streamlines the newest published generation is scored against
+  bool fieldPending = false; // a setField is queued or being applied: `streamlines` is about to change
+  std::string error;         // why the run failed (state Failed)
 };
 
 class EvolutionEngine {

@@ -152,9 +152,16 @@ TEST(Session, StreamlinesChangedMidRunRescoreThePopulationAndDriveTheNextGenerat
   ASSERT_EQ(strokes1.strokes.size(), 2u);
   const auto field1 = std::make_shared<const DirectionField>(ws.solveField(strokes1));
   engine.setField(field1, test::copyOperators(), strokes1);
+  {
+    // Until the change is applied it is pending (what the app waits on before it trusts its grid); once applied,
+    // the version is the new one. Never neither: no snapshot of the progress says "done" with the old version.
+    const EngineProgress p = engine.progress();
+    EXPECT_TRUE(p.fieldPending || p.streamlines == 1) << p.streamlines;
+  }
   ASSERT_TRUE(engine.waitIdle(60.0));
   ASSERT_NE(engine.progress().state, RunState::Failed) << engine.progress().error;
   EXPECT_EQ(engine.progress().streamlines, 1);
+  EXPECT_FALSE(engine.progress().fieldPending);
   EXPECT_EQ(engine.field(), field1);
   // Re-published at its index, the old snapshot untouched; the F differ (other streamlines), the designs do not.
   const auto rescored = engine.latest();
