@@ -356,12 +356,13 @@ std::vector<bool> fitJunctionsToDistance(std::vector<AxisCurve>& curves, const s
 // the data: the band vertices within length + 2 cm of x whose nearest model point (on a segment whose normal agrees
 // with theirs, as in correctNearCurves) lies at most 1.5 cm past the last free point, each with its distance g to the
 // curves the field was made from. Gauss-Newton on the squared differences (Huber weights past 0.1 cm: the vertices
-// pulled into the band where a curve crosses a long edge hold 0.9 deltaD, not their distance), with a small penalty on
-// each branch's second differences, then refitted from there with a penalty on the second differences of the offsets'
-// change (see the two solves in the body). Unlike the star of fitJunctionsToDistance (whose straight chords miss the
-// branches' bend around a limb or through the armpit's fold by 0.2-0.3 cm) and unlike line fits to the axis (which runs
-// down the middle of the overlap where two acute bands meet, 3-6 cm), every branch point in the overlap is placed where
-// the distances put it: the band vertices between two branches are nearer one of them by exactly their distance to it.
+// pulled into the band where a curve crosses a long edge hold 0.9 deltaD, not their distance; vertices beyond the far
+// end of a short branch are left out), with a small penalty on each branch's second differences across it, then
+// refitted from there with a penalty on the second differences of the offsets' change (see the two solves in the
+// body). Unlike the star of fitJunctionsToDistance (whose straight chords miss the branches' bend around a limb or
+// through the armpit's fold by 0.2-0.3 cm) and unlike line fits to the axis (which runs down the middle of the overlap
+// where two acute bands meet, 3-6 cm), every branch point in the overlap is placed where the distances put it: the
+// band vertices between two branches are nearer one of them by exactly their distance to it.
 // The model's samples are projected onto the surface (its tangent planes, refreshed every iteration) and its points
 // start on it: through the armpit's fold the axis, smoothed in space, and the chords between its points run up to a
 // few mm off the surface, and fitted there the armpit X stopped 0.5-1 cm out along the underarm seam (root mean square
@@ -377,7 +378,9 @@ std::vector<bool> fitJunctionsToDistance(std::vector<AxisCurve>& curves, const s
 // spiral_legs 0.133 -> 0.106 mean; the other six the same or better. Applied to every junction (also those the star
 // fits), the penalty's pull on the branches' bends moved back_yoke's and diagonal_wrap's T and acute junctions by
 // ~0.008 cm a trip (max 0.43 -> 0.56 and 0.92 -> 1.02 cm); with the penalty at 0.05 instead of 0.2 chest_yoke's
-// branches drifted (0.38 -> 1.15 cm), and without it the acute junctions jumped.
+// branches drifted (0.38 -> 1.15 cm), and without it the acute junctions jumped. With the penalty across the branches
+// only, every junction fitted so (junctionFitMaxRms 0) put back_yoke at 0.28 and spiral_legs at 0.26 cm, but of 100
+// fixed operator designs 74 met issue 11's goal against 77 with the star fits first.
 struct BranchFitStats {
   int fitted = 0, refused = 0;
 };
@@ -608,6 +611,10 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<bool>
         // At most 1.5 cm past the last free control (its span index <= nFree, plus part of the next).
         const int span = samples[nv.branch][nv.seg].span;
         if (span > br[nv.branch].nFree) continue;
+        // Beyond the far end of a short branch (one that ends at the domain boundary or a node within length + held):
+        // the curves go on there but the model does not, so its distance is wrong (by 0.2-0.5 cm at a T's branch
+        // to a grid's edge, which faded a fit that was right to 32 %).
+        if (nv.seg + 2 == static_cast<int>(d0[nv.branch].size()) && nv.u >= 1.0) continue;
         // A corner's model is its curve alone: a vertex nearer another curve (the distance disagreeing by more than
         // kUnmodelled at the start) is left out, or every vertex around a junction or another corner within reach
         // counts against it (root mean square 1-2.5 cm on a mutation's jogs at the crotch).
@@ -687,21 +694,23 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<bool>
           }
         }
       }
+      // The first solve's penalty: each branch's second differences across it (the component along the branch would
+      // cost the uneven spacing a moved node makes with its branches' first points and pull the node back to where
+      // the axis put it: an L's corner 0.12 cm off after two round trips, and 0.17 after 20, against 0.01).
       if (lambda > 0.0 && !reference)
         for (size_t b = 0; b < nb; ++b)
           for (int k = 1; k <= br[b].nFree + 1 && k + 1 < static_cast<int>(c[b].size()); ++k) {
-            const Eigen::Vector3d dd = c[b][k - 1] - 2.0 * c[b][k] + c[b][k + 1];
-            cost += lambda * dd.squaredNorm();
-            if (H)
-              for (int axis = 0; axis < 3; ++axis) {
-                row.setZero();
-                const Eigen::Vector3d ua = Eigen::Vector3d::Unit(axis);
-                addControlDerivative(b, k - 1, 1.0, ua, row);
-                addControlDerivative(b, k, -2.0, ua, row);
-                addControlDerivative(b, k + 1, 1.0, ua, row);
-                *H += lambda * row * row.transpose();
-                *grad += lambda * row * dd[axis];
-              }
+            const Eigen::Vector3d& a = br[b].across[k];
+            const double dd = a.dot(c[b][k - 1] - 2.0 * c[b][k] + c[b][k + 1]);
+            cost += lambda * dd * dd;
+            if (H) {
+              row.setZero();
+              addControlDerivative(b, k - 1, 1.0, a, row);
+              addControlDerivative(b, k, -2.0, a, row);
+              addControlDerivative(b, k + 1, 1.0, a, row);
+              *H += lambda * row * row.transpose();
+              *grad += lambda * row * dd;
+            }
           }
       if (dataCost) *dataCost = dc;
       return cost;

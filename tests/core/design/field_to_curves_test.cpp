@@ -237,18 +237,54 @@ TEST(FieldToCurves, CornersStayCorners) {
       EXPECT_EQ(r.stats.cornerFits, angle > 0.0 ? 1 : 0) << angle << " degrees, trip " << trip;
     });
   };
-  // The corner is found and kept whatever the angle that makes a corner, from 40 to 65 degrees (measured at 50: 0.016
-  // cm from the corner after one trip, 0.17 after 20; Hausdorff distance 0.25 cm).
+  // The corner is found and kept whatever the angle that makes a corner, from 40 to 65 degrees (measured at each:
+  // 0.0013 cm from the corner after one trip, 0.010 after 20; Hausdorff distance 0.26 cm). It is a fixed point: with
+  // the first solve's penalty on the branches' full second differences, whose component along a branch pulled the
+  // corner back towards the smoothed one, it was 0.016 and 0.17 cm.
   const TwentyTrips cut = run(0.0);
   for (const double angle : {40.0, 50.0, 65.0}) {
     const TwentyTrips kept = run(angle);
-    EXPECT_LT(kept.offset1, 0.05) << angle;
-    EXPECT_LT(kept.offset20, 0.3) << angle;
+    EXPECT_LT(kept.offset1, 0.01) << angle;
+    EXPECT_LT(kept.offset20, 0.03) << angle;
     EXPECT_LT(kept.hausdorff20, 0.35) << angle;
-    EXPECT_GT(cut.offset20, 4.0 * kept.offset20) << angle;
+    EXPECT_GT(cut.offset20, 20.0 * kept.offset20) << angle;
   }
   EXPECT_GT(cut.offset1, 0.3);  // measured 0.46
   EXPECT_GT(cut.offset20, 1.0); // measured 1.33
+}
+
+// A T across a flat 30 x 30 cm grid (the line z = 15.2 from edge to edge, the stem x = 8.13 from the edge z = 0 up to
+// it) fitted with its branches (fitJunctionBranches; the star fit turned off): a fixed point of round trips. The
+// branch to the near edge x = 0 is shorter than the model's reach; the band vertices beyond its far end, where the
+// curve goes on to the edge but the model does not, are left out of the fit. Counted, they faded the fit to a third
+// (root mean square 0.084 cm for a junction placed exactly): 0.0056 cm off after one trip and 0.12 after 20. Measured
+// without them: 0.0000 and 0.0065 cm.
+TEST(FieldToCurves, TJunctionFittedWithItsBranchesIsAFixedPoint) {
+  const Body g = makeGrid(30, 30, 1.0);
+  const HeatGeodesicSolver solver(g, designFieldHeatOptions());
+  const Eigen::Vector3d X = Eigen::Vector3d::UnitX(), Z = Eigen::Vector3d::UnitZ(), tee(8.13, 0.0, 15.2);
+  auto pieces = clipPolylines(g, test::section(g, X, tee.x()), planeFunction(g, -Z, tee.z()));
+  pieces = test::concat(pieces, clipPolylines(g, test::section(g, Z, tee.z()), planeFunction(g, X, -tee.x())));
+  pieces = test::concat(pieces, clipPolylines(g, test::section(g, Z, tee.z()), planeFunction(g, -X, tee.x())));
+  const CurveNetwork original = CurveNetwork::fromPolylines(g, pieces);
+  ASSERT_EQ(original.numJunctions(), 1);
+  ASSERT_EQ(original.numCurves(), 3);
+  auto junctionOffset = [&](const CurveNetwork& net) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const auto& node : net.nodes)
+      if (node.kind == CurveNodeKind::Junction) nearest = std::min(nearest, (node.position - tee).norm());
+    return nearest;
+  };
+  FieldToCurvesOptions o;
+  o.junctionFitMaxRms = 0.0; // every star fit refused: the branch fit places the junction
+  const TwentyTrips t =
+      twentyTrips(g, solver, original, o, junctionOffset, [&](int trip, const FieldToCurvesResult& r) {
+        EXPECT_EQ(r.curves.numJunctions(), 1) << "trip " << trip;
+        EXPECT_EQ(r.stats.branchFits, 1) << "trip " << trip;
+      });
+  EXPECT_LT(t.offset1, 0.002);
+  EXPECT_LT(t.offset20, 0.02);
+  EXPECT_LT(t.hausdorff20, 0.35);
 }
 
 TEST(FieldToCurves, SeamsRunningIntoTheBoundaryEndOnIt) {
