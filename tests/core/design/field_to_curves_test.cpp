@@ -205,16 +205,22 @@ TEST(FieldToCurves, JunctionsOfBentBranchesAreFittedWithTheirBranches) {
   EXPECT_GT(lines.offset20, 1.5 * fitted.offset20);
 }
 
+// On a flat grid (makeGrid: x and z from 0): the line x = p.x from the edge z = 0 up to p and the line z = p.z from p
+// to the far edge in x, as polylines: an L with its corner at p.
+std::vector<SurfacePolyline> gridL(const Body& g, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d X = Eigen::Vector3d::UnitX(), Z = Eigen::Vector3d::UnitZ();
+  return test::concat(clipPolylines(g, test::section(g, X, p.x()), planeFunction(g, -Z, p.z())),
+                      clipPolylines(g, test::section(g, Z, p.z()), planeFunction(g, X, -p.x())));
+}
+
 // A seam with a right-angled corner (an L across a flat 30 x 30 cm grid from the edge z = 0 to the edge x = 30, the
 // corner at (8.13, 15.2)): smoothed and fitted as a parabola is fitted, the corner is cut by a little more on every
 // round trip; fitted as a corner it stays where it is.
 TEST(FieldToCurves, CornersStayCorners) {
   const Body g = makeGrid(30, 30, 1.0);
   const HeatGeodesicSolver solver(g, designFieldHeatOptions());
-  const Eigen::Vector3d X = Eigen::Vector3d::UnitX(), Z = Eigen::Vector3d::UnitZ(), corner(8.13, 0.0, 15.2);
-  auto pieces = clipPolylines(g, test::section(g, X, corner.x()), planeFunction(g, -Z, corner.z()));
-  pieces = test::concat(pieces, clipPolylines(g, test::section(g, Z, corner.z()), planeFunction(g, X, -corner.x())));
-  const CurveNetwork original = CurveNetwork::fromPolylines(g, pieces);
+  const Eigen::Vector3d corner(8.13, 0.0, 15.2);
+  const CurveNetwork original = CurveNetwork::fromPolylines(g, gridL(g, corner));
   ASSERT_EQ(original.numCurves(), 1);
   ASSERT_EQ(original.count(CurveNodeKind::Boundary), 2);
   ASSERT_NEAR(polylineLength(g, original.curves[0].segments), corner.z() + 30.0 - corner.x(), 0.01);
@@ -262,11 +268,10 @@ TEST(FieldToCurves, CornersStayCorners) {
 TEST(FieldToCurves, TJunctionFittedWithItsBranchesIsAFixedPoint) {
   const Body g = makeGrid(30, 30, 1.0);
   const HeatGeodesicSolver solver(g, designFieldHeatOptions());
-  const Eigen::Vector3d X = Eigen::Vector3d::UnitX(), Z = Eigen::Vector3d::UnitZ(), tee(8.13, 0.0, 15.2);
-  auto pieces = clipPolylines(g, test::section(g, X, tee.x()), planeFunction(g, -Z, tee.z()));
-  pieces = test::concat(pieces, clipPolylines(g, test::section(g, Z, tee.z()), planeFunction(g, X, -tee.x())));
-  pieces = test::concat(pieces, clipPolylines(g, test::section(g, Z, tee.z()), planeFunction(g, -X, tee.x())));
-  const CurveNetwork original = CurveNetwork::fromPolylines(g, pieces);
+  const Eigen::Vector3d tee(8.13, 0.0, 15.2);
+  const CurveNetwork original = CurveNetwork::fromPolylines(
+      g, test::concat(gridL(g, tee), clipPolylines(g, test::section(g, Eigen::Vector3d::UnitZ(), tee.z()),
+                                                   planeFunction(g, -Eigen::Vector3d::UnitX(), tee.x()))));
   ASSERT_EQ(original.numJunctions(), 1);
   ASSERT_EQ(original.numCurves(), 3);
   auto junctionOffset = [&](const CurveNetwork& net) {
