@@ -5,6 +5,7 @@
 #include "core/mesh/mesh_loader.h"
 #include "core/mesh/primitives.h"
 #include "support/cli_run.h"
+#include "support/gui_pixels.h"
 #include "support/meshes.h"
 
 #include <gtest/gtest.h>
@@ -31,9 +32,7 @@ struct AppRun {
 
 AppRun runApp(const std::string& args, const std::string& name) {
   const std::string log = stylevo::test::outputPath(name + ".log");
-  const std::string cmd =
-      std::string("xvfb-run -a -s \"-screen 0 1280x800x24\" ") + STYLEVO_APP_PATH + " " + args + " > " + log + " 2>&1";
-  const int status = std::system(cmd.c_str());
+  const int status = std::system(stylevo::test::appCommand(args, log).c_str());
   AppRun r;
   if (status != -1 && WIFEXITED(status)) r.exitCode = WEXITSTATUS(status);
   std::ifstream in(log);

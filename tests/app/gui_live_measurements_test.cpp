@@ -4,6 +4,7 @@
 // (same camera): the torso is wider at chest height, the legs are not, and the default strokes and the exemplar
 // design are still drawn, moved onto the wider chest.
 #include "support/cli_run.h"
+#include "support/gui_pixels.h"
 #include "support/meshes.h"
 #include "support/png_image.h"
 
@@ -38,10 +39,10 @@ Shot shoot(const std::string& args, const std::string& name) {
   const std::string png = stylevo::test::outputPath(name + ".png");
   const std::string log = stylevo::test::outputPath(name + ".log");
   fs::remove(png);
-  const std::string cmd = std::string("xvfb-run -a -s \"-screen 0 1280x800x24\" ") + STYLEVO_APP_PATH + " " + args +
-                          " --screenshot " + png + " --view front --size " + std::to_string(kWidth) + "x" +
-                          std::to_string(kHeight) + " > " + log + " 2>&1";
-  const int status = std::system(cmd.c_str());
+  const int status = std::system(stylevo::test::appCommand(args + " --screenshot " + png + " --view front --size " +
+                                                               std::to_string(kWidth) + "x" + std::to_string(kHeight),
+                                                           log)
+                                     .c_str());
   Shot s;
   if (status != -1 && WIFEXITED(status)) s.exitCode = WEXITSTATUS(status);
   std::ifstream in(log);

@@ -3,6 +3,7 @@
 // a design (scored before and after against the streamline field) and report their choices. (Whether symmetrising
 // keeps F is the operator's own test in core; on this body and field it lowers F today, see the log.)
 #include "support/cli_run.h"
+#include "support/gui_pixels.h"
 #include "support/meshes.h"
 
 #include <gtest/gtest.h>
@@ -16,9 +17,7 @@
 namespace {
 
 int runApp(const std::string& args, const std::string& log) {
-  const std::string cmd =
-      std::string("xvfb-run -a -s \"-screen 0 1280x800x24\" ") + STYLEVO_APP_PATH + " " + args + " > " + log + " 2>&1";
-  return std::system(cmd.c_str());
+  return stylevo::test::runApp(args, log, "1280x800x24");
 }
 
 std::string readText(const std::string& path) {

@@ -6,6 +6,7 @@
 #include "core/mesh/primitives.h"
 #include "core/streamlines/strokes_io.h"
 #include "support/cli_run.h"
+#include "support/gui_pixels.h"
 #include "support/meshes.h"
 #include "support/png_image.h"
 
@@ -37,9 +38,7 @@ using stylevo::test::Image;
 using stylevo::test::loadPng;
 
 int runApp(const std::string& args, const std::string& log) {
-  const std::string cmd =
-      std::string("xvfb-run -a -s \"-screen 0 1280x800x24\" ") + STYLEVO_APP_PATH + " " + args + " > " + log + " 2>&1";
-  return std::system(cmd.c_str());
+  return stylevo::test::runApp(args, log, "1280x800x24");
 }
 
 // The colours the app uses (app/gui/viewer.cpp): strokes vivid orange (255, 122, 13), design curves crimson

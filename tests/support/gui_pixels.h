@@ -12,11 +12,22 @@
 
 namespace stylevo::test {
 
-// `stylevo ARGS > LOG 2>&1` under xvfb-run; the shell's exit status (the app's exit code when it exited).
-inline int runApp(const std::string& args, const std::string& log) {
-  const std::string cmd =
-      std::string("xvfb-run -a -s \"-screen 0 1920x1200x24\" ") + STYLEVO_APP_PATH + " " + args + " > " + log + " 2>&1";
-  const int rc = std::system(cmd.c_str());
+// The shell command `stylevo ARGS > LOG 2>&1` under xvfb-run on a SCREEN (WxHxD) display. In ASan builds the app runs
+// with tests/sanitizer/keep_loaded.cpp preloaded (STYLEVO_APP_PRELOAD; see there why).
+inline std::string appCommand(const std::string& args, const std::string& log, const char* screen = "1280x800x24") {
+  std::string app = STYLEVO_APP_PATH;
+#ifdef STYLEVO_APP_PRELOAD
+  // The preloaded object comes before the ASan runtime: verify_asan_link_order=0, added to the caller's options.
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  app = std::string("env LD_PRELOAD=") + STYLEVO_APP_PRELOAD +
+        " ASAN_OPTIONS=" + (asan && *asan ? std::string(asan) + ":" : "") + "verify_asan_link_order=0 " + app;
+#endif
+  return std::string("xvfb-run -a -s \"-screen 0 ") + screen + "\" " + app + " " + args + " > " + log + " 2>&1";
+}
+
+// appCommand run; the app's exit code (-1 when it did not exit).
+inline int runApp(const std::string& args, const std::string& log, const char* screen = "1920x1200x24") {
+  const int rc = std::system(appCommand(args, log, screen).c_str());
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
