@@ -349,17 +349,18 @@ std::vector<bool> fitJunctionsToDistance(std::vector<AxisCurve>& curves, const s
 // Fits every node marked in fitNode (the junctions fitJunctionsToDistance refused; or the corners of cutAtCorners,
 // with `corners`) and its branches' first points to the band's distances, after smoothing, resampling and
 // fitCurveToDistance (which leaves the points within its end guard where the axis put them). A curve between two
-// nodes marked in ownsHalf (junctions and corners) lends each its nearer half. `applied` (when not null) says by
-// node which fits were applied. The parameters: the junction x in its tangent plane and, per branch, the offset across
-// the branch of each point within `length` cm of arc from x; the points beyond (to length + 3 cm) are held, so the
-// model runs into the fitted curve. The model: per branch a Catmull-Rom curve through x, its points and the held ones;
-// the data: the band vertices within length + 2 cm of x whose nearest model point (on a segment whose normal agrees
-// with theirs, as in correctNearCurves) lies at most 1.5 cm past the last free point, each with its distance g to the
-// curves the field was made from. Gauss-Newton on the squared differences (Huber weights past 0.1 cm: the vertices
-// pulled into the band where a curve crosses a long edge hold 0.9 deltaD, not their distance; vertices beyond the far
-// end of a short branch are left out), with a small penalty on each branch's second differences across it, then
-// refitted from there with a penalty on the second differences of the offsets' change (see the two solves in the
-// body). Unlike the star of fitJunctionsToDistance (whose straight chords miss the branches' bend around a limb or
+// nodes marked in ownsHalf (junctions and corners) lends each its nearer half. `moved` (when not null) says by node
+// how far an applied fit moved it (cm; -1 where none was applied); `inFull` applies every fit not refused for its moves
+// in full, whatever its root mean square. The parameters: the junction x in its tangent plane and, per branch, the
+// offset across the branch of each point within `length` cm of arc from x; the points beyond (to length + 3 cm) are
+// held, so the model runs into the fitted curve. The model: per branch a Catmull-Rom curve through x, its points and
+// the held ones; the data: the band vertices within length + 2 cm of x whose nearest model point (on a segment whose
+// normal agrees with theirs, as in correctNearCurves) lies at most 1.5 cm past the last free point, each with its
+// distance g to the curves the field was made from. Gauss-Newton on the squared differences (Huber weights past 0.1 cm:
+// the vertices pulled into the band where a curve crosses a long edge hold 0.9 deltaD, not their distance; vertices
+// beyond the far end of a short branch are left out), with a small penalty on each branch's second differences across
+// it, then refitted from there with a penalty on the second differences of the offsets' change (see the two solves in
+// the body). Unlike the star of fitJunctionsToDistance (whose straight chords miss the branches' bend around a limb or
 // through the armpit's fold by 0.2-0.3 cm) and unlike line fits to the axis (which runs down the middle of the overlap
 // where two acute bands meet, 3-6 cm), every branch point in the overlap is placed where the distances put it: the
 // band vertices between two branches are nearer one of them by exactly their distance to it.
@@ -389,9 +390,9 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<bool>
                          const std::vector<bool>& ownsHalf, bool corners, const Body& body,
                          const std::vector<int>& bandVertices, const std::vector<double>& bandDistance, double length,
                          double smoothness, double maxMove, double maxRms, const SurfaceAt& surfaceAt,
-                         BranchFitStats& stats, std::vector<bool>* applied = nullptr) {
+                         BranchFitStats& stats, std::vector<double>* moved = nullptr, bool inFull = false) {
   const auto ends = nodeEnds(curves, fitNode.size(), [&](int node) { return fitNode[node]; });
-  if (applied) applied->assign(fitNode.size(), false);
+  if (moved) moved->assign(fitNode.size(), -1.0);
   const auto& V = body.positions();
   constexpr int kSub = 4;                  // samples per span of the Catmull-Rom model
   constexpr double kNormalAgreement = 0.5; // as in correctNearCurves
@@ -758,13 +759,13 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<bool>
     // Applied in full up to maxRms, and fading out to none at 2 maxRms: a fit refused outright at a little over
     // maxRms left the junction where the axis put it, 0.5-1.7 cm from the fit's place (set_in_sleeves' armpits,
     // fits of 0.053-0.057 cm RMS), and the junction jumped there and back between trips.
-    const double weight = std::clamp(2.0 - rms / maxRms, 0.0, 1.0);
+    const double weight = inFull ? 1.0 : std::clamp(2.0 - rms / maxRms, 0.0, 1.0);
     if (!(weight > 0.0) || move > maxMove || maxOffset > 0.5 * maxMove) {
       ++stats.refused;
       continue;
     }
     ++stats.fitted;
-    if (applied) (*applied)[node] = true;
+    if (moved) (*moved)[node] = weight * move;
     const auto c = controls(p);
     for (size_t b = 0; b < nb; ++b) {
       auto& pts = es[b].curve->points;
@@ -1837,6 +1838,59 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
     const SurfacePoint sp = bvh_->closestPoint(q).point;
     return std::make_pair(body_.position(sp), sp.face);
   };
+  // The branch fits (fitJunctionBranches) of the nodes marked in fitNode, each fitted again from its own fit, up to
+  // `passes` fits in all, while its last fit moved it by more than kSettled. The model is seeded from the axis, whose
+  // junction sits up to 1.5 cm from the fit's (in a T's stem, at the armpit), and it moves the branches' points only
+  // across the axis' directions there; seeded from its own fit it is not held to the axis' shape. raglan's armpit X
+  // junctions moved 1.38 and 1.24 cm in the 20 round trips after the first with one fit a trip, 0.17 and 0.16 cm with
+  // these (round_trip_stability_slow_test); the fits' root mean square at mutation-6-raglan's armpit T went 0.0135 ->
+  // 0.0077 -> 0.0056 cm over three passes, its moves 1.37, 0.070, 0.016 cm. A node whose first fit is refused is
+  // fitted once more from that fit applied in full, and kept so if this fit is accepted (else it is left as the axis
+  // put it): a refused fit had put a junction back at the axis' place, 1.5 cm away, and it stayed there. `applied`:
+  // by node, whether a fit was applied. The stats count the first fits (and the retries accepted).
+  auto fitBranches = [&](std::vector<AxisCurve>& pieces, std::vector<bool> fitNode, const std::vector<bool>& ownsHalf,
+                         bool corners, int passes, BranchFitStats& stats, std::vector<bool>& applied) {
+    constexpr double kSettled = 0.02; // cm
+    std::vector<double> moved;
+    auto fit = [&](const std::vector<bool>& nodes, BranchFitStats& passStats, bool inFull) {
+      fitJunctionBranches(pieces, nodes, ownsHalf, corners, body_, junctionBandVertices, junctionBandDistance,
+                          options_.junctionBranchFitLength, options_.junctionBranchFitSmoothness,
+                          options_.junctionFitMaxMove, options_.junctionBranchFitMaxRms, surfaceAt, passStats, &moved,
+                          inFull);
+    };
+    fit(fitNode, stats, false);
+    std::vector<double> firstMove = moved;
+    if (passes > 1)
+      for (size_t k = 0; k < fitNode.size(); ++k) {
+        if (!fitNode[k] || firstMove[k] >= 0.0) continue;
+        const std::vector<AxisCurve> before = pieces;
+        std::vector<bool> one(fitNode.size(), false);
+        one[k] = true;
+        BranchFitStats retryStats;
+        fit(one, retryStats, /*inFull=*/true);
+        if (moved[k] >= 0.0) fit(one, retryStats, false);
+        if (moved[k] < 0.0) {
+          pieces = before;
+          continue;
+        }
+        firstMove[k] = moved[k];
+        ++stats.fitted;
+        --stats.refused;
+      }
+    moved = std::move(firstMove);
+    applied.assign(fitNode.size(), false);
+    for (int pass = 1;; ++pass) {
+      bool again = false;
+      for (size_t k = 0; k < fitNode.size(); ++k) {
+        applied[k] = applied[k] || moved[k] >= 0.0;
+        fitNode[k] = fitNode[k] && moved[k] > kSettled;
+        again = again || fitNode[k];
+      }
+      if (!again || pass >= passes) break;
+      BranchFitStats passStats;
+      fit(fitNode, passStats, false);
+    }
+  };
   if (options_.cornerFitAngle > 0.0 && options_.junctionBranchFitLength > 0.0 && options_.junctionFitRadius > 0.0) {
     CornerCut cut = cutAtCorners(curves, static_cast<int>(degree.size()), options_.cornerFitAngle,
                                  options_.curveFitEndGuard, surfaceAt, body_);
@@ -1850,10 +1904,8 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
       }
       BranchFitStats cornerStats;
       std::vector<bool> applied;
-      fitJunctionBranches(cut.pieces, fitNode, ownsHalf, /*corners=*/true, body_, junctionBandVertices,
-                          junctionBandDistance, options_.junctionBranchFitLength, options_.junctionBranchFitSmoothness,
-                          options_.junctionFitMaxMove, options_.junctionBranchFitMaxRms, surfaceAt, cornerStats,
-                          &applied);
+      fitBranches(cut.pieces, fitNode, ownsHalf, /*corners=*/true, options_.junctionBranchFitPasses, cornerStats,
+                  applied);
       st.corners = cut.corners;
       st.cornerFits = cornerStats.fitted;
       joinAtCorners(curves, cut, applied, [&](const Eigen::Vector3d& q) { return bvh_->closestPoint(q).point; });
@@ -1866,9 +1918,8 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
       ownsHalf[k] = degree[k] >= 3;
       fitNode[k] = ownsHalf[k] && !(k < starFitted.size() && starFitted[k]);
     }
-    fitJunctionBranches(curves, fitNode, ownsHalf, /*corners=*/false, body_, junctionBandVertices, junctionBandDistance,
-                        options_.junctionBranchFitLength, options_.junctionBranchFitSmoothness,
-                        options_.junctionFitMaxMove, options_.junctionBranchFitMaxRms, surfaceAt, branchStats);
+    std::vector<bool> applied;
+    fitBranches(curves, fitNode, ownsHalf, /*corners=*/false, options_.junctionBranchFitPasses, branchStats, applied);
     st.branchFits = branchStats.fitted;
     st.refusedBranchFits = branchStats.refused;
   }

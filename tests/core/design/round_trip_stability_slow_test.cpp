@@ -102,6 +102,28 @@ TEST(RoundTripStability, RegularisedDesignsAreNearAFixedPoint) {
   }
 }
 
+// raglan's two armpit X junctions, where the axis' junction sits 1-1.5 cm from the branch fit's: 20 round trips after
+// the first leave every junction within 0.35 cm of where the first put it, and the curves within 0.3 cm of it. With one
+// branch fit per trip (junctionBranchFitPasses 1, the model seeded from the axis alone) the armpit junctions moved 1.38
+// and 1.24 cm in those 20 trips and the curves 0.83 cm; fitted again from their own fits, 0.17 and 0.16 cm, 0.17 cm.
+TEST(RoundTripStability, RaglanArmpitJunctionsStayPut) {
+  const Body& body = defaultBody().domain.surface;
+  const Design d = makeExemplar(defaultBody().domain, "raglan");
+  CurveNetwork first = converter().toCurves(converter().toField(d.curves)), last = first;
+  for (int r = 0; r < 20; ++r) last = converter().toCurves(converter().toField(last));
+  ASSERT_EQ(last.numJunctions(), first.numJunctions());
+  for (const CurveNode& n : first.nodes) {
+    if (n.kind != CurveNodeKind::Junction) continue;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const CurveNode& m : last.nodes)
+      if (m.kind == CurveNodeKind::Junction) nearest = std::min(nearest, (m.position - n.position).norm());
+    EXPECT_LE(nearest, 0.35) << "the junction at " << n.position.transpose();
+  }
+  const CurveDistance drift = curveDistance(body, last, first);
+  std::printf("raglan: 20 trips after the first, drift mean %.3f cm, max %.3f cm\n", drift.mean, drift.max);
+  EXPECT_LE(drift.max, 0.3);
+}
+
 // Designs whose seams run into cuffs and hems (flat band ends at the domain boundary): five round trips with the trim
 // factor at 0, 1.5, 2.5 (the default) and 4, and with the 3 cm floor at 0, 1.5 and 4.5, give the same curves within
 // the trip-to-trip noise. With the factor alone (no floor) 1.5 slid a seam end 3.5 cm along its cuff.
