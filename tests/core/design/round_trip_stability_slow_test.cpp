@@ -56,6 +56,8 @@ void expectHundredRoundTrips(const std::string& name, double maxMean, double max
 // knee X no longer splits (4 -> 4 junctions, 0.054 / 0.75 after 100 trips).
 // With the junctions the star fit refuses fitted together with their branches' first 5 cm (fitJunctionBranches):
 // raglan 0.062 / 0.86 (the goal; was 0.085 / 1.63), princess_lines 0.041 / 0.47, diagonal_wrap and back_yoke the same.
+// With each branch fit repeated from its own fit until it settles (junctionBranchFitPasses): raglan 0.053 / 0.51,
+// set_in_sleeves 0.062 / 0.54 (was 0.068 / 0.87), the others within 0.02 cm of their maxima before.
 TEST(RoundTripStability, DiagonalWrapHundredTrips) {
   expectHundredRoundTrips("diagonal_wrap", 0.07, 1.1);
 }
@@ -105,7 +107,8 @@ TEST(RoundTripStability, RegularisedDesignsAreNearAFixedPoint) {
 // raglan's two armpit X junctions, where the axis' junction sits 1-1.5 cm from the branch fit's: 20 round trips after
 // the first leave every junction within 0.35 cm of where the first put it, and the curves within 0.3 cm of it. With one
 // branch fit per trip (junctionBranchFitPasses 1, the model seeded from the axis alone) the armpit junctions moved 1.38
-// and 1.24 cm in those 20 trips and the curves 0.83 cm; fitted again from their own fits, 0.17 and 0.16 cm, 0.17 cm.
+// and 1.24 cm in those 20 trips and the curves 0.83 cm; fitted again from their own fits, 0.17 and 0.16 cm, 0.17 cm
+// (measured from the committed design file; from makeExemplar the curves 0.18 cm).
 TEST(RoundTripStability, RaglanArmpitJunctionsStayPut) {
   const Body& body = defaultBody().domain.surface;
   const Design d = makeExemplar(defaultBody().domain, "raglan");
