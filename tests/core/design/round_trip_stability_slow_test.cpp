@@ -57,7 +57,7 @@ void expectHundredRoundTrips(const std::string& name, double maxMean, double max
 // With the junctions the star fit refuses fitted together with their branches' first 5 cm (fitJunctionBranches):
 // raglan 0.062 / 0.86 (the goal; was 0.085 / 1.63), princess_lines 0.041 / 0.47, diagonal_wrap and back_yoke the same.
 // With each branch fit repeated from its own fit until it settles (junctionBranchFitPasses): raglan 0.053 / 0.51,
-// set_in_sleeves 0.062 / 0.54 (was 0.068 / 0.87), the others within 0.02 cm of their maxima before.
+// set_in_sleeves 0.062 / 0.54 (was 0.068 / 0.87), spiral_legs 0.075 / 0.65, the others within 0.02 cm of their maxima.
 TEST(RoundTripStability, DiagonalWrapHundredTrips) {
   expectHundredRoundTrips("diagonal_wrap", 0.07, 1.1);
 }
