@@ -533,6 +533,13 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<bool>
         }
       }
     };
+    // The planes of the model at parameters p (not refreshed again where they were refreshed last).
+    Eigen::VectorXd planesAt;
+    auto refreshPlanesAt = [&](const Eigen::VectorXd& p) {
+      if (planesAt.size() == p.size() && planesAt == p) return;
+      refreshPlanes(controls(p));
+      planesAt = p;
+    };
     auto dense = [&](const std::vector<std::vector<Eigen::Vector3d>>& c) {
       auto d = rawDense(c);
       for (size_t b = 0; b < nb; ++b)
@@ -601,7 +608,7 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<bool>
     };
     std::vector<Datum> data;
     {
-      refreshPlanes(controls(Eigen::VectorXd::Zero(np)));
+      refreshPlanesAt(Eigen::VectorXd::Zero(np));
       const auto d0 = dense(controls(Eigen::VectorXd::Zero(np)));
       for (size_t i = 0; i < bandVertices.size(); ++i) {
         const Eigen::Vector3d v = V.row(bandVertices[i]).transpose();
@@ -722,7 +729,7 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<bool>
       for (int iter = 0; iter < kIterations; ++iter) {
         Eigen::MatrixXd H;
         Eigen::VectorXd grad;
-        if (iter < kPlaneRefreshes) refreshPlanes(controls(p));
+        if (iter < kPlaneRefreshes) refreshPlanesAt(p);
         cost = evaluate(p, reference, &H, &grad, nullptr);
         H.diagonal().array() += 1e-4 * (1.0 + H.diagonal().maxCoeff());
         Eigen::VectorXd step = H.ldlt().solve(-grad);

@@ -133,16 +133,20 @@ TEST_F(Crossover, FixedSelectionKeepsEachParentsCurvesOnItsRegions) {
     const CurveNetwork roundTrip = ws().converter().toCurves(ws().fieldOf(parent));
     const double drift = hausdorffDistance(ws().surface(), roundTrip, parent.curves);
     const CurveNetwork childHere = restricted(r.design->curves, keep), parentHere = restricted(parent.curves, keep);
+    // What the extraction does at the buffer edge, on the blended field. Measured: 1.02 cm with one junction branch
+    // fit (of 0.05-0.1 cm root mean square, applied in part), 1.21 cm since the branch fits settle (fitted again from
+    // their own fits): both on the legs 0.7-0.8 cm from the buffer and 1-1.2 cm from the junction there; elsewhere
+    // 0.03 cm.
+    constexpr double kBufferEdge = 1.3;
     ASSERT_FALSE(parentHere.empty()) << "test setup: the parent has curves on its regions";
     // On the parent's own regions outside the buffers the child's field is the parent's: its curves are the
     // parent's round-trip curves (to within what the extraction does near the buffer edge) and so lie within the
     // round-trip drift of the parent's; the other parent's curves are far from them (7-16 cm measured).
-    EXPECT_LT(curveDistance(ws().surface(), childHere, roundTrip).max, 1.05);
+    EXPECT_LT(curveDistance(ws().surface(), childHere, roundTrip).max, kBufferEdge);
     EXPECT_GT(curveDistance(ws().surface(), childHere, (src == CrossoverSource::A ? b : a).curves).max, drift + 1.0);
     // Since the round trip drifts less (issue 11: one trip's Hausdorff drift 0.6 cm here), the extraction near the
-    // buffer edge (the 1 cm above) dominates: the bound is the larger of the two. (Measured 1.02 cm since junction
-    // branch fits of 0.05-0.1 cm root mean square are applied in part: one at the buffer edge, on the blended field.)
-    const double tolerance = std::max(drift + 0.05, 1.05);
+    // buffer edge (kBufferEdge above) dominates: the bound is the larger of the two.
+    const double tolerance = std::max(drift + 0.05, kBufferEdge);
     EXPECT_LE(curveDistance(ws().surface(), childHere, parent.curves).max, tolerance);
     EXPECT_LE(curveDistance(ws().surface(), parentHere, r.design->curves).max, tolerance);
   }
