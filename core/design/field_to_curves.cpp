@@ -350,7 +350,8 @@ std::vector<bool> fitJunctionsToDistance(std::vector<AxisCurve>& curves, const s
 // with `corners`) and its branches' first points to the band's distances, after smoothing, resampling and
 // fitCurveToDistance (which leaves the points within its end guard where the axis put them). A curve between two
 // nodes marked in ownsHalf (junctions and corners) lends each its nearer half. `moved` (when not null) says by node
-// how far an applied fit moved it (cm; -1 where none was applied); `inFull` applies every fit not refused for its moves
+// how far an applied fit moved it (cm; kRefusedForRms where a fit was refused for its root mean square alone, -1 where
+// none was applied otherwise); `inFull` applies every fit not refused for its moves
 // in full, whatever its root mean square. The parameters: the junction x in its tangent plane and, per branch, the
 // offset across the branch of each point within `length` cm of arc from x; the points beyond (to length + 3 cm) are
 // held, so the model runs into the fitted curve. The model: per branch a Catmull-Rom curve through x, its points and
@@ -382,6 +383,8 @@ std::vector<bool> fitJunctionsToDistance(std::vector<AxisCurve>& curves, const s
 // branches drifted (0.38 -> 1.15 cm), and without it the acute junctions jumped. With the penalty across the branches
 // only, every junction fitted so (junctionFitMaxRms 0) put back_yoke at 0.28 and spiral_legs at 0.26 cm, but of 100
 // fixed operator designs 74 met issue 11's goal against 77 with the star fits first.
+// fitJunctionBranches' `moved` where a fit was refused for its root mean square alone (-1: no fit applied otherwise).
+constexpr double kRefusedForRms = -2.0;
 struct BranchFitStats {
   int fitted = 0, refused = 0;
 };
@@ -769,6 +772,7 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<bool>
     const double weight = inFull ? 1.0 : std::clamp(2.0 - rms / maxRms, 0.0, 1.0);
     if (!(weight > 0.0) || move > maxMove || maxOffset > 0.5 * maxMove) {
       ++stats.refused;
+      if (moved && move <= maxMove && maxOffset <= 0.5 * maxMove) (*moved)[node] = kRefusedForRms;
       continue;
     }
     ++stats.fitted;
@@ -1869,7 +1873,9 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
     std::vector<double> firstMove = moved;
     if (passes > 1)
       for (size_t k = 0; k < fitNode.size(); ++k) {
-        if (!fitNode[k] || firstMove[k] >= 0.0) continue;
+        // Only fits refused for their root mean square: the others (too few data, moves too large) would be refused
+        // again.
+        if (!fitNode[k] || firstMove[k] != kRefusedForRms) continue;
         const std::vector<AxisCurve> before = pieces;
         std::vector<bool> one(fitNode.size(), false);
         one[k] = true;
