@@ -388,7 +388,10 @@ constexpr double kRefusedForRms = -2.0;
 struct BranchFitStats {
   int fitted = 0, refused = 0;
 };
-using SurfaceAt = std::function<std::pair<Eigen::Vector3d, int>(const Eigen::Vector3d&)>;
+// The closest surface point to q and its face; `within` bounds its distance (infinity: none), a bound that only
+// speeds the query when it is no less than the distance (FaceBvh::closestPoint).
+using SurfaceAt = std::function<std::pair<Eigen::Vector3d, int>(const Eigen::Vector3d& q, double within)>;
+constexpr double kAnywhere = std::numeric_limits<double>::infinity();
 void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<bool>& fitNode,
                          const std::vector<bool>& ownsHalf, bool corners, const Body& body,
                          const std::vector<int>& bandVertices, const std::vector<double>& bandDistance, double length,
@@ -409,7 +412,8 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<bool>
     const auto& es = ends[node];
     if (es.size() < 2) continue;
     const size_t nb = es.size();
-    const auto [x0, face0] = surfaceAt(es[0].atStart ? es[0].curve->points.front() : es[0].curve->points.back());
+    const auto [x0, face0] =
+        surfaceAt(es[0].atStart ? es[0].curve->points.front() : es[0].curve->points.back(), kAnywhere);
     const Eigen::Vector3d n0 = body.faceNormals().row(face0).transpose();
     const Eigen::Vector3d e1 = n0.unitOrthogonal(), e2 = n0.cross(e1);
     // Per branch, from the junction outwards: the control points (0 = x), how many are free (1..nFree) and their
@@ -444,7 +448,7 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<bool>
         // Free: within freeLength, before any held point (a boundary snap, the curve's far end).
         freeSoFar = freeSoFar && s <= freeLength && k < m - 1 && !X[at(k)];
         // On the surface: smoothed in space, the axis cuts across folds (the armpit) by up to a few mm.
-        const auto [onSurface, face] = surfaceAt(P[at(k)]);
+        const auto [onSurface, face] = surfaceAt(P[at(k)], kAnywhere);
         B.c.push_back(onSurface);
         B.face.push_back(face);
         param[b].push_back(freeSoFar ? np++ : -1);
@@ -526,12 +530,16 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<bool>
         }
       return d;
     };
+    // A sample's last closest point is on the surface, so no nearer one lies farther than it: the bound prunes the
+    // query (the same result; the slack only covers rounding).
     auto refreshPlanes = [&](const std::vector<std::vector<Eigen::Vector3d>>& c) {
       const auto d = rawDense(c);
       for (size_t b = 0; b < nb; ++b) {
+        const bool before = planes[b].size() == d[b].size();
         planes[b].resize(d[b].size());
         for (size_t i = 0; i < d[b].size(); ++i) {
-          const auto [o, face] = surfaceAt(d[b][i]);
+          const double within = before ? (d[b][i] - planes[b][i].o).norm() * (1.0 + 1e-9) + 1e-12 : kAnywhere;
+          const auto [o, face] = surfaceAt(d[b][i], within);
           planes[b][i] = {o, body.faceNormals().row(face).transpose(), face};
         }
       }
@@ -669,6 +677,16 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<bool>
       const auto d = dense(c);
       double cost = 0.0, dc = 0.0;
       if (H) H->setZero(np, np);
+      // H += weight row row^T over row's nonzero entries alone: a datum's row has at most 10 of np (the same sums).
+      std::vector<int> nonzero;
+      nonzero.reserve(np);
+      auto addOuter = [&](double weight, const Eigen::VectorXd& r) {
+        nonzero.clear();
+        for (int i = 0; i < np; ++i)
+          if (r[i] != 0.0) nonzero.push_back(i);
+        for (const int j : nonzero)
+          for (const int i : nonzero) (*H)(i, j) += (weight * r[i]) * r[j];
+      };
       if (grad) grad->setZero(np);
       Eigen::VectorXd row(np);
       for (const Datum& dt : data) {
@@ -690,7 +708,7 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<bool>
             addControlDerivative(nv.branch, s0.k[q4], (1.0 - nv.u) * s0.w[q4], u0, row);
             addControlDerivative(nv.branch, s1.k[q4], nv.u * s1.w[q4], u1, row);
           }
-          *H += w * row * row.transpose();
+          addOuter(w, row);
           *grad += w * row * r;
         }
       }
@@ -700,7 +718,7 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<bool>
           const double x = dd.dot(change);
           cost += lambda * x * x;
           if (H) {
-            *H += lambda * dd * dd.transpose();
+            addOuter(lambda, dd);
             *grad += lambda * dd * x;
           }
         }
@@ -719,7 +737,7 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<bool>
               addControlDerivative(b, k - 1, 1.0, a, row);
               addControlDerivative(b, k, -2.0, a, row);
               addControlDerivative(b, k + 1, 1.0, a, row);
-              *H += lambda * row * row.transpose();
+              addOuter(lambda, row);
               *grad += lambda * row * dd;
             }
           }
@@ -821,7 +839,7 @@ CornerCut cutAtCorners(const std::vector<AxisCurve>& curves, int numNodes, doubl
       for (int i = 1; i < n; ++i) s[i] = s[i - 1] + (c.points[i] - c.points[i - 1]).norm();
       std::vector<double> turn(n, 0.0);
       for (int i = 2; i + 2 < n; ++i) {
-        const Eigen::Vector3d nr = body.faceNormals().row(surfaceAt(c.points[i]).second).transpose();
+        const Eigen::Vector3d nr = body.faceNormals().row(surfaceAt(c.points[i], kAnywhere).second).transpose();
         Eigen::Vector3d a = c.points[i] - c.points[i - 2], b = c.points[i + 2] - c.points[i];
         a -= nr * nr.dot(a);
         b -= nr * nr.dot(b);
@@ -1845,8 +1863,8 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
           },
           fitStats);
   }
-  auto surfaceAt = [&](const Eigen::Vector3d& q) {
-    const SurfacePoint sp = bvh_->closestPoint(q).point;
+  auto surfaceAt = [&](const Eigen::Vector3d& q, double within) {
+    const SurfacePoint sp = bvh_->closestPoint(q, within).point;
     return std::make_pair(body_.position(sp), sp.face);
   };
   // The branch fits (fitJunctionBranches) of the nodes marked in fitNode, each fitted again from its own fit, up to
