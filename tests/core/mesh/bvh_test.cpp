@@ -179,3 +179,41 @@ TEST(FaceBvh, AxisAlignedRaysOnGrid) {
   EXPECT_FALSE(bvh.intersect(Eigen::Vector3d(20.0, 5.0, 4.6), Eigen::Vector3d(0, -1, 0)).has_value());
   EXPECT_FALSE(bvh.intersect(Eigen::Vector3d(2.3, 5.0, 4.6), Eigen::Vector3d(0, -1, 0), 4.0).has_value());
 }
+
+// A strip whose columns double in width: the SAH splits off the widest few faces at every level, so the tree is
+// hundreds of levels deep and a query at the narrow end holds that many nodes on its stack, past the traversal's
+// inline storage of 64 (bvh.cpp's TraversalStack; these queries pass it 347 times): the results must not
+// depend on where the stack lives.
+TEST(FaceBvh, DeepTreeMatchesBruteForce) {
+  constexpr int kColumns = 400;
+  Eigen::MatrixX3d V(2 * (kColumns + 1), 3);
+  Eigen::MatrixX3i F(2 * kColumns, 3);
+  for (int k = 0; k <= kColumns; ++k) {
+    const double x = std::pow(2.0, k) - 1.0;
+    V.row(2 * k) << x, 0.0, 0.0;
+    V.row(2 * k + 1) << x, 1.0, 0.0;
+  }
+  for (int k = 0; k < kColumns; ++k) {
+    F.row(2 * k) << 2 * k, 2 * k + 2, 2 * k + 1;
+    F.row(2 * k + 1) << 2 * k + 1, 2 * k + 2, 2 * k + 3;
+  }
+  const Body strip(V, F, "geometric strip");
+  const FaceBvh bvh(strip);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < 200; ++i) {
+    // Mostly at the narrow end (the deepest leaves), some along the whole strip (x = 2^i).
+    const double x = i % 4 == 0 ? std::pow(2.0, i) - 1.0 : 2.0 * std::abs(u(rng));
+    const Eigen::Vector3d q(x, 0.5 + u(rng), 0.3 * u(rng));
+    const ClosestPoint cp = bvh.closestPoint(q);
+    expectConvex(cp.point, strip.numFaces());
+    EXPECT_NEAR(cp.distance, bruteClosest(strip, q), 1e-9 * (1.0 + x)) << "query " << q.transpose();
+    const Eigen::Vector3d down(0.0, 0.0, q(2) > 0.0 ? -1.0 : 1.0);
+    const auto hit = bvh.intersect(q, down);
+    const auto brute = bruteRay(strip, q, down);
+    ASSERT_EQ(hit.has_value(), brute.has_value()) << "query " << q.transpose();
+    if (hit) {
+      EXPECT_NEAR(hit->t, *brute, 1e-9);
+    }
+  }
+}
