@@ -745,22 +745,36 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<bool>
       return cost;
     };
     // Gauss-Newton from p, the penalty as evaluate's `reference` says.
+    // Where the next step keeps the planes, the line search's trials build the system too, and the accepted one's is
+    // the next step's (the same cost and system as evaluating there again).
     auto solve = [&](Eigen::VectorXd p, const Eigen::VectorXd* reference) {
       double cost = std::numeric_limits<double>::infinity();
+      Eigen::MatrixXd H, nextH;
+      Eigen::VectorXd grad, nextGrad;
+      bool haveNext = false;
       for (int iter = 0; iter < kIterations; ++iter) {
-        Eigen::MatrixXd H;
-        Eigen::VectorXd grad;
         if (iter < kPlaneRefreshes) refreshPlanesAt(p);
-        cost = evaluate(p, reference, &H, &grad, nullptr);
+        if (haveNext) {
+          H.swap(nextH);
+          grad.swap(nextGrad);
+        } else {
+          cost = evaluate(p, reference, &H, &grad, nullptr);
+        }
         H.diagonal().array() += 1e-4 * (1.0 + H.diagonal().maxCoeff());
         Eigen::VectorXd step = H.ldlt().solve(-grad);
         if (!step.allFinite()) break;
         if (step.norm() > 0.5) step *= 0.5 / step.norm();
-        double c = evaluate(p + step, reference, nullptr, nullptr, nullptr);
+        const bool keep = iter + 1 >= kPlaneRefreshes && iter + 1 < kIterations;
+        auto trial = [&](const Eigen::VectorXd& at) {
+          return keep ? evaluate(at, reference, &nextH, &nextGrad, nullptr)
+                      : evaluate(at, reference, nullptr, nullptr, nullptr);
+        };
+        double c = trial(p + step);
         while (c > cost && step.norm() > 1e-4) {
           step *= 0.5;
-          c = evaluate(p + step, reference, nullptr, nullptr, nullptr);
+          c = trial(p + step);
         }
+        haveNext = keep;
         if (c > cost) break;
         const bool converged = cost - c < 1e-10 * (1.0 + cost);
         p += step;
