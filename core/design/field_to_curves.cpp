@@ -236,16 +236,16 @@ void relocateJunctions(std::vector<AxisCurve>& curves, const std::vector<int>& d
 // 1.3 cm from where its curves meet; fitted to the distances a junction made from curves through x comes back within
 // ~0.02 cm of x (measured on chest_yoke's and spiral_legs' X and T junctions). A fit is applied only where the
 // distances agree with a star of segments (root mean square difference at most maxRms, e.g. not at the forks of a
-// flat end at the domain boundary, nor on fields the operators blended) and when it moves x at most maxMove.
-std::vector<bool> fitJunctionsToDistance(std::vector<AxisCurve>& curves, const std::vector<int>& degree,
-                                         const Body& body, const std::vector<int>& bandVertices,
-                                         const std::vector<double>& bandDistance, double radius, double maxMove,
-                                         double maxRms,
-                                         const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& surfacePoint,
-                                         const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& normalAt) {
+// flat end at the domain boundary, nor on fields the operators blended) and when it moves x at most maxMove. Returns
+// how many it fitted. The branch fits (fitJunctionBranches) start from here for every junction.
+int fitJunctionsToDistance(std::vector<AxisCurve>& curves, const std::vector<int>& degree, const Body& body,
+                           const std::vector<int>& bandVertices, const std::vector<double>& bandDistance, double radius,
+                           double maxMove, double maxRms,
+                           const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& surfacePoint,
+                           const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& normalAt) {
   const std::vector<std::vector<JunctionEnd>> ends = junctionEnds(curves, degree);
   const auto& V = body.positions();
-  std::vector<bool> fitted(ends.size(), false);
+  int fitted = 0;
   for (size_t node = 0; node < ends.size(); ++node) {
     const auto& es = ends[node];
     if (es.size() < 3) continue;
@@ -324,7 +324,7 @@ std::vector<bool> fitJunctionsToDistance(std::vector<AxisCurve>& curves, const s
       if (converged) break;
     }
     if (!(cost < cost0) || t.norm() > maxMove || std::sqrt(cost / static_cast<double>(verts.size())) > maxRms) continue;
-    fitted[node] = true;
+    ++fitted;
     const Eigen::Vector3d x = x0 + t[0] * e1 + t[1] * e2;
     for (size_t b = 0; b < es.size(); ++b) {
       auto& pts = es[b].curve->points;
@@ -346,7 +346,7 @@ std::vector<bool> fitJunctionsToDistance(std::vector<AxisCurve>& curves, const s
   return fitted;
 }
 
-// Fits every node marked in fitNode (the junctions fitJunctionsToDistance refused; or the corners of cutAtCorners,
+// Fits every node marked in fitNode (the junctions, after fitJunctionsToDistance; or the corners of cutAtCorners,
 // with `corners`) and its branches' first points to the band's distances, after smoothing, resampling and
 // fitCurveToDistance (which leaves the points within its end guard where the axis put them). A curve between two
 // nodes marked in ownsHalf (junctions and corners) lends each its nearer half. `moved` (when not null) says by node
@@ -382,7 +382,13 @@ std::vector<bool> fitJunctionsToDistance(std::vector<AxisCurve>& curves, const s
 // ~0.008 cm a trip (max 0.43 -> 0.56 and 0.92 -> 1.02 cm); with the penalty at 0.05 instead of 0.2 chest_yoke's
 // branches drifted (0.38 -> 1.15 cm), and without it the acute junctions jumped. With the penalty across the branches
 // only, every junction fitted so (junctionFitMaxRms 0) put back_yoke at 0.28 and spiral_legs at 0.26 cm, but of 100
-// fixed operator designs 74 met issue 11's goal against 77 with the star fits first.
+// fixed operator designs 74 met issue 11's goal against 77 with the star fits first. Since the fits settle (fitBranches
+// in FieldToCurves::convert) every junction is fitted so, from the star fit where it was accepted: the star's straight
+// chords bias it where branches bend (princess_lines mutation-14's Y at the lower back slid 0.015 cm a trip, 1.6 cm in
+// 100). Measured against the star fits alone (100 round trips, default body, max cm): back_yoke 0.428 -> 0.286,
+// diagonal_wrap 0.657 -> 0.601, raglan 0.721 -> 0.440, spiral_legs 0.670 -> 0.238 (mean 0.075 -> 0.045), the other
+// six the same or better; the 100 operator designs of scripts/operator-roundtrips.sh (seeds 0 and 1000) meeting issue
+// 11's goal 82 -> 86. From the axis instead (no star fits, junctionFitMaxRms 0): 83, and spiral_legs 0.283.
 // fitJunctionBranches' `moved` where a fit was refused for its root mean square alone (-1: no fit applied otherwise).
 constexpr double kRefusedForRms = -2.0;
 struct BranchFitStats {
@@ -1847,9 +1853,8 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
         junctionBandVertices.push_back(v);
         junctionBandDistance.push_back(options_.field.deltaD * (1.0 + field[v] / options_.field.dMin));
       }
-  std::vector<bool> starFitted;
   if (options_.junctionFitRadius > 0.0) {
-    starFitted = fitJunctionsToDistance(
+    st.starFits = fitJunctionsToDistance(
         curves, degree, body_, junctionBandVertices, junctionBandDistance, options_.junctionFitRadius,
         options_.junctionFitMaxMove, options_.junctionFitMaxRms,
         [&](const Eigen::Vector3d& q) { return body_.position(bvh_->closestPoint(q).point); },
@@ -1961,7 +1966,7 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
     std::vector<bool> fitNode(degree.size(), false), ownsHalf(degree.size(), false);
     for (size_t k = 0; k < degree.size(); ++k) {
       ownsHalf[k] = degree[k] >= 3;
-      fitNode[k] = ownsHalf[k] && !(k < starFitted.size() && starFitted[k]);
+      fitNode[k] = ownsHalf[k];
     }
     std::vector<bool> applied;
     fitBranches(curves, fitNode, ownsHalf, /*corners=*/false, options_.junctionBranchFitPasses, branchStats, applied);

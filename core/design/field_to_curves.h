@@ -62,12 +62,12 @@ struct FieldToCurvesOptions {
   double junctionFitRadius = 3.0;
   double junctionFitMaxRms = 0.05;
   double junctionFitMaxMove = 2.0;
-  // cm: after smoothing, resampling and fitCurveToDistance, every junction the star fit above refused (it is refused
-  // where branches bend, e.g. through the armpit's fold: 0.19-0.3 cm) is fitted to the band's distances together with
-  // its branches' points within this arc length of it (curved branches; see fitJunctionBranches in the source), where
-  // the root mean square difference is at most junctionBranchFitMaxRms cm (fading out to none at twice that). The
-  // second differences of each branch's points cost junctionBranchFitSmoothness times their square, and in the refit
-  // those of the offsets' change. 0: off.
+  // cm: after smoothing, resampling and fitCurveToDistance, every junction (from the star fit above where it was
+  // accepted; the star is refused where branches bend, e.g. through the armpit's fold: 0.19-0.3 cm, and biased where
+  // they bend a little) is fitted to the band's distances together with its branches' points within this arc length
+  // of it (curved branches; see fitJunctionBranches in the source), where the root mean square difference is at most
+  // junctionBranchFitMaxRms cm (fading out to none at twice that). The second differences of each branch's points
+  // cost junctionBranchFitSmoothness times their square, and in the refit those of the offsets' change. 0: off.
   double junctionBranchFitLength = 5.0;
   double junctionBranchFitMaxRms = 0.05;
   double junctionBranchFitSmoothness = 0.2;
@@ -128,6 +128,7 @@ struct FieldToCurvesStats {
   int removedPanels = 0;                     // panels under minPanelArea removed (removeSmallPanels)
   int openRuns = 0, openEnds = 0;            // axis runs along the boundary over them cut, curve ends run onto it
   int fittedPoints = 0, unfittedPoints = 0;  // curve points moved by fitCurveToDistance, and those it left alone
+  int starFits = 0;                          // junctions fitted as stars (fitJunctionsToDistance)
   int branchFits = 0, refusedBranchFits = 0; // junctions fitted with their branches (fitJunctionBranches), refused
   int corners = 0, cornerFits = 0;           // corners cut (cornerFitAngle) and of them fitted
   // Wall time of each stage (s): band cut, decimation (with Delaunay flips), chordal axis, boundary snaps and
