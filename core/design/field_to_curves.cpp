@@ -536,8 +536,8 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<bool>
         }
       return d;
     };
-    // A sample's last closest point is on the surface, so no nearer one lies farther than it: the bound prunes the
-    // query (the same result; the slack only covers rounding).
+    // A sample's last closest point is a surface point, so its closest point now is no farther than that: the bound
+    // prunes the query and the same face wins (the slack covers rounding).
     auto refreshPlanes = [&](const std::vector<std::vector<Eigen::Vector3d>>& c) {
       const auto d = rawDense(c);
       for (size_t b = 0; b < nb; ++b) {
@@ -750,9 +750,9 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<bool>
       if (dataCost) *dataCost = dc;
       return cost;
     };
-    // Gauss-Newton from p, the penalty as evaluate's `reference` says.
-    // Where the next step keeps the planes, the line search's trials build the system too, and the accepted one's is
-    // the next step's (the same cost and system as evaluating there again).
+    // Gauss-Newton from p, the penalty as evaluate's `reference` says. Where the next step keeps the planes, the line
+    // search's trials build the system too, and the accepted one's is the next step's (the same cost and system as
+    // evaluating there again).
     auto solve = [&](Eigen::VectorXd p, const Eigen::VectorXd* reference) {
       double cost = std::numeric_limits<double>::infinity();
       Eigen::MatrixXd H, nextH;
@@ -1887,15 +1887,15 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
     return std::make_pair(body_.position(sp), sp.face);
   };
   // The branch fits (fitJunctionBranches) of the nodes marked in fitNode, each fitted again from its own fit, up to
-  // `passes` fits in all, while its last fit moved it by more than kSettled. The model is seeded from the axis, whose
-  // junction sits up to 1.5 cm from the fit's (in a T's stem, at the armpit), and it moves the branches' points only
-  // across the axis' directions there; seeded from its own fit it is not held to the axis' shape. raglan's armpit X
-  // junctions moved 1.38 and 1.24 cm in the 20 round trips after the first with one fit a trip, 0.17 and 0.16 cm with
-  // these (round_trip_stability_slow_test); the fits' root mean square at mutation-6-raglan's armpit T went 0.0135 ->
-  // 0.0077 -> 0.0056 cm over three passes, its moves 1.37, 0.070, 0.016 cm. A node whose first fit is refused is
-  // fitted once more from that fit applied in full, and kept so if this fit is accepted (else it is left as the axis
-  // put it): a refused fit had put a junction back at the axis' place, 1.5 cm away, and it stayed there. `applied`:
-  // by node, whether a fit was applied. The stats count the first fits (and the retries accepted).
+  // `passes` fits in all, while its last fit moved it by more than kSettled. The model is seeded from the axis (or the
+  // star fit), whose junction sits up to 1.5 cm from the fit's (in a T's stem, at the armpit), and it moves the
+  // branches' points only across the axis' directions there; seeded from its own fit it is not held to the axis' shape.
+  // raglan's armpit X junctions moved 1.38 and 1.24 cm in the 20 round trips after the first with one fit a trip, 0.17
+  // and 0.16 cm with these (round_trip_stability_slow_test); the fits' root mean square at mutation-6-raglan's armpit T
+  // went 0.0135 -> 0.0077 -> 0.0056 cm over three passes, its moves 1.37, 0.070, 0.016 cm. A node whose first fit is
+  // refused is fitted once more from that fit applied in full, and kept so if this fit is accepted (else it is left as
+  // the axis put it): a refused fit had put a junction back at the axis' place, 1.5 cm away, and it stayed there.
+  // `applied`: by node, whether a fit was applied. The stats count the first fits (and the retries accepted).
   auto fitBranches = [&](std::vector<AxisCurve>& pieces, std::vector<bool> fitNode, const std::vector<bool>& ownsHalf,
                          bool corners, int passes, BranchFitStats& stats, std::vector<bool>& applied) {
     constexpr double kSettled = 0.02; // cm

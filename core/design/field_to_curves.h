@@ -71,10 +71,10 @@ struct FieldToCurvesOptions {
   double junctionBranchFitLength = 5.0;
   double junctionBranchFitMaxRms = 0.05;
   double junctionBranchFitSmoothness = 0.2;
-  // The branch fit's model starts from the axis, whose junction sits up to ~1.5 cm from the fit's (in a T's stem),
-  // and it moves the branches' points only across the axis there: a junction or corner it moved by more than 0.02 cm
-  // is fitted again from its own fit, up to this many fits in all, and one whose first fit was refused is retried
-  // once from it (see fitBranches in FieldToCurves::convert). 1: one fit, no retry.
+  // The branch fit's model starts from the axis (or the star fit), whose junction sits up to ~1.5 cm from the fit's
+  // (in a T's stem), and it moves the branches' points only across the axis there: a junction or corner it moved by
+  // more than 0.02 cm is fitted again from its own fit, up to this many fits in all, and one whose first fit was
+  // refused is retried once from it (see fitBranches in FieldToCurves::convert). 1: one fit, no retry.
   int junctionBranchFitPasses = 4;
   // degrees: a corner of a curve (its points turning by more than this between the chords 3 cm before and after) is
   // fitted as a junction of two branches is, and kept as a corner (see cutAtCorners in the source; it needs the
