@@ -1895,9 +1895,9 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
   // went 0.0135 -> 0.0077 -> 0.0056 cm over three passes, its moves 1.37, 0.070, 0.016 cm. A node whose first fit is
   // refused is fitted once more from that fit applied in full, and kept so if this fit is accepted (else it is left as
   // the axis put it): a refused fit had put a junction back at the axis' place, 1.5 cm away, and it stayed there.
-  // `applied`: by node, whether a fit was applied. The stats count the first fits (and the retries accepted).
+  // Returns by node whether a fit was applied. The stats count the first fits (and the retries accepted).
   auto fitBranches = [&](std::vector<AxisCurve>& pieces, std::vector<bool> fitNode, const std::vector<bool>& ownsHalf,
-                         bool corners, int passes, BranchFitStats& stats, std::vector<bool>& applied) {
+                         bool corners, int passes, BranchFitStats& stats) {
     constexpr double kSettled = 0.02; // cm
     std::vector<double> moved;
     auto fit = [&](const std::vector<bool>& nodes, BranchFitStats& passStats, bool inFull) {
@@ -1928,7 +1928,7 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
         --stats.refused;
       }
     moved = std::move(firstMove);
-    applied.assign(fitNode.size(), false);
+    std::vector<bool> applied(fitNode.size(), false);
     for (int pass = 1;; ++pass) {
       bool again = false;
       for (size_t k = 0; k < fitNode.size(); ++k) {
@@ -1940,6 +1940,7 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
       BranchFitStats passStats;
       fit(fitNode, passStats, false);
     }
+    return applied;
   };
   if (options_.cornerFitAngle > 0.0 && options_.junctionBranchFitLength > 0.0 && options_.junctionFitRadius > 0.0) {
     CornerCut cut = cutAtCorners(curves, static_cast<int>(degree.size()), options_.cornerFitAngle,
@@ -1953,9 +1954,8 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
         ownsHalf[k] = fitNode[k] || degree[k] >= 3;
       }
       BranchFitStats cornerStats;
-      std::vector<bool> applied;
-      fitBranches(cut.pieces, fitNode, ownsHalf, /*corners=*/true, options_.junctionBranchFitPasses, cornerStats,
-                  applied);
+      const std::vector<bool> applied =
+          fitBranches(cut.pieces, fitNode, ownsHalf, /*corners=*/true, options_.junctionBranchFitPasses, cornerStats);
       st.corners = cut.corners;
       st.cornerFits = cornerStats.fitted;
       joinAtCorners(curves, cut, applied, [&](const Eigen::Vector3d& q) { return bvh_->closestPoint(q).point; });
@@ -1963,13 +1963,9 @@ FieldToCurvesResult FieldToCurves::convert(const DesignField& field) const {
   }
   if (options_.junctionBranchFitLength > 0.0 && options_.junctionFitRadius > 0.0) {
     BranchFitStats branchStats;
-    std::vector<bool> fitNode(degree.size(), false), ownsHalf(degree.size(), false);
-    for (size_t k = 0; k < degree.size(); ++k) {
-      ownsHalf[k] = degree[k] >= 3;
-      fitNode[k] = ownsHalf[k];
-    }
-    std::vector<bool> applied;
-    fitBranches(curves, fitNode, ownsHalf, /*corners=*/false, options_.junctionBranchFitPasses, branchStats, applied);
+    std::vector<bool> junction(degree.size(), false);
+    for (size_t k = 0; k < degree.size(); ++k) junction[k] = degree[k] >= 3;
+    fitBranches(curves, junction, junction, /*corners=*/false, options_.junctionBranchFitPasses, branchStats);
     st.branchFits = branchStats.fitted;
     st.refusedBranchFits = branchStats.refused;
   }
