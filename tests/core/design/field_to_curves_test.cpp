@@ -292,6 +292,54 @@ TEST(FieldToCurves, TJunctionFittedWithItsBranchesIsAFixedPoint) {
   EXPECT_LT(t.hausdorff20, 0.35);
 }
 
+// A Y across a flat 30 x 30 cm grid whose lower branches bend (princess_lines mutation-14's Y at the lower back): the
+// stem x = 15.13 from the junction J = (15.13, 18.2) up to the edge, and on each side a branch 4.5 cm long at 20
+// degrees below the horizontal that turns down to the edge z = 0. The star fit (fitJunctionsToDistance) accepts this
+// junction on every trip, but its straight chords to the branches' points 3 cm out do not follow the bends and move
+// it down by a little on every trip, the branches flattening towards a T. The branch fit, run from the star's place
+// on every junction, holds it. Measured after 1 / 20 round trips, junction offset from J: 0.012 / 0.107 cm with the
+// branch fit, 0.006 / 0.54 cm with the star fit alone (junctionBranchFitLength 0); the curves' Hausdorff distance
+// after 20 trips 0.19 against 0.97 cm.
+TEST(FieldToCurves, BentYJunctionIsHeldByTheBranchFitAfterTheStar) {
+  const Body g = makeGrid(30, 30, 1.0);
+  const HeatGeodesicSolver solver(g, designFieldHeatOptions());
+  const Eigen::Vector3d X = Eigen::Vector3d::UnitX(), Z = Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d J(15.13, 0.0, 18.2);
+  const double a = 20.0 * M_PI / 180.0, len = 4.5;
+  std::vector<SurfacePolyline> pieces = clipPolylines(g, test::section(g, X, J.x()), planeFunction(g, Z, -J.z()));
+  for (const double side : {-1.0, 1.0}) {
+    const Eigen::Vector3d d(side * std::cos(a), 0.0, -std::sin(a)), n(std::sin(a), 0.0, side * std::cos(a));
+    const Eigen::Vector3d bend = J + len * d;
+    const auto slant = clipPolylines(g, test::section(g, n, n.dot(J)), planeFunction(g, d, -d.dot(J)));
+    pieces = test::concat(pieces, clipPolylines(g, slant, planeFunction(g, -d, d.dot(J) + len)));
+    pieces = test::concat(pieces, clipPolylines(g, test::section(g, X, bend.x()), planeFunction(g, -Z, bend.z())));
+  }
+  const CurveNetwork original = CurveNetwork::fromPolylines(g, pieces);
+  ASSERT_EQ(original.numJunctions(), 1);
+  ASSERT_EQ(original.numCurves(), 3);
+  auto junctionOffset = [&](const CurveNetwork& net) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const auto& node : net.nodes)
+      if (node.kind == CurveNodeKind::Junction) nearest = std::min(nearest, (node.position - J).norm());
+    return nearest;
+  };
+  auto run = [&](double length) {
+    FieldToCurvesOptions o;
+    o.junctionBranchFitLength = length;
+    return twentyTrips(g, solver, original, o, junctionOffset, [&](int trip, const FieldToCurvesResult& r) {
+      EXPECT_EQ(r.curves.numJunctions(), 1) << "length " << length << " trip " << trip;
+      EXPECT_EQ(r.stats.starFits, 1) << "length " << length << " trip " << trip;
+      EXPECT_EQ(r.stats.branchFits, length > 0.0 ? 1 : 0) << "length " << length << " trip " << trip;
+    });
+  };
+  const TwentyTrips fitted = run(5.0), star = run(0.0);
+  EXPECT_LT(fitted.offset1, 0.03);
+  EXPECT_LT(fitted.offset20, 0.2);
+  EXPECT_LT(fitted.hausdorff20, 0.3);
+  EXPECT_GT(star.offset20, 3.0 * fitted.offset20);
+  EXPECT_GT(star.hausdorff20, 2.0 * fitted.hausdorff20);
+}
+
 TEST(FieldToCurves, SeamsRunningIntoTheBoundaryEndOnIt) {
   const Body c = makeCylinder(5.0, 20.0, 0.5);
   // Two vertical seams from cuff to cuff (plane x = 0) and a ring: 4 boundary ends, 4 T junctions, 4 panels.
