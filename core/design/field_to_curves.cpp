@@ -351,8 +351,8 @@ int fitJunctionsToDistance(std::vector<AxisCurve>& curves, const std::vector<int
 // fitCurveToDistance (which leaves the points within its end guard where the axis put them). A curve between two
 // nodes marked in ownsHalf (junctions and corners) lends each its nearer half. `moved` (when not null) says by node
 // how far an applied fit moved it (cm; kRefusedForRms where a fit was refused for its root mean square alone, -1 where
-// none was applied otherwise); `inFull` applies every fit not refused for its moves
-// in full, whatever its root mean square. The parameters: the junction x in its tangent plane and, per branch, the
+// none was applied otherwise); `inFull` applies every fit not refused for its moves in full, whatever its root mean
+// square. The parameters: the junction x in its tangent plane and, per branch, the
 // offset across the branch of each point within `length` cm of arc from x; the points beyond (to length + 3 cm) are
 // held, so the model runs into the fitted curve. The model: per branch a Catmull-Rom curve through x, its points and
 // the held ones; the data: the band vertices within length + 2 cm of x whose nearest model point (on a segment whose
@@ -375,20 +375,19 @@ int fitJunctionsToDistance(std::vector<AxisCurve>& curves, const std::vector<int
 // 0.671, the other five the same; 50 designs the operators made (scripts/operator-roundtrips.sh) meeting issue 11's
 // goal 33 -> 38 (the start build's 50; 42 of the 50 this build makes, with the neckline cut). The fit alone (without
 // the refit and the fade), default body, 100 round trips from the design files, mean / max cm, before -> after: raglan
-// 0.080 / 1.301
-// -> 0.062 / 0.874, set_in_sleeves 0.096 / 1.510 -> 0.064 / 0.936, princess_lines 0.054 / 0.751 -> 0.041 / 0.468,
-// spiral_legs 0.133 -> 0.106 mean; the other six the same or better. Applied to every junction (also those the star
-// fits), the penalty's pull on the branches' bends moved back_yoke's and diagonal_wrap's T and acute junctions by
-// ~0.008 cm a trip (max 0.43 -> 0.56 and 0.92 -> 1.02 cm); with the penalty at 0.05 instead of 0.2 chest_yoke's
-// branches drifted (0.38 -> 1.15 cm), and without it the acute junctions jumped. With the penalty across the branches
-// only, every junction fitted so (junctionFitMaxRms 0) put back_yoke at 0.28 and spiral_legs at 0.26 cm, but of 100
-// fixed operator designs 74 met issue 11's goal against 77 with the star fits first. Since the fits settle (fitBranches
-// in FieldToCurves::convert) every junction is fitted so, from the star fit where it was accepted: the star's straight
-// chords bias it where branches bend (princess_lines mutation-14's Y at the lower back slid 0.015 cm a trip, 1.6 cm in
-// 100). Measured against the star fits alone (100 round trips, default body, max cm): back_yoke 0.428 -> 0.286,
-// diagonal_wrap 0.657 -> 0.601, raglan 0.721 -> 0.440, spiral_legs 0.670 -> 0.238 (mean 0.075 -> 0.045), the other
-// six the same or better; the 100 operator designs of scripts/operator-roundtrips.sh (seeds 0 and 1000) meeting issue
-// 11's goal 82 -> 86. From the axis instead (no star fits, junctionFitMaxRms 0): 83, and spiral_legs 0.283.
+// 0.080 / 1.301 -> 0.062 / 0.874, set_in_sleeves 0.096 / 1.510 -> 0.064 / 0.936, princess_lines 0.054 / 0.751 ->
+// 0.041 / 0.468, spiral_legs 0.133 -> 0.106 mean; the other six the same or better. Applied to every junction (also
+// those the star fits), the penalty's pull on the branches' bends moved back_yoke's and diagonal_wrap's T and acute
+// junctions by ~0.008 cm a trip (max 0.43 -> 0.56 and 0.92 -> 1.02 cm); with the penalty at 0.05 instead of 0.2
+// chest_yoke's branches drifted (0.38 -> 1.15 cm), and without it the acute junctions jumped. With the penalty across
+// the branches only, every junction fitted so (junctionFitMaxRms 0) put back_yoke at 0.28 and spiral_legs at 0.26 cm,
+// but of 100 fixed operator designs 74 met issue 11's goal against 77 with the star fits first. Since the fits settle
+// (fitBranches in FieldToCurves::convert) every junction is fitted so, from the star fit where it was accepted: the
+// star's straight chords bias it where branches bend (princess_lines mutation-14's Y at the lower back slid 0.015 cm a
+// trip, 1.6 cm in 100). Measured against the star fits alone (100 round trips, default body, max cm): back_yoke 0.428
+// -> 0.286, diagonal_wrap 0.657 -> 0.601, raglan 0.721 -> 0.440, spiral_legs 0.670 -> 0.238 (mean 0.075 -> 0.045), the
+// other six the same or better; the 100 operator designs of scripts/operator-roundtrips.sh (seeds 0 and 1000) meeting
+// issue 11's goal 82 -> 86. From the axis instead (no star fits, junctionFitMaxRms 0): 83, and spiral_legs 0.283.
 // fitJunctionBranches' `moved` where a fit was refused for its root mean square alone (-1: no fit applied otherwise).
 constexpr double kRefusedForRms = -2.0;
 struct BranchFitStats {
@@ -675,6 +674,8 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<bool>
       for (int k = 1; k <= br[b].nFree + 1 && k + 1 < static_cast<int>(br[b].c.size()); ++k)
         offsetCurvature.push_back(offsetRow(k - 1) - 2.0 * offsetRow(k) + offsetRow(k + 1));
     }
+    std::vector<int> nonzero; // evaluate's addOuter: the nonzero entries of a row
+    nonzero.reserve(np);
     // Cost (and the Gauss-Newton system): Huber-weighted squared differences plus a penalty: the second differences
     // of the branches' points, or with `reference` those of the offsets' change from it (see the two solves below).
     auto evaluate = [&](const Eigen::VectorXd& p, const Eigen::VectorXd* reference, Eigen::MatrixXd* H,
@@ -684,8 +685,6 @@ void fitJunctionBranches(std::vector<AxisCurve>& curves, const std::vector<bool>
       double cost = 0.0, dc = 0.0;
       if (H) H->setZero(np, np);
       // H += weight row row^T over row's nonzero entries alone: a datum's row has at most 10 of np (the same sums).
-      std::vector<int> nonzero;
-      nonzero.reserve(np);
       auto addOuter = [&](double weight, const Eigen::VectorXd& r) {
         nonzero.clear();
         for (int i = 0; i < np; ++i)

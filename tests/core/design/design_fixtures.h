@@ -4,6 +4,8 @@
 #include "core/design/level_set_curves.h"
 #include "core/mesh/primitives.h"
 
+#include <algorithm>
+#include <limits>
 #include <vector>
 
 namespace stylevo::test {
@@ -16,6 +18,14 @@ inline std::vector<SurfacePolyline> section(const Body& body, const Eigen::Vecto
 inline std::vector<SurfacePolyline> clippedSection(const Body& body, const Eigen::Vector3d& n, double c,
                                                    const Eigen::Vector3d& clipNormal, double clipOffset) {
   return clipPolylines(body, section(body, n, c), planeFunction(body, clipNormal, -clipOffset));
+}
+
+// The distance from p to the nearest junction of net (infinity: none).
+inline double nearestJunction(const CurveNetwork& net, const Eigen::Vector3d& p) {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const auto& node : net.nodes)
+    if (node.kind == CurveNodeKind::Junction) nearest = std::min(nearest, (node.position - p).norm());
+  return nearest;
 }
 
 inline std::vector<SurfacePolyline> concat(std::vector<SurfacePolyline> a, const std::vector<SurfacePolyline>& b) {

@@ -205,14 +205,6 @@ TEST(FieldToCurves, JunctionsOfBentBranchesAreFittedWithTheirBranches) {
   EXPECT_GT(lines.offset20, 1.5 * fitted.offset20);
 }
 
-// The distance from p to the nearest junction of net (infinity: none).
-double nearestJunction(const CurveNetwork& net, const Eigen::Vector3d& p) {
-  double nearest = std::numeric_limits<double>::infinity();
-  for (const auto& node : net.nodes)
-    if (node.kind == CurveNodeKind::Junction) nearest = std::min(nearest, (node.position - p).norm());
-  return nearest;
-}
-
 // On a flat grid (makeGrid: x and z from 0): the line x = p.x from the edge z = 0 up to p and the line z = p.z from p
 // to the far edge in x, as polylines: an L with its corner at p.
 std::vector<SurfacePolyline> gridL(const Body& g, const Eigen::Vector3d& p) {
@@ -282,7 +274,7 @@ TEST(FieldToCurves, TJunctionFittedWithItsBranchesIsAFixedPoint) {
                                                    planeFunction(g, -Eigen::Vector3d::UnitX(), tee.x()))));
   ASSERT_EQ(original.numJunctions(), 1);
   ASSERT_EQ(original.numCurves(), 3);
-  auto junctionOffset = [&](const CurveNetwork& net) { return nearestJunction(net, tee); };
+  auto junctionOffset = [&](const CurveNetwork& net) { return test::nearestJunction(net, tee); };
   FieldToCurvesOptions o;
   o.junctionFitMaxRms = 0.0; // every star fit refused: the branch fit places the junction
   const TwentyTrips t =
@@ -320,7 +312,7 @@ TEST(FieldToCurves, BentYJunctionIsHeldByTheBranchFitAfterTheStar) {
   const CurveNetwork original = CurveNetwork::fromPolylines(g, pieces);
   ASSERT_EQ(original.numJunctions(), 1);
   ASSERT_EQ(original.numCurves(), 3);
-  auto junctionOffset = [&](const CurveNetwork& net) { return nearestJunction(net, J); };
+  auto junctionOffset = [&](const CurveNetwork& net) { return test::nearestJunction(net, J); };
   auto run = [&](double length) {
     FieldToCurvesOptions o;
     o.junctionBranchFitLength = length;

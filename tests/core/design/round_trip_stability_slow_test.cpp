@@ -9,6 +9,7 @@
 #include "core/anatomy/body_generator.h"
 #include "core/design/exemplars.h"
 #include "core/design/round_trip.h"
+#include "design_fixtures.h"
 
 #include <gtest/gtest.h>
 
@@ -117,10 +118,7 @@ TEST(RoundTripStability, RaglanArmpitJunctionsStayPut) {
   ASSERT_EQ(last.numJunctions(), first.numJunctions());
   for (const CurveNode& n : first.nodes) {
     if (n.kind != CurveNodeKind::Junction) continue;
-    double nearest = std::numeric_limits<double>::infinity();
-    for (const CurveNode& m : last.nodes)
-      if (m.kind == CurveNodeKind::Junction) nearest = std::min(nearest, (m.position - n.position).norm());
-    EXPECT_LE(nearest, 0.35) << "the junction at " << n.position.transpose();
+    EXPECT_LE(test::nearestJunction(last, n.position), 0.35) << "the junction at " << n.position.transpose();
   }
   const CurveDistance drift = curveDistance(body, last, first);
   std::printf("raglan: 20 trips after the first, drift mean %.3f cm, max %.3f cm\n", drift.mean, drift.max);
